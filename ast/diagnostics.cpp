@@ -1,0 +1,108 @@
+#include "ast/diagnostics.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <ostream>
+
+namespace povc {
+
+uint32_t Diagnostics::add_file(std::shared_ptr<const SourceFile> file) {
+  files_.push_back(std::move(file));
+  return static_cast<uint32_t>(files_.size() - 1);
+}
+
+Diagnostic& Diagnostics::error(SourceRange where, std::string message) {
+  list_.push_back({Severity::Error, where, std::move(message), {}, {}});
+  return list_.back();
+}
+
+Diagnostic& Diagnostics::warning(SourceRange where, std::string message) {
+  list_.push_back({Severity::Warning, where, std::move(message), {}, {}});
+  return list_.back();
+}
+
+Diagnostic& Diagnostics::error_unlocated(std::string message) {
+  list_.push_back({Severity::Error, {}, std::move(message), {}, {}, false});
+  return list_.back();
+}
+
+size_t Diagnostics::error_count() const {
+  return static_cast<size_t>(std::count_if(list_.begin(), list_.end(), [&](const Diagnostic& d) {
+    return d.severity == Severity::Error || (werror_ && d.severity == Severity::Warning);
+  }));
+}
+
+size_t Diagnostics::warning_count() const {
+  if (werror_) return 0;
+  return static_cast<size_t>(std::count_if(list_.begin(), list_.end(),
+                                           [](const Diagnostic& d) { return d.severity == Severity::Warning; }));
+}
+
+bool Diagnostics::has_errors() const { return error_count() > 0; }
+
+namespace {
+
+const char* severity_word(Severity s) {
+  switch (s) {
+    case Severity::Error: return "error";
+    case Severity::Warning: return "warning";
+    case Severity::Note: return "note";
+  }
+  return "error";
+}
+
+// Replaces control bytes so that binary garbage cannot corrupt the terminal.
+std::string printable(std::string_view s) {
+  std::string out;
+  out.reserve(s.size());
+  for (unsigned char c : s) {
+    if (c == '\t' || (c >= 0x20 && c != 0x7f)) {
+      out.push_back(static_cast<char>(c));
+    } else {
+      out.push_back('?');
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+void Diagnostics::format_located(std::string& out, Severity sev, SourceRange range, const std::string& message,
+                                 bool located) const {
+  if (!located || range.file >= files_.size()) {
+    out += fmt::format("povc: {}: {}\n", severity_word(sev), message);
+    return;
+  }
+  const SourceFile& f = *files_[range.file];
+  const LineCol lc = f.locate(range.begin);
+  out += fmt::format("{}:{}:{}: {}: {}\n", f.path(), lc.line, lc.col, severity_word(sev), message);
+  const std::string_view line = f.line_text(lc.line);
+  if (line.size() > 400) return;  // a minified or binary line would only flood the terminal
+  out += fmt::format("{:>5} | {}\n", lc.line, printable(line));
+  // Caret under the first byte, tildes under the rest of the range on this line.
+  std::string marks;
+  const uint32_t col0 = lc.col - 1;
+  for (uint32_t i = 0; i < col0 && i < line.size(); ++i) marks.push_back(line[i] == '\t' ? '\t' : ' ');
+  marks.push_back('^');
+  const uint32_t line_end = static_cast<uint32_t>(col0 + (line.size() > col0 ? line.size() - col0 : 0));
+  const uint32_t len = range.end > range.begin ? range.end - range.begin : 1;
+  for (uint32_t i = 1; i < len && col0 + i < line_end; ++i) marks.push_back('~');
+  out += fmt::format("      | {}\n", marks);
+}
+
+std::string Diagnostics::format(const Diagnostic& d) const {
+  Severity sev = d.severity;
+  if (werror_ && sev == Severity::Warning) sev = Severity::Error;
+  std::string out;
+  format_located(out, sev, d.range, d.message, d.located);
+  for (const auto& h : d.help) out += fmt::format("      = help: {}\n", h);
+  for (const auto& n : d.notes) format_located(out, Severity::Note, n.range, n.message, true);
+  return out;
+}
+
+void Diagnostics::print(std::ostream& out) const {
+  for (const auto& d : list_) out << format(d);
+}
+
+}  // namespace povc

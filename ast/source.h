@@ -1,0 +1,40 @@
+// A scene's text and the map from byte offsets to line:col, so that every stage can point at it.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace povc {
+
+// A half-open byte range [begin, end) in one source file.
+struct SourceRange {
+  uint32_t file = 0;
+  uint32_t begin = 0;
+  uint32_t end = 0;
+};
+
+struct LineCol {
+  uint32_t line = 1;  // 1-based
+  uint32_t col = 1;   // 1-based, in bytes
+};
+
+class SourceFile {
+ public:
+  SourceFile(std::string path, std::string text);
+
+  const std::string& path() const { return path_; }
+  const std::string& text() const { return text_; }
+  LineCol locate(uint32_t offset) const;
+  // The text of a 1-based line, without its line terminator.
+  std::string_view line_text(uint32_t line) const;
+  uint32_t line_count() const { return static_cast<uint32_t>(line_starts_.size()); }
+
+ private:
+  std::string path_;
+  std::string text_;
+  std::vector<uint32_t> line_starts_;
+};
+
+}  // namespace povc

@@ -1,0 +1,2 @@
+add_library(povc_grammar parser.cpp)
+target_link_libraries(povc_grammar PUBLIC povc_ast taocpp::pegtl)

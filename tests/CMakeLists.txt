@@ -1,0 +1,13 @@
+# Unit tests: every tests/unit/*.cpp in one doctest binary, run by ctest case by case.
+file(GLOB unit_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
+add_executable(povc_unit ${unit_sources})
+target_link_libraries(povc_unit PRIVATE povc_grammar povc_lower povc_trace doctest::doctest)
+include(${doctest_DIR}/doctest.cmake)
+doctest_discover_tests(povc_unit)
+
+# Corpora: a new case is a new file pair; each folder's CMakeLists adds its cases.
+foreach(corpus grammar conformance cli)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${corpus}/CMakeLists.txt)
+    add_subdirectory(${corpus})
+  endif()
+endforeach()

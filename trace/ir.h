@@ -1,0 +1,135 @@
+// The render IR: a flat, render-ready scene. lower/ fills it in with every default resolved;
+// trace/ executes it. No AST pointers: only numbers, indices and source ranges for messages.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "ast/source.h"
+
+namespace povc::ir {
+
+using Vec3 = glm::dvec3;
+using Mat4 = glm::dmat4;  // column-major, as GLM: m[col][row]
+
+// The two rule sets of SEMANTICS.md, as data read by the passes and the shader.
+enum class Compat { Assignment, Povray37 };
+
+struct Aabb {
+  Vec3 lo{0.0};
+  Vec3 hi{0.0};
+};
+
+// ---- shapes, in their own (object) space ---------------------------------------------------
+
+struct Sphere {
+  Vec3 center{0.0};
+  double radius = 1;
+};
+struct Box {
+  Vec3 lo{0.0}, hi{1.0};  // sorted per axis
+};
+struct Cylinder {
+  Vec3 base{0.0}, cap{0.0, 1.0, 0.0};
+  double radius = 1;
+  bool open = false;
+};
+struct Cone {
+  Vec3 base{0.0};
+  double base_radius = 1;
+  Vec3 cap{0.0, 1.0, 0.0};
+  double cap_radius = 0;
+  bool open = false;
+};
+struct Plane {
+  Vec3 normal{0.0, 1.0, 0.0};  // unit length
+  double distance = 0;          // surface: normal . P = distance
+};
+// A x^2 + B y^2 + C z^2 + D xy + E xz + F yz + G x + H y + I z + J = 0; inside where <= 0.
+struct Quadric {
+  double a = 0, b = 0, c = 0, d = 0, e = 0, f = 0, g = 0, h = 0, i = 0, j = 0;
+};
+struct Triangle {
+  Vec3 p[3];
+};
+struct SmoothTriangle {
+  Vec3 p[3];
+  Vec3 n[3];
+};
+
+using Shape = std::variant<Sphere, Box, Cylinder, Cone, Plane, Quadric, Triangle, SmoothTriangle>;
+
+// An affine map from object space to world space and back. `identity` lets the tracer skip it.
+struct Transform {
+  bool identity = true;
+  Mat4 to_world{1.0};
+  Mat4 to_local{1.0};  // inverse of to_world; normals go to world with transpose(to_local)
+};
+
+// ---- surfaces ------------------------------------------------------------------------------
+
+// Everything the shader needs, all defaults filled in (SEMANTICS.md, Defaults).
+struct Material {
+  Vec3 color{0.0};      // pigment rgb
+  double filter = 0;    // pigment f
+  double transmit = 0;  // pigment t
+  Vec3 ambient{0.1};
+  double diffuse = 0.6;
+  double brilliance = 1;
+  double phong = 0;
+  double phong_size = 40;
+  double specular = 0;
+  double roughness = 0.05;
+  double metallic = 0;  // 0 = not metallic; bare `metallic` = 1
+  Vec3 reflection{0.0};
+  double ior = 1;
+};
+
+struct Object {
+  Shape shape;
+  Transform transform;
+  uint32_t material = 0;  // index into Scene::materials
+  bool no_shadow = false;
+  bool finite = true;     // false for plane and quadric: no bounding box, tested on every ray
+  Aabb world_box;         // valid when finite
+  SourceRange origin;     // where the object was written
+};
+
+struct Light {
+  Vec3 position{0.0};
+  Vec3 color{1.0};
+  SourceRange origin;
+};
+
+// The resolved camera (SEMANTICS.md, Camera): ray = location + t * normalize(direction + x0 right + y0 up).
+struct Camera {
+  Vec3 location{0.0};
+  Vec3 direction{0.0, 0.0, 1.0};
+  Vec3 up{0.0, 1.0, 0.0};
+  Vec3 right{1.33, 0.0, 0.0};
+};
+
+struct Settings {
+  Compat compat = Compat::Assignment;
+  Vec3 ambient_light{0.0};
+  Vec3 background{0.0};
+  int max_depth = 5;
+  double min_weight = 1.0 / 255.0;  // also adc_bailout for the transmitted-light test
+};
+
+struct Scene {
+  std::vector<Object> objects;
+  std::vector<Material> materials;
+  std::vector<Light> lights;
+  Camera camera;
+  Settings settings;
+};
+
+// `povc --dump-ir`: a stable, readable listing of the IR.
+std::string dump(const Scene& scene);
+
+}  // namespace povc::ir

@@ -1,0 +1,39 @@
+// trace/: renders a render-IR scene into an image, tile by tile on all cores.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "trace/ir.h"
+
+namespace povc::trace {
+
+// Linear colours, row-major, top row first.
+struct Image {
+  int width = 0;
+  int height = 0;
+  std::vector<glm::dvec3> pixels;
+};
+
+struct RenderOptions {
+  int width = 512;
+  int height = 512;
+  int threads = 0;        // 0: all cores
+  bool progress = false;  // a progress line on stderr
+};
+
+struct RenderStats {
+  double build_seconds = 0;
+  double render_seconds = 0;
+  uint64_t camera_rays = 0;
+  uint64_t reflected_rays = 0;
+  uint64_t refracted_rays = 0;
+  uint64_t shadow_rays = 0;
+  uint64_t box_tests = 0;
+  uint64_t object_tests = 0;
+};
+
+Image render(const ir::Scene& scene, const RenderOptions& options, RenderStats* stats = nullptr);
+
+}  // namespace povc::trace
