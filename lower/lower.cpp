@@ -1,0 +1,265 @@
+// The driver: statements in order (declarations, camera, lights, settings, objects), then the
+// IR: flat arrays, materials deduplicated, each object's world box.
+#include "lower/lower.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
+
+#include "lower/camera.h"
+#include "lower/eval.h"
+#include "lower/objects.h"
+#include "lower/surface.h"
+#include "lower/symbols.h"
+#include "lower/transform.h"
+
+namespace povc::lower {
+
+namespace {
+
+template <class... Ts>
+struct overloaded : Ts... {
+  using Ts::operator()...;
+};
+template <class... Ts>
+overloaded(Ts...) -> overloaded<Ts...>;
+
+using MaterialKey = std::array<double, 19>;
+
+MaterialKey key_of(const ir::Material& m) {
+  return {m.color.x,   m.color.y,      m.color.z,      m.filter,       m.transmit,   m.ambient.x, m.ambient.y,
+          m.ambient.z, m.diffuse,      m.brilliance,   m.phong,        m.phong_size, m.specular,  m.roughness,
+          m.metallic,  m.reflection.x, m.reflection.y, m.reflection.z, m.ior};
+}
+
+class Lowerer {
+ public:
+  Lowerer(const Options& options, Diagnostics& diags)
+      : options_(options), diags_(diags), ev_(symbols_, diags) {}
+
+  std::optional<ir::Scene> run(const ast::Scene& scene) {
+    prescan(scene);
+    for (const ast::Statement& st : scene.statements) {
+      std::visit(overloaded{
+                     [&](const ast::Camera& c) { camera(c); },
+                     [&](const ast::LightSource& l) { light(l); },
+                     [&](const ast::GlobalSettings& g) { global_settings(g); },
+                     [&](const ast::Background& b) { background(b); },
+                     [&](const ast::Declare& d) { declare(d); },
+                     [&](const ast::Version& v) { version(v); },
+                     [&](const ast::ObjectPtr& o) {
+                       if (o) object(*o);
+                     },
+                 },
+                 st);
+    }
+    finish_settings();
+    if (diags_.has_errors()) return std::nullopt;
+    return std::move(out_);
+  }
+
+ private:
+  void prescan(const ast::Scene& scene) {
+    std::vector<std::pair<std::string, SourceRange>> decls;
+    for (const ast::Statement& st : scene.statements) {
+      if (const auto* d = std::get_if<ast::Declare>(&st)) decls.emplace_back(d->name.name, d->name.range);
+    }
+    symbols_.set_all_declarations(std::move(decls));
+  }
+
+  void camera(const ast::Camera& c) {
+    if (camera_range_) {
+      diags_.warning(c.range, "this camera replaces the earlier one: the last camera wins")
+          .with_note(*camera_range_, "the earlier camera is here");
+    }
+    camera_range_ = c.range;
+    auto spec = eval_camera(ev_, c);
+    if (!spec) return;
+    if (auto cam = resolve_camera(*spec, diags_)) out_.camera = *cam;
+  }
+
+  void light(const ast::LightSource& l) {
+    ir::Light out;
+    out.origin = l.range;
+    bool ok = true;
+    if (l.location) {
+      if (auto p = ev_.vector(*l.location)) {
+        out.position = *p;
+      } else {
+        ok = false;
+      }
+    }
+    if (l.color && l.color->value) {
+      if (auto c = ev_.colour(*l.color->value)) {
+        out.color = c->rgb();
+      } else {
+        ok = false;
+      }
+    }
+    Xform x;
+    for (const ast::Transform& t : l.transforms) {
+      if (auto tx = eval_transform(ev_, t)) {
+        x = then(x, *tx);
+      } else {
+        ok = false;
+      }
+    }
+    if (!ok) return;
+    out.position = transform_point(x.to_world, out.position);
+    out_.lights.push_back(out);
+  }
+
+  void global_settings(const ast::GlobalSettings& g) {
+    if (g.ambient_light && g.ambient_light->value) {
+      if (auto c = ev_.grey_or_colour(*g.ambient_light->value)) ambient_light_ = *c;
+    }
+    if (g.max_trace_level && g.max_trace_level->value) {
+      if (auto v = ev_.scalar(*g.max_trace_level->value)) {
+        int n = static_cast<int>(std::clamp(*v, -1e9, 1e9));
+        if (n < 1) {
+          diags_.warning(g.max_trace_level->value->range,
+                         fmt::format("max_trace_level {} is less than 1; 1 is used", *v));
+          n = 1;
+        }
+        max_trace_level_ = n;
+      }
+    }
+    if (g.adc_bailout && g.adc_bailout->value) {
+      if (auto v = ev_.scalar(*g.adc_bailout->value)) adc_bailout_ = *v;
+    }
+    if (g.assumed_gamma && g.assumed_gamma->value) {
+      if (auto v = ev_.scalar(*g.assumed_gamma->value); v && *v != 1) {
+        diags_
+            .warning(g.assumed_gamma->range,
+                     fmt::format("povc renders in linear colour: assumed_gamma {} is treated as 1", *v))
+            .with_help("write 'assumed_gamma 1' to compare with POV-Ray");
+      }
+    }
+  }
+
+  void background(const ast::Background& b) {
+    if (!b.color.value) return;
+    if (auto c = ev_.colour(*b.color.value)) out_.settings.background = c->rgb();
+  }
+
+  void version(const ast::Version& v) {
+    if (!v.value) return;
+    if (auto f = ev_.scalar(*v.value)) version_ = *f;  // recorded; it changes nothing in povc
+  }
+
+  void declare(const ast::Declare& d) {
+    Symbol sym;
+    sym.declared = d.name.range;
+    std::visit(overloaded{
+                   [&](const ast::ExprPtr& e) {
+                     if (!e) return;
+                     // `#declare A = B;` with B a pigment, finish, ...: a copy of it.
+                     if (const auto* n = std::get_if<ast::Name>(&e->node)) {
+                       const Symbol* s = symbols_.find(n->name);
+                       if (s && !std::holds_alternative<Value>(s->value) && s->kind != Kind::Invalid) {
+                         sym.kind = s->kind;
+                         sym.value = s->value;
+                         return;
+                       }
+                     }
+                     if (auto v = ev_.value(*e)) {
+                       sym.kind = kind_of(*v);
+                       sym.value = *v;
+                     }
+                   },
+                   [&](const ast::Pigment& p) {
+                     if (auto v = eval_pigment(ev_, p)) {
+                       sym.kind = Kind::Pigment;
+                       sym.value = *v;
+                     }
+                   },
+                   [&](const ast::Finish& f) {
+                     if (auto v = eval_finish(ev_, f)) {
+                       sym.kind = Kind::Finish;
+                       sym.value = *v;
+                     }
+                   },
+                   [&](const ast::Texture& t) {
+                     if (auto v = eval_texture(ev_, t)) {
+                       sym.kind = Kind::Texture;
+                       sym.value = *v;
+                     }
+                   },
+                   [&](const ast::Interior& i) {
+                     if (auto v = eval_interior(ev_, i)) {
+                       sym.kind = Kind::Interior;
+                       sym.value = *v;
+                     }
+                   },
+                   [&](const ast::ObjectPtr& o) {
+                     if (!o) return;
+                     ObjectResult r = eval_object(ev_, *o);
+                     if (r.object) {
+                       sym.kind = Kind::Object;
+                       sym.value = std::make_shared<const ObjectValue>(std::move(*r.object));
+                     } else if (r.dropped) {
+                       sym.kind = Kind::Object;  // a degenerate triangle: uses of it are dropped too
+                       sym.value = std::shared_ptr<const ObjectValue>();
+                     }
+                   },
+               },
+               d.value);
+    symbols_.declare(d.name.name, std::move(sym));
+  }
+
+  void object(const ast::Object& o) {
+    ObjectResult r = eval_object(ev_, o);
+    if (!r.object) return;
+    const ObjectValue& v = *r.object;
+    ir::Object out;
+    out.shape = v.shape;
+    out.transform = to_ir(v.transform);
+    out.material = material_id(make_material(v.texture, v.interior));
+    out.no_shadow = v.no_shadow;
+    out.finite = is_finite(v.shape);
+    if (out.finite) out.world_box = world_box(v.shape, v.transform.to_world);
+    out.origin = v.origin;
+    out_.objects.push_back(std::move(out));
+  }
+
+  uint32_t material_id(const ir::Material& m) {
+    auto [it, inserted] = materials_.try_emplace(key_of(m), static_cast<uint32_t>(out_.materials.size()));
+    if (inserted) out_.materials.push_back(m);
+    return it->second;
+  }
+
+  void finish_settings() {
+    ir::Settings& s = out_.settings;
+    s.compat = options_.compat;
+    if (ambient_light_) {
+      s.ambient_light = *ambient_light_;
+    } else {
+      s.ambient_light = options_.compat == ir::Compat::Povray37 ? Vec3(1.0) : Vec3(0.0);
+    }
+    s.max_depth = options_.max_depth.value_or(max_trace_level_.value_or(5));
+    s.min_weight = options_.min_weight.value_or(adc_bailout_.value_or(1.0 / 255.0));
+  }
+
+  const Options& options_;
+  Diagnostics& diags_;
+  Symbols symbols_;
+  Evaluator ev_;
+  ir::Scene out_;
+  std::map<MaterialKey, uint32_t> materials_;
+  std::optional<SourceRange> camera_range_;
+  std::optional<Vec3> ambient_light_;
+  std::optional<int> max_trace_level_;
+  std::optional<double> adc_bailout_;
+  std::optional<double> version_;
+};
+
+}  // namespace
+
+std::optional<ir::Scene> lower(const ast::Scene& scene, const Options& options, Diagnostics& diags) {
+  return Lowerer(options, diags).run(scene);
+}
+
+}  // namespace povc::lower

@@ -1,0 +1,31 @@
+// Objects: each shape's parameters evaluated and checked, then the modifiers applied in written
+// order. `object { NAME ... }` copies the declared object (its own transforms first, then the new
+// ones; new surface items modify a copy of its surface); `object { OBJECT ... }` the same.
+#pragma once
+
+#include <optional>
+
+#include "ast/scene.h"
+#include "lower/eval.h"
+#include "lower/values.h"
+#include "trace/ir.h"
+
+namespace povc::lower {
+
+// What an object evaluates to: the object, or nothing when an error was reported, or a
+// degenerate triangle that POV-Ray drops with a warning (`dropped`).
+struct ObjectResult {
+  std::optional<ObjectValue> object;
+  bool dropped = false;
+};
+
+ObjectResult eval_object(Evaluator& ev, const ast::Object& object);
+
+// Infinite shapes (plane, quadric) have no bounding box.
+bool is_finite(const ir::Shape& shape);
+// The shape's box in its own space (valid for finite shapes).
+ir::Aabb local_box(const ir::Shape& shape);
+// The world box of a transformed finite shape: the box of its transformed local box's corners.
+ir::Aabb world_box(const ir::Shape& shape, const Mat4& to_world);
+
+}  // namespace povc::lower

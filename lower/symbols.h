@@ -1,0 +1,48 @@
+// Declared names, in statement order: `#declare` and `#local` add or replace a name; a use sees
+// only the declarations before it. Also the messages for a name that is missing or of the wrong
+// kind, with a suggestion of the nearest declared name.
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <unordered_map>
+#include <vector>
+
+#include "ast/diagnostics.h"
+#include "lower/values.h"
+
+namespace povc::lower {
+
+// The edit distance between two names (insertions, deletions, substitutions; a change of case
+// alone costs nothing), used for "did you mean" suggestions.
+size_t name_distance(std::string_view a, std::string_view b);
+
+// The nearest of `candidates` to `name`, or "" when none is close enough to suggest.
+std::string nearest_name(std::string_view name, const std::vector<std::string>& candidates);
+
+class Symbols {
+ public:
+  // Adds or replaces a name.
+  void declare(const std::string& name, Symbol symbol);
+  // The symbol a use sees now, or null.
+  const Symbol* find(const std::string& name) const;
+
+  // Every declaration in the scene, in order, found before lowering starts, so that a name used
+  // before its declaration is told where the declaration is.
+  void set_all_declarations(std::vector<std::pair<std::string, SourceRange>> decls) {
+    all_decls_ = std::move(decls);
+  }
+
+  // "undeclared identifier 'X'", with "did you mean" help and a note at a later declaration.
+  void report_undeclared(Diagnostics& diags, const std::string& name, SourceRange use) const;
+  // "expected a colour but 'F1' is a finish", with a note at the declaration.
+  void report_wrong_kind(Diagnostics& diags, const std::string& name, SourceRange use,
+                         std::string_view expected, const Symbol& found) const;
+
+ private:
+  std::unordered_map<std::string, Symbol> table_;
+  std::vector<std::string> order_;  // names in first-declaration order, for stable suggestions
+  std::vector<std::pair<std::string, SourceRange>> all_decls_;
+};
+
+}  // namespace povc::lower
