@@ -2,6 +2,7 @@ add_library(povc_ast
   source.cpp
   diagnostics.cpp
   names.cpp
+  walk.cpp
   print_text.cpp
   print_json.cpp)
 target_include_directories(povc_ast PUBLIC ${PROJECT_SOURCE_DIR})

@@ -35,8 +35,8 @@ size_t Diagnostics::error_count() const {
 
 size_t Diagnostics::warning_count() const {
   if (werror_) return 0;
-  return static_cast<size_t>(std::count_if(list_.begin(), list_.end(),
-                                           [](const Diagnostic& d) { return d.severity == Severity::Warning; }));
+  return static_cast<size_t>(std::count_if(
+      list_.begin(), list_.end(), [](const Diagnostic& d) { return d.severity == Severity::Warning; }));
 }
 
 bool Diagnostics::has_errors() const { return error_count() > 0; }
@@ -68,8 +68,8 @@ std::string printable(std::string_view s) {
 
 }  // namespace
 
-void Diagnostics::format_located(std::string& out, Severity sev, SourceRange range, const std::string& message,
-                                 bool located) const {
+void Diagnostics::format_located(std::string& out, Severity sev, SourceRange range,
+                                 const std::string& message, bool located) const {
   if (!located || range.file >= files_.size()) {
     out += fmt::format("povc: {}: {}\n", severity_word(sev), message);
     return;

@@ -58,8 +58,8 @@ struct Metallic {
 
 struct Finish {
   SourceRange range;
-  std::optional<Ident> base;  // `finish { F_Name ... }`
-  std::optional<Item> ambient;     // float or colour
+  std::optional<Ident> base;    // `finish { F_Name ... }`
+  std::optional<Item> ambient;  // float or colour
   std::optional<Item> diffuse;
   std::optional<Item> brilliance;
   std::optional<Item> phong;
@@ -136,7 +136,8 @@ struct NoShadowFlag {
 // modifies what an earlier one set.
 using Modifier = std::variant<Pigment, Finish, Texture, Interior, Transform, OpenFlag, NoShadowFlag>;
 
-using Shape = std::variant<Sphere, Box, Cylinder, Cone, Plane, Quadric, Triangle, SmoothTriangle, ObjectRef, ObjectWrap>;
+using Shape = std::variant<Sphere, Box, Cylinder, Cone, Plane, Quadric, Triangle, SmoothTriangle, ObjectRef,
+                           ObjectWrap>;
 
 struct Object {
   SourceRange range;          // the whole object, keyword to closing brace

@@ -1,0 +1,92 @@
+// Lexical rules: white space and comments, numbers, names, keywords as whole words, punctuation.
+// Every token rule is `padded<R>`: R, then any white space, so actions on R see the token alone.
+#pragma once
+
+#include <tao/pegtl.hpp>
+
+#include "grammar/keywords.h"
+#include "grammar/syntax_error.h"
+
+namespace povc::grammar {
+
+namespace pegtl = tao::pegtl;
+
+// Nested block comments (POV-Ray allows `/* /* */ */`), scanned in a loop rather than by
+// recursion so that deep nesting cannot exhaust the stack. An unterminated one is an error.
+struct block_comment {
+  using rule_t = block_comment;
+  using subs_t = pegtl::type_list<>;
+  static const ErrorInfo unterminated;
+
+  template <typename ParseInput>
+  static bool match(ParseInput& in) {
+    if (in.size(2) < 2 || in.peek_char(0) != '/' || in.peek_char(1) != '*') return false;
+    const char* start = in.current();
+    const char* p = start + 2;
+    const char* end = in.end();
+    size_t depth = 1;
+    while (p < end && depth > 0) {
+      if (p + 1 < end && p[0] == '/' && p[1] == '*') {
+        ++depth;
+        p += 2;
+      } else if (p + 1 < end && p[0] == '*' && p[1] == '/') {
+        --depth;
+        p += 2;
+      } else {
+        ++p;
+      }
+    }
+    if (depth > 0) throw SyntaxError{static_cast<uint32_t>(start - in.begin()), &unterminated};
+    in.bump(static_cast<size_t>(p - start));
+    return true;
+  }
+};
+
+struct line_comment : pegtl::seq<pegtl::two<'/'>, pegtl::until<pegtl::sor<pegtl::eol, pegtl::eof>>> {};
+struct sep : pegtl::star<pegtl::sor<pegtl::plus<pegtl::space>, line_comment, block_comment>> {};
+
+template <typename R>
+struct padded : pegtl::seq<R, sep> {};
+
+template <char C>
+struct punct : padded<pegtl::one<C>> {};
+
+struct comma : punct<','> {};
+struct semicolon : punct<';'> {};
+
+// A name: [A-Za-z_][A-Za-z0-9_]* that is not a reserved word.
+struct identifier_text {
+  using rule_t = identifier_text;
+  using subs_t = pegtl::type_list<>;
+
+  template <typename ParseInput>
+  static bool match(ParseInput& in) {
+    const char* p = in.current();
+    const char* end = in.end();
+    if (p == end || !(std::isalpha(static_cast<unsigned char>(*p)) || *p == '_')) return false;
+    const char* q = p + 1;
+    while (q < end && (std::isalnum(static_cast<unsigned char>(*q)) || *q == '_')) ++q;
+    if (is_reserved(std::string_view(p, static_cast<size_t>(q - p)))) return false;
+    in.bump(static_cast<size_t>(q - p));
+    return true;
+  }
+};
+struct identifier : padded<identifier_text> {};
+
+// Numbers: `1`, `.5`, `1.`, `2.5e-3`, `1E3`. The sign is a unary operator.
+struct digits : pegtl::plus<pegtl::digit> {};
+struct exponent : pegtl::seq<pegtl::one<'e', 'E'>, pegtl::opt<pegtl::one<'+', '-'>>, digits> {};
+struct number_text
+    : pegtl::seq<pegtl::sor<pegtl::seq<digits, pegtl::opt<pegtl::one<'.'>, pegtl::opt<digits>>>,
+                            pegtl::seq<pegtl::one<'.'>, digits>>,
+                 pegtl::opt<exponent>, pegtl::not_at<pegtl::identifier_other>> {};
+struct number : padded<number_text> {};
+
+// A keyword as a whole word: `sphere` does not match the start of `spheres`.
+#define POVC_KW(name, word)                        \
+  struct name##_word : TAO_PEGTL_KEYWORD(word) {}; \
+  struct name : padded<name##_word> {              \
+    static constexpr const char* text = word;      \
+  }
+
+}  // namespace povc::grammar

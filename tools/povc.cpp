@@ -1,0 +1,174 @@
+// The povc command: options, then the stages in order (parse, lower, render, write), then an
+// exit status. No rendering logic lives here.
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+#include <thread>
+
+#include "ast/printer.h"
+#include "grammar/parser.h"
+#include "lower/lower.h"
+#include "trace/image_file.h"
+#include "trace/render.h"
+
+namespace {
+
+enum Exit { kOk = 0, kSceneError = 1, kUsageError = 2, kIoError = 3 };
+
+struct Args {
+  std::string scene;
+  std::string output;
+  bool render = false;
+  bool dump_ast = false;
+  bool dump_ir = false;
+  bool json = false;
+  int width = 512;
+  int height = 512;
+  std::optional<int> max_depth;
+  std::optional<double> min_weight;
+  int threads = 0;
+  std::string compat = "assignment";
+  int bit_depth = 8;
+  bool stats = false;
+  bool quiet = false;
+  bool werror = false;
+};
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// The default output: the scene's name with .png, in the current folder.
+std::string default_output(const std::string& scene) {
+  return std::filesystem::path(scene).filename().replace_extension(".png").string();
+}
+
+void print_stats(const povc::trace::RenderStats& s, double parse_s, double lower_s, int width, int height) {
+  const uint64_t rays = s.camera_rays + s.reflected_rays + s.refracted_rays + s.shadow_rays;
+  const double per_ray = rays ? 1.0 / static_cast<double>(rays) : 0.0;
+  std::cerr << fmt::format(
+      "povc stats: {}x{}\n"
+      "  parse   {:8.3f} s\n  lower   {:8.3f} s\n  build   {:8.3f} s\n  render  {:8.3f} s\n"
+      "  rays: camera {}, reflected {}, refracted {}, shadow {} (total {}, {:.2f} M/s)\n"
+      "  per ray: {:.2f} box tests, {:.2f} object tests\n",
+      width, height, parse_s, lower_s, s.build_seconds, s.render_seconds, s.camera_rays, s.reflected_rays,
+      s.refracted_rays, s.shadow_rays, rays, s.render_seconds > 0 ? rays / s.render_seconds / 1e6 : 0.0,
+      static_cast<double>(s.box_tests) * per_ray, static_cast<double>(s.object_tests) * per_ray);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Args a;
+  CLI::App app{"povc: a compiler-style renderer for the POV-Ray scene language", "povc"};
+  app.add_option("scene", a.scene, "The scene file (.pov) to read")->required();
+  auto* render_flag = app.add_flag("--render", a.render, "Render the scene to an image (the default action)");
+  auto* ast_flag = app.add_flag("--dump-ast", a.dump_ast, "Print the scene as parsed (the AST) and exit");
+  auto* ir_flag = app.add_flag("--dump-ir", a.dump_ir, "Print the resolved render IR and exit");
+  render_flag->excludes(ast_flag)->excludes(ir_flag);
+  ast_flag->excludes(ir_flag);
+  app.add_flag("--json", a.json, "With --dump-ast: print JSON instead of the indented tree")->needs(ast_flag);
+  app.add_option("-o,--output", a.output,
+                 "Output image (.png, or .ppm); default: SCENE's name with .png here");
+  app.add_option("-W,--width", a.width, "Image width in pixels")
+      ->check(CLI::Range(1, 65535))
+      ->capture_default_str();
+  app.add_option("-H,--height", a.height, "Image height in pixels")
+      ->check(CLI::Range(1, 65535))
+      ->capture_default_str();
+  app.add_option(
+         "-d,--max-depth", a.max_depth,
+         "Maximal recursion depth: 1 traces camera rays only (default: the scene's max_trace_level, or 5)")
+      ->check(CLI::Range(1, 256));
+  app.add_option("-w,--min-weight", a.min_weight,
+                 "Ray weight threshold in [0, 1]: rays of lower weight are not traced (default: the scene's "
+                 "adc_bailout, or 1/255)")
+      ->check(CLI::Range(0.0, 1.0));
+  app.add_option("-t,--threads", a.threads, "Render threads (default: all cores)")
+      ->check(CLI::Range(0, 1024));
+  app.add_option(
+         "--compat", a.compat,
+         "Rule set: 'assignment' (the assignment's lighting formula) or 'povray37' (POV-Ray 3.7's rules)")
+      ->check(CLI::IsMember({"assignment", "povray37"}))
+      ->capture_default_str();
+  app.add_option("--bit-depth", a.bit_depth, "Bits per channel of the PNG: 8 or 16")
+      ->check(CLI::IsMember({8, 16}))
+      ->capture_default_str();
+  app.add_flag("--stats", a.stats, "Print times, ray counts and tests per ray on stderr");
+  app.add_flag("-q,--quiet", a.quiet, "No progress line and no warnings");
+  app.add_flag("--werror", a.werror, "Treat warnings as errors");
+  app.footer(
+      "Exit status: 0 success, 1 error in the scene, 2 bad command line, 3 input/output error.\n"
+      "Example: povc --render scenes/assignment.pov -o assignment.png --max-depth 5 --min-weight 0.004");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "povc: error: " << e.what() << "\n       run 'povc --help' for the options\n";
+    return kUsageError;
+  }
+
+  povc::Diagnostics diags;
+  diags.set_werror(a.werror);
+  auto report = [&] {
+    if (a.quiet && !diags.has_errors()) return;
+    diags.print(std::cerr);
+  };
+
+  const auto t_parse = std::chrono::steady_clock::now();
+  auto file = povc::grammar::read_source(a.scene, diags);
+  if (!file) {
+    report();
+    return kIoError;
+  }
+  auto scene = povc::grammar::parse(file, diags);
+  const double parse_s = seconds_since(t_parse);
+  if (!scene) {
+    report();
+    return kSceneError;
+  }
+  if (a.dump_ast) {
+    report();
+    std::cout << (a.json ? povc::ast::print_json(*scene, *file) : povc::ast::print_text(*scene, *file));
+    return diags.has_errors() ? kSceneError : kOk;
+  }
+
+  const auto t_lower = std::chrono::steady_clock::now();
+  povc::lower::Options lower_options;
+  lower_options.compat = a.compat == "povray37" ? povc::ir::Compat::Povray37 : povc::ir::Compat::Assignment;
+  lower_options.max_depth = a.max_depth;
+  lower_options.min_weight = a.min_weight;
+  auto ir = povc::lower::lower(*scene, lower_options, diags);
+  const double lower_s = seconds_since(t_lower);
+  report();
+  if (!ir || diags.has_errors()) return kSceneError;
+  if (a.dump_ir) {
+    std::cout << povc::ir::dump(*ir);
+    return kOk;
+  }
+
+  povc::trace::RenderOptions render_options;
+  render_options.width = a.width;
+  render_options.height = a.height;
+  render_options.threads = a.threads;
+  render_options.progress = !a.quiet && isatty(STDERR_FILENO);
+  povc::trace::RenderStats stats;
+  const povc::trace::Image image = povc::trace::render(*ir, render_options, &stats);
+
+  const std::string out = a.output.empty() ? default_output(a.scene) : a.output;
+  const std::string error = povc::trace::write_image(image, out, a.bit_depth);
+  if (!error.empty()) {
+    std::cerr << "povc: error: " << error << "\n";
+    return kIoError;
+  }
+  if (a.stats) print_stats(stats, parse_s, lower_s, a.width, a.height);
+  return kOk;
+}
