@@ -132,4 +132,9 @@ struct Scene {
 // `povc --dump-ir`: a stable, readable listing of the IR.
 std::string dump(const Scene& scene);
 
+// The box of a shape in its own space; unbounded (+-infinity) for planes and quadrics.
+Aabb local_bounds(const Shape& shape);
+// An object's box in world space: the 8 corners of its local box through to_world (trace/bounds.cpp).
+Aabb world_bounds(const Object& object);
+
 }  // namespace povc::ir

@@ -1,0 +1,144 @@
+// PNG through libpng, or binary PPM for a name ending in .ppm. The bytes go to a temporary file
+// in the target's directory, which is renamed over the target only once complete, so a failure
+// never leaves a partial image nor damages an existing file.
+#include "trace/image_file.h"
+
+#include <fcntl.h>
+#include <fmt/format.h>
+#include <png.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <csetjmp>
+#include <cstdio>
+#include <cstring>
+#include <vector>
+
+namespace povc::trace {
+namespace {
+
+bool ends_with_ppm(const std::string& path) {
+  if (path.size() < 4) return false;
+  std::string ext = path.substr(path.size() - 4);
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return ext == ".ppm";
+}
+
+// floor(clamp(c, 0, 1) * max + 0.5) (SEMANTICS.md, Output).
+unsigned quantise(double c, unsigned max) {
+  if (!(c > 0)) return 0;  // also NaN
+  if (c > 1) c = 1;
+  return static_cast<unsigned>(std::floor(c * max + 0.5));
+}
+
+// One row of samples, big-endian for 16 bits (as both PNG and PPM want).
+void pack_row(const Image& image, int row, int bit_depth, std::vector<unsigned char>& out) {
+  const unsigned max = bit_depth == 16 ? 65535u : 255u;
+  out.clear();
+  for (int i = 0; i < image.width; ++i) {
+    const glm::dvec3& c = image.pixels[static_cast<size_t>(row) * image.width + i];
+    for (int k = 0; k < 3; ++k) {
+      const unsigned v = quantise(c[k], max);
+      if (bit_depth == 16) out.push_back(static_cast<unsigned char>(v >> 8));
+      out.push_back(static_cast<unsigned char>(v & 0xFF));
+    }
+  }
+}
+
+std::string write_ppm(std::FILE* f, const Image& image, int bit_depth) {
+  if (std::fprintf(f, "P6\n%d %d\n%u\n", image.width, image.height, bit_depth == 16 ? 65535u : 255u) < 0)
+    return "cannot write the PPM header";
+  std::vector<unsigned char> row;
+  for (int j = 0; j < image.height; ++j) {
+    pack_row(image, j, bit_depth, row);
+    if (std::fwrite(row.data(), 1, row.size(), f) != row.size()) return "cannot write the PPM data";
+  }
+  return {};
+}
+
+void png_error_to_message(png_structp png, png_const_charp message) {
+  *static_cast<std::string*>(png_get_error_ptr(png)) = message;
+  png_longjmp(png, 1);
+}
+void png_ignore_warning(png_structp, png_const_charp) {}
+
+std::string write_png(std::FILE* f, const Image& image, int bit_depth) {
+  std::string error;
+  png_structp png =
+      png_create_write_struct(PNG_LIBPNG_VER_STRING, &error, png_error_to_message, png_ignore_warning);
+  if (!png) return "cannot initialise libpng";
+  png_infop info = png_create_info_struct(png);
+  if (!info) {
+    png_destroy_write_struct(&png, nullptr);
+    return "cannot initialise libpng";
+  }
+  std::vector<unsigned char> row;  // declared before setjmp: its lifetime must span the longjmp
+  if (setjmp(png_jmpbuf(png))) {
+    png_destroy_write_struct(&png, &info);
+    return error.empty() ? "libpng failed" : "libpng: " + error;
+  }
+  png_init_io(png, f);
+  png_set_IHDR(png, info, image.width, image.height, bit_depth, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
+               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_write_info(png, info);
+  for (int j = 0; j < image.height; ++j) {
+    pack_row(image, j, bit_depth, row);
+    png_write_row(png, row.data());
+  }
+  png_write_end(png, nullptr);
+  png_destroy_write_struct(&png, &info);
+  return {};
+}
+
+std::string directory_of(const std::string& path) {
+  const auto slash = path.find_last_of('/');
+  if (slash == std::string::npos) return ".";
+  return slash == 0 ? "/" : path.substr(0, slash);
+}
+
+std::string base_name(const std::string& path) {
+  const auto slash = path.find_last_of('/');
+  return slash == std::string::npos ? path : path.substr(slash + 1);
+}
+
+}  // namespace
+
+std::string write_image(const Image& image, const std::string& path, int bit_depth) {
+  if (bit_depth != 8 && bit_depth != 16) return fmt::format("unsupported bit depth {} (8 or 16)", bit_depth);
+  if (image.width <= 0 || image.height <= 0) return "the image is empty";
+  if (image.pixels.size() != static_cast<size_t>(image.width) * image.height)
+    return "the image's pixel count does not match its size";
+  if (path.empty() || path.back() == '/') return fmt::format("'{}' is not a file name", path);
+
+  // A hidden temporary next to the target, so that rename() stays within one file system.
+  std::string temp = directory_of(path) + "/." + base_name(path) + ".XXXXXX";
+  const int fd = mkstemp(temp.data());
+  if (fd < 0)
+    return fmt::format("cannot create a file in '{}': {}", directory_of(path), std::strerror(errno));
+  // mkstemp makes the file private; give it the permissions an ordinary new file would get.
+  const mode_t mask = umask(0);
+  umask(mask);
+  fchmod(fd, 0666 & ~mask);
+
+  std::FILE* f = fdopen(fd, "wb");
+  if (!f) {
+    const std::string why = std::strerror(errno);
+    close(fd);
+    unlink(temp.c_str());
+    return fmt::format("cannot write '{}': {}", temp, why);
+  }
+  std::string error = ends_with_ppm(path) ? write_ppm(f, image, bit_depth) : write_png(f, image, bit_depth);
+  if (std::fflush(f) != 0 && error.empty())
+    error = fmt::format("cannot write '{}': {}", path, std::strerror(errno));
+  if (std::fclose(f) != 0 && error.empty())
+    error = fmt::format("cannot write '{}': {}", path, std::strerror(errno));
+  if (error.empty() && std::rename(temp.c_str(), path.c_str()) != 0)
+    error = fmt::format("cannot write '{}': {}", path, std::strerror(errno));
+  if (!error.empty()) unlink(temp.c_str());
+  return error;
+}
+
+}  // namespace povc::trace

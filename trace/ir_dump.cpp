@@ -1,0 +1,111 @@
+// `povc --dump-ir`: the IR as stable, line-oriented text. Numbers use {:g} (six significant
+// digits), with -0 written as 0 so that equal scenes print equally.
+#include <fmt/format.h>
+
+#include <string>
+
+#include "trace/ir.h"
+
+namespace povc::ir {
+namespace {
+
+double tidy(double v) { return v == 0 ? 0.0 : v; }
+std::string num(double v) { return fmt::format("{:g}", tidy(v)); }
+std::string vec(const Vec3& v) { return fmt::format("<{:g}, {:g}, {:g}>", tidy(v.x), tidy(v.y), tidy(v.z)); }
+const char* yes_no(bool b) { return b ? "yes" : "no"; }
+
+struct ShapeText {
+  std::string operator()(const Sphere& s) const {
+    return fmt::format("sphere center {} radius {}", vec(s.center), num(s.radius));
+  }
+  std::string operator()(const Box& b) const { return fmt::format("box lo {} hi {}", vec(b.lo), vec(b.hi)); }
+  std::string operator()(const Cylinder& c) const {
+    return fmt::format("cylinder base {} cap {} radius {} open {}", vec(c.base), vec(c.cap), num(c.radius),
+                       yes_no(c.open));
+  }
+  std::string operator()(const Cone& c) const {
+    return fmt::format("cone base {} base_radius {} cap {} cap_radius {} open {}", vec(c.base),
+                       num(c.base_radius), vec(c.cap), num(c.cap_radius), yes_no(c.open));
+  }
+  std::string operator()(const Plane& p) const {
+    return fmt::format("plane normal {} distance {}", vec(p.normal), num(p.distance));
+  }
+  std::string operator()(const Quadric& q) const {
+    return fmt::format("quadric a {} b {} c {} d {} e {} f {} g {} h {} i {} j {}", num(q.a), num(q.b),
+                       num(q.c), num(q.d), num(q.e), num(q.f), num(q.g), num(q.h), num(q.i), num(q.j));
+  }
+  std::string operator()(const Triangle& t) const {
+    return fmt::format("triangle {} {} {}", vec(t.p[0]), vec(t.p[1]), vec(t.p[2]));
+  }
+  std::string operator()(const SmoothTriangle& t) const {
+    return fmt::format("smooth_triangle {} {} {} normals {} {} {}", vec(t.p[0]), vec(t.p[1]), vec(t.p[2]),
+                       vec(t.n[0]), vec(t.n[1]), vec(t.n[2]));
+  }
+};
+
+// The affine part as three rows: x' = m00 x + m01 y + m02 z + m03, and so on.
+std::string matrix(const Mat4& m) {
+  std::string out = "[";
+  for (int row = 0; row < 3; ++row) {
+    out += fmt::format("{}[{}, {}, {}, {}]", row ? ", " : "", num(m[0][row]), num(m[1][row]), num(m[2][row]),
+                       num(m[3][row]));
+  }
+  return out + "]";
+}
+
+const char* compat_name(Compat c) { return c == Compat::Povray37 ? "povray37" : "assignment"; }
+
+}  // namespace
+
+std::string dump(const Scene& scene) {
+  std::string out;
+  auto line = [&out](const std::string& s) {
+    out += s;
+    out += '\n';
+  };
+  const Settings& s = scene.settings;
+  line("settings");
+  line(fmt::format("  compat {}", compat_name(s.compat)));
+  line(fmt::format("  ambient_light {}", vec(s.ambient_light)));
+  line(fmt::format("  background {}", vec(s.background)));
+  line(fmt::format("  max_depth {}", s.max_depth));
+  line(fmt::format("  min_weight {}", num(s.min_weight)));
+
+  const Camera& c = scene.camera;
+  line("camera");
+  line(fmt::format("  location {}", vec(c.location)));
+  line(fmt::format("  direction {}", vec(c.direction)));
+  line(fmt::format("  up {}", vec(c.up)));
+  line(fmt::format("  right {}", vec(c.right)));
+
+  line(fmt::format("lights {}", scene.lights.size()));
+  for (size_t k = 0; k < scene.lights.size(); ++k) {
+    const Light& l = scene.lights[k];
+    line(fmt::format("  light {} position {} color {}", k, vec(l.position), vec(l.color)));
+  }
+
+  line(fmt::format("materials {}", scene.materials.size()));
+  for (size_t k = 0; k < scene.materials.size(); ++k) {
+    const Material& m = scene.materials[k];
+    line(fmt::format("  material {}", k));
+    line(fmt::format("    color {} filter {} transmit {}", vec(m.color), num(m.filter), num(m.transmit)));
+    line(fmt::format("    ambient {} diffuse {} brilliance {}", vec(m.ambient), num(m.diffuse),
+                     num(m.brilliance)));
+    line(fmt::format("    phong {} phong_size {} specular {} roughness {} metallic {}", num(m.phong),
+                     num(m.phong_size), num(m.specular), num(m.roughness), num(m.metallic)));
+    line(fmt::format("    reflection {} ior {}", vec(m.reflection), num(m.ior)));
+  }
+
+  line(fmt::format("objects {}", scene.objects.size()));
+  for (size_t k = 0; k < scene.objects.size(); ++k) {
+    const Object& o = scene.objects[k];
+    line(fmt::format("  object {} {}", k, std::visit(ShapeText{}, o.shape)));
+    line(fmt::format("    material {}{}{}", o.material, o.no_shadow ? " no_shadow" : "",
+                     o.finite ? "" : " infinite"));
+    if (!o.transform.identity) line(fmt::format("    to_world {}", matrix(o.transform.to_world)));
+    if (o.finite) line(fmt::format("    world_box {} {}", vec(o.world_box.lo), vec(o.world_box.hi)));
+  }
+  return out;
+}
+
+}  // namespace povc::ir

@@ -1,0 +1,91 @@
+// render(): the image is cut into tiles that worker threads take in turn from an atomic counter.
+// Pixels depend only on the scene, so the image is the same for any number of threads; each
+// thread keeps its own statistics, summed at the end.
+#include "trace/render.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <thread>
+
+#include "trace/camera.h"
+#include "trace/progress.h"
+#include "trace/tracer.h"
+#include "trace/world.h"
+
+namespace povc::trace {
+namespace {
+
+constexpr int kTileSize = 32;
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+void add(RenderStats& total, const RenderStats& s) {
+  total.camera_rays += s.camera_rays;
+  total.reflected_rays += s.reflected_rays;
+  total.refracted_rays += s.refracted_rays;
+  total.shadow_rays += s.shadow_rays;
+  total.box_tests += s.box_tests;
+  total.object_tests += s.object_tests;
+}
+
+}  // namespace
+
+Image render(const ir::Scene& scene, const RenderOptions& options, RenderStats* stats) {
+  Image image;
+  image.width = std::max(0, options.width);
+  image.height = std::max(0, options.height);
+  image.pixels.assign(static_cast<size_t>(image.width) * image.height, glm::dvec3(0.0));
+
+  RenderStats total;
+  auto start = std::chrono::steady_clock::now();
+  const World world(scene);
+  total.build_seconds = seconds_since(start);
+
+  start = std::chrono::steady_clock::now();
+  const CameraRays camera(scene.camera, image.width, image.height);
+  const int tiles_x = (image.width + kTileSize - 1) / kTileSize;
+  const int tiles_y = (image.height + kTileSize - 1) / kTileSize;
+  const int tile_count = tiles_x * tiles_y;
+  int threads = options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency());
+  threads = std::clamp(threads, 1, std::max(1, tile_count));
+
+  std::atomic<int> next_tile{0};
+  std::atomic<uint64_t> pixels_done{0};
+  std::vector<RenderStats> thread_stats(threads);
+  auto work = [&](int id) {
+    Tracer tracer(scene, world);
+    for (int tile; (tile = next_tile.fetch_add(1, std::memory_order_relaxed)) < tile_count;) {
+      const int x0 = (tile % tiles_x) * kTileSize, y0 = (tile / tiles_x) * kTileSize;
+      const int x1 = std::min(x0 + kTileSize, image.width), y1 = std::min(y0 + kTileSize, image.height);
+      for (int j = y0; j < y1; ++j)
+        for (int i = x0; i < x1; ++i)
+          image.pixels[static_cast<size_t>(j) * image.width + i] = tracer.camera_ray(camera.ray(i, j));
+      pixels_done.fetch_add(static_cast<uint64_t>(x1 - x0) * (y1 - y0), std::memory_order_relaxed);
+    }
+    thread_stats[id] = tracer.stats();
+  };
+
+  std::vector<std::thread> pool;
+  pool.reserve(threads);
+  for (int id = 0; id < threads; ++id) pool.emplace_back(work, id);
+  if (options.progress) {
+    const uint64_t all = image.pixels.size();
+    ProgressLine line(all);
+    while (pixels_done.load(std::memory_order_relaxed) < all) {
+      line.update(pixels_done.load(std::memory_order_relaxed));
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    line.finish(all);
+  }
+  for (std::thread& t : pool) t.join();
+
+  total.render_seconds = seconds_since(start);
+  for (const RenderStats& s : thread_stats) add(total, s);
+  if (stats) *stats = total;
+  return image;
+}
+
+}  // namespace povc::trace

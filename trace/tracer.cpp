@@ -1,0 +1,113 @@
+#include "trace/tracer.h"
+
+#include <cmath>
+
+#include "trace/lighting.h"
+#include "trace/refraction.h"
+
+namespace povc::trace {
+namespace {
+
+const ir::Material& material_of(const ir::Scene& scene, uint32_t index) {
+  static const ir::Material kDefault;  // only if lower/ left a dangling index
+  return index < scene.materials.size() ? scene.materials[index] : kDefault;
+}
+
+bool is_black(const Vec3& c) {
+  return std::abs(c.x) <= kEpsilon && std::abs(c.y) <= kEpsilon && std::abs(c.z) <= kEpsilon;
+}
+
+}  // namespace
+
+Tracer::Tracer(const ir::Scene& scene, const World& world)
+    : scene_(scene), world_(world), camera_media_(world.containing(scene.camera.location)) {}
+
+Vec3 Tracer::trace(const Ray& ray, const InteriorStack& media, int parent_level, bool continued,
+                   double weight, RayKind kind) {
+  const ir::Settings& s = scene_.settings;
+  if (parent_level >= s.max_depth || weight < s.min_weight) return Vec3(0.0);
+  switch (kind) {
+    case RayKind::Camera: ++stats_.camera_rays; break;
+    case RayKind::Reflected: ++stats_.reflected_rays; break;
+    case RayKind::Refracted: ++stats_.refracted_rays; break;
+  }
+  SurfaceHit found;
+  if (!world_.nearest(ray, kMinHitDistance, kMaxDistance, found, stats_)) return s.background;
+  const int level = continued ? parent_level : parent_level + 1;
+  return shade(ray, world_.record(ray, found), media, level, weight);
+}
+
+Vec3 Tracer::shade(const Ray& ray, const Hit& hit, const InteriorStack& media, int level, double weight) {
+  const ir::Material& m = material_of(scene_, hit.material);
+  const ir::Settings& s = scene_.settings;
+  const Vec3& d = ray.direction;
+  const Vec3& p = hit.point;
+  const Vec3 n = glm::dot(hit.normal, d) > 0 ? -hit.normal : hit.normal;
+
+  Vec3 colour = ambient_term(m, s.ambient_light);
+
+  // Lights. POV-Ray skips them (and their shadow rays) when no term could use them.
+  if (m.diffuse != 0 || m.phong != 0 || m.specular != 0) {
+    for (const ir::Light& light : scene_.lights) {
+      if (is_black(light.color)) continue;
+      const Vec3 to_light = light.position - p;
+      const double distance = glm::length(to_light);
+      const Vec3 l = to_light / distance;
+      const double n_dot_l = glm::dot(n, l);
+      if (n_dot_l < kEpsilon) continue;  // behind the surface: nothing at all, highlights included
+      const Vec3 lc = light_arriving(p, l, distance, light.color);
+      if (is_black(lc)) continue;
+      colour += diffuse_term(m, n_dot_l, lc) + phong_term(m, s.compat, d, n, l, lc) +
+                specular_term(m, s.compat, d, n, l, lc);
+    }
+  }
+
+  // Transmission: straight on, refracted, or totally reflected.
+  const Vec3 fil = filter_colour(m);
+  bool total_internal_reflection = false;
+  if (std::min(1.0, std::abs(grey(fil))) > s.min_weight) {
+    const double w = weight * max3(glm::abs(fil));
+    InteriorStack inner = media;
+    const double eta = inner.cross(hit.object, world_.iors());
+    if (std::abs(eta - 1.0) < kEpsilon) {
+      colour += fil * trace({p, d}, inner, level, true, w, RayKind::Refracted);
+    } else {
+      Vec3 bent;
+      if (refract(d, n, eta, bent)) {
+        colour += fil * trace({p, bent}, inner, level, false, w, RayKind::Refracted);
+      } else {
+        // The mirror ray stays in the medium it came from, and is added unfiltered.
+        total_internal_reflection = true;
+        colour += trace({p, glm::normalize(mirror(d, n))}, media, level, false, w, RayKind::Reflected);
+      }
+    }
+  }
+
+  // Reflection, unless total internal reflection already traced the mirror ray.
+  if (!total_internal_reflection && m.reflection != Vec3(0.0)) {
+    colour += m.reflection * trace({p, glm::normalize(mirror(d, n))}, media, level, false,
+                                   weight * max3(m.reflection), RayKind::Reflected);
+  }
+  return colour;
+}
+
+Vec3 Tracer::light_arriving(const Vec3& point, const Vec3& to_light, double distance, const Vec3& colour) {
+  ++stats_.shadow_rays;
+  Ray ray{point, to_light};
+  if (world_.blocked(ray, kShadowTolerance, distance - kShadowTolerance, stats_)) return Vec3(0.0);
+  if (!world_.has_transparent_shadow_casters()) return colour;
+  // As POV-Ray: step from crossing to crossing towards the light, filtering at each.
+  Vec3 light = colour;
+  double remaining = distance;
+  SurfaceHit found;
+  while (world_.nearest_shadow_caster(ray, kShadowTolerance, remaining - kShadowTolerance, found, stats_)) {
+    const Primitive& prim = world_.primitives()[found.prim];
+    if (prim.opaque) return Vec3(0.0);
+    light *= filter_colour(material_of(scene_, prim.material));
+    ray.origin = ray.at(found.local.t);
+    remaining -= found.local.t;
+  }
+  return light;
+}
+
+}  // namespace povc::trace

@@ -1,0 +1,59 @@
+#include "trace/world.h"
+
+namespace povc::trace {
+
+World::World(const ir::Scene& scene) {
+  prims_.reserve(scene.objects.size());
+  iors_.reserve(scene.objects.size());
+  std::vector<ir::Aabb> boxes;
+  std::vector<uint32_t> finite;
+  for (uint32_t k = 0; k < scene.objects.size(); ++k) {
+    const ir::Object& o = scene.objects[k];
+    static const ir::Material kDefault;  // only if lower/ left a dangling index
+    const ir::Material& m = o.material < scene.materials.size() ? scene.materials[o.material] : kDefault;
+    prims_.push_back(make_primitive(o, k, m));
+    const Primitive& p = prims_.back();
+    iors_.push_back(p.ior);
+    if (p.degenerate) continue;
+    if (p.casts_shadow && !p.opaque) transparent_casters_ = true;
+    // The box is ours, not lower/'s copy, so the hierarchy always matches the intersection code.
+    if (p.finite && o.finite) {
+      boxes.push_back(ir::world_bounds(o));
+      finite.push_back(k);
+    } else {
+      unbounded_.push_back(k);
+    }
+  }
+  bvh_.build(boxes, finite);
+}
+
+bool World::blocked(const Ray& ray, double tmin, double tmax, RenderStats& stats) const {
+  ShapeHit h;
+  auto test = [&](uint32_t k, double& limit) {
+    const Primitive& p = prims_[k];
+    if (!p.casts_shadow || !p.opaque) return false;
+    ++stats.object_tests;
+    return intersect(p, ray, tmin, limit, h);
+  };
+  double limit = tmax;
+  for (uint32_t k : unbounded_)
+    if (test(k, limit)) return true;
+  bool hit = false;
+  bvh_.traverse(ray, inverse_direction(ray.direction), tmin, limit, stats.box_tests,
+                [&](uint32_t k, double& l) { return hit = test(k, l); });
+  return hit;
+}
+
+Hit World::record(const Ray& ray, const SurfaceHit& hit) const {
+  const Primitive& p = prims_[hit.prim];
+  return {ray.at(hit.local.t), world_normal(p, ray, hit.local), p.object, p.material, hit.local.t};
+}
+
+InteriorStack World::containing(const Vec3& point) const {
+  InteriorStack stack;
+  for (const Primitive& p : prims_)
+    if (inside(p, point)) stack.push(p.object);
+  return stack;
+}
+
+}  // namespace povc::trace

@@ -1,0 +1,84 @@
+// The scene as the tracer sees it: the primitives, the BVH over the finite ones and the list of
+// infinite ones (tested on every ray). Read-only once built, shared by all threads.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "trace/bvh.h"
+#include "trace/hit.h"
+#include "trace/interior_stack.h"
+#include "trace/ir.h"
+#include "trace/primitive.h"
+#include "trace/render.h"
+
+namespace povc::trace {
+
+// The nearest crossing found: which primitive, and the shape's own report.
+struct SurfaceHit {
+  uint32_t prim = 0;
+  ShapeHit local;
+};
+
+class World {
+ public:
+  explicit World(const ir::Scene& scene);
+
+  const std::vector<Primitive>& primitives() const { return prims_; }
+  const std::vector<double>& iors() const { return iors_; }
+  const Bvh& bvh() const { return bvh_; }
+  // Whether any object lets light through (then shadow rays must collect filter colours).
+  bool has_transparent_shadow_casters() const { return transparent_casters_; }
+
+  // The nearest crossing with tmin < t < tmax, over all objects.
+  bool nearest(const Ray& ray, double tmin, double tmax, SurfaceHit& hit, RenderStats& stats) const {
+    return nearest_if<false>(ray, tmin, tmax, hit, stats);
+  }
+  // The same over the objects that cast shadows.
+  bool nearest_shadow_caster(const Ray& ray, double tmin, double tmax, SurfaceHit& hit,
+                             RenderStats& stats) const {
+    return nearest_if<true>(ray, tmin, tmax, hit, stats);
+  }
+  // Whether an opaque shadow caster crosses the ray within (tmin, tmax).
+  bool blocked(const Ray& ray, double tmin, double tmax, RenderStats& stats) const;
+
+  Hit record(const Ray& ray, const SurfaceHit& hit) const;
+
+  // The objects whose inside contains p, in scene order (a camera ray's starting media).
+  InteriorStack containing(const Vec3& p) const;
+
+ private:
+  template <bool kShadow>
+  bool nearest_if(const Ray& ray, double tmin, double tmax, SurfaceHit& hit, RenderStats& stats) const;
+
+  std::vector<Primitive> prims_;
+  std::vector<double> iors_;         // per object, for the interior stack
+  std::vector<uint32_t> unbounded_;  // infinite primitives
+  Bvh bvh_;
+  bool transparent_casters_ = false;
+};
+
+inline Vec3 inverse_direction(const Vec3& d) { return Vec3(1.0) / d; }
+
+template <bool kShadow>
+bool World::nearest_if(const Ray& ray, double tmin, double tmax, SurfaceHit& hit, RenderStats& stats) const {
+  bool found = false;
+  ShapeHit h;
+  auto test = [&](uint32_t k, double& best) {
+    const Primitive& p = prims_[k];
+    if (kShadow && !p.casts_shadow) return false;
+    ++stats.object_tests;
+    if (intersect(p, ray, tmin, best, h)) {
+      best = h.t;
+      hit = {k, h};
+      found = true;
+    }
+    return false;
+  };
+  double best = tmax;
+  for (uint32_t k : unbounded_) test(k, best);
+  bvh_.traverse(ray, inverse_direction(ray.direction), tmin, best, stats.box_tests, test);
+  return found;
+}
+
+}  // namespace povc::trace
