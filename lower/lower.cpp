@@ -220,7 +220,7 @@ class Lowerer {
     out.material = material_id(make_material(v.texture, v.interior));
     out.no_shadow = v.no_shadow;
     out.finite = is_finite(v.shape);
-    if (out.finite) out.world_box = world_box(v.shape, v.transform.to_world);
+    if (out.finite) out.world_box = ir::world_bounds(out);  // the box of the transformed local box
     out.origin = v.origin;
     out_.objects.push_back(std::move(out));
   }

@@ -42,12 +42,6 @@ bool is_degenerate_triangle(const Vec3& a, const Vec3& b, const Vec3& c) {
   return !(area2 > 1e-12 * glm::length(e1) * glm::length(e2));
 }
 
-// Per-axis half extent of a disc of radius r perpendicular to the unit axis d.
-Vec3 disc_extent(const Vec3& d, double r) {
-  return r * Vec3(std::sqrt(std::max(0.0, 1 - d.x * d.x)), std::sqrt(std::max(0.0, 1 - d.y * d.y)),
-                  std::sqrt(std::max(0.0, 1 - d.z * d.z)));
-}
-
 struct ShapeResult {
   std::optional<ObjectValue> object;  // for a reuse, the whole declared object; else the shape only
   bool ok = true;
@@ -292,52 +286,6 @@ ObjectResult eval_object(Evaluator& ev, const ast::Object& obj) {
 
 bool is_finite(const ir::Shape& shape) {
   return !std::holds_alternative<ir::Plane>(shape) && !std::holds_alternative<ir::Quadric>(shape);
-}
-
-ir::Aabb local_box(const ir::Shape& shape) {
-  return std::visit(
-      overloaded{
-          [](const ir::Sphere& s) {
-            return ir::Aabb{s.center - Vec3(s.radius), s.center + Vec3(s.radius)};
-          },
-          [](const ir::Box& b) {
-            return ir::Aabb{b.lo, b.hi};
-          },
-          [](const ir::Cylinder& c) {
-            const Vec3 e = disc_extent(glm::normalize(c.cap - c.base), c.radius);
-            return ir::Aabb{glm::min(c.base, c.cap) - e, glm::max(c.base, c.cap) + e};
-          },
-          [](const ir::Cone& c) {
-            const Vec3 d = glm::normalize(c.cap - c.base);
-            const Vec3 e0 = disc_extent(d, c.base_radius), e1 = disc_extent(d, c.cap_radius);
-            return ir::Aabb{glm::min(c.base - e0, c.cap - e1), glm::max(c.base + e0, c.cap + e1)};
-          },
-          [](const ir::Plane&) { return ir::Aabb{}; },
-          [](const ir::Quadric&) { return ir::Aabb{}; },
-          [](const ir::Triangle& t) {
-            return ir::Aabb{glm::min(t.p[0], glm::min(t.p[1], t.p[2])),
-                            glm::max(t.p[0], glm::max(t.p[1], t.p[2]))};
-          },
-          [](const ir::SmoothTriangle& t) {
-            return ir::Aabb{glm::min(t.p[0], glm::min(t.p[1], t.p[2])),
-                            glm::max(t.p[0], glm::max(t.p[1], t.p[2]))};
-          },
-      },
-      shape);
-}
-
-ir::Aabb world_box(const ir::Shape& shape, const Mat4& to_world) {
-  const ir::Aabb local = local_box(shape);
-  if (to_world == Mat4(1.0)) return local;
-  ir::Aabb out{Vec3(INFINITY), Vec3(-INFINITY)};
-  for (int i = 0; i < 8; ++i) {
-    const Vec3 corner((i & 1) ? local.hi.x : local.lo.x, (i & 2) ? local.hi.y : local.lo.y,
-                      (i & 4) ? local.hi.z : local.lo.z);
-    const Vec3 p = transform_point(to_world, corner);
-    out.lo = glm::min(out.lo, p);
-    out.hi = glm::max(out.hi, p);
-  }
-  return out;
 }
 
 }  // namespace povc::lower

@@ -23,9 +23,5 @@ ObjectResult eval_object(Evaluator& ev, const ast::Object& object);
 
 // Infinite shapes (plane, quadric) have no bounding box.
 bool is_finite(const ir::Shape& shape);
-// The shape's box in its own space (valid for finite shapes).
-ir::Aabb local_box(const ir::Shape& shape);
-// The world box of a transformed finite shape: the box of its transformed local box's corners.
-ir::Aabb world_box(const ir::Shape& shape, const Mat4& to_world);
 
 }  // namespace povc::lower

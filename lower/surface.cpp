@@ -22,7 +22,8 @@ const Symbol* find_base(Evaluator& ev, const ast::Ident& id, Kind want) {
   return s;
 }
 
-bool set_float(Evaluator& ev, const std::optional<ast::Item>& item, double& target) {
+template <class OptionalItem>
+bool set_float(Evaluator& ev, const OptionalItem& item, double& target) {
   if (!item || !item->value) return true;
   auto v = ev.scalar(*item->value);
   if (!v) return false;
@@ -30,7 +31,8 @@ bool set_float(Evaluator& ev, const std::optional<ast::Item>& item, double& targ
   return true;
 }
 
-bool set_grey_or_colour(Evaluator& ev, const std::optional<ast::Item>& item, Vec3& target) {
+template <class OptionalItem>
+bool set_grey_or_colour(Evaluator& ev, const OptionalItem& item, Vec3& target) {
   if (!item || !item->value) return true;
   auto v = ev.grey_or_colour(*item->value);
   if (!v) return false;
