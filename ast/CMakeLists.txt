@@ -2,6 +2,7 @@ add_library(povc_ast
   source.cpp
   diagnostics.cpp
   names.cpp
+  node_pool.cpp
   walk.cpp
   print_text.cpp
   print_json.cpp)

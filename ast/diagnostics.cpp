@@ -77,17 +77,26 @@ void Diagnostics::format_located(std::string& out, Severity sev, SourceRange ran
   const SourceFile& f = *files_[range.file];
   const LineCol lc = f.locate(range.begin);
   out += fmt::format("{}:{}:{}: {}: {}\n", f.path(), lc.line, lc.col, severity_word(sev), message);
-  const std::string_view line = f.line_text(lc.line);
-  if (line.size() > 400) return;  // a minified or binary line would only flood the terminal
-  out += fmt::format("{:>5} | {}\n", lc.line, printable(line));
+  const std::string_view full = f.line_text(lc.line);
+  std::string_view line = full;
+  uint32_t col0 = lc.col - 1;
+  // A very long line (minified or binary) is shown as a window around the column.
+  constexpr uint32_t kWindow = 60;
+  uint32_t from = 0;
+  if (full.size() > 2 * kWindow + 40) {
+    from = col0 > kWindow ? col0 - kWindow : 0;
+    line = full.substr(from, 2 * kWindow);
+    col0 -= from;
+  }
+  const std::string prefix = from > 0 ? "..." : "";
+  const char* suffix = from + line.size() < full.size() ? "..." : "";
+  out += fmt::format("{:>5} | {}{}{}\n", lc.line, prefix, printable(line), suffix);
   // Caret under the first byte, tildes under the rest of the range on this line.
-  std::string marks;
-  const uint32_t col0 = lc.col - 1;
+  std::string marks(prefix.size(), ' ');
   for (uint32_t i = 0; i < col0 && i < line.size(); ++i) marks.push_back(line[i] == '\t' ? '\t' : ' ');
   marks.push_back('^');
-  const uint32_t line_end = static_cast<uint32_t>(col0 + (line.size() > col0 ? line.size() - col0 : 0));
   const uint32_t len = range.end > range.begin ? range.end - range.begin : 1;
-  for (uint32_t i = 1; i < len && col0 + i < line_end; ++i) marks.push_back('~');
+  for (uint32_t i = 1; i < len && col0 + i < line.size(); ++i) marks.push_back('~');
   out += fmt::format("      | {}\n", marks);
 }
 

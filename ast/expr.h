@@ -7,6 +7,7 @@
 #include <variant>
 #include <vector>
 
+#include "ast/node_pool.h"
 #include "ast/source.h"
 
 namespace povc::ast {
@@ -80,6 +81,7 @@ struct ColorChannels {
 };
 
 struct Expr {
+  POVC_POOLED_NODE
   SourceRange range;
   std::variant<Number, Name, Unary, Binary, Call, VectorLiteral, Member, ColorLiteral, ColorChannels> node;
 };

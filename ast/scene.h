@@ -1,5 +1,5 @@
 // The scene as written: one type per construct, every node with its source range. No defaults
-// are filled in here; an item that was not written is an empty std::optional.
+// are filled in here; an item that was not written is an empty ast::Optional.
 #pragma once
 
 #include <memory>
@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "ast/expr.h"
+#include "ast/optional.h"
 #include "ast/source.h"
 
 namespace povc::ast {
@@ -58,30 +59,30 @@ struct Metallic {
 
 struct Finish {
   SourceRange range;
-  std::optional<Ident> base;    // `finish { F_Name ... }`
-  std::optional<Item> ambient;  // float or colour
-  std::optional<Item> diffuse;
-  std::optional<Item> brilliance;
-  std::optional<Item> phong;
-  std::optional<Item> phong_size;
-  std::optional<Item> specular;
-  std::optional<Item> roughness;
-  std::optional<Metallic> metallic;
-  std::optional<Item> reflection;  // float or colour
-  std::optional<Item> refraction;  // POV-Ray 3.1 form, folded into the interior by lower/
-  std::optional<Item> ior;         // POV-Ray 3.1 form, folded into the interior by lower/
+  Optional<Ident> base;    // `finish { F_Name ... }`
+  Optional<Item> ambient;  // float or colour
+  Optional<Item> diffuse;
+  Optional<Item> brilliance;
+  Optional<Item> phong;
+  Optional<Item> phong_size;
+  Optional<Item> specular;
+  Optional<Item> roughness;
+  Optional<Metallic> metallic;
+  Optional<Item> reflection;  // float or colour
+  Optional<Item> refraction;  // POV-Ray 3.1 form, folded into the interior by lower/
+  Optional<Item> ior;         // POV-Ray 3.1 form, folded into the interior by lower/
 };
 
 struct Interior {
   SourceRange range;
-  std::optional<Ident> base;
-  std::optional<Item> ior;
+  Optional<Ident> base;
+  Optional<Item> ior;
 };
 
 // `texture { [NAME] pigment {...} finish {...} }`; items in written order.
 struct Texture {
   SourceRange range;
-  std::optional<Ident> base;
+  Optional<Ident> base;
   std::vector<std::variant<Pigment, Finish>> items;
 };
 
@@ -140,6 +141,7 @@ using Shape = std::variant<Sphere, Box, Cylinder, Cone, Plane, Quadric, Triangle
                            ObjectWrap>;
 
 struct Object {
+  POVC_POOLED_NODE
   SourceRange range;          // the whole object, keyword to closing brace
   SourceRange keyword_range;  // `sphere`, `box`, ...
   SourceRange open_brace;     // for "opened here" notes
@@ -167,16 +169,16 @@ struct Camera {
 struct LightSource {
   SourceRange range;
   ExprPtr location;
-  std::optional<PigmentColor> color;  // the last colour written
+  Optional<PigmentColor> color;  // the last colour written
   std::vector<Transform> transforms;
 };
 
 struct GlobalSettings {
   SourceRange range;
-  std::optional<Item> ambient_light;
-  std::optional<Item> max_trace_level;
-  std::optional<Item> adc_bailout;
-  std::optional<Item> assumed_gamma;
+  Optional<Item> ambient_light;
+  Optional<Item> max_trace_level;
+  Optional<Item> adc_bailout;
+  Optional<Item> assumed_gamma;
 };
 
 struct Background {

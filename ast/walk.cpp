@@ -83,14 +83,14 @@ class Walker {
     out_.list_close();
   }
 
-  void item(std::string_view label, const std::optional<Item>& i) {
+  void item(std::string_view label, const Optional<Item>& i) {
     if (!i) return;
     out_.open(label, "item", i->range);
     expr("value", i->value);
     out_.close();
   }
 
-  void ident(std::string_view label, const std::optional<Ident>& i) {
+  void ident(std::string_view label, const Optional<Ident>& i) {
     if (!i) return;
     out_.open(label, "name", i->range);
     out_.attr("name", i->name);

@@ -345,7 +345,7 @@ struct action<finish_base> {
   }
 };
 
-template <typename Kw, std::optional<ast::Item> ast::Finish::*Field, typename Value>
+template <typename Kw, ast::Optional<ast::Item> ast::Finish::*Field, typename Value>
 struct action<finish_item<Kw, Field, Value>> {
   template <typename Input>
   static void apply(const Input& in, Builder& b) {
@@ -375,7 +375,7 @@ template <>
 struct action<kw_texture_word> {
   template <typename Input>
   static void apply(const Input& in, Builder& b) {
-    b.textures.push_back({b.range(in), std::nullopt, {}});
+    b.textures.push_back({b.range(in), ast::Optional<ast::Ident>{}, {}});
   }
 };
 
@@ -619,7 +619,7 @@ struct action<kw_global_settings_word> {
   }
 };
 
-template <typename Kw, std::optional<ast::Item> ast::GlobalSettings::*Field, typename Value>
+template <typename Kw, ast::Optional<ast::Item> ast::GlobalSettings::*Field, typename Value>
 struct action<global_item<Kw, Field, Value>> {
   template <typename Input>
   static void apply(const Input& in, Builder& b) {

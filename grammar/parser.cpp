@@ -71,6 +71,9 @@ std::optional<ast::Scene> parse(std::shared_ptr<const SourceFile> file, Diagnost
   const uint32_t id = diags.add_file(file);
   const std::string& text = file->text();
   Builder b(diags, id, text.data());
+  // Growing a vector of large statements by doubling copies them again and again; a scene
+  // has roughly one statement per 100 bytes at most.
+  b.scene.statements.reserve(text.size() / 100 + 16);
   const size_t errors_before = diags.error_count();
   pegtl::memory_input<pegtl::tracking_mode::lazy> in(text.data(), text.size(), file->path());
   try {

@@ -80,7 +80,7 @@ POVC_KW(kw_reflection, "reflection");
 POVC_KW(kw_refraction, "refraction");
 POVC_KW(kw_ior, "ior");
 // `Field` is the Finish member the item fills; Value reads a float or a colour.
-template <typename Kw, std::optional<ast::Item> ast::Finish::*Field, typename Value = value_after<Kw>>
+template <typename Kw, ast::Optional<ast::Item> ast::Finish::*Field, typename Value = value_after<Kw>>
 struct finish_item : pegtl::seq<Kw, Value> {};
 struct metallic_amount : expr {};
 struct finish_metallic : pegtl::seq<kw_metallic, pegtl::opt<metallic_amount>> {};
@@ -248,7 +248,7 @@ POVC_KW(kw_ambient_light, "ambient_light");
 POVC_KW(kw_max_trace_level, "max_trace_level");
 POVC_KW(kw_adc_bailout, "adc_bailout");
 POVC_KW(kw_assumed_gamma, "assumed_gamma");
-template <typename Kw, std::optional<ast::Item> ast::GlobalSettings::*Field, typename Value = value_after<Kw>>
+template <typename Kw, ast::Optional<ast::Item> ast::GlobalSettings::*Field, typename Value = value_after<Kw>>
 struct global_item : pegtl::seq<Kw, Value> {};
 struct global_entry
     : pegtl::sor<
