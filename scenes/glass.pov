@@ -1,7 +1,8 @@
 #version 3.7;
 // glass.pov: glass balls of ior 1.0 (no bending), 1.33 (water), 1.5 (glass) and 2.4 (diamond),
 // left to right, a glass box and a tinted glass cylinder, over a tiled floor in front of a striped
-// wall. Meant for 512x512.
+// wall. The transparent objects stand 0.002 above the floor: a face that coincides with the
+// floor would make the picture depend on rounding. Meant for 512x512.
 global_settings { assumed_gamma 1.0 max_trace_level 12 }
 
 camera { location <0, 3.2, -7.5> look_at <0, 0.8, 0> right x up y angle 50 }
@@ -17,9 +18,9 @@ sphere { <-0.9, 0.7, -1.2>, 0.7 pigment { Clear } finish { Glass } interior { io
 sphere { <0.9, 0.7, -1.2>, 0.7 pigment { Clear } finish { Glass } interior { ior 1.5 } }
 sphere { <2.7, 0.7, -1.2>, 0.7 pigment { Clear } finish { Glass } interior { ior 2.4 } }
 
-box { <-0.6, 0, -0.6>, <0.6, 1.2, 0.6> rotate y*35 translate <-1.8, 0, 1.3>
+box { <-0.6, 0.002, -0.6>, <0.6, 1.2, 0.6> rotate y*35 translate <-1.8, 0, 1.3>
   pigment { color rgbf <0.85, 0.95, 1, 0.9> } finish { Glass } interior { ior 1.5 } }
-cylinder { <0, 0, 0>, <0, 1.4, 0>, 0.5 translate <1.8, 0, 1.3>
+cylinder { <0, 0.002, 0>, <0, 1.4, 0>, 0.5 translate <1.8, 0, 1.3>
   pigment { color rgbf <1, 0.75, 0.4, 0.9> } finish { Glass } interior { ior 1.5 } }
 
 #declare TileLight = texture { pigment { color rgb <0.92, 0.92, 0.88> } }
