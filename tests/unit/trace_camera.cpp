@@ -1,0 +1,43 @@
+// Camera rays for the default camera, computed by hand from SEMANTICS.md's formula.
+#include <cmath>
+
+#include "tests/unit/trace_test_util.h"
+#include "trace/camera.h"
+
+using namespace povc;
+using namespace povc::trace;
+using namespace povc::trace::test;
+
+TEST_CASE("default camera: the centre pixel looks straight down +z") {
+  const CameraRays cam(ir::Camera{}, 5, 5);
+  const Ray r = cam.ray(2, 2);  // x0 = 2.5/5 - 0.5 = 0, y0 = 0.5 - 2.5/5 = 0
+  check_vec(r.origin, {0, 0, 0});
+  check_vec(r.direction, {0, 0, 1});
+}
+
+TEST_CASE("default camera: corner pixels, right = 1.33 and no aspect correction") {
+  const CameraRays cam(ir::Camera{}, 5, 5);
+  // Top left (0, 0): x0 = 0.5/5 - 0.5 = -0.4, y0 = 0.5 - 0.5/5 = 0.4;
+  // direction (0, 0, 1) + x0 (1.33, 0, 0) + y0 (0, 1, 0) = (-0.532, 0.4, 1).
+  const double len = std::sqrt(0.532 * 0.532 + 0.4 * 0.4 + 1.0);
+  check_vec(cam.ray(0, 0).direction, Vec3(-0.532, 0.4, 1) / len);
+  // Bottom right (4, 4): x0 = 0.4, y0 = -0.4.
+  check_vec(cam.ray(4, 4).direction, Vec3(0.532, -0.4, 1) / len);
+  // A wide image keeps the same right vector: pixel (0, 1) of 4 x 2 has x0 = -0.375, y0 = -0.25.
+  const CameraRays wide(ir::Camera{}, 4, 2);
+  const Vec3 d(-0.375 * 1.33, -0.25, 1);
+  check_vec(wide.ray(0, 1).direction, d / glm::length(d));
+}
+
+TEST_CASE("camera: location and vectors are used as given") {
+  ir::Camera c;
+  c.location = {1, 2, 3};
+  c.direction = {0, 0, 2};
+  c.up = {0, 3, 0};
+  c.right = {4, 0, 0};
+  const CameraRays cam(c, 2, 2);
+  // Pixel (1, 0): x0 = 1.5/2 - 0.5 = 0.25, y0 = 0.5 - 0.5/2 = 0.25 -> (1, 0.75, 2).
+  const Ray r = cam.ray(1, 0);
+  check_vec(r.origin, {1, 2, 3});
+  check_vec(r.direction, Vec3(1, 0.75, 2) / std::sqrt(1 + 0.5625 + 4));
+}

@@ -1,0 +1,160 @@
+// Writing images: quantisation, PNG and PPM contents, and that a failed write leaves nothing
+// behind and never damages an existing file.
+#include <doctest/doctest.h>
+#include <png.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <vector>
+
+#include "trace/image_file.h"
+
+using namespace povc::trace;
+namespace fs = std::filesystem;
+
+namespace {
+
+// A fresh empty directory for one test, removed afterwards.
+struct TempDir {
+  fs::path path;
+  TempDir() {
+    path = fs::temp_directory_path() / ("povc_trace_test_" + std::to_string(getpid()) + "_" +
+                                        std::to_string(reinterpret_cast<uintptr_t>(this)));
+    fs::remove_all(path);
+    fs::create_directories(path);
+  }
+  ~TempDir() { fs::remove_all(path); }
+  std::string operator/(const std::string& name) const { return (path / name).string(); }
+  size_t entries() const { return std::distance(fs::directory_iterator(path), fs::directory_iterator()); }
+};
+
+std::string read_all(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// Two pixels whose channels exercise clamping and rounding:
+// 0 -> 0; 0.5 * 255 + 0.5 = 128 -> 128; 1 -> 255; -1 -> 0; 2 -> 255; 0.2 * 255 + 0.5 = 51.5 -> 51.
+Image sample() {
+  Image im;
+  im.width = 2;
+  im.height = 1;
+  im.pixels = {{0.0, 0.5, 1.0}, {-1.0, 2.0, 0.2}};
+  return im;
+}
+
+struct Png {
+  int width = 0, height = 0, depth = 0, colour = 0;
+  std::vector<unsigned char> data;  // raw rows, 16-bit samples big-endian
+};
+
+Png read_png(const std::string& path) {
+  Png out;
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  REQUIRE(f);
+  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  png_infop info = png_create_info_struct(png);
+  if (setjmp(png_jmpbuf(png))) {
+    png_destroy_read_struct(&png, &info, nullptr);
+    std::fclose(f);
+    FAIL("libpng could not read " << path);
+    return out;
+  }
+  png_init_io(png, f);
+  png_read_info(png, info);
+  out.width = png_get_image_width(png, info);
+  out.height = png_get_image_height(png, info);
+  out.depth = png_get_bit_depth(png, info);
+  out.colour = png_get_color_type(png, info);
+  const size_t row = png_get_rowbytes(png, info);
+  out.data.resize(row * out.height);
+  for (int j = 0; j < out.height; ++j) png_read_row(png, out.data.data() + j * row, nullptr);
+  png_destroy_read_struct(&png, &info, nullptr);
+  std::fclose(f);
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("PPM, 8 bits: header and floor(clamp(c) * 255 + 0.5)") {
+  TempDir dir;
+  REQUIRE(write_image(sample(), dir / "a.ppm") == "");
+  const std::string bytes = read_all(dir / "a.ppm");
+  const std::string header = "P6\n2 1\n255\n";
+  REQUIRE(bytes.size() == header.size() + 6);
+  CHECK(bytes.substr(0, header.size()) == header);
+  const std::vector<int> want = {0, 128, 255, 0, 255, 51};
+  for (int k = 0; k < 6; ++k) CHECK(static_cast<unsigned char>(bytes[header.size() + k]) == want[k]);
+  CHECK(dir.entries() == 1);  // no temporary left behind
+}
+
+TEST_CASE("PPM, 16 bits: maxval 65535, big-endian samples") {
+  TempDir dir;
+  REQUIRE(write_image(sample(), dir / "a.ppm", 16) == "");
+  const std::string bytes = read_all(dir / "a.ppm");
+  const std::string header = "P6\n2 1\n65535\n";
+  REQUIRE(bytes.size() == header.size() + 12);
+  CHECK(bytes.substr(0, header.size()) == header);
+  // 0.5 * 65535 + 0.5 = 32768 = 0x8000; 0.2 * 65535 + 0.5 = 13107.5 -> 13107 = 0x3333.
+  const std::vector<int> want = {0, 0, 0x80, 0x00, 0xFF, 0xFF, 0, 0, 0xFF, 0xFF, 0x33, 0x33};
+  for (int k = 0; k < 12; ++k) CHECK(static_cast<unsigned char>(bytes[header.size() + k]) == want[k]);
+}
+
+TEST_CASE("PNG, 8 and 16 bits, read back with libpng") {
+  TempDir dir;
+  REQUIRE(write_image(sample(), dir / "a.png") == "");
+  Png p = read_png(dir / "a.png");
+  CHECK(p.width == 2);
+  CHECK(p.height == 1);
+  CHECK(p.depth == 8);
+  CHECK(p.colour == PNG_COLOR_TYPE_RGB);
+  CHECK(p.data == std::vector<unsigned char>{0, 128, 255, 0, 255, 51});
+
+  REQUIRE(write_image(sample(), dir / "b.png", 16) == "");
+  p = read_png(dir / "b.png");
+  CHECK(p.depth == 16);
+  CHECK(p.data == std::vector<unsigned char>{0, 0, 0x80, 0x00, 0xFF, 0xFF, 0, 0, 0xFF, 0xFF, 0x33, 0x33});
+}
+
+TEST_CASE("a name ending in .PPM (any case) is PPM, anything else PNG") {
+  TempDir dir;
+  REQUIRE(write_image(sample(), dir / "a.PPM") == "");
+  CHECK(read_all(dir / "a.PPM").substr(0, 2) == "P6");
+  REQUIRE(write_image(sample(), dir / "a.img") == "");
+  CHECK(read_all(dir / "a.img").substr(1, 3) == "PNG");
+}
+
+TEST_CASE("a successful write replaces an existing file") {
+  TempDir dir;
+  { std::ofstream(dir / "a.ppm") << "old"; }
+  REQUIRE(write_image(sample(), dir / "a.ppm") == "");
+  CHECK(read_all(dir / "a.ppm").substr(0, 2) == "P6");
+  CHECK(dir.entries() == 1);
+}
+
+TEST_CASE("a failed write leaves no file and does not clobber an existing one") {
+  TempDir dir;
+  // A directory that does not exist.
+  CHECK(write_image(sample(), dir / "missing/a.png") != "");
+  CHECK(dir.entries() == 0);
+  // Bad requests fail before anything is written; an existing file keeps its bytes.
+  { std::ofstream(dir / "keep.png") << "keep"; }
+  Image empty;
+  CHECK(write_image(empty, dir / "keep.png") != "");
+  Image broken = sample();
+  broken.pixels.pop_back();
+  CHECK(write_image(broken, dir / "keep.png") != "");
+  CHECK(write_image(sample(), dir / "keep.png", 12) != "");
+  CHECK(read_all(dir / "keep.png") == "keep");
+  // The target is a directory: the rename fails, the temporary is removed, the directory stays.
+  fs::create_directories(dir.path / "taken");
+  { std::ofstream(dir / "taken/inside") << "x"; }
+  CHECK(write_image(sample(), dir / "taken") != "");
+  CHECK(fs::is_directory(dir.path / "taken"));
+  CHECK(dir.entries() == 2);  // keep.png and taken: no temporary left
+}

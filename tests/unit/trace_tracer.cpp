@@ -1,0 +1,205 @@
+// Whole-ray behaviour: the lighting sum at a hit, shadows, reflection and transmission, weights
+// and depth cut-offs, the camera's starting media. Small scenes whose pixels are worked by hand.
+#include <cmath>
+
+#include "tests/unit/trace_test_util.h"
+#include "trace/render.h"
+#include "trace/tracer.h"
+#include "trace/world.h"
+
+using namespace povc;
+using namespace povc::trace;
+using namespace povc::trace::test;
+
+namespace {
+
+uint32_t add_material(ir::Scene& s, const ir::Material& m) {
+  s.materials.push_back(m);
+  return static_cast<uint32_t>(s.materials.size() - 1);
+}
+
+void add_object(ir::Scene& s, ir::Shape shape, uint32_t material, bool no_shadow = false) {
+  ir::Object o = object(shape);
+  o.material = material;
+  o.no_shadow = no_shadow;
+  o.world_box = ir::world_bounds(o);
+  s.objects.push_back(o);
+}
+
+ir::Material mirror_material(double reflection) {
+  ir::Material m;  // black, no ambient, no diffuse: only what it reflects
+  m.ambient = Vec3(0.0);
+  m.diffuse = 0;
+  m.reflection = Vec3(reflection);
+  return m;
+}
+
+// The colour of the ray along +z from the origin.
+Vec3 centre(const ir::Scene& s) {
+  const World world(s);
+  Tracer tracer(s, world);
+  return tracer.camera_ray({{0, 0, 0}, {0, 0, 1}});
+}
+
+}  // namespace
+
+TEST_CASE("a lit sphere: ambient + diffuse + phong, summed") {
+  // Sphere at z = 3, radius 1: the ray along +z hits (0, 0, 2), N = (0, 0, -1). The light at
+  // (0, 0, -10) is straight behind the camera: N.L = 1 and R.L = 1.
+  ir::Scene s;
+  s.settings.ambient_light = Vec3(1.0);
+  s.lights.push_back({{0, 0, -10}, {1, 0.5, 0.5}});
+  ir::Material m;
+  m.color = {0.8, 0.6, 0.4};
+  m.phong = 0.5;
+  add_object(s, ir::Sphere{{0, 0, 3}, 1}, add_material(s, m));
+  // 0.1 rgb + 0.6 rgb light + 0.5 light
+  check_vec(centre(s), Vec3(0.08, 0.06, 0.04) + Vec3(0.48, 0.18, 0.12) + Vec3(0.5, 0.25, 0.25));
+  // A light behind the surface contributes nothing at all, highlights included.
+  s.lights[0].position = {0, 0, 10};
+  check_vec(centre(s), {0.08, 0.06, 0.04});
+}
+
+TEST_CASE("shadows: opaque blocks, filters tint twice, no_shadow is ignored") {
+  ir::Scene s;
+  ir::Material glass;
+  glass.color = {1, 0.5, 0.5};
+  glass.filter = 1;
+  const uint32_t g = add_material(s, glass);
+  add_object(s, ir::Sphere{{0, 5, 0}, 1}, g);
+  const World world(s);
+  Tracer tracer(s, world);
+  // From the origin up to a light at y = 10: through the sphere, in and out: filCol^2.
+  check_vec(tracer.light_arriving({0, 0, 0}, {0, 1, 0}, 10, Vec3(1.0)), {1, 0.25, 0.25});
+  // Beside the sphere: nothing in the way.
+  check_vec(tracer.light_arriving({3, 0, 0}, {0, 1, 0}, 10, Vec3(1.0)), {1, 1, 1});
+  // A light inside the sphere: only the first crossing lies between.
+  check_vec(tracer.light_arriving({0, 0, 0}, {0, 1, 0}, 5, Vec3(1.0)), {1, 0.5, 0.5});
+
+  ir::Scene t = s;
+  t.materials[0].filter = 0;  // opaque
+  const World opaque_world(t);
+  Tracer opaque(t, opaque_world);
+  check_vec(opaque.light_arriving({0, 0, 0}, {0, 1, 0}, 10, Vec3(1.0)), {0, 0, 0});
+  t.objects[0].no_shadow = true;
+  const World ignored_world(t);
+  Tracer ignored(t, ignored_world);
+  check_vec(ignored.light_arriving({0, 0, 0}, {0, 1, 0}, 10, Vec3(1.0)), {1, 1, 1});
+}
+
+TEST_CASE("reflection: what the mirror sees, scaled by the reflection colour") {
+  // The ray along +z hits the mirror head-on and comes straight back: it sees the background.
+  ir::Scene s;
+  s.settings.background = {0.2, 0.4, 0.6};
+  add_object(s, ir::Sphere{{0, 0, 3}, 1}, add_material(s, mirror_material(0.5)));
+  check_vec(centre(s), {0.1, 0.2, 0.3});
+}
+
+TEST_CASE("max depth 1 shows no reflections; depth 2 shows one") {
+  ir::Scene s;
+  s.settings.background = {0.2, 0.4, 0.6};
+  add_object(s, ir::Sphere{{0, 0, 3}, 1}, add_material(s, mirror_material(1)));
+  s.settings.max_depth = 1;
+  check_vec(centre(s), {0, 0, 0});
+  s.settings.max_depth = 2;
+  check_vec(centre(s), {0.2, 0.4, 0.6});
+}
+
+TEST_CASE("a reflected ray lighter than the weight threshold is not traced") {
+  ir::Scene s;
+  s.settings.background = Vec3(1.0);
+  add_object(s, ir::Sphere{{0, 0, 3}, 1}, add_material(s, mirror_material(0.003)));  // 0.003 < 1/255
+  check_vec(centre(s), {0, 0, 0});
+  s.settings.min_weight = 0.001;
+  check_vec(centre(s), {0.003, 0.003, 0.003});
+}
+
+TEST_CASE("transmission: local colour times att plus filCol times what lies behind") {
+  // White sphere, filter f, ambient 1 in white ambient light, no diffuse, ior 1, blue background.
+  // Exit surface: (1 - f) + f * background. Entry: (1 - f) + f * exit.
+  ir::Scene s;
+  s.settings.ambient_light = Vec3(1.0);
+  s.settings.background = {0, 0, 1};
+  ir::Material m;
+  m.color = Vec3(1.0);
+  m.filter = 0.5;
+  m.ambient = Vec3(1.0);
+  m.diffuse = 0;
+  add_object(s, ir::Sphere{{0, 0, 3}, 1}, add_material(s, m));
+  check_vec(centre(s), {0.75, 0.75, 1.0});  // exit (0.5, 0.5, 1), entry 0.5 + 0.5 exit
+  // Transmit works the same way: filCol = t.
+  s.materials[0].filter = 0;
+  s.materials[0].transmit = 0.5;
+  check_vec(centre(s), {0.75, 0.75, 1.0});
+  // filCol's grey 0.003 is below the bailout 1/255: nothing transmitted.
+  s.materials[0].transmit = 0.003;
+  check_vec(centre(s), {0.997, 0.997, 0.997});
+}
+
+TEST_CASE("a straight-through ray keeps its generation but is cut at the max depth like POV-Ray") {
+  // Fully filtering white sphere, ior 1: every surface passes the ray straight on.
+  ir::Scene s;
+  s.settings.background = {0, 0, 1};
+  ir::Material m;
+  m.color = Vec3(1.0);
+  m.filter = 1;
+  add_object(s, ir::Sphere{{0, 0, 3}, 1}, add_material(s, m));
+  s.settings.max_depth = 2;  // two crossings, neither a new generation: the background shows
+  check_vec(centre(s), {0, 0, 1});
+  s.settings.max_depth = 1;  // POV-Ray 3.7 traces no continued ray at its max trace level
+  check_vec(centre(s), {0, 0, 0});
+}
+
+TEST_CASE("refraction through a glass slab-sphere: entering and leaving bend back") {
+  // Ray along +z through the centre of a glass sphere: no bending at normal incidence, so the
+  // background shows through, filtered twice.
+  ir::Scene s;
+  s.settings.background = {1, 1, 1};
+  ir::Material m;
+  m.color = {1, 0.5, 1};
+  m.filter = 1;
+  m.ior = 1.5;
+  m.diffuse = 0;
+  add_object(s, ir::Sphere{{0, 0, 3}, 1}, add_material(s, m));
+  check_vec(centre(s), {1, 0.25, 1});
+}
+
+TEST_CASE("the camera starts inside every object that contains it") {
+  ir::Scene s;
+  const uint32_t m = add_material(s, ir::Material{});
+  add_object(s, ir::Sphere{{0, 0, 0}, 5}, m);                            // contains the camera
+  add_object(s, ir::Sphere{{0, 0, 20}, 1}, m);                           // does not
+  add_object(s, ir::Box{{-1, -1, -1}, {1, 1, 1}}, m);                    // contains it
+  add_object(s, ir::Plane{{0, 1, 0}, 2}, m);                             // y < 2: contains it
+  add_object(s, ir::Triangle{{{-1, -1, 0}, {1, -1, 0}, {0, 1, 0}}}, m);  // never
+  const World world(s);
+  Tracer tracer(s, world);
+  const InteriorStack& media = tracer.camera_media();
+  REQUIRE(media.size() == 3);
+  CHECK(media[0] == 0);
+  CHECK(media[1] == 2);
+  CHECK(media[2] == 3);
+}
+
+TEST_CASE("render: the same bytes for any thread count, stats filled") {
+  ir::Scene s;
+  s.settings.ambient_light = Vec3(1.0);
+  s.lights.push_back({{-3, 5, -4}, Vec3(1.0)});
+  ir::Material red;
+  red.color = {0.9, 0.2, 0.2};
+  red.phong = 0.8;
+  red.reflection = Vec3(0.3);
+  add_object(s, ir::Sphere{{0, 0.5, 4}, 1}, add_material(s, red));
+  add_object(s, ir::Plane{{0, 1, 0}, -0.5}, add_material(s, ir::Material{}));
+  RenderOptions one{70, 50, 1, false}, four{70, 50, 4, false};
+  RenderStats stats1, stats4;
+  const Image a = render(s, one, &stats1), b = render(s, four, &stats4);
+  REQUIRE(a.pixels.size() == 70u * 50u);
+  CHECK(a.pixels == b.pixels);
+  CHECK(stats1.camera_rays == 70u * 50u);
+  CHECK(stats1.camera_rays == stats4.camera_rays);
+  CHECK(stats1.reflected_rays == stats4.reflected_rays);
+  CHECK(stats1.reflected_rays > 0);
+  CHECK(stats1.shadow_rays > 0);
+  CHECK(stats1.object_tests == stats4.object_tests);
+}
