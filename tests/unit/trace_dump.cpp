@@ -12,7 +12,7 @@ TEST_CASE("dump: settings, camera, lights, materials, objects") {
   s.settings.compat = ir::Compat::Povray37;
   s.settings.ambient_light = ir::Vec3(1.0);
   s.camera.location = {0, 1, -5};
-  s.lights.push_back({{1, 2, 3}, {1, 0.5, 0.25}});
+  s.lights.push_back({{1, 2, 3}, {1, 0.5, 0.25}, {}});
   ir::Material m;
   m.color = {1, 0, 0};
   m.phong = 0.5;

@@ -48,7 +48,7 @@ TEST_CASE("a lit sphere: ambient + diffuse + phong, summed") {
   // (0, 0, -10) is straight behind the camera: N.L = 1 and R.L = 1.
   ir::Scene s;
   s.settings.ambient_light = Vec3(1.0);
-  s.lights.push_back({{0, 0, -10}, {1, 0.5, 0.5}});
+  s.lights.push_back({{0, 0, -10}, {1, 0.5, 0.5}, {}});
   ir::Material m;
   m.color = {0.8, 0.6, 0.4};
   m.phong = 0.5;
@@ -184,7 +184,7 @@ TEST_CASE("the camera starts inside every object that contains it") {
 TEST_CASE("render: the same bytes for any thread count, stats filled") {
   ir::Scene s;
   s.settings.ambient_light = Vec3(1.0);
-  s.lights.push_back({{-3, 5, -4}, Vec3(1.0)});
+  s.lights.push_back({{-3, 5, -4}, Vec3(1.0), {}});
   ir::Material red;
   red.color = {0.9, 0.2, 0.2};
   red.phong = 0.8;
