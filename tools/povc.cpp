@@ -25,6 +25,7 @@ struct Args {
   bool render = false;
   bool dump_ast = false;
   bool dump_ir = false;
+  bool check = false;
   bool json = false;
   int width = 512;
   int height = 512;
@@ -69,8 +70,11 @@ int main(int argc, char** argv) {
   auto* render_flag = app.add_flag("--render", a.render, "Render the scene to an image (the default action)");
   auto* ast_flag = app.add_flag("--dump-ast", a.dump_ast, "Print the scene as parsed (the AST) and exit");
   auto* ir_flag = app.add_flag("--dump-ir", a.dump_ir, "Print the resolved render IR and exit");
-  render_flag->excludes(ast_flag)->excludes(ir_flag);
-  ast_flag->excludes(ir_flag);
+  auto* check_flag = app.add_flag(
+      "--check", a.check, "Read and resolve the scene, report its errors and warnings, render nothing");
+  render_flag->excludes(ast_flag)->excludes(ir_flag)->excludes(check_flag);
+  ast_flag->excludes(ir_flag)->excludes(check_flag);
+  ir_flag->excludes(check_flag);
   app.add_flag("--json", a.json, "With --dump-ast: print JSON instead of the indented tree")->needs(ast_flag);
   app.add_option("-o,--output", a.output,
                  "Output image (.png, or .ppm); default: SCENE's name with .png here");
@@ -129,12 +133,15 @@ int main(int argc, char** argv) {
     report();
     return kIoError;
   }
-  auto scene = povc::grammar::parse(file, diags);
+  auto parsed = povc::grammar::parse(file, diags);
   const double parse_s = seconds_since(t_parse);
-  if (!scene) {
+  if (!parsed) {
     report();
     return kSceneError;
   }
+  // Deliberately never freed: a large scene's AST has millions of nodes, and taking them apart
+  // one by one just before the process exits would cost a noticeable share of the run.
+  const povc::ast::Scene* scene = new povc::ast::Scene(std::move(*parsed));
   if (a.dump_ast) {
     report();
     std::cout << (a.json ? povc::ast::print_json(*scene, *file) : povc::ast::print_text(*scene, *file));
@@ -150,6 +157,10 @@ int main(int argc, char** argv) {
   const double lower_s = seconds_since(t_lower);
   report();
   if (!ir || diags.has_errors()) return kSceneError;
+  if (a.check) {
+    if (a.stats) std::cerr << fmt::format("povc stats: parse {:.3f} s, lower {:.3f} s\n", parse_s, lower_s);
+    return kOk;
+  }
   if (a.dump_ir) {
     std::cout << povc::ir::dump(*ir);
     return kOk;
