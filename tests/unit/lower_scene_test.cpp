@@ -1,0 +1,374 @@
+// lower/: whole scenes, parsed from text and lowered: names, reuse, settings, lights, cameras,
+// materials and world boxes, and every semantic error of a run reported together.
+#include <doctest/doctest.h>
+
+#include <memory>
+#include <string>
+
+#include "ast/diagnostics.h"
+#include "grammar/parser.h"
+#include "lower/lower.h"
+
+using namespace povc;
+
+namespace {
+
+struct Run {
+  Diagnostics diags;
+  std::optional<ir::Scene> scene;
+  std::shared_ptr<const SourceFile> file;
+
+  size_t errors() const { return diags.error_count(); }
+  size_t warnings() const { return diags.warning_count(); }
+  // The diagnostics' messages with line:col, one per line, in the order reported.
+  std::string listing() const {
+    std::string out;
+    for (const Diagnostic& d : diags.all()) {
+      const LineCol lc = file->locate(d.range.begin);
+      out += std::to_string(lc.line) + ":" + std::to_string(lc.col) + ": " +
+             (d.severity == Severity::Error ? "error: " : "warning: ") + d.message + "\n";
+    }
+    return out;
+  }
+  const Diagnostic* find(const std::string& message) const {
+    for (const Diagnostic& d : diags.all()) {
+      if (d.message == message) return &d;
+    }
+    return nullptr;
+  }
+};
+
+std::unique_ptr<Run> run(const std::string& text, lower::Options options = {}) {
+  auto r = std::make_unique<Run>();
+  r->file = std::make_shared<SourceFile>("test.pov", text);
+  auto ast = grammar::parse(r->file, r->diags);
+  REQUIRE_MESSAGE(ast, r->listing());
+  r->scene = lower::lower(*ast, options, r->diags);
+  return r;
+}
+
+void check_vec(const ir::Vec3& v, double x, double y, double z) {
+  CHECK(v.x == doctest::Approx(x));
+  CHECK(v.y == doctest::Approx(y));
+  CHECK(v.z == doctest::Approx(z));
+}
+
+ir::Vec3 to_world(const ir::Object& o, ir::Vec3 p) {
+  return ir::Vec3(o.transform.to_world * glm::dvec4(p, 1.0));
+}
+
+}  // namespace
+
+TEST_CASE("lower scene: every name error of a run is reported, at its position") {
+  auto r =
+      run("#declare Radius = 1;\n"
+          "sphere { <0,0,0>, Radus pigment { Red } }\n"
+          "box { 0, 1 finish { F_Nope } }\n"
+          "sphere { 0, Radius }\n");
+  CHECK_FALSE(r->scene);
+  CHECK(r->errors() == 3);
+  CHECK(r->listing() ==
+        "2:19: error: undeclared identifier 'Radus'\n"
+        "2:35: error: undeclared identifier 'Red'\n"
+        "3:21: error: undeclared identifier 'F_Nope'\n");
+  const Diagnostic* d = r->find("undeclared identifier 'Radus'");
+  REQUIRE(d);
+  REQUIRE(d->help.size() == 1);
+  CHECK(d->help[0] == "did you mean 'Radius'?");
+}
+
+TEST_CASE("lower scene: a name used before its declaration is undeclared there, with a note") {
+  auto r =
+      run("sphere { 0, R }\n"
+          "#declare R = 1;\n"
+          "sphere { 0, R }\n");
+  CHECK_FALSE(r->scene);
+  CHECK(r->errors() == 1);
+  CHECK(r->listing() == "1:13: error: undeclared identifier 'R'\n");
+  const Diagnostic* d = r->find("undeclared identifier 'R'");
+  REQUIRE(d);
+  REQUIRE(d->notes.size() == 1);
+  CHECK(r->file->locate(d->notes[0].range.begin).line == 2);
+}
+
+TEST_CASE("lower scene: a name of the wrong kind names both kinds") {
+  auto r =
+      run("#declare F1 = finish { phong 1 }\n"
+          "#declare P1 = pigment { color rgb <1,0,0> }\n"
+          "sphere { 0, 1 pigment { color F1 } }\n"
+          "sphere { 0, 1 finish { P1 } }\n"
+          "sphere { 0, F1 }\n"
+          "object { P1 }\n");
+  CHECK_FALSE(r->scene);
+  CHECK(r->listing() ==
+        "3:31: error: expected a colour but 'F1' is a finish\n"
+        "4:24: error: expected a finish but 'P1' is a pigment\n"
+        "5:13: error: expected a float but 'F1' is a finish\n"
+        "6:10: error: expected an object but 'P1' is a pigment\n");
+}
+
+TEST_CASE("lower scene: a redeclaration replaces the name from there on") {
+  auto r =
+      run("#declare R = 1;\n"
+          "sphere { 0, R }\n"
+          "#declare R = 2;\n"
+          "sphere { 0, R }\n"
+          "#local R = 3;\n"
+          "sphere { 0, R }\n");
+  REQUIRE(r->scene);
+  REQUIRE(r->scene->objects.size() == 3);
+  CHECK(std::get<ir::Sphere>(r->scene->objects[0].shape).radius == 1);
+  CHECK(std::get<ir::Sphere>(r->scene->objects[1].shape).radius == 2);
+  CHECK(std::get<ir::Sphere>(r->scene->objects[2].shape).radius == 3);
+}
+
+TEST_CASE("lower scene: object { NAME } copies the object, its transforms first, its material modified") {
+  auto r =
+      run("#declare S = sphere { 0, 1 pigment { rgb <1,0,0> } finish { diffuse 0.3 } translate x }\n"
+          "object { S translate y finish { phong 1 } }\n"
+          "object { S }\n");
+  REQUIRE(r->scene);
+  const auto& objs = r->scene->objects;
+  REQUIRE(objs.size() == 2);
+  check_vec(to_world(objs[0], {0, 0, 0}), 1, 1, 0);
+  check_vec(to_world(objs[1], {0, 0, 0}), 1, 0, 0);
+  const ir::Material& m0 = r->scene->materials[objs[0].material];
+  const ir::Material& m1 = r->scene->materials[objs[1].material];
+  check_vec(m0.color, 1, 0, 0);
+  CHECK(m0.diffuse == 0.3);
+  CHECK(m0.phong == 1);
+  // The declaration is unchanged by the first use.
+  CHECK(m1.phong == 0);
+  CHECK(m1.diffuse == 0.3);
+}
+
+TEST_CASE("lower scene: object { OBJECT modifiers } wraps an inline object") {
+  auto r = run("object { sphere { 0, 1 scale 2 } translate <0,0,5> pigment { rgb 1 } }\n");
+  REQUIRE(r->scene);
+  REQUIRE(r->scene->objects.size() == 1);
+  check_vec(to_world(r->scene->objects[0], {1, 0, 0}), 2, 0, 5);
+  check_vec(r->scene->materials[r->scene->objects[0].material].color, 1, 1, 1);
+}
+
+TEST_CASE("lower scene: surface items in written order") {
+  auto r =
+      run("#declare F_Base = finish { ambient 0.2 phong 0.5 }\n"
+          "sphere { 0, 1 finish { phong 1 } finish { diffuse 0.9 } }\n"
+          "sphere { 0, 1 finish { F_Base phong 1 } }\n"
+          "sphere { 0, 1 pigment { rgb 1 } texture { finish { phong 1 } } }\n"
+          "sphere { 0, 1 texture { pigment { rgb <0,0,1> } } finish { phong 0.25 } }\n"
+          "sphere { 0, 1 finish { metallic } }\n");
+  REQUIRE(r->scene);
+  const auto& s = *r->scene;
+  REQUIRE(s.objects.size() == 5);
+  auto mat = [&](size_t i) { return s.materials[s.objects[i].material]; };
+  CHECK(mat(0).phong == 1);
+  CHECK(mat(0).diffuse == 0.9);
+  check_vec(mat(1).ambient, 0.2, 0.2, 0.2);
+  CHECK(mat(1).phong == 1);
+  // texture {} starts from the default texture: its black pigment hides the white one.
+  check_vec(mat(2).color, 0, 0, 0);
+  CHECK(mat(2).phong == 1);
+  // A finish after a texture modifies that texture.
+  check_vec(mat(3).color, 0, 0, 1);
+  CHECK(mat(3).phong == 0.25);
+  CHECK(mat(4).metallic == 1);
+}
+
+TEST_CASE("lower scene: the POV-Ray 3.1 finish ior becomes the interior ior") {
+  auto r =
+      run("sphere { 0, 1 pigment { rgbf <1,1,1,0.9> } finish { ior 1.5 } }\n"
+          "sphere { 0, 1 interior { ior 1.33 } }\n"
+          "sphere { 0, 1 }\n");
+  REQUIRE(r->scene);
+  const auto& s = *r->scene;
+  CHECK(s.materials[s.objects[0].material].ior == 1.5);
+  CHECK(s.materials[s.objects[1].material].ior == 1.33);
+  CHECK(s.materials[s.objects[2].material].ior == 1);
+  CHECK(r->warnings() == 1);
+}
+
+TEST_CASE("lower scene: materials are shared by objects with the same surface") {
+  auto r =
+      run("sphere { 0, 1 pigment { rgb <1,0,0> } }\n"
+          "box { 0, 1 pigment { color red 1 } }\n"
+          "sphere { 0, 1 pigment { rgb <0,1,0> } }\n");
+  REQUIRE(r->scene);
+  const auto& s = *r->scene;
+  CHECK(s.materials.size() == 2);
+  CHECK(s.objects[0].material == s.objects[1].material);
+  CHECK(s.objects[0].material != s.objects[2].material);
+}
+
+TEST_CASE("lower scene: shapes, finiteness and world boxes") {
+  auto r =
+      run("sphere { <1,2,3>, 1 }\n"
+          "sphere { 0, 1 scale 2 translate <1,0,0> }\n"
+          "box { <1,1,1>, <-1,0,2> }\n"
+          "plane { <0,2,0>, 3 }\n"
+          "cone { 0, 1, y, 1 open }\n"
+          "cylinder { 0, 2*y, 0.5 open }\n"
+          "box { 0, 1 rotate z*90 }\n");
+  REQUIRE(r->scene);
+  const auto& o = r->scene->objects;
+  REQUIRE(o.size() == 7);
+  check_vec(o[0].world_box.lo, 0, 1, 2);
+  check_vec(o[0].world_box.hi, 2, 3, 4);
+  CHECK(o[0].transform.identity);
+  check_vec(o[1].world_box.lo, -1, -2, -2);
+  check_vec(o[1].world_box.hi, 3, 2, 2);
+  const auto& b = std::get<ir::Box>(o[2].shape);
+  check_vec(b.lo, -1, 0, 1);
+  check_vec(b.hi, 1, 1, 2);
+  CHECK_FALSE(o[3].finite);
+  const auto& p = std::get<ir::Plane>(o[3].shape);
+  check_vec(p.normal, 0, 1, 0);
+  CHECK(p.distance == 3);
+  // Equal radii make a cone a cylinder.
+  const auto* c = std::get_if<ir::Cylinder>(&o[4].shape);
+  REQUIRE(c);
+  CHECK(c->open);
+  CHECK(c->radius == 1);
+  CHECK(std::get<ir::Cylinder>(o[5].shape).open);
+  check_vec(o[5].world_box.lo, -0.5, 0, -0.5);
+  check_vec(o[5].world_box.hi, 0.5, 2, 0.5);
+  // The unit box turned about z: x in [-1, 0], y in [0, 1].
+  check_vec(o[6].world_box.lo, -1, 0, 0);
+  check_vec(o[6].world_box.hi, 0, 1, 1);
+  CHECK(r->file->locate(o[6].origin.begin).line == 7);
+}
+
+TEST_CASE("lower scene: shape checks are errors, all reported") {
+  auto r =
+      run("sphere { 0, 0 }\n"
+          "sphere { 0, -1 }\n"
+          "cylinder { 0, 0, 1 }\n"
+          "plane { 0, 1 }\n"
+          "cone { 0, -1, y, 1 }\n"
+          "box { 0, 0 }\n");
+  CHECK_FALSE(r->scene);
+  CHECK(r->listing() ==
+        "1:13: error: the radius of a sphere must be positive, not 0\n"
+        "2:13: error: the radius of a sphere must be positive, not -1\n"
+        "3:1: error: the base and the cap of this cylinder are the same point\n"
+        "4:9: error: the normal of a plane must not be zero\n"
+        "5:11: error: the radius of a cone must not be negative, not -1\n");
+}
+
+TEST_CASE("lower scene: a degenerate triangle is dropped with a warning") {
+  auto r = run("triangle { 0, x, 2*x }\ntriangle { 0, x, y }\n");
+  REQUIRE(r->scene);
+  CHECK(r->scene->objects.size() == 1);
+  CHECK(r->warnings() == 1);
+}
+
+TEST_CASE("lower scene: settings defaults by compat, scene values, command-line overrides") {
+  {
+    auto r = run("sphere { 0, 1 }\n");
+    REQUIRE(r->scene);
+    const ir::Settings& s = r->scene->settings;
+    CHECK(s.compat == ir::Compat::Assignment);
+    check_vec(s.ambient_light, 0, 0, 0);
+    check_vec(s.background, 0, 0, 0);
+    CHECK(s.max_depth == 5);
+    CHECK(s.min_weight == doctest::Approx(1.0 / 255));
+  }
+  {
+    lower::Options o;
+    o.compat = ir::Compat::Povray37;
+    auto r = run("sphere { 0, 1 }\n", o);
+    REQUIRE(r->scene);
+    check_vec(r->scene->settings.ambient_light, 1, 1, 1);
+    CHECK(r->scene->settings.compat == ir::Compat::Povray37);
+  }
+  const std::string scene =
+      "global_settings { ambient_light rgb <0.5,0.25,1> max_trace_level 8 adc_bailout 0.01 }\n"
+      "background { color rgb <0.1,0.2,0.3> }\n";
+  {
+    auto r = run(scene);
+    REQUIRE(r->scene);
+    const ir::Settings& s = r->scene->settings;
+    check_vec(s.ambient_light, 0.5, 0.25, 1);
+    check_vec(s.background, 0.1, 0.2, 0.3);
+    CHECK(s.max_depth == 8);
+    CHECK(s.min_weight == 0.01);
+  }
+  {
+    lower::Options o;
+    o.max_depth = 2;
+    o.min_weight = 0.5;
+    auto r = run(scene, o);
+    REQUIRE(r->scene);
+    CHECK(r->scene->settings.max_depth == 2);
+    CHECK(r->scene->settings.min_weight == 0.5);
+  }
+}
+
+TEST_CASE("lower scene: assumed_gamma other than 1 is a warning; #version is accepted") {
+  auto r = run("#version 3.7;\nglobal_settings { assumed_gamma 2.2 }\n");
+  REQUIRE(r->scene);
+  CHECK(r->warnings() == 1);
+  auto q = run("#version 3.7;\nglobal_settings { assumed_gamma 1.0 }\n");
+  REQUIRE(q->scene);
+  CHECK(q->warnings() == 0);
+}
+
+TEST_CASE("lower scene: light sources") {
+  auto r =
+      run("light_source { <1,2,3> }\n"
+          "light_source { <0,0,0> color rgb <0.5,0.5,0.5> translate <0,10,0> }\n"
+          "light_source { x color red 1 rotate z*90 }\n");
+  REQUIRE(r->scene);
+  const auto& l = r->scene->lights;
+  REQUIRE(l.size() == 3);
+  check_vec(l[0].position, 1, 2, 3);
+  check_vec(l[0].color, 1, 1, 1);  // white by default
+  check_vec(l[1].position, 0, 10, 0);
+  check_vec(l[1].color, 0.5, 0.5, 0.5);
+  check_vec(l[2].position, 0, 1, 0);
+  check_vec(l[2].color, 1, 0, 0);
+}
+
+TEST_CASE("lower scene: cameras, the last one winning with a warning") {
+  auto r =
+      run("camera { location <0,0,-10> }\n"
+          "camera { look_at <0,0,0> location <5,0,0> angle 90 }\n");
+  REQUIRE(r->scene);
+  CHECK(r->warnings() == 1);
+  const ir::Camera& c = r->scene->camera;
+  check_vec(c.location, 5, 0, 0);
+  check_vec(c.direction, -0.665, 0, 0);
+  check_vec(c.right, 0, 0, 1.33);
+  check_vec(c.up, 0, 1, 0);
+  auto q = run("camera { location 0 look_at 0 }\n");
+  CHECK_FALSE(q->scene);
+  CHECK(q->errors() == 1);
+}
+
+TEST_CASE("lower scene: declared values of every kind") {
+  auto r =
+      run("#declare V = <1,2,3>;\n"
+          "#declare C = rgb <0.2,0.4,0.6>;\n"
+          "#declare P = pigment { C }\n"
+          "#declare T = texture { pigment { P } finish { phong 0.5 } }\n"
+          "#declare I = interior { ior 1.2 }\n"
+          "#declare T2 = T;\n"
+          "sphere { V, 1 texture { T2 } interior { I } }\n");
+  REQUIRE(r->scene);
+  const auto& s = *r->scene;
+  REQUIRE(s.objects.size() == 1);
+  check_vec(std::get<ir::Sphere>(s.objects[0].shape).center, 1, 2, 3);
+  const ir::Material& m = s.materials[s.objects[0].material];
+  check_vec(m.color, 0.2, 0.4, 0.6);
+  CHECK(m.phong == 0.5);
+  CHECK(m.ior == 1.2);
+}
+
+TEST_CASE("lower scene: a failed declaration is reported once, not at each use") {
+  auto r =
+      run("#declare R = sqrt(-1);\n"
+          "sphere { 0, R }\n"
+          "sphere { 0, R * 2 }\n");
+  CHECK_FALSE(r->scene);
+  CHECK(r->errors() == 1);
+}
