@@ -98,6 +98,14 @@ class Lowerer {
       } else {
         ok = false;
       }
+    } else if (options_.compat == ir::Compat::Povray37) {
+      // POV-Ray 3.7.0.10 gives a light written without a colour none at all: black. The
+      // assignment rules keep SEMANTICS.md's white.
+      out.color = Vec3(0.0);
+      diags_
+          .warning(l.range,
+                   "this light_source has no colour: as in POV-Ray 3.7, it is black and lights nothing")
+          .with_help("write 'color rgb 1' for a white light");
     }
     Xform x;
     for (const ast::Transform& t : l.transforms) {

@@ -329,6 +329,17 @@ TEST_CASE("lower scene: light sources") {
   check_vec(l[2].color, 1, 0, 0);
 }
 
+TEST_CASE("lower scene: a light without a colour is black under povray37, as POV-Ray 3.7.0.10 renders it") {
+  lower::Options o;
+  o.compat = ir::Compat::Povray37;
+  auto r = run("light_source { <1,2,3> }\nlight_source { <1,2,3> color rgb 0.3 }\n", o);
+  REQUIRE(r->scene);
+  REQUIRE(r->scene->lights.size() == 2);
+  check_vec(r->scene->lights[0].color, 0, 0, 0);
+  check_vec(r->scene->lights[1].color, 0.3, 0.3, 0.3);
+  CHECK(r->warnings() == 1);
+}
+
 TEST_CASE("lower scene: cameras, the last one winning with a warning") {
   auto r =
       run("camera { location <0,0,-10> }\n"
