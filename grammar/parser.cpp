@@ -6,7 +6,6 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 #include "grammar/actions.h"
 #include "grammar/errors.h"
@@ -15,6 +14,11 @@
 namespace povc::grammar {
 
 const ErrorInfo block_comment::unterminated{"unterminated comment: this '/*' is never closed by '*/'"};
+const ErrorInfo block_comment::unterminated_nested{
+    "unterminated comment: this '/*' is never closed by '*/'",
+    nullptr,
+    {},
+    "comments nest: each '/*' inside a comment needs its own '*/'"};
 
 namespace {
 
@@ -48,20 +52,21 @@ std::shared_ptr<const SourceFile> read_source(const std::string& path, Diagnosti
     diags.error_unlocated(fmt::format("'{}' is a directory, not a scene file", path));
     return nullptr;
   }
+  const uintmax_t size = fs::file_size(path, ec);
+  if (!ec && size > (uintmax_t{1} << 31)) {
+    diags.error_unlocated(fmt::format("'{}' is larger than 2 GiB; povc reads scenes up to 2 GiB", path));
+    return nullptr;
+  }
   std::ifstream f(path, std::ios::binary);
   if (!f) {
     diags.error_unlocated(fmt::format("cannot open '{}': {}", path, std::strerror(errno)));
     return nullptr;
   }
-  std::ostringstream text;
-  text << f.rdbuf();
-  if (f.bad()) {
+  // Read straight into the string: a 100 MB scene should not be copied through a stream buffer.
+  std::string s(ec ? 0 : static_cast<size_t>(size), '\0');
+  f.read(s.data(), static_cast<std::streamsize>(s.size()));
+  if (ec || static_cast<size_t>(f.gcount()) != s.size()) {
     diags.error_unlocated(fmt::format("cannot read '{}'", path));
-    return nullptr;
-  }
-  std::string s = std::move(text).str();
-  if (s.size() > (uint64_t{1} << 31)) {
-    diags.error_unlocated(fmt::format("'{}' is larger than 2 GiB; povc reads scenes up to 2 GiB", path));
     return nullptr;
   }
   return std::make_shared<const SourceFile>(path, std::move(s));
