@@ -266,16 +266,12 @@ std::optional<Value> Evaluator::eval_unary(const ast::Expr&, const ast::Unary& u
   return v;
 }
 
-std::optional<Value> Evaluator::eval_binary(const ast::Expr& e, const ast::Binary& b,
-                                            std::string_view expected) {
-  if (!b.lhs || !b.rhs) return std::nullopt;
-  auto l = eval(*b.lhs, expected);
-  auto r = eval(*b.rhs, expected);
-  if (!l || !r) return std::nullopt;
-  const NumKind kind = std::max(l->kind, r->kind);
-  const int size = kind == NumKind::Colour ? 5 : std::max(l->size, r->size);
-  Value a = promote(*l, size, kind);
-  Value c = promote(*r, size, kind);
+std::optional<Value> Evaluator::apply_binary(const ast::Expr& e, const ast::Binary& b, const Value& l,
+                                             const Value& r) {
+  const NumKind kind = std::max(l.kind, r.kind);
+  const int size = kind == NumKind::Colour ? 5 : std::max(l.size, r.size);
+  const Value a = promote(l, size, kind);
+  const Value c = promote(r, size, kind);
   Value out = a;
   for (size_t i = 0; i < static_cast<size_t>(size); ++i) {
     switch (b.op) {
@@ -294,6 +290,37 @@ std::optional<Value> Evaluator::eval_binary(const ast::Expr& e, const ast::Binar
   }
   if (!check_finite(out, e.range)) return std::nullopt;
   return out;
+}
+
+std::optional<Value> Evaluator::eval_binary(const ast::Expr& e, const ast::Binary& b,
+                                            std::string_view expected) {
+  if (!b.lhs || !b.rhs) return std::nullopt;
+  if (!std::holds_alternative<ast::Binary>(b.lhs->node)) {  // the common case: one operator
+    auto l = eval(*b.lhs, expected);
+    auto r = eval(*b.rhs, expected);
+    if (!l || !r) return std::nullopt;
+    return apply_binary(e, b, *l, *r);
+  }
+  // `a + b + c + ...` is a left-deep tree as long as the expression: walk its left spine with a
+  // loop, not with recursion, so that no length of expression exhausts the stack.
+  std::vector<const ast::Expr*> chain;  // the binary nodes, outermost first
+  const ast::Expr* leaf = &e;
+  while (const auto* link = std::get_if<ast::Binary>(&leaf->node)) {
+    if (!link->lhs || !link->rhs) return std::nullopt;
+    chain.push_back(leaf);
+    leaf = link->lhs.get();
+  }
+  const size_t reported_before = diags_.all().size();
+  std::optional<Value> acc = eval(*leaf, expected);
+  for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
+    const ast::Binary& link = std::get<ast::Binary>((*it)->node);
+    // After a failure the right operands are still evaluated, for their own errors, but a huge
+    // expression full of errors stops at a hundred of them.
+    if (!acc && diags_.all().size() - reported_before >= 100) return std::nullopt;
+    std::optional<Value> r = eval(*link.rhs, expected);
+    acc = acc && r ? apply_binary(**it, link, *acc, *r) : std::nullopt;
+  }
+  return acc;
 }
 
 std::optional<Value> Evaluator::eval_call(const ast::Expr& e, const ast::Call& c) {
@@ -414,8 +441,22 @@ std::optional<Value> Evaluator::eval_vector_literal(const ast::Expr& e, const as
   return out;
 }
 
-std::optional<Value> Evaluator::eval_member(const ast::Expr& e, const ast::Member& m, std::string_view) {
-  if (!m.object) return std::nullopt;
+std::optional<Value> Evaluator::eval_member(const ast::Expr& e, const ast::Member&, std::string_view) {
+  // `e.x.y...` is a left-deep chain: a loop, as for binary chains.
+  std::vector<const ast::Expr*> chain;  // the member nodes, outermost first
+  const ast::Expr* base = &e;
+  while (const auto* m = std::get_if<ast::Member>(&base->node)) {
+    if (!m->object) return std::nullopt;
+    chain.push_back(base);
+    base = m->object.get();
+  }
+  std::optional<Value> v = eval(*base, "a vector or a colour");
+  for (auto it = chain.rbegin(); it != chain.rend() && v; ++it) v = apply_member(**it, *v);
+  return v;
+}
+
+std::optional<Value> Evaluator::apply_member(const ast::Expr& e, const Value& v) {
+  const ast::Member& m = std::get<ast::Member>(e.node);
   const auto index = member_index(m.member);
   if (!index) {
     diags_.error(e.range, fmt::format("unknown component '.{}'", m.member))
@@ -424,22 +465,20 @@ std::optional<Value> Evaluator::eval_member(const ast::Expr& e, const ast::Membe
             "of a colour");
     return std::nullopt;
   }
-  auto v = eval(*m.object, "a vector or a colour");
-  if (!v) return std::nullopt;
-  if (v->kind == NumKind::Float) {
+  if (v.kind == NumKind::Float) {
     diags_.error(e.range, fmt::format("'.{}' needs a vector or a colour but this is a float", m.member));
     return std::nullopt;
   }
   if (*index < 0) {
     // POV-Ray's grey value of a colour.
-    return Value::of_float(0.297 * v->c[0] + 0.589 * v->c[1] + 0.114 * v->c[2]);
+    return Value::of_float(0.297 * v.c[0] + 0.589 * v.c[1] + 0.114 * v.c[2]);
   }
-  if (*index >= v->size) {
+  if (*index >= v.size) {
     diags_.error(e.range,
-                 fmt::format("'.{}' is out of range: this vector has {} components", m.member, v->size));
+                 fmt::format("'.{}' is out of range: this vector has {} components", m.member, v.size));
     return std::nullopt;
   }
-  return Value::of_float(v->c[static_cast<size_t>(*index)]);
+  return Value::of_float(v.c[static_cast<size_t>(*index)]);
 }
 
 std::optional<Value> Evaluator::eval_color_literal(const ast::Expr&, const ast::ColorLiteral& c) {

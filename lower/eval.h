@@ -50,6 +50,8 @@ class Evaluator {
   std::optional<Value> eval_call(const ast::Expr& e, const ast::Call& c);
   std::optional<Value> eval_vector_literal(const ast::Expr& e, const ast::VectorLiteral& v);
   std::optional<Value> eval_member(const ast::Expr& e, const ast::Member& m, std::string_view expected);
+  std::optional<Value> apply_binary(const ast::Expr& e, const ast::Binary& b, const Value& l, const Value& r);
+  std::optional<Value> apply_member(const ast::Expr& e, const Value& v);
   std::optional<Value> eval_color_literal(const ast::Expr& e, const ast::ColorLiteral& c);
   std::optional<Value> eval_color_channels(const ast::Expr& e, const ast::ColorChannels& c);
   // Reports a non-finite result at `where`; true when the value is finite.

@@ -7,7 +7,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <map>
+#include <cstring>
+#include <unordered_map>
 
 #include "lower/camera.h"
 #include "lower/eval.h"
@@ -27,7 +28,21 @@ struct overloaded : Ts... {
 template <class... Ts>
 overloaded(Ts...) -> overloaded<Ts...>;
 
+constexpr size_t kMaxErrors = 1000;
+
 using MaterialKey = std::array<double, 19>;
+
+struct MaterialKeyHash {
+  size_t operator()(const MaterialKey& k) const {
+    uint64_t h = 1469598103934665603ull;  // FNV-1a over the values' bits (+0 and -0 differ: harmless)
+    for (double d : k) {
+      uint64_t bits;
+      std::memcpy(&bits, &d, sizeof bits);
+      h = (h ^ bits) * 1099511628211ull;
+    }
+    return static_cast<size_t>(h ^ (h >> 29));
+  }
+};
 
 MaterialKey key_of(const ir::Material& m) {
   return {m.color.x,   m.color.y,      m.color.z,      m.filter,       m.transmit,   m.ambient.x, m.ambient.y,
@@ -42,7 +57,17 @@ class Lowerer {
 
   std::optional<ir::Scene> run(const ast::Scene& scene) {
     prescan(scene);
+    size_t next_check = 256;
     for (const ast::Statement& st : scene.statements) {
+      // A scene made of errors stops after about a thousand of them (checked at doubling
+      // counts of diagnostics, so that counting stays linear).
+      if (diags_.all().size() >= next_check) {
+        next_check = 2 * diags_.all().size();
+        if (diags_.error_count() >= kMaxErrors) {
+          diags_.error_unlocated(fmt::format("too many errors ({}); stopping here", diags_.error_count()));
+          break;
+        }
+      }
       std::visit(overloaded{
                      [&](const ast::Camera& c) { camera(c); },
                      [&](const ast::LightSource& l) { light(l); },
@@ -64,9 +89,12 @@ class Lowerer {
  private:
   void prescan(const ast::Scene& scene) {
     std::vector<std::pair<std::string, SourceRange>> decls;
+    size_t objects = 0;
     for (const ast::Statement& st : scene.statements) {
       if (const auto* d = std::get_if<ast::Declare>(&st)) decls.emplace_back(d->name.name, d->name.range);
+      objects += std::holds_alternative<ast::ObjectPtr>(st);
     }
+    out_.objects.reserve(objects);
     symbols_.set_all_declarations(std::move(decls));
   }
 
@@ -221,13 +249,13 @@ class Lowerer {
   void object(const ast::Object& o) {
     ObjectResult r = eval_object(ev_, o);
     if (!r.object) return;
-    const ObjectValue& v = *r.object;
+    ObjectValue& v = *r.object;
     ir::Object out;
-    out.shape = v.shape;
+    out.shape = std::move(v.shape);
     out.transform = to_ir(v.transform);
     out.material = material_id(make_material(v.texture, v.interior));
     out.no_shadow = v.no_shadow;
-    out.finite = is_finite(v.shape);
+    out.finite = is_finite(out.shape);
     if (out.finite) out.world_box = ir::world_bounds(out);  // the box of the transformed local box
     out.origin = v.origin;
     out_.objects.push_back(std::move(out));
@@ -256,7 +284,7 @@ class Lowerer {
   Symbols symbols_;
   Evaluator ev_;
   ir::Scene out_;
-  std::map<MaterialKey, uint32_t> materials_;
+  std::unordered_map<MaterialKey, uint32_t, MaterialKeyHash> materials_;
   std::optional<SourceRange> camera_range_;
   std::optional<Vec3> ambient_light_;
   std::optional<int> max_trace_level_;
