@@ -50,8 +50,10 @@ uint32_t Bvh::build_node(std::vector<Item>& items, uint32_t begin, uint32_t end,
     grow(bounds, items[k].box);
     grow(centroids, {items[k].centroid, items[k].centroid});
   }
-  nodes_[index].lo = bounds.lo;
-  nodes_[index].hi = bounds.hi;
+  for (int a = 0; a < 3; ++a) {
+    nodes_[index].bounds[a] = bounds.lo[a];
+    nodes_[index].bounds[a + 3] = bounds.hi[a];
+  }
   const uint32_t n = end - begin;
   auto make_leaf = [&] {
     nodes_[index].index = begin;

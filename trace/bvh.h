@@ -12,25 +12,45 @@
 namespace povc::trace {
 
 struct BvhNode {
-  Vec3 lo{0.0}, hi{0.0};
-  uint32_t index = 0;  // leaf: first entry in Bvh::items(); inner node: its second child
-  uint16_t count = 0;  // number of items in a leaf; 0 for an inner node
-  uint16_t axis = 0;   // inner node: the split axis, to visit the nearer child first
+  double bounds[6] = {0, 0, 0, 0, 0, 0};  // lo.x, lo.y, lo.z, hi.x, hi.y, hi.z
+  uint32_t index = 0;                     // leaf: first entry in Bvh::items(); inner node: its second child
+  uint16_t count = 0;                     // number of items in a leaf; 0 for an inner node
+  uint16_t axis = 0;                      // inner node: the split axis
 };
 
-// The slab test. Written so that a NaN (0 * inf, a ray in a slab's plane) leaves the interval as
-// it was instead of poisoning it.
-inline bool ray_enters_box(const Vec3& lo, const Vec3& hi, const Vec3& origin, const Vec3& inv_dir,
-                           double tmin, double tmax) {
+// What the slab test needs of a ray, computed once per ray: for each axis the offset into
+// BvhNode::bounds of the plane the ray meets first, so the test has no branches.
+struct RaySlabs {
+  Vec3 origin, inv_dir;
+  int near[3], far[3];
+
+  explicit RaySlabs(const Ray& ray) : origin(ray.origin), inv_dir(Vec3(1.0) / ray.direction) {
+    for (int a = 0; a < 3; ++a) {
+      near[a] = inv_dir[a] < 0 ? a + 3 : a;
+      far[a] = inv_dir[a] < 0 ? a : a + 3;
+    }
+  }
+};
+
+// The slab test: whether the ray meets the box within (tmin, tmax), and where it enters. Written
+// so that a NaN (0 * inf, a ray lying in a slab's plane) leaves the interval as it was.
+inline bool ray_enters_box(const double* b, const RaySlabs& r, double tmin, double tmax, double& enter) {
   for (int a = 0; a < 3; ++a) {
-    double t0 = (lo[a] - origin[a]) * inv_dir[a];
-    double t1 = (hi[a] - origin[a]) * inv_dir[a];
-    if (inv_dir[a] < 0) std::swap(t0, t1);
+    const double t0 = (b[r.near[a]] - r.origin[a]) * r.inv_dir[a];
+    const double t1 = (b[r.far[a]] - r.origin[a]) * r.inv_dir[a];
     tmin = t0 > tmin ? t0 : tmin;
     tmax = t1 < tmax ? t1 : tmax;
-    if (tmin > tmax) return false;
   }
-  return true;
+  enter = tmin;
+  return tmin <= tmax;
+}
+
+inline bool ray_enters_box(const Vec3& lo, const Vec3& hi, const Vec3& origin, const Vec3& inv_dir,
+                           double tmin, double tmax) {
+  const double b[6] = {lo.x, lo.y, lo.z, hi.x, hi.y, hi.z};
+  RaySlabs r(Ray{origin, Vec3(1.0) / inv_dir});
+  double enter;
+  return ray_enters_box(b, r, tmin, tmax, enter);
 }
 
 class Bvh {
@@ -43,31 +63,55 @@ class Bvh {
 
   // Calls visit(item, tmax) for every item in a leaf whose box the ray enters within
   // (tmin, tmax); visit may shrink tmax (closest hit) and returns true to stop (any hit).
+  // Children are tested at their parent and the nearer one is entered first; the farther waits
+  // on the stack with its entry distance, and is dropped if a hit has come closer meanwhile.
   template <class Visit>
-  void traverse(const Ray& ray, const Vec3& inv_dir, double tmin, double& tmax, uint64_t& box_tests,
-                Visit&& visit) const {
+  void traverse(const Ray& ray, double tmin, double& tmax, uint64_t& box_tests, Visit&& visit) const {
     if (nodes_.empty()) return;
-    uint32_t stack[64];
+    const RaySlabs slabs(ray);
+    double enter;
+    ++box_tests;
+    if (!ray_enters_box(nodes_[0].bounds, slabs, tmin, tmax, enter)) return;
+    struct Pending {
+      uint32_t node;
+      double enter;
+    } stack[64];
     int top = 0;
-    stack[top++] = 0;
-    const bool negative[3] = {inv_dir.x < 0, inv_dir.y < 0, inv_dir.z < 0};
-    while (top > 0) {
-      const BvhNode& node = nodes_[stack[--top]];
-      ++box_tests;
-      if (!ray_enters_box(node.lo, node.hi, ray.origin, inv_dir, tmin, tmax)) continue;
-      if (node.count > 0) {
+    uint32_t current = 0;
+    for (;;) {
+      const BvhNode& node = nodes_[current];
+      if (node.count == 0) {
+        const uint32_t a = current + 1, b = node.index;
+        double ta, tb;
+        const bool hit_a = ray_enters_box(nodes_[a].bounds, slabs, tmin, tmax, ta);
+        const bool hit_b = ray_enters_box(nodes_[b].bounds, slabs, tmin, tmax, tb);
+        box_tests += 2;
+        if (hit_a && hit_b) {
+          if (tb < ta) {
+            stack[top++] = {a, ta};
+            current = b;
+          } else {
+            stack[top++] = {b, tb};
+            current = a;
+          }
+          continue;
+        }
+        if (hit_a || hit_b) {
+          current = hit_a ? a : b;
+          continue;
+        }
+      } else {
         for (uint32_t k = node.index; k < node.index + node.count; ++k)
           if (visit(items_[k], tmax)) return;
-        continue;
       }
-      const uint32_t first = static_cast<uint32_t>(&node - nodes_.data()) + 1, second = node.index;
-      // Push the far child first so the near one is visited first.
-      if (negative[node.axis]) {
-        stack[top++] = first;
-        stack[top++] = second;
-      } else {
-        stack[top++] = second;
-        stack[top++] = first;
+      // Next: the nearest waiting node the ray can still reach before its current tmax.
+      for (;;) {
+        if (top == 0) return;
+        const Pending& p = stack[--top];
+        if (p.enter <= tmax) {
+          current = p.node;
+          break;
+        }
       }
     }
   }

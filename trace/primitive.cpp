@@ -23,18 +23,21 @@ struct Builder {
   const ir::Transform& xf;
 
   void operator()(const ir::Sphere& s) {
-    p.geometry = SphereShape{s.center, s.radius};
+    p.kind = ShapeKind::Sphere;
+    p.sphere = SphereShape{s.center, s.radius};
     p.degenerate = !(s.radius > 0);
     use_object_space(p, xf);
   }
   void operator()(const ir::Box& b) {
-    p.geometry = BoxShape{glm::min(b.lo, b.hi), glm::max(b.lo, b.hi)};
+    p.kind = ShapeKind::Box;
+    p.box = BoxShape{glm::min(b.lo, b.hi), glm::max(b.lo, b.hi)};
     use_object_space(p, xf);
   }
   void operator()(const ir::Cylinder& c) {
     Affine frame;
     p.degenerate = !cylinder_frame(c.base, c.cap, c.radius, frame) || !(c.radius > 0);
-    p.geometry = CylinderShape{!c.open};
+    p.kind = ShapeKind::Cylinder;
+    p.cylinder = CylinderShape{!c.open};
     if (!p.degenerate) use_canonical_space(p, xf, frame);
   }
   void operator()(const ir::Cone& c) {
@@ -42,8 +45,14 @@ struct Builder {
     double dist = 0;
     switch (cone_frame(c.base, c.base_radius, c.cap, c.cap_radius, frame, dist)) {
       case ConeForm::Degenerate: p.degenerate = true; return;
-      case ConeForm::Cylinder: p.geometry = CylinderShape{!c.open}; break;
-      case ConeForm::Cone: p.geometry = ConeShape{dist, !c.open}; break;
+      case ConeForm::Cylinder:
+        p.kind = ShapeKind::Cylinder;
+        p.cylinder = CylinderShape{!c.open};
+        break;
+      case ConeForm::Cone:
+        p.kind = ShapeKind::Cone;
+        p.cone = ConeShape{dist, !c.open};
+        break;
     }
     use_canonical_space(p, xf, frame);
   }
@@ -61,11 +70,13 @@ struct Builder {
       plane.normal = s.normal / len;  // IR normals are unit already; this keeps a stray one honest
       plane.distance = s.distance / len;
     }
-    p.geometry = plane;
+    p.kind = ShapeKind::Plane;
+    p.plane = plane;
     p.finite = false;
   }
   void operator()(const ir::Quadric& q) {
-    p.geometry = q;
+    p.kind = ShapeKind::Quadric;
+    p.quadric = q;
     p.finite = false;
     use_object_space(p, xf);
   }
@@ -73,7 +84,8 @@ struct Builder {
     const Affine to_world = xf.identity ? Affine{} : Affine::from(xf.to_world);
     TriangleShape s = make_triangle(to_world.point(t.p[0]), to_world.point(t.p[1]), to_world.point(t.p[2]));
     p.degenerate = s.degenerate;
-    p.geometry = s;
+    p.kind = ShapeKind::Triangle;
+    p.triangle = s;
   }
   void operator()(const ir::SmoothTriangle& t) {
     const Affine to_world = xf.identity ? Affine{} : Affine::from(xf.to_world);
@@ -82,7 +94,8 @@ struct Builder {
         make_smooth_triangle(to_world.point(t.p[0]), to_world.point(t.p[1]), to_world.point(t.p[2]),
                              normals * t.n[0], normals * t.n[1], normals * t.n[2]);
     p.degenerate = s.flat.degenerate;
-    p.geometry = s;
+    p.kind = ShapeKind::SmoothTriangle;
+    p.smooth_triangle = s;
   }
 };
 
@@ -97,7 +110,6 @@ Primitive make_primitive(const ir::Object& object, uint32_t index, const ir::Mat
   p.opaque = fil == Vec3(0.0);
   p.ior = material.ior;
   std::visit(Builder{p, object.transform}, object.shape);
-  p.normal_to_world = glm::transpose(p.to_shape.m);
   return p;
 }
 

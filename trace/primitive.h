@@ -5,7 +5,6 @@
 #pragma once
 
 #include <cstdint>
-#include <variant>
 
 #include "trace/ir.h"
 #include "trace/ray.h"
@@ -19,48 +18,62 @@
 
 namespace povc::trace {
 
-using Geometry = std::variant<SphereShape, BoxShape, CylinderShape, ConeShape, PlaneShape, QuadricShape,
-                              TriangleShape, SmoothTriangleShape>;
+enum class ShapeKind : uint8_t { Sphere, Box, Cylinder, Cone, Plane, Quadric, Triangle, SmoothTriangle };
 
+// Laid out for the intersection loop: the flags, the map and the shape's data sit together at
+// the front, so a test touches few cache lines. Exactly one member of the union is live, the
+// one named by `kind`.
 struct Primitive {
-  Geometry geometry;
-  bool transformed = false;   // world -> shape space is not the identity
-  Affine to_shape;            // world -> shape space
-  Mat3 normal_to_world{1.0};  // transpose(to_shape.m): shape-space normals to world space
-  uint32_t object = 0;        // index into ir::Scene::objects
-  uint32_t material = 0;
+  Primitive() : sphere() {}
+
+  ShapeKind kind = ShapeKind::Sphere;
+  bool transformed = false;  // world -> shape space is not the identity
   bool casts_shadow = true;  // false for no_shadow
   bool opaque = true;        // its filter colour is black: it blocks light outright
   bool finite = true;        // has a bounding box (all but plane and quadric)
   bool degenerate = false;   // can never be hit (zero size)
+  uint32_t object = 0;       // index into ir::Scene::objects
+  Affine to_shape;           // world -> shape space
+  union {
+    SphereShape sphere;
+    BoxShape box;
+    CylinderShape cylinder;
+    ConeShape cone;
+    PlaneShape plane;
+    QuadricShape quadric;
+    TriangleShape triangle;
+    SmoothTriangleShape smooth_triangle;
+  };
+  uint32_t material = 0;
   double ior = 1;
 };
 
 Primitive make_primitive(const ir::Object& object, uint32_t index, const ir::Material& material);
 
-// Calls f with the concrete shape. A switch rather than std::visit keeps it branch-cheap.
+// Calls f with the concrete shape: a switch on the kind, no virtual call.
 template <class F>
-inline decltype(auto) with_shape(const Geometry& g, F&& f) {
-  switch (g.index()) {
-    case 0: return f(*std::get_if<0>(&g));
-    case 1: return f(*std::get_if<1>(&g));
-    case 2: return f(*std::get_if<2>(&g));
-    case 3: return f(*std::get_if<3>(&g));
-    case 4: return f(*std::get_if<4>(&g));
-    case 5: return f(*std::get_if<5>(&g));
-    case 6: return f(*std::get_if<6>(&g));
-    default: return f(*std::get_if<7>(&g));
+[[gnu::always_inline]] inline decltype(auto) with_shape(const Primitive& p, F&& f) {
+  switch (p.kind) {
+    case ShapeKind::Sphere: return f(p.sphere);
+    case ShapeKind::Box: return f(p.box);
+    case ShapeKind::Cylinder: return f(p.cylinder);
+    case ShapeKind::Cone: return f(p.cone);
+    case ShapeKind::Plane: return f(p.plane);
+    case ShapeKind::Quadric: return f(p.quadric);
+    case ShapeKind::Triangle: return f(p.triangle);
+    default: return f(p.smooth_triangle);
   }
 }
 
 // The nearest crossing with tmin < t < tmax; t is a world distance for a unit world direction.
-inline bool intersect(const Primitive& p, const Ray& ray, double tmin, double tmax, ShapeHit& hit) {
+[[gnu::always_inline]] inline bool intersect(const Primitive& p, const Ray& ray, double tmin, double tmax,
+                                             ShapeHit& hit) {
   Vec3 o = ray.origin, d = ray.direction;
   if (p.transformed) {
     o = p.to_shape.point(o);
     d = p.to_shape.vector(d);
   }
-  return with_shape(p.geometry, [&](const auto& s) { return intersect(s, o, d, tmin, tmax, hit); });
+  return with_shape(p, [&](const auto& s) { return intersect(s, o, d, tmin, tmax, hit); });
 }
 
 // The unit world-space normal at a hit, as the shape defines it (not yet turned to face the ray).
@@ -68,9 +81,10 @@ inline Vec3 world_normal(const Primitive& p, const Ray& ray, const ShapeHit& hit
   Vec3 n;
   if (p.transformed) {
     const Vec3 local = p.to_shape.point(ray.origin) + hit.t * p.to_shape.vector(ray.direction);
-    n = p.normal_to_world * with_shape(p.geometry, [&](const auto& s) { return normal(s, local, hit); });
+    // Normals go back with the inverse transpose of the world -> shape map.
+    n = glm::transpose(p.to_shape.m) * with_shape(p, [&](const auto& s) { return normal(s, local, hit); });
   } else {
-    n = with_shape(p.geometry, [&](const auto& s) { return normal(s, ray.at(hit.t), hit); });
+    n = with_shape(p, [&](const auto& s) { return normal(s, ray.at(hit.t), hit); });
   }
   return glm::normalize(n);
 }
@@ -78,7 +92,7 @@ inline Vec3 world_normal(const Primitive& p, const Ray& ray, const ShapeHit& hit
 inline bool inside(const Primitive& p, const Vec3& world_point) {
   if (p.degenerate) return false;
   const Vec3 q = p.transformed ? p.to_shape.point(world_point) : world_point;
-  return with_shape(p.geometry, [&](const auto& s) { return inside(s, q); });
+  return with_shape(p, [&](const auto& s) { return inside(s, q); });
 }
 
 }  // namespace povc::trace

@@ -20,7 +20,10 @@ bool is_black(const Vec3& c) {
 }  // namespace
 
 Tracer::Tracer(const ir::Scene& scene, const World& world)
-    : scene_(scene), world_(world), camera_media_(world.containing(scene.camera.location)) {}
+    : scene_(scene),
+      world_(world),
+      camera_media_(world.containing(scene.camera.location)),
+      last_blocker_(scene.lights.size(), World::kNone) {}
 
 Vec3 Tracer::trace(const Ray& ray, const InteriorStack& media, int parent_level, bool continued,
                    double weight, RayKind kind) {
@@ -48,14 +51,15 @@ Vec3 Tracer::shade(const Ray& ray, const Hit& hit, const InteriorStack& media, i
 
   // Lights. POV-Ray skips them (and their shadow rays) when no term could use them.
   if (m.diffuse != 0 || m.phong != 0 || m.specular != 0) {
-    for (const ir::Light& light : scene_.lights) {
+    for (size_t k = 0; k < scene_.lights.size(); ++k) {
+      const ir::Light& light = scene_.lights[k];
       if (is_black(light.color)) continue;
       const Vec3 to_light = light.position - p;
       const double distance = glm::length(to_light);
       const Vec3 l = to_light / distance;
       const double n_dot_l = glm::dot(n, l);
       if (n_dot_l < kEpsilon) continue;  // behind the surface: nothing at all, highlights included
-      const Vec3 lc = light_arriving(p, l, distance, light.color);
+      const Vec3 lc = light_arriving(k, p, l, distance);
       if (is_black(lc)) continue;
       colour += diffuse_term(m, n_dot_l, lc) + phong_term(m, s.compat, d, n, l, lc) +
                 specular_term(m, s.compat, d, n, l, lc);
@@ -91,10 +95,13 @@ Vec3 Tracer::shade(const Ray& ray, const Hit& hit, const InteriorStack& media, i
   return colour;
 }
 
-Vec3 Tracer::light_arriving(const Vec3& point, const Vec3& to_light, double distance, const Vec3& colour) {
+Vec3 Tracer::light_arriving(size_t light_index, const Vec3& point, const Vec3& to_light, double distance) {
   ++stats_.shadow_rays;
   Ray ray{point, to_light};
-  if (world_.blocked(ray, kShadowTolerance, distance - kShadowTolerance, stats_)) return Vec3(0.0);
+  uint32_t& hint = last_blocker_[light_index];
+  if (world_.blocked(ray, kShadowTolerance, distance - kShadowTolerance, hint, hint, stats_))
+    return Vec3(0.0);
+  const Vec3& colour = scene_.lights[light_index].color;
   if (!world_.has_transparent_shadow_casters()) return colour;
   // As POV-Ray: step from crossing to crossing towards the light, filtering at each.
   Vec3 light = colour;

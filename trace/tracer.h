@@ -2,6 +2,8 @@
 // reflection, transmission, recursion). One Tracer per thread; it owns only its statistics.
 #pragma once
 
+#include <vector>
+
 #include "trace/hit.h"
 #include "trace/interior_stack.h"
 #include "trace/ir.h"
@@ -30,9 +32,10 @@ class Tracer {
   // The colour at a hit: local lighting plus whatever is transmitted and reflected.
   Vec3 shade(const Ray& ray, const Hit& hit, const InteriorStack& media, int level, double weight);
 
-  // The light's colour as it arrives at `point` from `to_light` (unit) at `distance`: black if an
-  // opaque object is in the way, else filtered by every transparent surface crossed.
-  Vec3 light_arriving(const Vec3& point, const Vec3& to_light, double distance, const Vec3& colour);
+  // The colour of light number `light` as it arrives at `point` from `to_light` (unit) at
+  // `distance`: black if an opaque object is in the way, else filtered by every transparent
+  // surface crossed.
+  Vec3 light_arriving(size_t light, const Vec3& point, const Vec3& to_light, double distance);
 
   const InteriorStack& camera_media() const { return camera_media_; }
   RenderStats& stats() { return stats_; }
@@ -41,6 +44,7 @@ class Tracer {
   const ir::Scene& scene_;
   const World& world_;
   InteriorStack camera_media_;
+  std::vector<uint32_t> last_blocker_;  // per light: the object that last shadowed it (a hint only)
   RenderStats stats_;
 };
 

@@ -27,20 +27,23 @@ World::World(const ir::Scene& scene) {
   bvh_.build(boxes, finite);
 }
 
-bool World::blocked(const Ray& ray, double tmin, double tmax, RenderStats& stats) const {
+bool World::blocked(const Ray& ray, double tmin, double tmax, uint32_t hint, uint32_t& blocker,
+                    RenderStats& stats) const {
   ShapeHit h;
   auto test = [&](uint32_t k, double& limit) {
     const Primitive& p = prims_[k];
     if (!p.casts_shadow || !p.opaque) return false;
     ++stats.object_tests;
-    return intersect(p, ray, tmin, limit, h);
+    if (!intersect(p, ray, tmin, limit, h)) return false;
+    blocker = k;
+    return true;
   };
   double limit = tmax;
+  if (hint != kNone && test(hint, limit)) return true;
   for (uint32_t k : unbounded_)
-    if (test(k, limit)) return true;
+    if (k != hint && test(k, limit)) return true;
   bool hit = false;
-  bvh_.traverse(ray, inverse_direction(ray.direction), tmin, limit, stats.box_tests,
-                [&](uint32_t k, double& l) { return hit = test(k, l); });
+  bvh_.traverse(ray, tmin, limit, stats.box_tests, [&](uint32_t k, double& l) { return hit = test(k, l); });
   return hit;
 }
 

@@ -39,8 +39,12 @@ class World {
                              RenderStats& stats) const {
     return nearest_if<true>(ray, tmin, tmax, hit, stats);
   }
-  // Whether an opaque shadow caster crosses the ray within (tmin, tmax).
-  bool blocked(const Ray& ray, double tmin, double tmax, RenderStats& stats) const;
+  // Whether an opaque shadow caster crosses the ray within (tmin, tmax); if so, `blocker` says
+  // which. A hint (a blocker found before, or kNone) is tried first: neighbouring shadow rays are
+  // mostly blocked by the same object (POV-Ray's shadow cache).
+  static constexpr uint32_t kNone = 0xFFFFFFFF;
+  bool blocked(const Ray& ray, double tmin, double tmax, uint32_t hint, uint32_t& blocker,
+               RenderStats& stats) const;
 
   Hit record(const Ray& ray, const SurfaceHit& hit) const;
 
@@ -57,8 +61,6 @@ class World {
   Bvh bvh_;
   bool transparent_casters_ = false;
 };
-
-inline Vec3 inverse_direction(const Vec3& d) { return Vec3(1.0) / d; }
 
 template <bool kShadow>
 bool World::nearest_if(const Ray& ray, double tmin, double tmax, SurfaceHit& hit, RenderStats& stats) const {
@@ -77,7 +79,7 @@ bool World::nearest_if(const Ray& ray, double tmin, double tmax, SurfaceHit& hit
   };
   double best = tmax;
   for (uint32_t k : unbounded_) test(k, best);
-  bvh_.traverse(ray, inverse_direction(ray.direction), tmin, best, stats.box_tests, test);
+  bvh_.traverse(ray, tmin, best, stats.box_tests, test);
   return found;
 }
 

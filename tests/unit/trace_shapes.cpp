@@ -141,7 +141,7 @@ TEST_CASE("cone: side, base, open versus closed, truncated") {
 
 TEST_CASE("cone: equal radii make a cylinder") {
   const Primitive c = prim(ir::Cone{{0, 0, 0}, 1, {0, 2, 0}, 1, false});
-  CHECK(std::holds_alternative<CylinderShape>(c.geometry));
+  CHECK(c.kind == ShapeKind::Cylinder);
   CHECK(hit_distance(c, ray({0, 1, -5}, {0, 0, 1})) == doctest::Approx(4));
   CHECK(hit_distance(c, ray({0.5, 5, 0}, {0, -1, 0})) == doctest::Approx(3));
 }

@@ -62,6 +62,7 @@ TEST_CASE("a lit sphere: ambient + diffuse + phong, summed") {
 
 TEST_CASE("shadows: opaque blocks, filters tint twice, no_shadow is ignored") {
   ir::Scene s;
+  s.lights.push_back({{0, 10, 0}, Vec3(1.0), {}});
   ir::Material glass;
   glass.color = {1, 0.5, 0.5};
   glass.filter = 1;
@@ -69,22 +70,25 @@ TEST_CASE("shadows: opaque blocks, filters tint twice, no_shadow is ignored") {
   add_object(s, ir::Sphere{{0, 5, 0}, 1}, g);
   const World world(s);
   Tracer tracer(s, world);
-  // From the origin up to a light at y = 10: through the sphere, in and out: filCol^2.
-  check_vec(tracer.light_arriving({0, 0, 0}, {0, 1, 0}, 10, Vec3(1.0)), {1, 0.25, 0.25});
+  // From the origin up to the light at y = 10: through the sphere, in and out: filCol^2.
+  check_vec(tracer.light_arriving(0, {0, 0, 0}, {0, 1, 0}, 10), {1, 0.25, 0.25});
   // Beside the sphere: nothing in the way.
-  check_vec(tracer.light_arriving({3, 0, 0}, {0, 1, 0}, 10, Vec3(1.0)), {1, 1, 1});
+  check_vec(tracer.light_arriving(0, {3, 0, 0}, {0, 1, 0}, 10), {1, 1, 1});
   // A light inside the sphere: only the first crossing lies between.
-  check_vec(tracer.light_arriving({0, 0, 0}, {0, 1, 0}, 5, Vec3(1.0)), {1, 0.5, 0.5});
+  check_vec(tracer.light_arriving(0, {0, 0, 0}, {0, 1, 0}, 5), {1, 0.5, 0.5});
 
   ir::Scene t = s;
   t.materials[0].filter = 0;  // opaque
   const World opaque_world(t);
   Tracer opaque(t, opaque_world);
-  check_vec(opaque.light_arriving({0, 0, 0}, {0, 1, 0}, 10, Vec3(1.0)), {0, 0, 0});
+  check_vec(opaque.light_arriving(0, {0, 0, 0}, {0, 1, 0}, 10), {0, 0, 0});
+  // The remembered blocker must not darken a ray it does not cross.
+  check_vec(opaque.light_arriving(0, {3, 0, 0}, {0, 1, 0}, 10), {1, 1, 1});
+  check_vec(opaque.light_arriving(0, {0, 0, 0}, {0, 1, 0}, 10), {0, 0, 0});
   t.objects[0].no_shadow = true;
   const World ignored_world(t);
   Tracer ignored(t, ignored_world);
-  check_vec(ignored.light_arriving({0, 0, 0}, {0, 1, 0}, 10, Vec3(1.0)), {1, 1, 1});
+  check_vec(ignored.light_arriving(0, {0, 0, 0}, {0, 1, 0}, 10), {1, 1, 1});
 }
 
 TEST_CASE("reflection: what the mirror sees, scaled by the reflection colour") {
