@@ -3,10 +3,11 @@
 #pragma once
 
 #include <cstdint>
-#include <glm/glm.hpp>
 #include <string>
 #include <variant>
 #include <vector>
+
+#include <glm/glm.hpp>
 
 #include "ast/source.h"
 
@@ -46,7 +47,7 @@ struct Cone {
 };
 struct Plane {
   Vec3 normal{0.0, 1.0, 0.0};  // unit length
-  double distance = 0;         // surface: normal . P = distance
+  double distance = 0;          // surface: normal . P = distance
 };
 // A x^2 + B y^2 + C z^2 + D xy + E xz + F yz + G x + H y + I z + J = 0; inside where <= 0.
 struct Quadric {
@@ -93,9 +94,9 @@ struct Object {
   Transform transform;
   uint32_t material = 0;  // index into Scene::materials
   bool no_shadow = false;
-  bool finite = true;  // false for plane and quadric: no bounding box, tested on every ray
-  Aabb world_box;      // valid when finite
-  SourceRange origin;  // where the object was written
+  bool finite = true;     // false for plane and quadric: no bounding box, tested on every ray
+  Aabb world_box;         // valid when finite
+  SourceRange origin;     // where the object was written
 };
 
 struct Light {
