@@ -389,3 +389,24 @@ TEST_CASE("lower eval: nearest-name suggestions") {
   CHECK(nearest_name("Glass", {"Glas", "Brass"}) == "Glas");
   CHECK(nearest_name("ab", {"xyz"}).empty());
 }
+
+TEST_CASE("lower eval: a very long left-deep chain is evaluated without recursion") {
+  Env env;
+  // 1 + 1 + ... + 1 (200,000 terms) and <1,2,3>.x.x...: built and dismantled with loops.
+  constexpr int kTerms = 200000;
+  ast::ExprPtr sum = num(1);
+  for (int i = 1; i < kTerms; ++i) sum = bin('+', std::move(sum), num(1));
+  CHECK(*env.ev.scalar(*sum) == kTerms);
+  while (auto* b = std::get_if<ast::Binary>(&sum->node)) {
+    ast::ExprPtr lhs = std::move(b->lhs);
+    sum = std::move(lhs);
+  }
+  ast::ExprPtr chain = vec(1, 2, 3);
+  for (int i = 0; i < kTerms; ++i) chain = member(std::move(chain), "x");
+  CHECK_FALSE(env.ev.scalar(*chain));
+  CHECK(env.errors() == 1);  // the second .x, on a float
+  while (auto* m = std::get_if<ast::Member>(&chain->node)) {
+    ast::ExprPtr inner = std::move(m->object);
+    chain = std::move(inner);
+  }
+}

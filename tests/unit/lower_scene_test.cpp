@@ -383,3 +383,13 @@ TEST_CASE("lower scene: a failed declaration is reported once, not at each use")
   CHECK_FALSE(r->scene);
   CHECK(r->errors() == 1);
 }
+
+TEST_CASE("lower scene: a scene made of errors stops after about a thousand") {
+  std::string text;
+  for (int i = 0; i < 3000; ++i) text += "sphere { 0, Undeclared" + std::to_string(i) + " }\n";
+  auto r = run(text);
+  CHECK_FALSE(r->scene);
+  CHECK(r->errors() > 1000);
+  CHECK(r->errors() < 1100);
+  CHECK(r->diags.all().back().message.starts_with("too many errors"));
+}
