@@ -9,9 +9,12 @@ namespace {
 
 constexpr auto kInterval = std::chrono::milliseconds(250);
 
+// "4.2s" under a minute, "3:07" above.
 std::string clock_text(double seconds) {
+  if (seconds < 59.95) return fmt::format("{:.1f}s", seconds);
   const long s = static_cast<long>(seconds + 0.5);
-  return fmt::format("{}:{:02}", s / 60, s % 60);
+  return s < 3600 ? fmt::format("{}:{:02}", s / 60, s % 60)
+                  : fmt::format("{}:{:02}:{:02}", s / 3600, s / 60 % 60, s % 60);
 }
 
 }  // namespace
