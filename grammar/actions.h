@@ -32,14 +32,6 @@ ast::Ident ident(const Input& in, const Builder& b) {
   return {std::string(in.begin(), r.end - r.begin), r};
 }
 
-// The matched range without trailing white space.
-template <typename Input>
-SourceRange trimmed(const Input& in, const Builder& b) {
-  const char* e = in.end();
-  while (e > in.begin() && std::isspace(static_cast<unsigned char>(e[-1]))) --e;
-  return {b.file, b.offset(in.begin()), b.offset(e)};
-}
-
 inline double parse_number(std::string_view text, SourceRange r, Diagnostics& diags) {
   double value = 0;
   const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
@@ -125,9 +117,17 @@ struct action<paren_open> {
   }
 };
 
+// A parenthesised expression has no node of its own: its range grows to take in the
+// parentheses, so that `(a + b) / 2` starts at the '('.
 template <>
 struct action<paren_close> {
-  static void apply0(Builder& b) { b.open.pop_back(); }
+  template <typename Input>
+  static void apply(const Input& in, Builder& b) {
+    ast::Expr& inner = *b.exprs.back();
+    inner.range.begin = b.open.back().offset;
+    inner.range.end = b.offset(in.begin()) + 1;
+    b.open.pop_back();
+  }
 };
 
 template <>
@@ -701,11 +701,39 @@ struct action<declared_expr> {
   static void apply0(Builder& b) { b.declare.value = std::move(b.pending_color.value); }
 };
 
+// A directive ends with its value or its ';', not with the white space or comments after it.
 template <>
-struct action<declare> {
+struct action<declare_value> {
+  static void apply0(Builder& b) {
+    b.directive_end = std::visit(
+        [](const auto& v) {
+          if constexpr (requires { v->range; }) {
+            return v->range.end;
+          } else {
+            return v.range.end;
+          }
+        },
+        b.declare.value);
+  }
+};
+
+template <>
+struct action<version_value> {
+  static void apply0(Builder& b) { b.directive_end = b.exprs.back()->range.end; }
+};
+
+template <>
+struct action<directive_semicolon> {
   template <typename Input>
   static void apply(const Input& in, Builder& b) {
-    b.declare.range.end = detail::trimmed(in, b).end;
+    b.directive_end = b.offset(in.begin()) + 1;
+  }
+};
+
+template <>
+struct action<declare> {
+  static void apply0(Builder& b) {
+    b.declare.range.end = b.directive_end;
     b.scene.statements.emplace_back(std::move(b.declare));
   }
 };
@@ -714,7 +742,8 @@ template <>
 struct action<version> {
   template <typename Input>
   static void apply(const Input& in, Builder& b) {
-    b.scene.statements.emplace_back(ast::Version{detail::trimmed(in, b), b.pop()});
+    const SourceRange r{b.file, b.offset(in.begin()), b.directive_end};
+    b.scene.statements.emplace_back(ast::Version{r, b.pop()});
   }
 };
 

@@ -42,6 +42,7 @@ struct Builder {
   std::vector<ListMark> lists;
   std::vector<OpenBracket> open;
   uint32_t last_close_end = 0;  // just past the last '}' read
+  uint32_t directive_end = 0;   // just past a #declare's or #version's value or its ';'
 
   // Blocks being read, innermost last.
   std::vector<ast::ObjectPtr> objects;

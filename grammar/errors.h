@@ -31,6 +31,7 @@ POVC_ERROR(color_operand,
            "expected a colour value after the colour keyword (a vector such as <1, 0, 0>, or a float)");
 POVC_ERROR(signed_operand, "expected an expression after the sign");
 POVC_ERROR(channel_value, "expected a value after the colour channel");
+POVC_ERROR(unknown_function, "unknown function", "function", kFunctions);
 POVC_ERROR(color_after_keyword, "expected a colour after 'color' (such as rgb <1, 0, 0>)");
 
 template <char Op, typename Operand>
@@ -193,21 +194,23 @@ struct error_for<shape_separator<ast::SmoothTriangle, Index>> {
   static constexpr const ErrorInfo* value = &info;
 };
 
-POVC_ERROR(object_body, "expected an object or the name of a declared object after 'object {'", nullptr,
-           keywords::kStatement, "write object { sphere { ... } } or object { Declared_Name }");
+POVC_ERROR(object_body, "expected an object or the name of a declared object after 'object {{'", "object",
+           keywords::kShape, "write object { sphere { ... } } or object { Declared_Name }");
 
 // Statements
 POVC_ERROR(light_location, "expected the position of the light_source (a vector such as <10, 10, -10>)",
            nullptr, {}, "a light is written light_source { <x, y, z> color rgb <r, g, b> }");
-POVC_ERROR(background_color, "expected a colour in background (such as rgb <0.2, 0.3, 0.8>)");
-POVC_ERROR(declare_name, "expected a name after '#declare'", nullptr, {},
+POVC_ERROR(background_color, "expected a colour in {} (such as rgb <0.2, 0.3, 0.8>)", "background",
+           keywords::kBackground);
+POVC_ERROR(declare_name, "expected a name after '#declare' or '#local'", nullptr, {},
            "a name is a letter or '_' followed by letters, digits or '_', and not a keyword");
 POVC_ERROR(declare_equals, "expected '=' after the declared name");
 POVC_ERROR(
     declare_value,
     "expected a value to declare: a float, vector, colour, pigment, finish, texture, interior or object");
 POVC_ERROR(version_value, "expected a version number after '#version', such as 3.7");
-POVC_ERROR(directive_name, "unknown directive", "directive", keywords::kDirective);
+POVC_ERROR(directive_name, "expected a directive after '#': #declare, #local or #version", "directive",
+           keywords::kDirective);
 POVC_ERROR(scene_end,
            "expected a statement: an object, light_source, camera, global_settings, background or #declare",
            nullptr, keywords::kStatement);

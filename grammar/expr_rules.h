@@ -8,7 +8,8 @@
 namespace povc::grammar {
 
 // Wraps a rule that may recurse, counting the depth in the Builder, so that 200,000 nested '('
-// get a diagnostic instead of overflowing the C++ stack.
+// get a diagnostic instead of overflowing the C++ stack. R starts with the token that opens the
+// level (`(`, `<`, a sign, ...), so the diagnostic points at the first one that is too deep.
 template <typename R>
 struct nested {
   using rule_t = nested;
@@ -82,14 +83,16 @@ struct constant : padded<constant_word> {};
 struct paren_open : punct<'('> {};
 struct paren_inner : pegtl::seq<expr> {};
 struct paren_close : punct<')'> {};
-struct paren_expr : pegtl::seq<paren_open, nested<paren_inner>, paren_close> {};
+struct paren_expr
+    : pegtl::seq<pegtl::at<pegtl::one<'('>>, nested<pegtl::seq<paren_open, paren_inner>>, paren_close> {};
 
 // < e, e, ... >
 struct angle_open : punct<'<'> {};
 struct vector_component : pegtl::seq<expr> {};
 struct vector_close : punct<'>'> {};
 struct vector_literal
-    : pegtl::seq<angle_open, nested<pegtl::seq<vector_component, pegtl::star<comma, vector_component>>>,
+    : pegtl::seq<pegtl::at<pegtl::one<'<'>>,
+                 nested<pegtl::seq<angle_open, vector_component, pegtl::star<comma, vector_component>>>,
                  vector_close> {};
 
 // f(e, ...)
@@ -98,8 +101,15 @@ struct function_name : padded<function_word> {};
 struct call_open : punct<'('> {};
 struct call_argument : pegtl::seq<expr> {};
 struct call_close : punct<')'> {};
-struct call : pegtl::seq<function_name, call_open,
-                         nested<pegtl::seq<call_argument, pegtl::star<comma, call_argument>>>, call_close> {};
+struct call
+    : pegtl::seq<
+          pegtl::at<function_name>,
+          nested<pegtl::seq<function_name, call_open, call_argument, pegtl::star<comma, call_argument>>>,
+          call_close> {};
+// `foo(...)` with a name that is not a function: reported as an unknown function (errors.h), with
+// the nearest one, rather than as a stray '('.
+struct unknown_function : pegtl::failure {};
+struct unknown_call : pegtl::seq<pegtl::at<identifier, pegtl::one<'('>>, unknown_function> {};
 
 // rgb e, rgbf e, rgbt e, rgbft e
 POVC_KW(kw_rgb, "rgb");
@@ -108,10 +118,10 @@ POVC_KW(kw_rgbt, "rgbt");
 POVC_KW(kw_rgbft, "rgbft");
 struct color_form : pegtl::sor<kw_rgbft, kw_rgbf, kw_rgbt, kw_rgb> {};
 struct color_operand : pegtl::seq<unary> {};
-struct color_literal : pegtl::seq<color_form, nested<color_operand>> {};
+struct color_literal : pegtl::seq<pegtl::at<color_form>, nested<pegtl::seq<color_form, color_operand>>> {};
 
-struct primary
-    : pegtl::sor<number_literal, paren_expr, vector_literal, call, color_literal, constant, name_ref> {};
+struct primary : pegtl::sor<number_literal, paren_expr, vector_literal, call, color_literal, constant,
+                            unknown_call, name_ref> {};
 
 // e.x, e.red, ...
 struct member_text : pegtl::seq<pegtl::one<'.'>, pegtl::identifier> {};
@@ -120,7 +130,7 @@ struct postfix : pegtl::seq<primary, pegtl::star<member>> {};
 
 struct sign : padded<pegtl::one<'-', '+'>> {};
 struct signed_operand : pegtl::seq<unary> {};
-struct signed_unary : pegtl::seq<sign, nested<signed_operand>> {};
+struct signed_unary : pegtl::seq<pegtl::at<sign>, nested<pegtl::seq<sign, signed_operand>>> {};
 struct unary : pegtl::sor<signed_unary, postfix> {};
 
 template <char Op, typename Operand>

@@ -16,8 +16,9 @@ std::vector<sv> make_all() {
   std::vector<sv> v;
   for (auto list :
        {std::span<const sv>(kStatement), std::span<const sv>(kDirective), std::span<const sv>(kObject),
-        std::span<const sv>(kFinish), std::span<const sv>(kColor), std::span<const sv>(kCamera),
-        std::span<const sv>(kGlobal), std::span<const sv>(kExpression), std::span<const sv>(kLater)}) {
+        std::span<const sv>(kCylinderModifier), std::span<const sv>(kFinish), std::span<const sv>(kColor),
+        std::span<const sv>(kCamera), std::span<const sv>(kGlobal), std::span<const sv>(kExpression),
+        std::span<const sv>(kLater)}) {
     v.insert(v.end(), list.begin(), list.end());
   }
   std::sort(v.begin(), v.end());

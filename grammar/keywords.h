@@ -25,6 +25,10 @@ inline constexpr std::array kStatement{
     sv("object"),    sv("camera"),  sv("light_source"), sv("global_settings"),
     sv("background")};
 inline constexpr std::array kDirective{sv("declare"), sv("local"), sv("version")};
+// The objects, for "did you mean" inside `object { ... }`.
+inline constexpr std::array kShape{sv("sphere"), sv("box"),     sv("cylinder"), sv("cone"),
+                                   sv("plane"),  sv("quadric"), sv("triangle"), sv("smooth_triangle"),
+                                   sv("object")};
 inline constexpr std::array kObjectModifier{sv("pigment"),  sv("finish"),    sv("texture"),
                                             sv("interior"), sv("translate"), sv("rotate"),
                                             sv("scale"),    sv("matrix"),    sv("no_shadow")};
@@ -35,7 +39,7 @@ inline constexpr std::array kObject{sv("sphere"),   sv("box"),       sv("cylinde
                                     sv("plane"),    sv("quadric"),   sv("triangle"), sv("smooth_triangle"),
                                     sv("object"),   sv("pigment"),   sv("finish"),   sv("texture"),
                                     sv("interior"), sv("translate"), sv("rotate"),   sv("scale"),
-                                    sv("matrix"),   sv("no_shadow"), sv("open")};
+                                    sv("matrix"),   sv("no_shadow")};
 inline constexpr std::array kFinish{sv("ambient"),    sv("diffuse"),    sv("brilliance"), sv("phong"),
                                     sv("phong_size"), sv("specular"),   sv("roughness"),  sv("metallic"),
                                     sv("reflection"), sv("refraction"), sv("ior")};
@@ -68,6 +72,10 @@ inline constexpr std::array kLater{
     sv("checker"), sv("gradient"),  sv("color_map"),  sv("colour_map"),  sv("normal"),       sv("sky_sphere"),
     sv("fog"),     sv("spotlight"), sv("area_light"), sv("image_width"), sv("image_height"), sv("clock"),
     sv("array"),   sv("hollow"),    sv("transform"),  sv("orthographic")};
+// The directives among them, for "did you mean" after '#'.
+inline constexpr std::array kLaterDirective{
+    sv("include"), sv("ifdef"),  sv("ifndef"), sv("if"),    sv("else"),  sv("end"),   sv("while"),  sv("for"),
+    sv("macro"),   sv("switch"), sv("case"),   sv("range"), sv("break"), sv("undef"), sv("default")};
 
 }  // namespace keywords
 

@@ -17,6 +17,7 @@ struct block_comment {
   using rule_t = block_comment;
   using subs_t = pegtl::type_list<>;
   static const ErrorInfo unterminated;
+  static const ErrorInfo unterminated_nested;  // one with a '/*' inside it
 
   template <typename ParseInput>
   static bool match(ParseInput& in) {
@@ -25,9 +26,11 @@ struct block_comment {
     const char* p = start + 2;
     const char* end = in.end();
     size_t depth = 1;
+    bool inner = false;
     while (p < end && depth > 0) {
       if (p + 1 < end && p[0] == '/' && p[1] == '*') {
         ++depth;
+        inner = true;
         p += 2;
       } else if (p + 1 < end && p[0] == '*' && p[1] == '/') {
         --depth;
@@ -36,7 +39,10 @@ struct block_comment {
         ++p;
       }
     }
-    if (depth > 0) throw SyntaxError{static_cast<uint32_t>(start - in.begin()), &unterminated};
+    if (depth > 0) {
+      throw SyntaxError{static_cast<uint32_t>(start - in.begin()),
+                        inner ? &unterminated_nested : &unterminated};
+    }
     in.bump(static_cast<size_t>(p - start));
     return true;
   }
@@ -54,9 +60,10 @@ struct punct : padded<pegtl::one<C>> {};
 struct comma : punct<','> {};
 struct semicolon : punct<';'> {};
 
-// A name: [A-Za-z_][A-Za-z0-9_]* that is not a reserved word.
-struct identifier_text {
-  using rule_t = identifier_text;
+// A word [A-Za-z_][A-Za-z0-9_]*: a name when it is not a reserved word, else a reserved word.
+template <bool Reserved>
+struct word_text {
+  using rule_t = word_text;
   using subs_t = pegtl::type_list<>;
 
   template <typename ParseInput>
@@ -66,11 +73,13 @@ struct identifier_text {
     if (p == end || !(std::isalpha(static_cast<unsigned char>(*p)) || *p == '_')) return false;
     const char* q = p + 1;
     while (q < end && (std::isalnum(static_cast<unsigned char>(*q)) || *q == '_')) ++q;
-    if (is_reserved(std::string_view(p, static_cast<size_t>(q - p)))) return false;
+    if (is_reserved(std::string_view(p, static_cast<size_t>(q - p))) != Reserved) return false;
     in.bump(static_cast<size_t>(q - p));
     return true;
   }
 };
+struct identifier_text : word_text<false> {};
+struct reserved_word : word_text<true> {};
 struct identifier : padded<identifier_text> {};
 
 // Numbers: `1`, `.5`, `1.`, `2.5e-3`, `1E3`. The sign is a unary operator.

@@ -41,6 +41,8 @@ Token token_at(const std::string& text, uint32_t at) {
     kind = TokenKind::Number;
   } else if (c < 0x20 || c >= 0x7f) {
     kind = TokenKind::Byte;
+  } else if (c == '/' && at + 1 < size && text[at + 1] == '*') {
+    e = at + 2;  // a comment opener
   }
   return {kind, at, e, std::string_view(text).substr(at, e - at)};
 }
@@ -71,9 +73,10 @@ void report_syntax_error(const SyntaxError& error, const std::vector<OpenBracket
                          const SourceFile& file, uint32_t file_id, Diagnostics& diags) {
   const ErrorInfo& info = *error.info;
   const Token tok = token_at(file.text(), error.offset);
-  const SourceRange where{file_id, tok.begin, tok.end};
+  SourceRange where{file_id, tok.begin, tok.end};
   std::string expected = info.context ? fmt::format(fmt::runtime(info.message), info.context) : info.message;
   const bool is_directive = info.context && std::string_view(info.context) == "directive";
+  const bool is_function = info.context && std::string_view(info.context) == "function";
 
   std::string message;
   std::vector<std::string> help;
@@ -91,9 +94,24 @@ void report_syntax_error(const SyntaxError& error, const std::vector<OpenBracket
       help.push_back("povc reads the subset of the POV-Ray language listed in its README");
     } else if (is_directive) {
       message = fmt::format("unknown directive '#{}'", w);
-      if (auto k = nearest_keyword(w, keywords::kDirective))
+      if (auto k = nearest_keyword(w, keywords::kDirective)) {
         help.push_back(fmt::format("did you mean '#{}'?", *k));
-    } else if (is_reserved(w) && !contains(info.keywords, w)) {
+      } else if (auto later = nearest_keyword(w, keywords::kLaterDirective)) {
+        help.push_back(fmt::format("did you mean '#{}'? (povc does not support it yet)", *later));
+      }
+    } else if (is_function) {
+      message = fmt::format("unknown function '{}'", w);
+      if (auto k = nearest_keyword(w, info.keywords)) {
+        help.push_back(fmt::format("did you mean '{}'?", *k));
+      } else {
+        std::string list;
+        for (auto k : info.keywords) list += (list.empty() ? "" : ", ") + std::string(k);
+        help.push_back(fmt::format("the functions are {}", list));
+      }
+    } else if (contains(info.keywords, w)) {
+      // A keyword of this block, but not at this point (a second colour in a background).
+      message = fmt::format("unexpected '{}' {}: {}", w, place(info), expected);
+    } else if (is_reserved(w)) {
       message = fmt::format("'{}' is not allowed {}", w, place(info));
       if (const char* hint = belongs_hint(w)) help.push_back(fmt::format(fmt::runtime(hint), w));
     } else if (auto k = nearest_keyword(w, info.keywords)) {
@@ -112,6 +130,12 @@ void report_syntax_error(const SyntaxError& error, const std::vector<OpenBracket
     message = expected;
   }
   if (info.help) help.push_back(info.help);
+  // A directive is shown from its '#' (`# declare` may have white space after the '#').
+  if (is_directive && tok.kind == TokenKind::Word) {
+    uint32_t hash = tok.begin;
+    while (hash > 0 && std::isspace(static_cast<unsigned char>(file.text()[hash - 1]))) --hash;
+    if (hash > 0 && file.text()[hash - 1] == '#') where.begin = hash - 1;
+  }
 
   Diagnostic& d = diags.error(where, message);
   for (auto& h : help) d.with_help(h);

@@ -46,6 +46,15 @@ struct value_after : expr {};
 template <typename Kw>
 struct color_after : color_item {};
 
+// A declared name at the start of a block (`finish { F_Gloss phong 1 }`, `object { Thing }`) is
+// followed by a keyword or the closing brace. Anything else after it (`phong_siz 3`,
+// `pigmnt { ... }`) means the word is a misspelled keyword, which the block then reports.
+struct base_name : pegtl::seq<identifier, pegtl::at<pegtl::sor<pegtl::one<'}'>, reserved_word>>> {};
+
+// In a light_source or a background a name cannot be followed by a colour keyword: `colr rgb 1`
+// is a misspelled `color`, not a declared colour, and is refused so that it is reported as one.
+struct misspelled_color : pegtl::seq<identifier, pegtl::sor<color_keyword, color_form>> {};
+
 // ---- transforms ------------------------------------------------------------------------------
 
 POVC_KW(kw_translate, "translate");
@@ -84,7 +93,7 @@ template <typename Kw, ast::Optional<ast::Item> ast::Finish::*Field, typename Va
 struct finish_item : pegtl::seq<Kw, Value> {};
 struct metallic_amount : expr {};
 struct finish_metallic : pegtl::seq<kw_metallic, pegtl::opt<metallic_amount>> {};
-struct finish_base : identifier {};
+struct finish_base : base_name {};
 struct finish_entry
     : pegtl::sor<finish_item<kw_ambient, &ast::Finish::ambient, color_after<kw_ambient>>,
                  finish_item<kw_diffuse, &ast::Finish::diffuse>,
@@ -99,7 +108,7 @@ struct finish_block : pegtl::seq<kw_finish, block_open<ctx_finish>, pegtl::opt<f
                                  pegtl::star<finish_entry>, block_close<ctx_finish>> {};
 
 POVC_KW(kw_texture, "texture");
-struct texture_base : identifier {};
+struct texture_base : base_name {};
 struct texture_pigment : pigment_block {};
 struct texture_finish : finish_block {};
 struct texture_block
@@ -107,7 +116,7 @@ struct texture_block
                  pegtl::star<pegtl::sor<texture_pigment, texture_finish>>, block_close<ctx_texture>> {};
 
 POVC_KW(kw_interior, "interior");
-struct interior_base : identifier {};
+struct interior_base : base_name {};
 struct interior_ior : pegtl::seq<kw_ior, value_after<kw_ior>> {};
 struct interior_block : pegtl::seq<kw_interior, block_open<ctx_interior>, pegtl::opt<interior_base>,
                                    pegtl::star<interior_ior>, block_close<ctx_interior>> {};
@@ -201,7 +210,7 @@ struct smooth_triangle
 struct any_object;
 POVC_KW(kw_object, "object");
 struct wrapped_object;
-struct object_ref : identifier {};
+struct object_ref : base_name {};
 struct object_body : pegtl::sor<wrapped_object, object_ref> {};
 struct object_stmt : pegtl::seq<kw_object, block_open<ctx_object>, object_body, object_tail<ctx_object>> {};
 
@@ -237,7 +246,7 @@ struct camera
 
 POVC_KW(kw_light_source, "light_source");
 struct light_location : expr {};
-struct light_color : color_item {};
+struct light_color : pegtl::seq<pegtl::not_at<misspelled_color>, color_item> {};
 struct light_transform : transform {};
 struct light_source
     : pegtl::seq<kw_light_source, block_open<ctx_light>, light_location, pegtl::opt<comma>,
@@ -260,7 +269,7 @@ struct global_settings : pegtl::seq<kw_global_settings, block_open<ctx_global>, 
                                     block_close<ctx_global>> {};
 
 POVC_KW(kw_background, "background");
-struct background_color : color_item {};
+struct background_color : pegtl::seq<pegtl::not_at<misspelled_color>, color_item> {};
 struct background
     : pegtl::seq<kw_background, block_open<ctx_background>, background_color, block_close<ctx_background>> {};
 
@@ -279,10 +288,11 @@ struct declared_expr : color_item {};
 struct declare_value : pegtl::sor<declared_pigment, declared_finish, declared_texture, declared_interior,
                                   declared_object, declared_expr> {};
 struct declare_keyword : pegtl::sor<kw_declare, kw_local> {};
-struct declare
-    : pegtl::seq<declare_keyword, declare_name, declare_equals, declare_value, pegtl::opt<semicolon>> {};
+struct directive_semicolon : semicolon {};
+struct declare : pegtl::seq<declare_keyword, declare_name, declare_equals, declare_value,
+                            pegtl::opt<directive_semicolon>> {};
 struct version_value : expr {};
-struct version : pegtl::seq<kw_version, version_value, pegtl::opt<semicolon>> {};
+struct version : pegtl::seq<kw_version, version_value, pegtl::opt<directive_semicolon>> {};
 struct directive_name : pegtl::sor<declare, version> {};
 struct directive : pegtl::seq<pegtl::one<'#'>, sep, directive_name> {};
 
