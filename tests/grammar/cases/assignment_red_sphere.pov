@@ -1,0 +1,4 @@
+sphere { <0,0,0>, 1
+pigment {color rgb<1.0, 0.0, 0.0> }
+
+}

@@ -1,0 +1,1 @@
+background { color rgb <0.2, 0.4, 0.6> }

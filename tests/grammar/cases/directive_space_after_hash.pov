@@ -1,0 +1,2 @@
+# declare A = 1;
+#   version 3.7;

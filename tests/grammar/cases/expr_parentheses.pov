@@ -1,0 +1,3 @@
+#declare A = (1 + 2) * 3;
+#declare B = -(4 - (5));
+#declare C = ((1));

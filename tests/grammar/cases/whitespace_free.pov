@@ -1,0 +1,5 @@
+sphere{<0,0,0>,1 pigment{rgb<1,0,0>}finish{phong .5}}
+	box	{
+	0	,
+	1
+}
