@@ -53,9 +53,12 @@ Hit World::record(const Ray& ray, const SurfaceHit& hit) const {
 }
 
 InteriorStack World::containing(const Vec3& point) const {
+  // POV-Ray lists the infinite objects first, then the finite ones, each in scene order; the
+  // order decides which object a ray leaves "into" when it crosses a surface.
   InteriorStack stack;
-  for (const Primitive& p : prims_)
-    if (inside(p, point)) stack.push(p.object);
+  for (bool infinite : {true, false})
+    for (const Primitive& p : prims_)
+      if (p.finite != infinite && inside(p, point)) stack.push(p.object);
   return stack;
 }
 

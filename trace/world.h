@@ -48,7 +48,7 @@ class World {
 
   Hit record(const Ray& ray, const SurfaceHit& hit) const;
 
-  // The objects whose inside contains p, in scene order (a camera ray's starting media).
+  // The objects whose inside contains p: a camera ray's starting media, bottom to top.
   InteriorStack containing(const Vec3& p) const;
 
  private:

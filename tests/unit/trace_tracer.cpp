@@ -168,7 +168,7 @@ TEST_CASE("refraction through a glass slab-sphere: entering and leaving bend bac
   check_vec(centre(s), {1, 0.25, 1});
 }
 
-TEST_CASE("the camera starts inside every object that contains it") {
+TEST_CASE("the camera starts inside every object that contains it, infinite ones first") {
   ir::Scene s;
   const uint32_t m = add_material(s, ir::Material{});
   add_object(s, ir::Sphere{{0, 0, 0}, 5}, m);                            // contains the camera
@@ -178,11 +178,12 @@ TEST_CASE("the camera starts inside every object that contains it") {
   add_object(s, ir::Triangle{{{-1, -1, 0}, {1, -1, 0}, {0, 1, 0}}}, m);  // never
   const World world(s);
   Tracer tracer(s, world);
+  // POV-Ray's order (checked against it): the plane, then the finite objects in scene order.
   const InteriorStack& media = tracer.camera_media();
   REQUIRE(media.size() == 3);
-  CHECK(media[0] == 0);
-  CHECK(media[1] == 2);
-  CHECK(media[2] == 3);
+  CHECK(media[0] == 3);
+  CHECK(media[1] == 0);
+  CHECK(media[2] == 2);
 }
 
 TEST_CASE("render: the same bytes for any thread count, stats filled") {
