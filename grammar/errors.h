@@ -27,10 +27,19 @@ POVC_ERROR(vector_close, "expected ',' or '>' in a vector", nullptr, {}, nullptr
 POVC_ERROR(call_open, "expected '(' after the function name");
 POVC_ERROR(call_argument, "expected an argument of the function");
 POVC_ERROR(call_close, "expected ',' or ')' after a function argument", nullptr, {}, nullptr, true);
-POVC_ERROR(color_operand,
-           "expected a colour value after the colour keyword (a vector such as <1, 0, 0>, or a float)");
+
 POVC_ERROR(signed_operand, "expected an expression after the sign");
-POVC_ERROR(channel_value, "expected a value after the colour channel");
+template <typename Kw>
+struct error_for<color_operand<Kw>> {
+  static constexpr ErrorInfo info{
+      "expected a colour value after '{}' (a vector such as <1, 0, 0>, or a float)", Kw::text};
+  static constexpr const ErrorInfo* value = &info;
+};
+template <typename Kw>
+struct error_for<channel_value<Kw>> {
+  static constexpr ErrorInfo info{"expected a value after '{}'", Kw::text};
+  static constexpr const ErrorInfo* value = &info;
+};
 POVC_ERROR(unknown_function, "unknown function", "function", kFunctions);
 POVC_ERROR(color_after_keyword, "expected a colour after 'color' (such as rgb <1, 0, 0>)");
 

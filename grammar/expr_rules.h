@@ -117,8 +117,14 @@ POVC_KW(kw_rgbf, "rgbf");
 POVC_KW(kw_rgbt, "rgbt");
 POVC_KW(kw_rgbft, "rgbft");
 struct color_form : pegtl::sor<kw_rgbft, kw_rgbf, kw_rgbt, kw_rgb> {};
+// Kw gives the message its word.
+template <typename Kw>
 struct color_operand : pegtl::seq<unary> {};
-struct color_literal : pegtl::seq<pegtl::at<color_form>, nested<pegtl::seq<color_form, color_operand>>> {};
+template <typename Kw>
+struct color_form_with : pegtl::seq<Kw, color_operand<Kw>> {};
+struct color_literal : pegtl::seq<pegtl::at<color_form>,
+                                  nested<pegtl::sor<color_form_with<kw_rgbft>, color_form_with<kw_rgbf>,
+                                                    color_form_with<kw_rgbt>, color_form_with<kw_rgb>>>> {};
 
 struct primary : pegtl::sor<number_literal, paren_expr, vector_literal, call, color_literal, constant,
                             unknown_call, name_ref> {};
@@ -155,8 +161,12 @@ POVC_KW(kw_transmit, "transmit");
 struct color_keyword : pegtl::sor<kw_color, kw_colour> {};
 struct channel_keyword : pegtl::sor<kw_red, kw_green, kw_blue, kw_filter, kw_transmit> {};
 
+template <typename Kw>
 struct channel_value : expr {};
-struct channel_item : pegtl::seq<channel_keyword, channel_value> {};
+template <typename Kw>
+struct channel_with : pegtl::seq<Kw, channel_value<Kw>> {};
+struct channel_item : pegtl::sor<channel_with<kw_red>, channel_with<kw_green>, channel_with<kw_blue>,
+                                 channel_with<kw_filter>, channel_with<kw_transmit>> {};
 struct channels_start : pegtl::success {};  // action: push a ColorChannels with no base
 struct channels_wrap : pegtl::success {};   // action: the last expression becomes the base
 struct channels_only : pegtl::seq<pegtl::at<channel_keyword>, channels_start, pegtl::plus<channel_item>> {};

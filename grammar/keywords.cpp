@@ -66,6 +66,10 @@ std::optional<sv> nearest_keyword(sv word, std::span<const sv> candidates) {
       best = k;
     }
   }
+  if (best || lower.size() < 3) return best;
+  for (sv k : candidates) {
+    if (k.size() > lower.size() && k.starts_with(lower) && (!best || k.size() < best->size())) best = k;
+  }
   return best;
 }
 

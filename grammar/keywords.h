@@ -13,7 +13,8 @@ namespace povc::grammar {
 bool is_reserved(std::string_view word);
 
 // The keyword in `candidates` nearest to `word` by edit distance, if it is near enough to be a
-// plausible slip (at most a third of the word's length, at least one edit).
+// plausible slip (at most a third of the word's length, at least one edit); failing that, the
+// shortest keyword that a word of three or more letters abbreviates (`max_trace`).
 std::optional<std::string_view> nearest_keyword(std::string_view word,
                                                 std::span<const std::string_view> candidates);
 

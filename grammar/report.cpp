@@ -126,6 +126,8 @@ void report_syntax_error(const SyntaxError& error, const std::vector<OpenBracket
       for (auto k : info.keywords) list += (list.empty() ? "" : ", ") + std::string(k);
       help.push_back(fmt::format("allowed here: {}", list));
     }
+  } else if (open.empty() && tok.text == "}") {
+    message = "unexpected '}' at top level: there is no open block to close";
   } else {
     message = expected;
   }
@@ -140,10 +142,11 @@ void report_syntax_error(const SyntaxError& error, const std::vector<OpenBracket
   Diagnostic& d = diags.error(where, message);
   for (auto& h : help) d.with_help(h);
   // Point at the bracket this error leaves open: at the end of the file, or when a closing
-  // bracket was what was missing.
+  // bracket was what was missing (before another token, or before the next statement).
   if (!open.empty()) {
     const OpenBracket& o = open.back();
-    if (tok.kind == TokenKind::End || (info.closes && tok.kind != TokenKind::Word)) {
+    const bool next_statement = tok.kind == TokenKind::Word && contains(keywords::kStatement, tok.text);
+    if (tok.kind == TokenKind::End || (info.closes && (tok.kind != TokenKind::Word || next_statement))) {
       const SourceRange at{file_id, o.offset, o.offset + 1};
       if (o.bracket == '{' && o.context) {
         d.with_note(at, fmt::format("the {} was opened here", o.context));
