@@ -1,0 +1,1 @@
+background { clour rgb 0.5 }

@@ -1,0 +1,1 @@
+background { rgb 1 rgb 0 }

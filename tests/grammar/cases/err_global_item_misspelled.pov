@@ -1,0 +1,1 @@
+global_settings { max_trace 5 }

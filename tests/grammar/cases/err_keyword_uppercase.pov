@@ -1,0 +1,2 @@
+// Keywords are lower case.
+Sphere { <0, 0, 0>, 1 }

@@ -1,0 +1,1 @@
+light_source { color rgb 1 }

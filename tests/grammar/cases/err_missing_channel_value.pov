@@ -1,0 +1,1 @@
+background { color red 1 green }

@@ -1,0 +1,1 @@
+#delcare R = 1;

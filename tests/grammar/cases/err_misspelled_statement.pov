@@ -1,0 +1,2 @@
+camera { location <0, 0, -5> }
+sphre { <0, 0, 0>, 1 }

@@ -1,0 +1,1 @@
+object { sphre { 0, 1 } }

@@ -1,0 +1,1 @@
+sphere { 0, 1 texture { pigmnt { rgb 1 } } }

@@ -1,0 +1,1 @@
+#includ "colors.inc"

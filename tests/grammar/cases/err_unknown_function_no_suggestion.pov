@@ -1,0 +1,1 @@
+#declare A = foo(1, 2);
