@@ -60,7 +60,7 @@ uint32_t Bvh::build_node(std::vector<Item>& items, uint32_t begin, uint32_t end,
     nodes_[index].count = static_cast<uint16_t>(n);
     return index;
   };
-  if (n <= 2 && n <= kMaxLeafItems) return make_leaf();
+  if (n <= 1) return make_leaf();
 
   const Vec3 extent = centroids.hi - centroids.lo;
   const int axis = (extent.x >= extent.y && extent.x >= extent.z) ? 0 : (extent.y >= extent.z ? 1 : 2);
