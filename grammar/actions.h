@@ -147,9 +147,8 @@ struct action<vector_close> {
     b.lists.pop_back();
     b.open.pop_back();
     ast::VectorLiteral v;
-    for (size_t i = mark.stack_size; i < b.exprs.size(); ++i) v.components.push_back(std::move(b.exprs[i]));
-    b.exprs.resize(mark.stack_size);
-    b.push({b.file, mark.begin, b.offset(in.begin()) + 1}, std::move(v));
+    const uint32_t height = b.take_list(mark.stack_size, v.components);
+    b.push({b.file, mark.begin, b.offset(in.begin()) + 1}, std::move(v), height);
   }
 };
 
@@ -177,9 +176,8 @@ struct action<call_close> {
     b.lists.pop_back();
     b.open.pop_back();
     ast::Call c{std::move(mark.function), mark.function_range, {}};
-    for (size_t i = mark.stack_size; i < b.exprs.size(); ++i) c.args.push_back(std::move(b.exprs[i]));
-    b.exprs.resize(mark.stack_size);
-    b.push({b.file, mark.begin, b.offset(in.begin()) + 1}, std::move(c));
+    const uint32_t height = b.take_list(mark.stack_size, c.args);
+    b.push({b.file, mark.begin, b.offset(in.begin()) + 1}, std::move(c), height);
   }
 };
 
@@ -193,9 +191,10 @@ struct action<color_literal> {
                                 : word == "rgbf" ? ast::ColorForm::Rgbf
                                 : word == "rgbt" ? ast::ColorForm::Rgbt
                                                  : ast::ColorForm::Rgb;
-    ast::ExprPtr value = b.pop();
+    uint32_t height = 1;
+    ast::ExprPtr value = b.pop_operand(height);
     const SourceRange r{b.file, kw.begin, value->range.end};
-    b.push(r, ast::ColorLiteral{form, kw, std::move(value)});
+    b.push(r, ast::ColorLiteral{form, kw, std::move(value)}, height);
   }
 };
 
@@ -203,9 +202,10 @@ template <>
 struct action<member_text> {
   template <typename Input>
   static void apply(const Input& in, Builder& b) {
-    ast::ExprPtr object = b.pop();
+    uint32_t height = 1;
+    ast::ExprPtr object = b.pop_operand(height);
     const SourceRange r{b.file, object->range.begin, b.offset(in.end())};
-    b.push(r, ast::Member{std::move(object), std::string(in.begin() + 1, in.end())});
+    b.push(r, ast::Member{std::move(object), std::string(in.begin() + 1, in.end())}, height);
   }
 };
 
@@ -213,19 +213,21 @@ template <>
 struct action<signed_unary> {
   template <typename Input>
   static void apply(const Input& in, Builder& b) {
-    ast::ExprPtr operand = b.pop();
+    uint32_t height = 1;
+    ast::ExprPtr operand = b.pop_operand(height);
     const SourceRange r{b.file, b.offset(in.begin()), operand->range.end};
-    b.push(r, ast::Unary{*in.begin(), std::move(operand)});
+    b.push(r, ast::Unary{*in.begin(), std::move(operand)}, height);
   }
 };
 
 template <char Op, typename Operand>
 struct action<binary_tail<Op, Operand>> {
   static void apply0(Builder& b) {
-    ast::ExprPtr rhs = b.pop();
-    ast::ExprPtr lhs = b.pop();
+    uint32_t height = 1;
+    ast::ExprPtr rhs = b.pop_operand(height);
+    ast::ExprPtr lhs = b.pop_operand(height);
     const SourceRange r{b.file, lhs->range.begin, rhs->range.end};
-    b.push(r, ast::Binary{Op, std::move(lhs), std::move(rhs)});
+    b.push(r, ast::Binary{Op, std::move(lhs), std::move(rhs)}, height);
   }
 };
 
@@ -241,9 +243,10 @@ struct action<channels_start> {
 template <>
 struct action<channels_wrap> {
   static void apply0(Builder& b) {
-    ast::ExprPtr base = b.pop();
+    uint32_t height = 1;
+    ast::ExprPtr base = b.pop_operand(height);
     const SourceRange r = base->range;
-    b.push(r, ast::ColorChannels{std::move(base), {}});
+    b.push(r, ast::ColorChannels{std::move(base), {}}, height);
   }
 };
 
@@ -258,7 +261,9 @@ struct action<channel_item> {
                             : word == "blue"   ? ast::Channel::Blue
                             : word == "filter" ? ast::Channel::Filter
                                                : ast::Channel::Transmit;
-    ast::ExprPtr value = b.pop();
+    uint32_t height = 1;
+    ast::ExprPtr value = b.pop_operand(height);
+    b.heights.back() = std::max(b.heights.back(), height);
     ast::Expr& target = *b.exprs.back();
     if (target.range.begin == target.range.end) target.range.begin = kw.begin;
     target.range.end = value->range.end;

@@ -2,17 +2,27 @@
 // blocks being read, plus the open brackets for "opened here" notes.
 #pragma once
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
 #include "ast/diagnostics.h"
 #include "ast/scene.h"
+#include "grammar/syntax_error.h"
 
 namespace povc::grammar {
 
 // Nesting deeper than this (parentheses, vectors, unary signs, objects in objects) is an error
 // rather than a stack overflow.
 inline constexpr int kMaxNesting = 256;
+// An expression tree taller than this is an error: a chain of 200,000 '+' is parsed in a
+// loop, but every later stage (printers, lower/, destructors) may walk the tree recursively.
+inline constexpr uint32_t kMaxExprHeight = 1000;
+inline constexpr ErrorInfo kExprTooTall{
+    "this expression is nested too deeply (more than 1000 levels of operators, brackets or calls)",
+    nullptr,
+    {},
+    "split it into parts with #declare"};
 
 struct OpenBracket {
   uint32_t offset;
@@ -39,6 +49,7 @@ struct Builder {
   int depth = 0;
 
   std::vector<ast::ExprPtr> exprs;
+  std::vector<uint32_t> heights;  // the tree height of each expression in `exprs`
   std::vector<ListMark> lists;
   std::vector<OpenBracket> open;
   uint32_t last_close_end = 0;  // just past the last '}' read
@@ -67,13 +78,33 @@ struct Builder {
   uint32_t offset(const char* p) const { return static_cast<uint32_t>(p - base); }
 
   ast::ExprPtr pop() {
+    heights.pop_back();
     ast::ExprPtr e = std::move(exprs.back());
     exprs.pop_back();
     return e;
   }
+  // Pops an operand of the node about to be pushed, raising `height` to stand above it.
+  ast::ExprPtr pop_operand(uint32_t& height) {
+    height = std::max(height, heights.back() + 1);
+    return pop();
+  }
+  // Moves the expressions from `from` on into `out` (a vector's components, a call's
+  // arguments) and returns the height of a node above them.
+  uint32_t take_list(size_t from, std::vector<ast::ExprPtr>& out) {
+    uint32_t height = 1;
+    for (size_t i = from; i < exprs.size(); ++i) {
+      out.push_back(std::move(exprs[i]));
+      height = std::max(height, heights[i] + 1);
+    }
+    exprs.resize(from);
+    heights.resize(from);
+    return height;
+  }
   template <typename Node>
-  void push(SourceRange r, Node node) {
+  void push(SourceRange r, Node node, uint32_t height = 1) {
+    if (height > kMaxExprHeight) throw SyntaxError{r.begin, &kExprTooTall};
     exprs.push_back(std::make_unique<ast::Expr>(ast::Expr{r, std::move(node)}));
+    heights.push_back(height);
   }
   // The range from `begin` to the end of the last expression read.
   SourceRange until_last_expr(uint32_t begin) const { return {file, begin, exprs.back()->range.end}; }

@@ -144,6 +144,9 @@ case "$case_name" in
     python3 -c "print('object { ' * 200000)" >objects.pov
     expect_status 1 "$povc" objects.pov
     expect_stderr "nesting is too deep"
+    python3 -c "print('#declare X = ' + '+'.join(['1'] * 200000) + ';')" >chain.pov
+    expect_status 1 "$povc" --dump-ast chain.pov
+    expect_stderr "nested too deeply"
     printf '/* /* nested */ still open\n' >comment.pov
     expect_status 1 "$povc" comment.pov
     expect_stderr "unterminated comment"
