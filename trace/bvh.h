@@ -45,14 +45,6 @@ inline bool ray_enters_box(const double* b, const RaySlabs& r, double tmin, doub
   return tmin <= tmax;
 }
 
-inline bool ray_enters_box(const Vec3& lo, const Vec3& hi, const Vec3& origin, const Vec3& inv_dir,
-                           double tmin, double tmax) {
-  const double b[6] = {lo.x, lo.y, lo.z, hi.x, hi.y, hi.z};
-  RaySlabs r(Ray{origin, Vec3(1.0) / inv_dir});
-  double enter;
-  return ray_enters_box(b, r, tmin, tmax, enter);
-}
-
 class Bvh {
  public:
   // boxes[k] bounds item ids[k].

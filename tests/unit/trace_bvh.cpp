@@ -12,9 +12,10 @@ using namespace povc::trace;
 using namespace povc::trace::test;
 
 TEST_CASE("slab test: through, beside, behind, and a ray lying in a face's plane") {
-  const Vec3 lo(0, 0, 0), hi(1, 1, 1);
+  const double box[6] = {0, 0, 0, 1, 1, 1};  // [0, 1]^3
   auto enters = [&](Vec3 o, Vec3 d, double tmax = 1e30) {
-    return ray_enters_box(lo, hi, o, Vec3(1.0) / d, 0, tmax);
+    double enter;
+    return ray_enters_box(box, RaySlabs(Ray{o, d}), 0, tmax, enter);
   };
   CHECK(enters({-1, 0.5, 0.5}, {1, 0, 0}));
   CHECK_FALSE(enters({-1, 1.5, 0.5}, {1, 0, 0}));
@@ -23,6 +24,15 @@ TEST_CASE("slab test: through, beside, behind, and a ray lying in a face's plane
   CHECK(enters({-1, 1.0, 0.5}, {1, 0, 0}));             // in the plane y = 1: 0 * inf
   CHECK(enters({-1, -1, 0.5}, glm::normalize(Vec3(1, 1, 0))));
   CHECK_FALSE(enters({-1, 0.5, 0.5}, glm::normalize(Vec3(1, 1, 0))));  // y = x + 1.5 misses
+}
+
+TEST_CASE("slab test: the entry distance") {
+  const double box[6] = {1, -1, -1, 3, 1, 1};
+  double enter = -1;
+  REQUIRE(ray_enters_box(box, RaySlabs(Ray{{0, 0, 0}, {1, 0, 0}}), 0, 1e30, enter));
+  CHECK(enter == doctest::Approx(1));
+  REQUIRE(ray_enters_box(box, RaySlabs(Ray{{2, 0, 0}, {1, 0, 0}}), 0, 1e30, enter));
+  CHECK(enter == 0);  // starting inside: the interval's own start
 }
 
 TEST_CASE("BVH nearest hits equal brute force over many objects") {
