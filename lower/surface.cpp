@@ -117,12 +117,22 @@ bool apply_finish(Evaluator& ev, const ast::Finish& finish, FinishValue& target)
   if (finish.refraction && finish.refraction->value) {
     if (auto v = ev.scalar(*finish.refraction->value)) {
       target.refraction = *v;
-      ev.diags()
-          .warning(
-              finish.refraction->range,
-              "'refraction' in a finish is POV-Ray 3.1 syntax; POV-Ray 3.7 only scales the transmitted light "
-              "by it")
-          .with_help("refraction needs no switch: transparency and 'interior { ior F }' are enough");
+      if (*v == 1) {
+        ev.diags()
+            .warning(finish.refraction->range,
+                     "'refraction' in a finish is POV-Ray 3.1 syntax, not needed any more")
+            .with_help("a transparent pigment and 'interior { ior F }' are enough for refraction");
+      } else {
+        // The IR has no place for it yet: POV-Ray 3.7 multiplies the light through the surface
+        // (and its shadow filtering) by this value.
+        ev.diags()
+            .warning(
+                finish.refraction->range,
+                fmt::format("povc ignores 'refraction {}' (POV-Ray 3.1 syntax); POV-Ray 3.7 scales the light "
+                            "passing through the surface by it",
+                            *v))
+            .with_help("use the pigment's filter and transmit to control how much light passes through");
+      }
     } else {
       ok = false;
     }

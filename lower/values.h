@@ -115,7 +115,7 @@ struct ObjectValue {
   bool has_texture = false;  // a texture{} was applied (a later one replaces it)
   InteriorValue interior;
   bool no_shadow = false;
-  SourceRange origin;  // the object's own source range (the innermost for `object { NAME }`)
+  SourceRange origin;  // where the object was written (for `object { NAME }`, that use)
 };
 
 // ---- symbols -------------------------------------------------------------------------------
