@@ -41,6 +41,8 @@ struct error_for<channel_value<Kw>> {
   static constexpr const ErrorInfo* value = &info;
 };
 POVC_ERROR(unknown_function, "unknown function", "function", kFunctions);
+POVC_ERROR(malformed_number, "malformed number", "number", {},
+           "numbers are written like 1, .5, 1., 2.5e-3 or 1E3");
 POVC_ERROR(color_after_keyword, "expected a colour after 'color' (such as rgb <1, 0, 0>)");
 
 template <char Op, typename Operand>

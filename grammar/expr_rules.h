@@ -126,8 +126,8 @@ struct color_literal : pegtl::seq<pegtl::at<color_form>,
                                   nested<pegtl::sor<color_form_with<kw_rgbft>, color_form_with<kw_rgbf>,
                                                     color_form_with<kw_rgbt>, color_form_with<kw_rgb>>>> {};
 
-struct primary : pegtl::sor<number_literal, paren_expr, vector_literal, call, color_literal, constant,
-                            unknown_call, name_ref> {};
+struct primary : pegtl::sor<number_literal, bad_number, paren_expr, vector_literal, call, color_literal,
+                            constant, unknown_call, name_ref> {};
 
 // e.x, e.red, ...
 struct member_text : pegtl::seq<pegtl::one<'.'>, pegtl::identifier> {};

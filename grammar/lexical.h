@@ -85,10 +85,14 @@ struct identifier : padded<identifier_text> {};
 // Numbers: `1`, `.5`, `1.`, `2.5e-3`, `1E3`. The sign is a unary operator.
 struct digits : pegtl::plus<pegtl::digit> {};
 struct exponent : pegtl::seq<pegtl::one<'e', 'E'>, pegtl::opt<pegtl::one<'+', '-'>>, digits> {};
-struct number_text
+struct number_digits
     : pegtl::seq<pegtl::sor<pegtl::seq<digits, pegtl::opt<pegtl::one<'.'>, pegtl::opt<digits>>>,
                             pegtl::seq<pegtl::one<'.'>, digits>>,
-                 pegtl::opt<exponent>, pegtl::not_at<pegtl::identifier_other>> {};
+                 pegtl::opt<exponent>> {};
+struct number_text : pegtl::seq<number_digits, pegtl::not_at<pegtl::identifier_other>> {};
+// A number run into letters (`12abc`, `1e`, `1.x`): reported as a malformed number (errors.h).
+struct malformed_number : pegtl::failure {};
+struct bad_number : pegtl::seq<pegtl::at<number_digits, pegtl::identifier_other>, malformed_number> {};
 struct number : padded<number_text> {};
 
 // A keyword as a whole word: `sphere` does not match the start of `spheres`.

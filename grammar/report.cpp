@@ -37,7 +37,12 @@ Token token_at(const std::string& text, uint32_t at) {
     kind = TokenKind::Word;
   } else if (std::isdigit(c) ||
              (c == '.' && at + 1 < size && std::isdigit(static_cast<unsigned char>(text[at + 1])))) {
-    while (e < size && (word_char(static_cast<unsigned char>(text[e])) || text[e] == '.')) ++e;
+    // Digits, letters and '.', and an exponent's sign (`2.5e-3`).
+    while (e < size && (word_char(static_cast<unsigned char>(text[e])) || text[e] == '.' ||
+                        ((text[e] == '-' || text[e] == '+') && (text[e - 1] == 'e' || text[e - 1] == 'E') &&
+                         e + 1 < size && std::isdigit(static_cast<unsigned char>(text[e + 1]))))) {
+      ++e;
+    }
     kind = TokenKind::Number;
   } else if (c < 0x20 || c >= 0x7f) {
     kind = TokenKind::Byte;
@@ -77,6 +82,7 @@ void report_syntax_error(const SyntaxError& error, const std::vector<OpenBracket
   std::string expected = info.context ? fmt::format(fmt::runtime(info.message), info.context) : info.message;
   const bool is_directive = info.context && std::string_view(info.context) == "directive";
   const bool is_function = info.context && std::string_view(info.context) == "function";
+  const bool is_number = info.context && std::string_view(info.context) == "number";
 
   std::string message;
   std::vector<std::string> help;
@@ -126,6 +132,8 @@ void report_syntax_error(const SyntaxError& error, const std::vector<OpenBracket
       for (auto k : info.keywords) list += (list.empty() ? "" : ", ") + std::string(k);
       help.push_back(fmt::format("allowed here: {}", list));
     }
+  } else if (is_number) {
+    message = fmt::format("malformed number '{}'", tok.text);
   } else if (open.empty() && tok.text == "}") {
     message = "unexpected '}' at top level: there is no open block to close";
   } else {

@@ -49,7 +49,8 @@ struct color_after : color_item {};
 // A declared name at the start of a block (`finish { F_Gloss phong 1 }`, `object { Thing }`) is
 // followed by a keyword or the closing brace. Anything else after it (`phong_siz 3`,
 // `pigmnt { ... }`) means the word is a misspelled keyword, which the block then reports.
-struct base_name : pegtl::seq<identifier, pegtl::at<pegtl::sor<pegtl::one<'}'>, reserved_word>>> {};
+struct base_name : pegtl::seq<identifier, pegtl::at<pegtl::sor<pegtl::one<'}'>, reserved_word, pegtl::eof>>> {
+};
 
 // In a light_source or a background a name cannot be followed by a colour keyword: `colr rgb 1`
 // is a misspelled `color`, not a declared colour, and is refused so that it is reported as one.
