@@ -47,7 +47,7 @@ template <typename Kw>
 struct color_after : color_item {};
 
 // A declared name at the start of a block (`finish { F_Gloss phong 1 }`, `object { Thing }`) is
-// followed by a keyword or the closing brace. Anything else after it (`phong_siz 3`,
+// followed by a keyword, the closing brace or the end of the file. Anything else (`phong_siz 3`,
 // `pigmnt { ... }`) means the word is a misspelled keyword, which the block then reports.
 struct base_name : pegtl::seq<identifier, pegtl::at<pegtl::sor<pegtl::one<'}'>, reserved_word, pegtl::eof>>> {
 };
