@@ -8,7 +8,7 @@ namespace {
 
 constexpr int kBins = 16;
 constexpr uint32_t kMaxLeafItems = 4;
-constexpr int kMaxDepth = 60;  // keeps the traversal stack (64) safe
+constexpr int kMaxDepth = 60;  // binary depth; the 4-wide tree is about half as deep
 
 ir::Aabb empty_box() { return {Vec3(1e300), Vec3(-1e300)}; }
 void grow(ir::Aabb& b, const ir::Aabb& o) {
@@ -20,44 +20,44 @@ double half_area(const ir::Aabb& b) {
   return e.x * e.y + e.y * e.z + e.z * e.x;
 }
 
-}  // namespace
+struct Item {
+  ir::Aabb box;
+  Vec3 centroid;
+  uint32_t id;
+};
 
-void Bvh::build(const std::vector<ir::Aabb>& boxes, const std::vector<uint32_t>& ids) {
-  nodes_.clear();
-  items_.clear();
-  if (ids.empty()) return;
-  std::vector<Item> items;
-  items.reserve(ids.size());
-  for (size_t k = 0; k < ids.size(); ++k) {
-    // A hair of padding, so that rounding never lets a ray slip past the box of a surface it hits.
-    ir::Aabb b = boxes[k];
-    const Vec3 pad = 1e-9 * (Vec3(1.0) + glm::abs(b.lo) + glm::abs(b.hi));
-    b.lo -= pad;
-    b.hi += pad;
-    items.push_back({b, 0.5 * (b.lo + b.hi), ids[k]});
-  }
-  nodes_.reserve(2 * items.size());
-  build_node(items, 0, static_cast<uint32_t>(items.size()), 0);
-  items_.reserve(items.size());
-  for (const Item& it : items) items_.push_back(it.id);
-}
+// The binary tree, before it is collapsed: depth-first, a node's first child follows it.
+struct BinaryNode {
+  ir::Aabb box;
+  uint32_t index = 0;  // leaf: first item; inner: its second child
+  uint32_t count = 0;  // leaf: number of items; inner: 0
+};
 
-uint32_t Bvh::build_node(std::vector<Item>& items, uint32_t begin, uint32_t end, int depth) {
-  const uint32_t index = static_cast<uint32_t>(nodes_.size());
-  nodes_.emplace_back();
+class BinaryBuilder {
+ public:
+  explicit BinaryBuilder(std::vector<Item>& items) : items_(items) { nodes.reserve(2 * items.size()); }
+  std::vector<BinaryNode> nodes;
+
+  uint32_t build(uint32_t begin, uint32_t end, int depth);
+
+ private:
+  std::vector<Item>& items_;
+};
+
+uint32_t BinaryBuilder::build(uint32_t begin, uint32_t end, int depth) {
+  std::vector<Item>& items = items_;
+  const uint32_t index = static_cast<uint32_t>(nodes.size());
+  nodes.emplace_back();
   ir::Aabb bounds = empty_box(), centroids = empty_box();
   for (uint32_t k = begin; k < end; ++k) {
     grow(bounds, items[k].box);
     grow(centroids, {items[k].centroid, items[k].centroid});
   }
-  for (int a = 0; a < 3; ++a) {
-    nodes_[index].bounds[a] = bounds.lo[a];
-    nodes_[index].bounds[a + 3] = bounds.hi[a];
-  }
+  nodes[index].box = bounds;
   const uint32_t n = end - begin;
   auto make_leaf = [&] {
-    nodes_[index].index = begin;
-    nodes_[index].count = static_cast<uint16_t>(n);
+    nodes[index].index = begin;
+    nodes[index].count = n;
     return index;
   };
   if (n <= 1) return make_leaf();
@@ -120,13 +120,81 @@ uint32_t Bvh::build_node(std::vector<Item>& items, uint32_t begin, uint32_t end,
     std::nth_element(items.begin() + begin, items.begin() + mid, items.begin() + end,
                      [&](const Item& a, const Item& b) { return a.centroid[axis] < b.centroid[axis]; });
   }
-  if (depth >= kMaxDepth && n <= 0xFFFF) return make_leaf();
-  build_node(items, begin, mid, depth + 1);
-  const uint32_t second = build_node(items, mid, end, depth + 1);
-  nodes_[index].index = second;
-  nodes_[index].count = 0;
-  nodes_[index].axis = static_cast<uint16_t>(axis);
+  if (depth >= kMaxDepth) return make_leaf();
+  build(begin, mid, depth + 1);
+  const uint32_t second = build(mid, end, depth + 1);
+  nodes[index].index = second;
+  nodes[index].count = 0;
   return index;
+}
+
+// Collapses binary node `b` (inner) and the levels below it into 4-wide nodes appended to `out`:
+// the child with the largest surface is opened until there are four (or only leaves are left).
+uint32_t collapse(const std::vector<BinaryNode>& bin, uint32_t b, std::vector<BvhNode4>& out) {
+  const uint32_t index = static_cast<uint32_t>(out.size());
+  out.emplace_back();
+  std::array<uint32_t, 4> kids{};
+  int n = 0;
+  if (bin[b].count != 0) {
+    kids[n++] = b;  // a leaf at the root: one child
+  } else {
+    kids[n++] = b + 1;
+    kids[n++] = bin[b].index;
+    while (n < 4) {
+      int open = -1;
+      for (int c = 0; c < n; ++c)
+        if (bin[kids[c]].count == 0 && (open < 0 || half_area(bin[kids[c]].box) > half_area(bin[kids[open]].box)))
+          open = c;
+      if (open < 0) break;
+      const uint32_t k = kids[open];
+      kids[open] = k + 1;
+      kids[n++] = bin[k].index;
+    }
+  }
+  for (int c = 0; c < 4; ++c) {
+    const ir::Aabb box = c < n ? bin[kids[c]].box : ir::Aabb{Vec3(1e300), Vec3(-1e300)};
+    for (int a = 0; a < 3; ++a) {
+      out[index].bounds[a][c] = box.lo[a];
+      out[index].bounds[a + 3][c] = box.hi[a];
+    }
+    uint32_t child = 0, count = 0;
+    if (c < n) {
+      const BinaryNode& k = bin[kids[c]];
+      if (k.count != 0) {
+        child = k.index;
+        count = k.count;
+      } else {
+        child = collapse(bin, kids[c], out);  // may move `out`: index, not a reference
+      }
+    }
+    out[index].child[c] = child;
+    out[index].count[c] = count;
+  }
+  return index;
+}
+
+}  // namespace
+
+void Bvh::build(const std::vector<ir::Aabb>& boxes) {
+  nodes_.clear();
+  order_.clear();
+  if (boxes.empty()) return;
+  std::vector<Item> items;
+  items.reserve(boxes.size());
+  for (size_t k = 0; k < boxes.size(); ++k) {
+    // A hair of padding, so that rounding never lets a ray slip past the box of a surface it hits.
+    ir::Aabb b = boxes[k];
+    const Vec3 pad = 1e-9 * (Vec3(1.0) + glm::abs(b.lo) + glm::abs(b.hi));
+    b.lo -= pad;
+    b.hi += pad;
+    items.push_back({b, 0.5 * (b.lo + b.hi), static_cast<uint32_t>(k)});
+  }
+  BinaryBuilder builder(items);
+  builder.build(0, static_cast<uint32_t>(items.size()), 0);
+  nodes_.reserve(builder.nodes.size() / 2 + 1);
+  collapse(builder.nodes, 0, nodes_);
+  order_.reserve(items.size());
+  for (const Item& it : items) order_.push_back(it.id);
 }
 
 }  // namespace povc::trace

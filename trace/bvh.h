@@ -1,6 +1,11 @@
-// A bounding volume hierarchy over the finite objects' world boxes: built with the binned surface
-// area heuristic, stored as a flat array in depth-first order (a node's first child follows it),
-// traversed near child first with a slab test on the precomputed inverse direction.
+// A bounding volume hierarchy over the finite objects' world boxes. Built as a binary tree with
+// the binned surface area heuristic, then collapsed into a 4-wide tree: each node holds the boxes
+// of its (up to) four children side by side, so one ray meets all four with a handful of vector
+// operations. Traversal enters the children nearest first; the others wait on a stack with their
+// entry distance, and are dropped once a hit has come closer.
+//
+// Items are numbered by their position in order(): a leaf covers a run of consecutive positions,
+// so the caller lays its objects out in that order and a leaf's objects sit together in memory.
 #pragma once
 
 #include <cstdint>
@@ -11,15 +16,20 @@
 
 namespace povc::trace {
 
-struct BvhNode {
-  double bounds[6] = {0, 0, 0, 0, 0, 0};  // lo.x, lo.y, lo.z, hi.x, hi.y, hi.z
-  uint32_t index = 0;                     // leaf: first entry in Bvh::items(); inner node: its second child
-  uint16_t count = 0;                     // number of items in a leaf; 0 for an inner node
-  uint16_t axis = 0;                      // inner node: the split axis
+// Four doubles, one per child: GCC's vector extension (two SSE2 or one AVX operation each).
+typedef double Lanes __attribute__((vector_size(32)));
+typedef int64_t LaneMask __attribute__((vector_size(32)));
+
+struct alignas(32) BvhNode4 {
+  // bounds[0..2]: lo.x, lo.y, lo.z; bounds[3..5]: hi.x, hi.y, hi.z; lane k is child k. An empty
+  // slot has an inverted box (lo > hi) that no ray enters.
+  Lanes bounds[6];
+  uint32_t child[4];  // inner child: its node index; leaf child: its first item position
+  uint32_t count[4];  // leaf child: number of items (> 0); inner child: 0
 };
 
-// What the slab test needs of a ray, computed once per ray: for each axis the offset into
-// BvhNode::bounds of the plane the ray meets first, so the test has no branches.
+// What the slab test needs of a ray, computed once per ray: for each axis the offset into the
+// bounds of the plane the ray meets first, so the test has no branches.
 struct RaySlabs {
   Vec3 origin, inv_dir;
   int near[3], far[3];
@@ -32,8 +42,9 @@ struct RaySlabs {
   }
 };
 
-// The slab test: whether the ray meets the box within (tmin, tmax), and where it enters. Written
-// so that a NaN (0 * inf, a ray lying in a slab's plane) leaves the interval as it was.
+// The slab test on one box (lo.xyz, hi.xyz): whether the ray meets it within (tmin, tmax), and
+// where it enters. Written so that a NaN (0 * inf, a ray lying in a slab's plane) leaves the
+// interval as it was. BvhNode4 does the same arithmetic four lanes at a time.
 inline bool ray_enters_box(const double* b, const RaySlabs& r, double tmin, double tmax, double& enter) {
   for (int a = 0; a < 3; ++a) {
     const double t0 = (b[r.near[a]] - r.origin[a]) * r.inv_dir[a];
@@ -47,77 +58,78 @@ inline bool ray_enters_box(const double* b, const RaySlabs& r, double tmin, doub
 
 class Bvh {
  public:
-  // boxes[k] bounds item ids[k].
-  void build(const std::vector<ir::Aabb>& boxes, const std::vector<uint32_t>& ids);
+  // boxes[k] bounds item k. Afterwards item positions p refer to item order()[p].
+  void build(const std::vector<ir::Aabb>& boxes);
 
-  const std::vector<BvhNode>& nodes() const { return nodes_; }
-  const std::vector<uint32_t>& items() const { return items_; }
+  const std::vector<BvhNode4>& nodes() const { return nodes_; }
+  const std::vector<uint32_t>& order() const { return order_; }
 
-  // Calls visit(item, tmax) for every item in a leaf whose box the ray enters within
+  // Calls visit(position, tmax) for every item in a leaf whose box the ray enters within
   // (tmin, tmax); visit may shrink tmax (closest hit) and returns true to stop (any hit).
-  // Children are tested at their parent and the nearer one is entered first; the farther waits
-  // on the stack with its entry distance, and is dropped if a hit has come closer meanwhile.
   template <class Visit>
-  void traverse(const Ray& ray, double tmin, double& tmax, uint64_t& box_tests, Visit&& visit) const {
-    if (nodes_.empty()) return;
-    const RaySlabs slabs(ray);
-    double enter;
-    ++box_tests;
-    if (!ray_enters_box(nodes_[0].bounds, slabs, tmin, tmax, enter)) return;
-    struct Pending {
-      uint32_t node;
-      double enter;
-    } stack[64];
-    int top = 0;
-    uint32_t current = 0;
-    for (;;) {
-      const BvhNode& node = nodes_[current];
-      if (node.count == 0) {
-        const uint32_t a = current + 1, b = node.index;
-        double ta, tb;
-        const bool hit_a = ray_enters_box(nodes_[a].bounds, slabs, tmin, tmax, ta);
-        const bool hit_b = ray_enters_box(nodes_[b].bounds, slabs, tmin, tmax, tb);
-        box_tests += 2;
-        if (hit_a && hit_b) {
-          if (tb < ta) {
-            stack[top++] = {a, ta};
-            current = b;
-          } else {
-            stack[top++] = {b, tb};
-            current = a;
-          }
-          continue;
-        }
-        if (hit_a || hit_b) {
-          current = hit_a ? a : b;
-          continue;
-        }
-      } else {
-        for (uint32_t k = node.index; k < node.index + node.count; ++k)
-          if (visit(items_[k], tmax)) return;
-      }
-      // Next: the nearest waiting node the ray can still reach before its current tmax.
-      for (;;) {
-        if (top == 0) return;
-        const Pending& p = stack[--top];
-        if (p.enter <= tmax) {
-          current = p.node;
-          break;
-        }
-      }
-    }
-  }
+  void traverse(const Ray& ray, double tmin, double& tmax, uint64_t& box_tests, Visit&& visit) const;
 
  private:
-  struct Item {
-    ir::Aabb box;
-    Vec3 centroid;
-    uint32_t id;
-  };
-  uint32_t build_node(std::vector<Item>& items, uint32_t begin, uint32_t end, int depth);
-
-  std::vector<BvhNode> nodes_;
-  std::vector<uint32_t> items_;
+  std::vector<BvhNode4> nodes_;
+  std::vector<uint32_t> order_;
 };
+
+template <class Visit>
+void Bvh::traverse(const Ray& ray, double tmin, double& tmax, uint64_t& box_tests, Visit&& visit) const {
+  if (nodes_.empty()) return;
+  const RaySlabs r(ray);
+  const Lanes ox = r.origin.x - Lanes{}, oy = r.origin.y - Lanes{}, oz = r.origin.z - Lanes{};
+  const Lanes ix = r.inv_dir.x + Lanes{}, iy = r.inv_dir.y + Lanes{}, iz = r.inv_dir.z + Lanes{};
+  const Lanes lane_tmin = tmin + Lanes{};
+  struct Pending {
+    uint32_t index, count;  // as BvhNode4::child and count
+    double enter;
+  } stack[256];
+  int top = 0;
+  Pending current{0, 0, tmin};
+  for (;;) {
+    if (current.count != 0) {
+      for (uint32_t k = current.index; k < current.index + current.count; ++k)
+        if (visit(k, tmax)) return;
+    } else {
+      const BvhNode4& n = nodes_[current.index];
+      box_tests += 4;
+      Lanes lo = lane_tmin, hi = tmax + Lanes{};
+      // Per axis: the near plane's distance raises the entry, the far plane's lowers the exit; a
+      // NaN compares false and changes nothing.
+      const Lanes nx = (n.bounds[r.near[0]] - ox) * ix, fx = (n.bounds[r.far[0]] - ox) * ix;
+      lo = nx > lo ? nx : lo;
+      hi = fx < hi ? fx : hi;
+      const Lanes ny = (n.bounds[r.near[1]] - oy) * iy, fy = (n.bounds[r.far[1]] - oy) * iy;
+      lo = ny > lo ? ny : lo;
+      hi = fy < hi ? fy : hi;
+      const Lanes nz = (n.bounds[r.near[2]] - oz) * iz, fz = (n.bounds[r.far[2]] - oz) * iz;
+      lo = nz > lo ? nz : lo;
+      hi = fz < hi ? fz : hi;
+      const LaneMask hit = lo <= hi;
+      // The children entered, nearest first (insertion sort of at most four).
+      Pending found[4];
+      int m = 0;
+      for (int c = 0; c < 4; ++c) {
+        if (!hit[c]) continue;
+        const Pending p{n.child[c], n.count[c], lo[c]};
+        int j = m++;
+        for (; j > 0 && found[j - 1].enter > p.enter; --j) found[j] = found[j - 1];
+        found[j] = p;
+      }
+      if (m > 0) {
+        for (int j = m - 1; j > 0; --j) stack[top++] = found[j];
+        current = found[0];
+        continue;
+      }
+    }
+    // Next: the nearest waiting child the ray can still reach before its current tmax.
+    for (;;) {
+      if (top == 0) return;
+      current = stack[--top];
+      if (current.enter <= tmax) break;
+    }
+  }
+}
 
 }  // namespace povc::trace

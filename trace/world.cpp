@@ -3,28 +3,41 @@
 namespace povc::trace {
 
 World::World(const ir::Scene& scene) {
-  prims_.reserve(scene.objects.size());
+  std::vector<Primitive> all;
+  all.reserve(scene.objects.size());
   iors_.reserve(scene.objects.size());
   std::vector<ir::Aabb> boxes;
-  std::vector<uint32_t> finite;
+  std::vector<uint32_t> finite, infinite, degenerate;
   for (uint32_t k = 0; k < scene.objects.size(); ++k) {
     const ir::Object& o = scene.objects[k];
     static const ir::Material kDefault;  // only if lower/ left a dangling index
     const ir::Material& m = o.material < scene.materials.size() ? scene.materials[o.material] : kDefault;
-    prims_.push_back(make_primitive(o, k, m));
-    const Primitive& p = prims_.back();
+    all.push_back(make_primitive(o, k, m));
+    const Primitive& p = all.back();
     iors_.push_back(p.ior);
-    if (p.degenerate) continue;
+    if (p.degenerate) {
+      degenerate.push_back(k);
+      continue;
+    }
     if (p.casts_shadow && !p.opaque) transparent_casters_ = true;
     // The box is ours, not lower/'s copy, so the hierarchy always matches the intersection code.
     if (p.finite && o.finite) {
       boxes.push_back(ir::world_bounds(o));
       finite.push_back(k);
     } else {
-      unbounded_.push_back(k);
+      infinite.push_back(k);
     }
   }
-  bvh_.build(boxes, finite);
+  bvh_.build(boxes);
+  prims_.reserve(all.size());
+  for (uint32_t item : bvh_.order()) prims_.push_back(all[finite[item]]);
+  for (uint32_t k : infinite) {
+    unbounded_.push_back(static_cast<uint32_t>(prims_.size()));
+    prims_.push_back(all[k]);
+  }
+  for (uint32_t k : degenerate) prims_.push_back(all[k]);  // never hit; kept so every object has one
+  scene_order_.resize(prims_.size());
+  for (uint32_t k = 0; k < prims_.size(); ++k) scene_order_[prims_[k].object] = k;
 }
 
 bool World::blocked(const Ray& ray, double tmin, double tmax, uint32_t hint, uint32_t& blocker,
@@ -57,8 +70,10 @@ InteriorStack World::containing(const Vec3& point) const {
   // order decides which object a ray leaves "into" when it crosses a surface.
   InteriorStack stack;
   for (bool infinite : {true, false})
-    for (const Primitive& p : prims_)
+    for (uint32_t k : scene_order_) {
+      const Primitive& p = prims_[k];
       if (p.finite != infinite && inside(p, point)) stack.push(p.object);
+    }
   return stack;
 }
 

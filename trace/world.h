@@ -16,7 +16,7 @@ namespace povc::trace {
 
 // The nearest crossing found: which primitive, and the shape's own report.
 struct SurfaceHit {
-  uint32_t prim = 0;
+  uint32_t prim = 0;  // index into World::primitives()
   ShapeHit local;
 };
 
@@ -55,9 +55,12 @@ class World {
   template <bool kShadow>
   bool nearest_if(const Ray& ray, double tmin, double tmax, SurfaceHit& hit, RenderStats& stats) const;
 
+  // The finite primitives first, in the BVH's item order (a leaf's objects sit together), then
+  // the infinite ones.
   std::vector<Primitive> prims_;
   std::vector<double> iors_;         // per object, for the interior stack
   std::vector<uint32_t> unbounded_;  // infinite primitives
+  std::vector<uint32_t> scene_order_;  // prims_ indices in scene order
   Bvh bvh_;
   bool transparent_casters_ = false;
 };

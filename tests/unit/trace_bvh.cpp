@@ -76,7 +76,7 @@ TEST_CASE("BVH nearest hits equal brute force over many objects") {
     REQUIRE(hit == std::isfinite(best));
     if (hit) {
       ++hits;
-      CHECK(found.prim == best_k);
+      CHECK(world.primitives()[found.prim].object == best_k);
       CHECK(found.local.t == best);
     }
   }
