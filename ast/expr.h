@@ -4,6 +4,7 @@
 
 #include <memory>
 #include <string>
+#include <string_view>
 #include <variant>
 #include <vector>
 
@@ -38,16 +39,18 @@ struct Binary {
   ExprPtr rhs;
 };
 
-// `sqrt(e)`, `pow(a, b)`, ...: a built-in function applied to its arguments.
+// `sqrt(e)`, `pow(a, b)`, ...: a built-in function applied to its arguments. The name is the
+// function's entry in a static table (the grammar's list of functions, or a literal): it costs
+// no allocation, and the node stays small (Expr is the AST's most numerous type). It is written
+// at the start of the call's range.
 struct Call {
-  std::string function;
-  SourceRange function_range;
-  std::vector<ExprPtr> args;
+  std::string_view function;
+  List<ExprPtr> args;
 };
 
 // `<e, e, ...>`: 2 to 5 components for vectors and colours, 12 for `matrix`.
 struct VectorLiteral {
-  std::vector<ExprPtr> components;
+  List<ExprPtr> components;
 };
 
 // `e.x`, `e.red`, ...: one component of a vector or colour.
@@ -77,7 +80,7 @@ struct ChannelValue {
 
 struct ColorChannels {
   ExprPtr base;  // may be null: channels start from black
-  std::vector<ChannelValue> channels;
+  List<ChannelValue> channels;
 };
 
 struct Expr {

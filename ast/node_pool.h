@@ -5,11 +5,31 @@
 #pragma once
 
 #include <cstddef>
+#include <vector>
 
 namespace povc::ast {
 
 void* pool_allocate(std::size_t size);
 void pool_free(void* p, std::size_t size) noexcept;
+
+// A std allocator on the pools, for the AST's many short lists (a vector's components, an
+// object's modifiers): stateless, so lists compare and move like plain std::vectors.
+template <typename T>
+struct PoolAllocator {
+  using value_type = T;
+  PoolAllocator() = default;
+  template <typename U>
+  PoolAllocator(const PoolAllocator<U>&) {}
+  T* allocate(std::size_t n) { return static_cast<T*>(pool_allocate(n * sizeof(T))); }
+  void deallocate(T* p, std::size_t n) noexcept { pool_free(p, n * sizeof(T)); }
+  template <typename U>
+  bool operator==(const PoolAllocator<U>&) const {
+    return true;
+  }
+};
+
+template <typename T>
+using List = std::vector<T, PoolAllocator<T>>;
 
 // Gives a node type pooled operator new/delete (as members, so the type stays an aggregate).
 #define POVC_POOLED_NODE                                                                   \

@@ -48,7 +48,7 @@ struct PigmentColor {
 
 struct Pigment {
   SourceRange range;
-  std::vector<PigmentColor> colors;
+  List<PigmentColor> colors;
 };
 
 // `metallic` takes an optional amount.
@@ -83,7 +83,7 @@ struct Interior {
 struct Texture {
   SourceRange range;
   Optional<Ident> base;
-  std::vector<std::variant<Pigment, Finish>> items;
+  List<std::variant<Pigment, Finish>> items;
 };
 
 // ---- objects -------------------------------------------------------------------------------
@@ -146,7 +146,7 @@ struct Object {
   SourceRange keyword_range;  // `sphere`, `box`, ...
   SourceRange open_brace;     // for "opened here" notes
   Shape shape;
-  std::vector<Modifier> modifiers;
+  List<Modifier> modifiers;
 };
 
 const char* shape_keyword(const Shape& s);
@@ -163,14 +163,14 @@ struct CameraItem {
 
 struct Camera {
   SourceRange range;
-  std::vector<std::variant<CameraItem, Transform>> items;  // in written order
+  List<std::variant<CameraItem, Transform>> items;  // in written order
 };
 
 struct LightSource {
   SourceRange range;
   ExprPtr location;
   Optional<PigmentColor> color;  // the last colour written
-  std::vector<Transform> transforms;
+  List<Transform> transforms;
 };
 
 struct GlobalSettings {

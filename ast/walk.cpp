@@ -77,7 +77,7 @@ class Walker {
     out_.close();
   }
 
-  void exprs(std::string_view label, const std::vector<ExprPtr>& list) {
+  void exprs(std::string_view label, const List<ExprPtr>& list) {
     out_.list_open(label);
     for (const auto& e : list) expr("", e);
     out_.list_close();

@@ -134,7 +134,7 @@ template <>
 struct action<angle_open> {
   template <typename Input>
   static void apply(const Input& in, Builder& b) {
-    b.lists.push_back({b.exprs.size(), b.offset(in.begin()), {}, {}});
+    b.lists.push_back({b.exprs.size(), b.offset(in.begin()), {}});
     b.open.push_back({b.offset(in.begin()), '<', nullptr});
   }
 };
@@ -156,7 +156,9 @@ template <>
 struct action<function_word> {
   template <typename Input>
   static void apply(const Input& in, Builder& b) {
-    b.lists.push_back({b.exprs.size(), b.offset(in.begin()), in.string(), b.range(in)});
+    const std::string_view word = in.string_view();
+    const auto entry = std::find(kFunctions.begin(), kFunctions.end(), word);
+    b.lists.push_back({b.exprs.size(), b.offset(in.begin()), *entry});
   }
 };
 
@@ -175,7 +177,7 @@ struct action<call_close> {
     ListMark mark = std::move(b.lists.back());
     b.lists.pop_back();
     b.open.pop_back();
-    ast::Call c{std::move(mark.function), mark.function_range, {}};
+    ast::Call c{mark.function, {}};
     const uint32_t height = b.take_list(mark.stack_size, c.args);
     b.push({b.file, mark.begin, b.offset(in.begin()) + 1}, std::move(c), height);
   }

@@ -34,8 +34,7 @@ struct OpenBracket {
 struct ListMark {
   size_t stack_size;
   uint32_t begin;
-  std::string function;  // for calls
-  SourceRange function_range;
+  std::string_view function;  // for calls: an entry of the static function table
 };
 
 struct Builder {
@@ -90,7 +89,7 @@ struct Builder {
   }
   // Moves the expressions from `from` on into `out` (a vector's components, a call's
   // arguments) and returns the height of a node above them.
-  uint32_t take_list(size_t from, std::vector<ast::ExprPtr>& out) {
+  uint32_t take_list(size_t from, ast::List<ast::ExprPtr>& out) {
     uint32_t height = 1;
     for (size_t i = from; i < exprs.size(); ++i) {
       out.push_back(std::move(exprs[i]));

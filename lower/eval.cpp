@@ -78,7 +78,7 @@ constexpr FunctionInfo kFunctions[] = {
     {"log", 1, 1},     {"ln", 1, 1},      {"int", 1, 1},   {"sqr", 1, 1},   {"div", 2, 2},
 };
 
-const FunctionInfo* find_function(const std::string& name) {
+const FunctionInfo* find_function(std::string_view name) {
   for (const FunctionInfo& f : kFunctions) {
     if (name == f.name) return &f;
   }
@@ -328,7 +328,9 @@ std::optional<Value> Evaluator::eval_call(const ast::Expr& e, const ast::Call& c
   if (!f) {
     std::vector<std::string> names;
     for (const FunctionInfo& k : kFunctions) names.emplace_back(k.name);
-    Diagnostic& d = diags_.error(c.function_range, fmt::format("unknown function '{}'", c.function));
+    const SourceRange where{e.range.file, e.range.begin,
+                            e.range.begin + static_cast<uint32_t>(c.function.size())};
+    Diagnostic& d = diags_.error(where, fmt::format("unknown function '{}'", c.function));
     const std::string s = nearest_name(c.function, names);
     if (!s.empty()) d.with_help(fmt::format("did you mean '{}'?", s));
     return std::nullopt;
@@ -358,7 +360,7 @@ std::optional<Value> Evaluator::eval_call(const ast::Expr& e, const ast::Call& c
     diags_.error(e.range, message);
     return std::nullopt;
   };
-  const std::string& name = c.function;
+  const std::string_view name = c.function;
   double r = 0;
   if (name == "abs") {
     r = std::fabs(a[0]);

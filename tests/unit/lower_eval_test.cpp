@@ -28,10 +28,9 @@ ast::ExprPtr bin(char op, ast::ExprPtr a, ast::ExprPtr b, SourceRange r = {}) {
   return make({r, ast::Binary{op, std::move(a), std::move(b)}});
 }
 template <class... A>
-ast::ExprPtr call(std::string fn, SourceRange r, A... args) {
+ast::ExprPtr call(std::string_view fn, SourceRange r, A... args) {  // fn: a literal
   ast::Call c;
-  c.function = std::move(fn);
-  c.function_range = {r.file, r.begin, r.begin + static_cast<uint32_t>(c.function.size())};
+  c.function = fn;
   (c.args.push_back(std::move(args)), ...);
   return make({r, std::move(c)});
 }
