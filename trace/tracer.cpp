@@ -99,15 +99,27 @@ Vec3 Tracer::light_arriving(size_t light_index, const Vec3& point, const Vec3& t
   ++stats_.shadow_rays;
   Ray ray{point, to_light};
   uint32_t& hint = last_blocker_[light_index];
-  if (world_.blocked(ray, kShadowTolerance, distance - kShadowTolerance, hint, hint, stats_))
-    return Vec3(0.0);
   const Vec3& colour = scene_.lights[light_index].color;
-  if (!world_.has_transparent_shadow_casters()) return colour;
-  // As POV-Ray: step from crossing to crossing towards the light, filtering at each.
+  if (!world_.has_transparent_shadow_casters()) {
+    if (world_.blocked(ray, kShadowTolerance, distance - kShadowTolerance, hint, hint, stats_)) return Vec3(0.0);
+    return colour;
+  }
+  World::ShadowCandidates candidates;
+  if (world_.blocked_collecting(ray, kShadowTolerance, distance - kShadowTolerance, hint, hint, candidates,
+                                stats_))
+    return Vec3(0.0);
+  // As POV-Ray: step from crossing to crossing towards the light, filtering at each. Every
+  // crossing lies on the segment just searched, so only the candidates can be met (the boxes'
+  // padding covers the rounding of the re-originated rays).
+  auto next_crossing = [&](double remaining, SurfaceHit& found) {
+    const double tmax = remaining - kShadowTolerance;
+    if (candidates.overflow) return world_.nearest_shadow_caster(ray, kShadowTolerance, tmax, found, stats_);
+    return world_.nearest_candidate(candidates, ray, kShadowTolerance, tmax, found, stats_);
+  };
   Vec3 light = colour;
   double remaining = distance;
   SurfaceHit found;
-  while (world_.nearest_shadow_caster(ray, kShadowTolerance, remaining - kShadowTolerance, found, stats_)) {
+  while (next_crossing(remaining, found)) {
     const Primitive& prim = world_.primitives()[found.prim];
     if (prim.opaque) return Vec3(0.0);
     light *= filter_colour(material_of(scene_, prim.material));

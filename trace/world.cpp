@@ -60,6 +60,51 @@ bool World::blocked(const Ray& ray, double tmin, double tmax, uint32_t hint, uin
   return hit;
 }
 
+bool World::blocked_collecting(const Ray& ray, double tmin, double tmax, uint32_t hint, uint32_t& blocker,
+                               ShadowCandidates& candidates, RenderStats& stats) const {
+  ShapeHit h;
+  auto test = [&](uint32_t k, double& limit) {
+    const Primitive& p = prims_[k];
+    if (!p.casts_shadow) return false;
+    if (!p.opaque) {
+      if (candidates.count < ShadowCandidates::kMax)
+        candidates.prim[candidates.count++] = k;
+      else
+        candidates.overflow = true;
+      return false;
+    }
+    ++stats.object_tests;
+    if (!intersect(p, ray, tmin, limit, h)) return false;
+    blocker = k;
+    return true;
+  };
+  double limit = tmax;
+  // The hint goes first only if opaque: a transparent one is collected where the walk finds it.
+  if (hint != kNone && prims_[hint].opaque && test(hint, limit)) return true;
+  for (uint32_t k : unbounded_)
+    if (k != hint && test(k, limit)) return true;
+  bool hit = false;
+  bvh_.traverse(ray, tmin, limit, stats.box_tests, [&](uint32_t k, double& l) { return hit = test(k, l); });
+  return hit;
+}
+
+bool World::nearest_candidate(const ShadowCandidates& candidates, const Ray& ray, double tmin, double tmax,
+                              SurfaceHit& hit, RenderStats& stats) const {
+  bool found = false;
+  ShapeHit h;
+  double best = tmax;
+  for (int c = 0; c < candidates.count; ++c) {
+    const uint32_t k = candidates.prim[c];
+    ++stats.object_tests;
+    if (intersect(prims_[k], ray, tmin, best, h)) {
+      best = h.t;
+      hit = {k, h};
+      found = true;
+    }
+  }
+  return found;
+}
+
 Hit World::record(const Ray& ray, const SurfaceHit& hit) const {
   const Primitive& p = prims_[hit.prim];
   return {ray.at(hit.local.t), world_normal(p, ray, hit.local), p.object, p.material, hit.local.t};

@@ -46,6 +46,22 @@ class World {
   bool blocked(const Ray& ray, double tmin, double tmax, uint32_t hint, uint32_t& blocker,
                RenderStats& stats) const;
 
+  // The transparent shadow casters whose boxes a shadow ray enters: the only objects its walk
+  // from crossing to crossing can meet, so the walk tests these instead of traversing the BVH
+  // again at every crossing. Too many, and the walk traverses as before.
+  struct ShadowCandidates {
+    static constexpr int kMax = 48;
+    uint32_t prim[kMax];
+    int count = 0;
+    bool overflow = false;
+  };
+  // As blocked(), and fills `candidates` in the same traversal.
+  bool blocked_collecting(const Ray& ray, double tmin, double tmax, uint32_t hint, uint32_t& blocker,
+                          ShadowCandidates& candidates, RenderStats& stats) const;
+  // The nearest crossing with tmin < t < tmax among the candidates (all shadow casters).
+  bool nearest_candidate(const ShadowCandidates& candidates, const Ray& ray, double tmin, double tmax,
+                         SurfaceHit& hit, RenderStats& stats) const;
+
   Hit record(const Ray& ray, const SurfaceHit& hit) const;
 
   // The objects whose inside contains p: a camera ray's starting media, bottom to top.
