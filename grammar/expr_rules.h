@@ -119,7 +119,7 @@ POVC_KW(kw_rgbft, "rgbft");
 struct color_form : pegtl::sor<kw_rgbft, kw_rgbf, kw_rgbt, kw_rgb> {};
 // Kw gives the message its word.
 template <typename Kw>
-struct color_operand : pegtl::seq<unary> {};
+struct color_operand : pegtl::seq<expr> {};
 template <typename Kw>
 struct color_form_with : pegtl::seq<Kw, color_operand<Kw>> {};
 struct color_literal : pegtl::seq<pegtl::at<color_form>,
