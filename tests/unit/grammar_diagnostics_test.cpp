@@ -39,7 +39,7 @@ std::string parse_errors(const std::string& path, const std::string& text) {
 
 }  // namespace
 
-TEST_CASE("Diagnostics: an error with its line, an underline under the whole range, and a help") {
+TEST_CASE("Diagnostics: an error with its line and an underline under the whole range and a help") {
   Fixture f("sphere { 0, 1\n  finsh { phong 0.5 }\n}\n");
   // "sphere { 0, 1\n" is 14 bytes: 'finsh' is bytes 16 to 21.
   const Diagnostic& d =
@@ -51,7 +51,7 @@ TEST_CASE("Diagnostics: an error with its line, an underline under the whole ran
         "      = help: did you mean 'finish'?\n");
 }
 
-TEST_CASE("Diagnostics: a note is a located entry of its own, after the helps") {
+TEST_CASE("Diagnostics: a note is a located entry of its own after the helps") {
   Fixture f("sphere { 0, 1\n");
   const Diagnostic& d =
       f.diags.error(f.at(14, 14), "unexpected end of file: expected '}' to close the sphere")
@@ -69,7 +69,7 @@ TEST_CASE("Diagnostics: a note is a located entry of its own, after the helps") 
         "      |        ^\n");
 }
 
-TEST_CASE("Diagnostics: an empty range gets a caret alone; a range past the line end stops there") {
+TEST_CASE("Diagnostics: an empty range gets a caret alone and a range past the line end stops there") {
   Fixture f("box { 0, 1 }\nnext\n");
   CHECK(f.diags.format(f.diags.error(f.at(4, 4), "empty")) ==
         "t.pov:1:5: error: empty\n"
@@ -82,7 +82,7 @@ TEST_CASE("Diagnostics: an empty range gets a caret alone; a range past the line
         "      |       ^~~~~~\n");
 }
 
-TEST_CASE("Diagnostics: warnings, and --werror turning them into errors") {
+TEST_CASE("Diagnostics: warnings and --werror turning them into errors") {
   Fixture f("rgbf <1, 0, 0>\n");
   f.diags.warning(f.at(0, 4), "rgbf with three components: filter is 0");
   CHECK(f.diags.warning_count() == 1);
@@ -108,7 +108,7 @@ TEST_CASE("Diagnostics: an unlocated error names povc instead of a position") {
         "povc: error: cannot open 'x.pov': no such file\n");
 }
 
-TEST_CASE("Diagnostics: tabs are kept so the caret lines up; control bytes print as '?'") {
+TEST_CASE("Diagnostics: tabs are kept so the caret lines up and control bytes print as '?'") {
   Fixture f(
       "\tbox\na\x01"
       "b\x1b[2J\n");
@@ -166,7 +166,7 @@ TEST_CASE("Diagnostics: print writes every diagnostic in the order reported") {
         "      |   ^\n");
 }
 
-TEST_CASE("parse: the example of LANGUAGE.md, character for character") {
+TEST_CASE("parse: the example of LANGUAGE.md character for character") {
   CHECK(
       parse_errors("bad.pov", "sphere {\n  <0, 0, 0>, 1\n  pigment { rgb 1 }\n  finsh { phong 0.5 }\n}\n") ==
       "bad.pov:4:3: error: unknown keyword 'finsh' in sphere\n"
@@ -205,7 +205,7 @@ TEST_CASE("parse: every number too large for a double is reported in one run") {
         "      = help: the largest number is about 1.8e308\n");
 }
 
-TEST_CASE("parse: 200,000 nested parentheses are an error, not a stack overflow") {
+TEST_CASE("parse: 200000 nested parentheses are an error and not a stack overflow") {
   const std::string text =
       "#declare A = " + std::string(200000, '(') + "1" + std::string(200000, ')') + ";\n";
   const std::string out = parse_errors("deep.pov", text);

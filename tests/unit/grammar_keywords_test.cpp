@@ -30,7 +30,7 @@ TEST_CASE("nearest_keyword: one edit away is suggested") {
   CHECK(suggest("colr", kw::kLight) == "color");
 }
 
-TEST_CASE("nearest_keyword: case is ignored, so a capitalised keyword gets its lower-case form") {
+TEST_CASE("nearest_keyword: case is ignored so a capitalised keyword gets its lower-case form") {
   CHECK(suggest("Sphere", kw::kStatement) == "sphere");
   CHECK(suggest("PIGMENT", kw::kObjectModifier) == "pigment");
   CHECK(suggest("sphere", kw::kStatement) == "sphere");
@@ -57,12 +57,12 @@ TEST_CASE("nearest_keyword: an abbreviation suggests the shortest keyword it sta
   CHECK(suggest("col", kw::kColor) == "color");  // not "colour"
 }
 
-TEST_CASE("nearest_keyword: among keywords equally near, the first listed wins") {
+TEST_CASE("nearest_keyword: among keywords equally near the first listed wins") {
   // rgb, rgbf and rgbt are each one edit from "rgbx"; rgb comes first in kColor.
   CHECK(suggest("rgbx", kw::kColor) == "rgb");
 }
 
-TEST_CASE("is_reserved: keywords, functions, constants and later words, as whole words") {
+TEST_CASE("is_reserved: keywords and functions and constants and later words as whole words") {
   CHECK(is_reserved("sphere"));
   CHECK(is_reserved("smooth_triangle"));
   CHECK(is_reserved("phong_size"));
