@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <ostream>
+#include <vector>
 
 namespace povc {
 
@@ -52,13 +53,32 @@ const char* severity_word(Severity s) {
   return "error";
 }
 
-// Replaces control bytes so that binary garbage cannot corrupt the terminal.
-std::string printable(std::string_view s) {
+// The length of the valid UTF-8 sequence starting at s[i], or 0.
+size_t utf8_length(std::string_view s, size_t i) {
+  const auto c = static_cast<unsigned char>(s[i]);
+  const size_t n = c >= 0xf0 && c < 0xf5 ? 4 : c >= 0xe0 ? 3 : c >= 0xc2 && c < 0xe0 ? 2 : 0;
+  if (n == 0 || i + n > s.size()) return 0;
+  for (size_t k = 1; k < n; ++k) {
+    if ((static_cast<unsigned char>(s[i + k]) & 0xc0) != 0x80) return 0;
+  }
+  return n;
+}
+
+// A source line made safe for a terminal: control bytes and invalid UTF-8 become '?', valid
+// UTF-8 is kept. `columns[i]` is how many columns byte i takes (0 for the tail of a character),
+// so that the caret line stays under the right character.
+std::string printable(std::string_view s, std::vector<uint8_t>& columns) {
   std::string out;
   out.reserve(s.size());
-  for (unsigned char c : s) {
-    if (c == '\t' || (c >= 0x20 && c != 0x7f)) {
+  columns.assign(s.size(), 1);
+  for (size_t i = 0; i < s.size(); ++i) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    if (c == '\t' || (c >= 0x20 && c < 0x7f)) {
       out.push_back(static_cast<char>(c));
+    } else if (const size_t n = c >= 0x80 ? utf8_length(s, i) : 0) {
+      out.append(s.substr(i, n));
+      for (size_t k = 1; k < n; ++k) columns[i + k] = 0;
+      i += n - 1;
     } else {
       out.push_back('?');
     }
@@ -90,13 +110,18 @@ void Diagnostics::format_located(std::string& out, Severity sev, SourceRange ran
   }
   const std::string prefix = from > 0 ? "..." : "";
   const char* suffix = from + line.size() < full.size() ? "..." : "";
-  out += fmt::format("{:>5} | {}{}{}\n", lc.line, prefix, printable(line), suffix);
-  // Caret under the first byte, tildes under the rest of the range on this line.
+  std::vector<uint8_t> columns;
+  out += fmt::format("{:>5} | {}{}{}\n", lc.line, prefix, printable(line, columns), suffix);
+  // Caret under the first character, tildes under the rest of the range on this line.
   std::string marks(prefix.size(), ' ');
-  for (uint32_t i = 0; i < col0 && i < line.size(); ++i) marks.push_back(line[i] == '\t' ? '\t' : ' ');
+  for (uint32_t i = 0; i < col0 && i < line.size(); ++i) {
+    if (columns[i]) marks.push_back(line[i] == '\t' ? '\t' : ' ');
+  }
   marks.push_back('^');
   const uint32_t len = range.end > range.begin ? range.end - range.begin : 1;
-  for (uint32_t i = 1; i < len && col0 + i < line.size(); ++i) marks.push_back('~');
+  for (uint32_t i = 1; i < len && col0 + i < line.size(); ++i) {
+    if (columns[col0 + i]) marks.push_back('~');
+  }
   out += fmt::format("      | {}\n", marks);
 }
 

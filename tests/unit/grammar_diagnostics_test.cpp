@@ -212,3 +212,22 @@ TEST_CASE("parse: 200000 nested parentheses are an error and not a stack overflo
   // The 257th '(' is at column 13 + 257.
   CHECK(out.rfind("deep.pov:1:270: error: nesting is too deep (more than 256 levels)\n", 0) == 0);
 }
+
+TEST_CASE("Diagnostics: UTF-8 in the line is kept and the caret stays under its character") {
+  // "é" is two bytes: the caret for byte column 13 sits at display column 11.
+  Fixture f("/* \xc3\xa9t\xc3\xa9 */ sphre { }\n");
+  f.diags.error(f.at(12, 17), "unknown keyword 'sphre' at top level");
+  CHECK(f.diags.format(f.diags.all()[0]) ==
+        "t.pov:1:13: error: unknown keyword 'sphre' at top level\n"
+        "    1 | /* \xc3\xa9t\xc3\xa9 */ sphre { }\n"
+        "      |           ^~~~~\n");
+}
+
+TEST_CASE("Diagnostics: invalid UTF-8 and control bytes print as '?'") {
+  Fixture f("a \xff\xc3 b\x01 c\n");
+  f.diags.error(f.at(8, 9), "here");
+  CHECK(f.diags.format(f.diags.all()[0]) ==
+        "t.pov:1:9: error: here\n"
+        "    1 | a ?? b? c\n"
+        "      |         ^\n");
+}
