@@ -8,6 +8,8 @@
 // so the caller lays its objects out in that order and a leaf's objects sit together in memory.
 #pragma once
 
+#include <emmintrin.h>  // SSE2: part of every x86-64
+
 #include <cstdint>
 #include <vector>
 
@@ -16,14 +18,10 @@
 
 namespace povc::trace {
 
-// Four doubles, one per child: GCC's vector extension (two SSE2 or one AVX operation each).
-typedef double Lanes __attribute__((vector_size(32)));
-typedef int64_t LaneMask __attribute__((vector_size(32)));
-
 struct alignas(32) BvhNode4 {
   // bounds[0..2]: lo.x, lo.y, lo.z; bounds[3..5]: hi.x, hi.y, hi.z; lane k is child k. An empty
   // slot has an inverted box (lo > hi) that no ray enters.
-  Lanes bounds[6];
+  double bounds[6][4];
   uint32_t child[4];  // inner child: its node index; leaf child: its first item position
   uint32_t count[4];  // leaf child: number of items (> 0); inner child: 0
 };
@@ -56,6 +54,26 @@ inline bool ray_enters_box(const double* b, const RaySlabs& r, double tmin, doub
   return tmin <= tmax;
 }
 
+// The slab test on a node's four children at once (two SSE2 lanes at a time): bit c of the
+// result is set if the ray enters child c within (tmin, tmax), at enter[c]. max/min take their
+// second operand when either is a NaN, which leaves the interval as it was, like the scalar test.
+inline unsigned slab_test4(const BvhNode4& n, const RaySlabs& r, double tmin, double tmax, double enter[4]) {
+  unsigned bits = 0;
+  for (int half = 0; half < 4; half += 2) {
+    __m128d lo = _mm_set1_pd(tmin), hi = _mm_set1_pd(tmax);
+    for (int a = 0; a < 3; ++a) {
+      const __m128d o = _mm_set1_pd(r.origin[a]), inv = _mm_set1_pd(r.inv_dir[a]);
+      const __m128d tn = _mm_mul_pd(_mm_sub_pd(_mm_load_pd(&n.bounds[r.near[a]][half]), o), inv);
+      const __m128d tf = _mm_mul_pd(_mm_sub_pd(_mm_load_pd(&n.bounds[r.far[a]][half]), o), inv);
+      lo = _mm_max_pd(tn, lo);
+      hi = _mm_min_pd(tf, hi);
+    }
+    _mm_storeu_pd(enter + half, lo);
+    bits |= static_cast<unsigned>(_mm_movemask_pd(_mm_cmple_pd(lo, hi))) << half;
+  }
+  return bits;
+}
+
 class Bvh {
  public:
   // boxes[k] bounds item k. Afterwards item positions p refer to item order()[p].
@@ -66,7 +84,8 @@ class Bvh {
 
   // Calls visit(position, tmax) for every item in a leaf whose box the ray enters within
   // (tmin, tmax); visit may shrink tmax (closest hit) and returns true to stop (any hit).
-  template <class Visit>
+  // kOrdered: visit nearer boxes first (what a closest-hit search wants).
+  template <bool kOrdered = true, class Visit>
   void traverse(const Ray& ray, double tmin, double& tmax, uint64_t& box_tests, Visit&& visit) const;
 
  private:
@@ -74,13 +93,10 @@ class Bvh {
   std::vector<uint32_t> order_;
 };
 
-template <class Visit>
+template <bool kOrdered, class Visit>
 void Bvh::traverse(const Ray& ray, double tmin, double& tmax, uint64_t& box_tests, Visit&& visit) const {
   if (nodes_.empty()) return;
   const RaySlabs r(ray);
-  const Lanes ox = r.origin.x - Lanes{}, oy = r.origin.y - Lanes{}, oz = r.origin.z - Lanes{};
-  const Lanes ix = r.inv_dir.x + Lanes{}, iy = r.inv_dir.y + Lanes{}, iz = r.inv_dir.z + Lanes{};
-  const Lanes lane_tmin = tmin + Lanes{};
   struct Pending {
     uint32_t index, count;  // as BvhNode4::child and count
     double enter;
@@ -94,27 +110,19 @@ void Bvh::traverse(const Ray& ray, double tmin, double& tmax, uint64_t& box_test
     } else {
       const BvhNode4& n = nodes_[current.index];
       box_tests += 4;
-      Lanes lo = lane_tmin, hi = tmax + Lanes{};
-      // Per axis: the near plane's distance raises the entry, the far plane's lowers the exit; a
-      // NaN compares false and changes nothing.
-      const Lanes nx = (n.bounds[r.near[0]] - ox) * ix, fx = (n.bounds[r.far[0]] - ox) * ix;
-      lo = nx > lo ? nx : lo;
-      hi = fx < hi ? fx : hi;
-      const Lanes ny = (n.bounds[r.near[1]] - oy) * iy, fy = (n.bounds[r.far[1]] - oy) * iy;
-      lo = ny > lo ? ny : lo;
-      hi = fy < hi ? fy : hi;
-      const Lanes nz = (n.bounds[r.near[2]] - oz) * iz, fz = (n.bounds[r.far[2]] - oz) * iz;
-      lo = nz > lo ? nz : lo;
-      hi = fz < hi ? fz : hi;
-      const LaneMask hit = lo <= hi;
-      // The children entered, nearest first (insertion sort of at most four).
+      // The four children's entry distances, and which of them the ray enters.
+      double enter[4];
+      const unsigned hit = slab_test4(n, r, tmin, tmax, enter);
+      // The children entered, nearest first (insertion sort of at most four); an any-hit
+      // search takes them as they come.
       Pending found[4];
       int m = 0;
-      for (int c = 0; c < 4; ++c) {
-        if (!hit[c]) continue;
-        const Pending p{n.child[c], n.count[c], lo[c]};
+      for (unsigned bits = hit; bits != 0; bits &= bits - 1) {
+        const int c = __builtin_ctz(bits);
+        const Pending p{n.child[c], n.count[c], enter[c]};
         int j = m++;
-        for (; j > 0 && found[j - 1].enter > p.enter; --j) found[j] = found[j - 1];
+        if constexpr (kOrdered)
+          for (; j > 0 && found[j - 1].enter > p.enter; --j) found[j] = found[j - 1];
         found[j] = p;
       }
       if (m > 0) {

@@ -56,7 +56,7 @@ bool World::blocked(const Ray& ray, double tmin, double tmax, uint32_t hint, uin
   for (uint32_t k : unbounded_)
     if (k != hint && test(k, limit)) return true;
   bool hit = false;
-  bvh_.traverse(ray, tmin, limit, stats.box_tests, [&](uint32_t k, double& l) { return hit = test(k, l); });
+  bvh_.traverse<false>(ray, tmin, limit, stats.box_tests, [&](uint32_t k, double& l) { return hit = test(k, l); });
   return hit;
 }
 
@@ -84,24 +84,30 @@ bool World::blocked_collecting(const Ray& ray, double tmin, double tmax, uint32_
   for (uint32_t k : unbounded_)
     if (k != hint && test(k, limit)) return true;
   bool hit = false;
-  bvh_.traverse(ray, tmin, limit, stats.box_tests, [&](uint32_t k, double& l) { return hit = test(k, l); });
+  bvh_.traverse<false>(ray, tmin, limit, stats.box_tests, [&](uint32_t k, double& l) { return hit = test(k, l); });
   return hit;
 }
 
-bool World::nearest_candidate(const ShadowCandidates& candidates, const Ray& ray, double tmin, double tmax,
+bool World::nearest_candidate(ShadowCandidates& candidates, const Ray& ray, double tmin, double tmax,
                               SurfaceHit& hit, RenderStats& stats) const {
   bool found = false;
   ShapeHit h;
   double best = tmax;
+  int kept = 0;
   for (int c = 0; c < candidates.count; ++c) {
     const uint32_t k = candidates.prim[c];
     ++stats.object_tests;
-    if (intersect(prims_[k], ray, tmin, best, h)) {
+    // Any crossing at all within (tmin, tmax), not only a nearer one: a candidate with none can
+    // have none further on either (the rest of the walk searches inside this segment).
+    if (!intersect(prims_[k], ray, tmin, tmax, h)) continue;
+    candidates.prim[kept++] = k;
+    if (h.t < best) {
       best = h.t;
       hit = {k, h};
       found = true;
     }
   }
+  candidates.count = kept;
   return found;
 }
 

@@ -58,8 +58,9 @@ class World {
   // As blocked(), and fills `candidates` in the same traversal.
   bool blocked_collecting(const Ray& ray, double tmin, double tmax, uint32_t hint, uint32_t& blocker,
                           ShadowCandidates& candidates, RenderStats& stats) const;
-  // The nearest crossing with tmin < t < tmax among the candidates (all shadow casters).
-  bool nearest_candidate(const ShadowCandidates& candidates, const Ray& ray, double tmin, double tmax,
+  // The nearest crossing with tmin < t < tmax among the candidates (all shadow casters); drops
+  // the candidates that do not cross the ray there.
+  bool nearest_candidate(ShadowCandidates& candidates, const Ray& ray, double tmin, double tmax,
                          SurfaceHit& hit, RenderStats& stats) const;
 
   Hit record(const Ray& ray, const SurfaceHit& hit) const;
