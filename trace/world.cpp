@@ -3,39 +3,42 @@
 namespace povc::trace {
 
 World::World(const ir::Scene& scene) {
-  std::vector<Primitive> all;
-  all.reserve(scene.objects.size());
-  iors_.reserve(scene.objects.size());
-  std::vector<ir::Aabb> boxes;
-  std::vector<uint32_t> finite, infinite, degenerate;
-  for (uint32_t k = 0; k < scene.objects.size(); ++k) {
+  static const ir::Material kDefault;  // only if lower/ left a dangling index
+  auto primitive = [&](uint32_t k) {
     const ir::Object& o = scene.objects[k];
-    static const ir::Material kDefault;  // only if lower/ left a dangling index
-    const ir::Material& m = o.material < scene.materials.size() ? scene.materials[o.material] : kDefault;
-    all.push_back(make_primitive(o, k, m));
-    const Primitive& p = all.back();
-    iors_.push_back(p.ior);
-    if (p.degenerate) {
-      degenerate.push_back(k);
-      continue;
+    return make_primitive(o, k, o.material < scene.materials.size() ? scene.materials[o.material] : kDefault);
+  };
+  // First pass: which objects go into the hierarchy, and their boxes. The primitives are made
+  // again afterwards, straight into their final order, so no second copy of them is ever held.
+  iors_.reserve(scene.objects.size());
+  std::vector<uint32_t> finite, infinite, degenerate;
+  {
+    std::vector<ir::Aabb> boxes;
+    for (uint32_t k = 0; k < scene.objects.size(); ++k) {
+      const Primitive p = primitive(k);
+      iors_.push_back(p.ior);
+      if (p.degenerate) {
+        degenerate.push_back(k);
+        continue;
+      }
+      if (p.casts_shadow && !p.opaque) transparent_casters_ = true;
+      // The box is ours, not lower/'s copy, so the hierarchy always matches the intersection code.
+      if (p.finite && scene.objects[k].finite) {
+        boxes.push_back(ir::world_bounds(scene.objects[k]));
+        finite.push_back(k);
+      } else {
+        infinite.push_back(k);
+      }
     }
-    if (p.casts_shadow && !p.opaque) transparent_casters_ = true;
-    // The box is ours, not lower/'s copy, so the hierarchy always matches the intersection code.
-    if (p.finite && o.finite) {
-      boxes.push_back(ir::world_bounds(o));
-      finite.push_back(k);
-    } else {
-      infinite.push_back(k);
-    }
+    bvh_.build(boxes);
   }
-  bvh_.build(boxes);
-  prims_.reserve(all.size());
-  for (uint32_t item : bvh_.order()) prims_.push_back(all[finite[item]]);
+  prims_.reserve(scene.objects.size());
+  for (uint32_t item : bvh_.order()) prims_.push_back(primitive(finite[item]));
   for (uint32_t k : infinite) {
     unbounded_.push_back(static_cast<uint32_t>(prims_.size()));
-    prims_.push_back(all[k]);
+    prims_.push_back(primitive(k));
   }
-  for (uint32_t k : degenerate) prims_.push_back(all[k]);  // never hit; kept so every object has one
+  for (uint32_t k : degenerate) prims_.push_back(primitive(k));  // never hit; kept so every object has one
   scene_order_.resize(prims_.size());
   for (uint32_t k = 0; k < prims_.size(); ++k) scene_order_[prims_[k].object] = k;
 }
