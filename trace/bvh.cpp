@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <thread>
 
 namespace povc::trace {
 namespace {
@@ -24,6 +25,7 @@ struct Item {
   ir::Aabb box;
   Vec3 centroid;
   uint32_t id;
+  uint8_t bin;  // scratch: the SAH bin at the node being split
 };
 
 // The binary tree, before it is collapsed: depth-first, a node's first child follows it.
@@ -33,27 +35,49 @@ struct BinaryNode {
   uint32_t count = 0;  // leaf: number of items; inner: 0
 };
 
+struct Bounds {
+  ir::Aabb box = empty_box();       // of the items' boxes
+  ir::Aabb centroids = empty_box();  // of their centroids
+};
+
+Bounds measure(const std::vector<Item>& items, uint32_t begin, uint32_t end) {
+  Bounds b;
+  for (uint32_t k = begin; k < end; ++k) {
+    grow(b.box, items[k].box);
+    grow(b.centroids, {items[k].centroid, items[k].centroid});
+  }
+  return b;
+}
+
+// Above this many items the root's two halves are built on two threads.
+constexpr uint32_t kParallelItems = 20000;
+
 class BinaryBuilder {
  public:
-  explicit BinaryBuilder(std::vector<Item>& items) : items_(items) { nodes.reserve(2 * items.size()); }
+  explicit BinaryBuilder(std::vector<Item>& items) : items_(items) {}
   std::vector<BinaryNode> nodes;
 
-  uint32_t build(uint32_t begin, uint32_t end, int depth);
+  // The subtree over items [begin, end), whose bounds are known (the parent's bins give them).
+  uint32_t build(uint32_t begin, uint32_t end, const Bounds& bounds, int depth);
 
  private:
+  // Appends another builder's nodes (a subtree built apart), fixing its inner nodes' links.
+  void append(const std::vector<BinaryNode>& sub) {
+    const uint32_t offset = static_cast<uint32_t>(nodes.size());
+    for (BinaryNode n : sub) {
+      if (n.count == 0) n.index += offset;
+      nodes.push_back(n);
+    }
+  }
   std::vector<Item>& items_;
 };
 
-uint32_t BinaryBuilder::build(uint32_t begin, uint32_t end, int depth) {
+uint32_t BinaryBuilder::build(uint32_t begin, uint32_t end, const Bounds& bounds, int depth) {
   std::vector<Item>& items = items_;
   const uint32_t index = static_cast<uint32_t>(nodes.size());
   nodes.emplace_back();
-  ir::Aabb bounds = empty_box(), centroids = empty_box();
-  for (uint32_t k = begin; k < end; ++k) {
-    grow(bounds, items[k].box);
-    grow(centroids, {items[k].centroid, items[k].centroid});
-  }
-  nodes[index].box = bounds;
+  nodes[index].box = bounds.box;
+  const ir::Aabb& centroids = bounds.centroids;
   const uint32_t n = end - begin;
   auto make_leaf = [&] {
     nodes[index].index = begin;
@@ -66,27 +90,29 @@ uint32_t BinaryBuilder::build(uint32_t begin, uint32_t end, int depth) {
   const int axis = (extent.x >= extent.y && extent.x >= extent.z) ? 0 : (extent.y >= extent.z ? 1 : 2);
   uint32_t mid = begin + n / 2;
   bool split_found = false;
+  Bounds left, right;
   if (extent[axis] > 0) {
     // Binned SAH: cost of a split = (area_left * count_left + area_right * count_right) / area.
     struct Bin {
-      ir::Aabb box = empty_box();
+      Bounds b;
       uint32_t count = 0;
     };
     std::array<Bin, kBins> bins;
     const double scale = kBins / extent[axis];
-    auto bin_of = [&](const Item& it) {
-      return std::min(kBins - 1, static_cast<int>((it.centroid[axis] - centroids.lo[axis]) * scale));
-    };
     for (uint32_t k = begin; k < end; ++k) {
-      Bin& b = bins[bin_of(items[k])];
-      grow(b.box, items[k].box);
+      Item& it = items[k];
+      it.bin = static_cast<uint8_t>(
+          std::min(kBins - 1, static_cast<int>((it.centroid[axis] - centroids.lo[axis]) * scale)));
+      Bin& b = bins[it.bin];
+      grow(b.b.box, it.box);
+      grow(b.b.centroids, {it.centroid, it.centroid});
       ++b.count;
     }
     std::array<double, kBins - 1> left_cost{};
     ir::Aabb acc = empty_box();
     uint32_t count = 0;
     for (int i = 0; i < kBins - 1; ++i) {
-      grow(acc, bins[i].box);
+      grow(acc, bins[i].b.box);
       count += bins[i].count;
       left_cost[i] = count ? half_area(acc) * count : 0;
     }
@@ -95,7 +121,7 @@ uint32_t BinaryBuilder::build(uint32_t begin, uint32_t end, int depth) {
     double best_cost = 1e300;
     int best_split = -1;
     for (int i = kBins - 1; i > 0; --i) {
-      grow(acc, bins[i].box);
+      grow(acc, bins[i].b.box);
       count += bins[i].count;
       const double cost = left_cost[i - 1] + (count ? half_area(acc) * count : 0);
       if (count > 0 && count < n && cost < best_cost) {
@@ -103,14 +129,19 @@ uint32_t BinaryBuilder::build(uint32_t begin, uint32_t end, int depth) {
         best_split = i;
       }
     }
-    const double leaf_cost = half_area(bounds) * n;
+    const double leaf_cost = half_area(bounds.box) * n;
     // Traversal is taken to cost about one object test.
-    if (n <= kMaxLeafItems && best_cost + half_area(bounds) >= leaf_cost) return make_leaf();
+    if (n <= kMaxLeafItems && best_cost + half_area(bounds.box) >= leaf_cost) return make_leaf();
     if (best_split > 0) {
       Item* m = std::partition(items.data() + begin, items.data() + end,
-                               [&](const Item& it) { return bin_of(it) < best_split; });
+                               [&](const Item& it) { return it.bin < best_split; });
       mid = static_cast<uint32_t>(m - items.data());
       split_found = mid > begin && mid < end;
+      for (int i = 0; i < kBins; ++i) {
+        Bounds& side = i < best_split ? left : right;
+        grow(side.box, bins[i].b.box);
+        grow(side.centroids, bins[i].b.centroids);
+      }
     }
   }
   if (!split_found) {
@@ -119,10 +150,29 @@ uint32_t BinaryBuilder::build(uint32_t begin, uint32_t end, int depth) {
     mid = begin + n / 2;
     std::nth_element(items.begin() + begin, items.begin() + mid, items.begin() + end,
                      [&](const Item& a, const Item& b) { return a.centroid[axis] < b.centroid[axis]; });
+    left = measure(items, begin, mid);
+    right = measure(items, mid, end);
   }
   if (depth >= kMaxDepth) return make_leaf();
-  build(begin, mid, depth + 1);
-  const uint32_t second = build(mid, end, depth + 1);
+  uint32_t second;
+  if (depth == 0 && n >= kParallelItems) {
+    // The halves own disjoint item ranges: one is built on another thread, then both are
+    // appended in depth-first order.
+    BinaryBuilder first_half(items), second_half(items);
+    first_half.nodes.reserve(2 * (mid - begin));
+    second_half.nodes.reserve(2 * (end - mid));
+    std::thread worker([&] { first_half.build(begin, mid, left, depth + 1); });
+    second_half.build(mid, end, right, depth + 1);
+    worker.join();
+    nodes.reserve(nodes.size() + first_half.nodes.size() + second_half.nodes.size());
+    append(first_half.nodes);
+    first_half.nodes = {};
+    second = static_cast<uint32_t>(nodes.size());
+    append(second_half.nodes);
+  } else {
+    build(begin, mid, left, depth + 1);
+    second = build(mid, end, right, depth + 1);
+  }
   nodes[index].index = second;
   nodes[index].count = 0;
   return index;
@@ -187,10 +237,11 @@ void Bvh::build(const std::vector<ir::Aabb>& boxes) {
     const Vec3 pad = 1e-9 * (Vec3(1.0) + glm::abs(b.lo) + glm::abs(b.hi));
     b.lo -= pad;
     b.hi += pad;
-    items.push_back({b, 0.5 * (b.lo + b.hi), static_cast<uint32_t>(k)});
+    items.push_back({b, 0.5 * (b.lo + b.hi), static_cast<uint32_t>(k), 0});
   }
   BinaryBuilder builder(items);
-  builder.build(0, static_cast<uint32_t>(items.size()), 0);
+  if (items.size() < kParallelItems) builder.nodes.reserve(2 * items.size());
+  builder.build(0, static_cast<uint32_t>(items.size()), measure(items, 0, static_cast<uint32_t>(items.size())), 0);
   nodes_.reserve(builder.nodes.size() / 2 + 1);
   collapse(builder.nodes, 0, nodes_);
   order_.reserve(items.size());
