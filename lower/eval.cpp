@@ -122,7 +122,43 @@ void report_mismatch(const Symbols& symbols, Diagnostics& diags, const ast::Expr
 
 }  // namespace
 
+namespace {
+
+// The fast paths: a finite number literal (most of a scene's expressions), and a vector literal
+// of three of them. Anything else, or a number that needs a message, takes the general path.
+inline const double* finite_number(const ast::Expr& e) {
+  const auto* n = std::get_if<ast::Number>(&e.node);
+  return n && std::isfinite(n->value) ? &n->value : nullptr;
+}
+
+// A finite number literal, or one with a sign in front (`-1.5`): into `out`.
+inline bool signed_number(const ast::Expr& e, double& out) {
+  if (const double* d = finite_number(e)) {
+    out = *d;
+    return true;
+  }
+  const auto* u = std::get_if<ast::Unary>(&e.node);
+  if (!u || !u->operand) return false;
+  const double* d = finite_number(*u->operand);
+  if (!d) return false;
+  out = u->op == '-' ? -*d : *d;
+  return true;
+}
+
+inline bool literal_vector3(const ast::Expr& e, Vec3& out) {
+  const auto* lit = std::get_if<ast::VectorLiteral>(&e.node);
+  if (!lit || lit->components.size() != 3) return false;
+  for (size_t i = 0; i < 3; ++i) {
+    const ast::ExprPtr& c = lit->components[i];
+    if (!c || !signed_number(*c, out[static_cast<glm::length_t>(i)])) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
 std::optional<double> Evaluator::scalar(const ast::Expr& e) {
+  if (double d; signed_number(e, d)) return d;
   auto v = eval(e, "a float");
   if (!v) return std::nullopt;
   if (v->kind != NumKind::Float) {
@@ -141,6 +177,8 @@ std::optional<double> Evaluator::to_scalar(const Value& v, SourceRange where) {
 }
 
 std::optional<Vec3> Evaluator::vector(const ast::Expr& e) {
+  if (Vec3 out; literal_vector3(e, out)) return out;
+  if (double d; signed_number(e, d)) return Vec3(d);
   auto v = eval(e, "a vector");
   if (!v) return std::nullopt;
   if (v->kind == NumKind::Colour) {
@@ -178,6 +216,7 @@ Colour Evaluator::to_colour(const Value& v) {
 }
 
 std::optional<Vec3> Evaluator::grey_or_colour(const ast::Expr& e) {
+  if (double d; signed_number(e, d)) return Vec3(d);
   auto v = eval(e, "a float or a colour");
   if (!v) return std::nullopt;
   return to_colour(*v).rgb();
@@ -432,6 +471,7 @@ std::optional<Value> Evaluator::eval_vector_literal(const ast::Expr& e, const as
   out.size = static_cast<int>(n);
   bool ok = true;
   for (size_t i = 0; i < n; ++i) {
+    if (v.components[i] && signed_number(*v.components[i], out.c[i])) continue;
     std::optional<double> c = v.components[i] ? scalar(*v.components[i]) : std::nullopt;
     if (c) {
       out.c[i] = *c;
@@ -485,6 +525,9 @@ std::optional<Value> Evaluator::apply_member(const ast::Expr& e, const Value& v)
 
 std::optional<Value> Evaluator::eval_color_literal(const ast::Expr&, const ast::ColorLiteral& c) {
   if (!c.value) return std::nullopt;
+  if (Vec3 rgb; c.form == ast::ColorForm::Rgb && literal_vector3(*c.value, rgb)) {  // `rgb <r, g, b>`
+    return Value::of_colour({rgb.x, rgb.y, rgb.z, 0, 0});
+  }
   auto v = eval(*c.value, "a vector");
   if (!v) return std::nullopt;
   // Which channels the operand's components fill, in order.

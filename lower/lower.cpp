@@ -8,7 +8,11 @@
 #include <array>
 #include <cmath>
 #include <cstring>
-#include <unordered_map>
+#include <vector>
+
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
 
 #include "lower/camera.h"
 #include "lower/eval.h"
@@ -30,25 +34,87 @@ overloaded(Ts...) -> overloaded<Ts...>;
 
 constexpr size_t kMaxErrors = 1000;
 
-using MaterialKey = std::array<double, 19>;
+// Asks for huge pages for a large array about to be filled: one page fault per 2 MiB instead
+// of one per 4 KiB (with 200,000 objects the IR is about 100 MB). Only a hint.
+void advise_huge_pages([[maybe_unused]] const void* data, [[maybe_unused]] size_t bytes) {
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  constexpr uintptr_t kHuge = uintptr_t{2} << 20;
+  const uintptr_t begin = (reinterpret_cast<uintptr_t>(data) + kHuge - 1) & ~(kHuge - 1);
+  const uintptr_t end = (reinterpret_cast<uintptr_t>(data) + bytes) & ~(kHuge - 1);
+  if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+#endif
+}
 
-struct MaterialKeyHash {
-  size_t operator()(const MaterialKey& k) const {
-    uint64_t h = 1469598103934665603ull;  // FNV-1a over the values' bits (+0 and -0 differ: harmless)
+// The materials' deduplication: an open-addressing table of indices into the scene's materials,
+// keyed by the materials' bits (+0 and -0 differ: harmless), with no allocation per material.
+class MaterialTable {
+ public:
+  // The index of `m` in `materials`, appended if no material there has the same bits.
+  uint32_t intern(const ir::Material& m, std::vector<ir::Material>& materials) {
+    Key key;
+    key_of(m, key);
+    const uint64_t h = hash(key);
+    const uint32_t tag = static_cast<uint32_t>(h >> 32);
+    if (2 * (materials.size() + 1) > slots_.size()) grow(materials);
+    const size_t mask = slots_.size() - 1;
+    for (size_t i = static_cast<size_t>(h) & mask;; i = (i + 1) & mask) {
+      Slot& s = slots_[i];
+      if (s.index == kEmpty) {
+        s.index = static_cast<uint32_t>(materials.size());
+        s.tag = tag;
+        materials.push_back(m);
+        return s.index;
+      }
+      if (s.tag == tag) {
+        Key other;
+        key_of(materials[s.index], other);
+        if (std::memcmp(&key, &other, sizeof key) == 0) return s.index;
+      }
+    }
+  }
+
+ private:
+  static constexpr uint32_t kEmpty = UINT32_MAX;
+  using Key = std::array<double, 19>;
+  struct Slot {
+    uint32_t index = kEmpty;
+    uint32_t tag = 0;
+  };
+
+  static void key_of(const ir::Material& m, Key& k) {
+    k = {m.color.x,   m.color.y,      m.color.z,      m.filter,       m.transmit,   m.ambient.x, m.ambient.y,
+         m.ambient.z, m.diffuse,      m.brilliance,   m.phong,        m.phong_size, m.specular,  m.roughness,
+         m.metallic,  m.reflection.x, m.reflection.y, m.reflection.z, m.ior};
+  }
+
+  static uint64_t hash(const Key& k) {
+    uint64_t h = 1469598103934665603ull;
     for (double d : k) {
       uint64_t bits;
       std::memcpy(&bits, &d, sizeof bits);
       h = (h ^ bits) * 1099511628211ull;
     }
-    return static_cast<size_t>(h ^ (h >> 29));
+    h ^= h >> 29;
+    h *= 0xbf58476d1ce4e5b9ull;  // a final mix, so that the low bits (the slot) depend on every bit
+    return h ^ (h >> 32);
   }
-};
 
-MaterialKey key_of(const ir::Material& m) {
-  return {m.color.x,   m.color.y,      m.color.z,      m.filter,       m.transmit,   m.ambient.x, m.ambient.y,
-          m.ambient.z, m.diffuse,      m.brilliance,   m.phong,        m.phong_size, m.specular,  m.roughness,
-          m.metallic,  m.reflection.x, m.reflection.y, m.reflection.z, m.ior};
-}
+  void grow(const std::vector<ir::Material>& materials) {
+    std::vector<Slot> bigger(slots_.empty() ? 64 : 2 * slots_.size());
+    const size_t mask = bigger.size() - 1;
+    for (uint32_t idx = 0; idx < materials.size(); ++idx) {
+      Key key;
+      key_of(materials[idx], key);
+      const uint64_t h = hash(key);
+      size_t i = static_cast<size_t>(h) & mask;
+      while (bigger[i].index != kEmpty) i = (i + 1) & mask;
+      bigger[i] = {idx, static_cast<uint32_t>(h >> 32)};
+    }
+    slots_ = std::move(bigger);
+  }
+
+  std::vector<Slot> slots_;
+};
 
 class Lowerer {
  public:
@@ -95,6 +161,9 @@ class Lowerer {
       objects += std::holds_alternative<ast::ObjectPtr>(st);
     }
     out_.objects.reserve(objects);
+    out_.materials.reserve(objects);  // at most one each; pages never used are never touched
+    advise_huge_pages(out_.objects.data(), objects * sizeof(ir::Object));
+    advise_huge_pages(out_.materials.data(), objects * sizeof(ir::Material));
     symbols_.set_all_declarations(std::move(decls));
   }
 
@@ -247,25 +316,19 @@ class Lowerer {
   }
 
   void object(const ast::Object& o) {
-    ObjectResult r = eval_object(ev_, o);
-    if (!r.object) return;
-    ObjectValue& v = *r.object;
-    ir::Object out;
-    out.shape = std::move(v.shape);
+    ObjectValue v;  // evaluated in place, then copied once into the IR
+    if (eval_object_into(ev_, o, v) != ObjectStatus::Ok) return;
+    ir::Object& out = out_.objects.emplace_back();
+    out.shape = v.shape;
     out.transform = to_ir(v.transform);
     out.material = material_id(make_material(v.texture, v.interior));
     out.no_shadow = v.no_shadow;
     out.finite = is_finite(out.shape);
     if (out.finite) out.world_box = ir::world_bounds(out);  // the box of the transformed local box
     out.origin = v.origin;
-    out_.objects.push_back(std::move(out));
   }
 
-  uint32_t material_id(const ir::Material& m) {
-    auto [it, inserted] = materials_.try_emplace(key_of(m), static_cast<uint32_t>(out_.materials.size()));
-    if (inserted) out_.materials.push_back(m);
-    return it->second;
-  }
+  uint32_t material_id(const ir::Material& m) { return materials_.intern(m, out_.materials); }
 
   void finish_settings() {
     ir::Settings& s = out_.settings;
@@ -284,7 +347,7 @@ class Lowerer {
   Symbols symbols_;
   Evaluator ev_;
   ir::Scene out_;
-  std::unordered_map<MaterialKey, uint32_t, MaterialKeyHash> materials_;
+  MaterialTable materials_;
   std::optional<SourceRange> camera_range_;
   std::optional<Vec3> ambient_light_;
   std::optional<int> max_trace_level_;

@@ -42,20 +42,21 @@ bool is_degenerate_triangle(const Vec3& a, const Vec3& b, const Vec3& c) {
   return !(area2 > 1e-12 * glm::length(e1) * glm::length(e2));
 }
 
+// What eval_shape left in its `out`: for a reuse, the whole declared object; else the shape only.
 struct ShapeResult {
-  std::optional<ObjectValue> object;  // for a reuse, the whole declared object; else the shape only
+  bool object = false;  // `out` holds the shape (or the reused object)
   bool ok = true;
   bool dropped = false;
 };
 
-ShapeResult eval_shape(Evaluator& ev, const ast::Object& obj) {
+ShapeResult eval_shape(Evaluator& ev, const ast::Object& obj, ObjectValue& target) {
   Diagnostics& diags = ev.diags();
   auto vec = [&](const ast::Expr& e) { return ev.vector(e); };
   auto flt = [&](const ast::Expr& e) { return ev.scalar(e); };
-  auto shape_only = [](ir::Shape s) {
+  auto shape_only = [&](const auto& s) {
+    target.shape.emplace<std::decay_t<decltype(s)>>(s);
     ShapeResult r;
-    r.object.emplace();
-    r.object->shape = std::move(s);
+    r.object = true;
     return r;
   };
   auto failed = [] {
@@ -207,17 +208,18 @@ ShapeResult eval_shape(Evaluator& ev, const ast::Object& obj) {
             if (!ptr) {
               out.dropped = true;  // a declared degenerate triangle
             } else {
-              out.object = *ptr;
+              target = *ptr;
+              out.object = true;
             }
             return out;
           },
           [&](const ast::ObjectWrap& w) -> ShapeResult {
             if (!w.inner) return failed();
-            ObjectResult inner = eval_object(ev, *w.inner);
+            const ObjectStatus inner = eval_object_into(ev, *w.inner, target);
             ShapeResult out;
-            out.ok = inner.object.has_value() || inner.dropped;
-            out.dropped = inner.dropped;
-            out.object = std::move(inner.object);
+            out.ok = inner != ObjectStatus::Failed;
+            out.dropped = inner == ObjectStatus::Dropped;
+            out.object = inner == ObjectStatus::Ok;
             return out;
           },
       },
@@ -226,11 +228,11 @@ ShapeResult eval_shape(Evaluator& ev, const ast::Object& obj) {
 
 }  // namespace
 
-ObjectResult eval_object(Evaluator& ev, const ast::Object& obj) {
-  ShapeResult shape = eval_shape(ev, obj);
-  // The modifiers are evaluated even when the shape failed, so that their errors are reported too.
-  ObjectValue scratch;
-  ObjectValue& out = shape.object ? *shape.object : scratch;
+ObjectStatus eval_object_into(Evaluator& ev, const ast::Object& obj, ObjectValue& out) {
+  const ShapeResult shape = eval_shape(ev, obj, out);
+  // The modifiers are evaluated even when the shape failed, so that their errors are reported
+  // too, on a fresh object (a failed inner object may have left part of itself in `out`).
+  if (!shape.object) out = ObjectValue{};
   bool ok = shape.ok;
   for (const ast::Modifier& m : obj.modifiers) {
     std::visit(overloaded{
@@ -273,14 +275,18 @@ ObjectResult eval_object(Evaluator& ev, const ast::Object& obj) {
                },
                m);
   }
-  ObjectResult result;
-  if (!ok) return result;
-  if (shape.dropped) {
-    result.dropped = true;
-    return result;
-  }
+  if (!ok) return ObjectStatus::Failed;
+  if (shape.dropped) return ObjectStatus::Dropped;
   out.origin = obj.range;
-  result.object = std::move(out);
+  return ObjectStatus::Ok;
+}
+
+ObjectResult eval_object(Evaluator& ev, const ast::Object& obj) {
+  ObjectResult result;
+  ObjectValue& out = result.object.emplace();
+  const ObjectStatus status = eval_object_into(ev, obj, out);
+  if (status != ObjectStatus::Ok) result.object.reset();
+  result.dropped = status == ObjectStatus::Dropped;
   return result;
 }
 

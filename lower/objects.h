@@ -21,6 +21,11 @@ struct ObjectResult {
 
 ObjectResult eval_object(Evaluator& ev, const ast::Object& object);
 
+// The same, evaluated straight into `out`, which must hold a default ObjectValue on entry (no
+// copies of the object on the way). `out` is meaningful only for ObjectStatus::Ok.
+enum class ObjectStatus { Ok, Failed, Dropped };
+ObjectStatus eval_object_into(Evaluator& ev, const ast::Object& object, ObjectValue& out);
+
 // Infinite shapes (plane, quadric) have no bounding box.
 bool is_finite(const ir::Shape& shape);
 

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <cstring>
 
 namespace povc::lower {
 
@@ -144,7 +145,11 @@ ir::Transform to_ir(const Xform& x) {
   ir::Transform out;
   out.to_world = x.to_world;
   out.to_local = x.to_local;
-  out.identity = x.to_world == Mat4(1.0) && x.to_local == Mat4(1.0);
+  // Bitwise identity is the common case (no transform at all); else compare as numbers (-0 == 0).
+  static const Mat4 kIdentity(1.0);
+  const bool bitwise = std::memcmp(&x.to_world, &kIdentity, sizeof kIdentity) == 0 &&
+                       std::memcmp(&x.to_local, &kIdentity, sizeof kIdentity) == 0;
+  out.identity = bitwise || (x.to_world == kIdentity && x.to_local == kIdentity);
   return out;
 }
 
