@@ -32,7 +32,7 @@ ast::Ident ident(const Input& in, const Builder& b) {
   return {std::string(in.begin(), r.end - r.begin), r};
 }
 
-inline double parse_number(std::string_view text, SourceRange r, Diagnostics& diags) {
+inline double parse_number(std::string_view text, SourceRange r, Builder& b) {
   double value = 0;
   const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
   if (ec == std::errc::result_out_of_range) {
@@ -41,8 +41,11 @@ inline double parse_number(std::string_view text, SourceRange r, Diagnostics& di
     errno = 0;
     value = std::strtod(copy.c_str(), nullptr);
     if (value == HUGE_VAL || value == -HUGE_VAL) {
-      diags.error(r, "number '" + copy + "' does not fit in a double")
-          .with_help("the largest number is about 1.8e308");
+      b.reported.push_back({Severity::Error,
+                            r,
+                            "number '" + copy + "' does not fit in a double",
+                            {"the largest number is about 1.8e308"},
+                            {}});
       return 0;
     }
   }
@@ -88,7 +91,7 @@ struct action<number_text> {
   template <typename Input>
   static void apply(const Input& in, Builder& b) {
     const SourceRange r = b.range(in);
-    b.push(r, ast::Number{detail::parse_number(in.string_view(), r, b.diags)});
+    b.push(r, ast::Number{detail::parse_number(in.string_view(), r, b)});
   }
 };
 

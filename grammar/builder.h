@@ -38,10 +38,11 @@ struct ListMark {
 };
 
 struct Builder {
-  Builder(Diagnostics& d, uint32_t file_id, const char* text_begin)
-      : diags(d), file(file_id), base(text_begin) {}
+  Builder(uint32_t file_id, const char* text_begin) : file(file_id), base(text_begin) {}
 
-  Diagnostics& diags;
+  // Errors that do not stop the parse (a number out of range), for the parser to report in
+  // file order.
+  std::vector<Diagnostic> reported;
   uint32_t file;
   const char* base;
   ast::Scene scene;
@@ -101,7 +102,7 @@ struct Builder {
   }
   template <typename Node>
   void push(SourceRange r, Node node, uint32_t height = 1) {
-    if (height > kMaxExprHeight) throw SyntaxError{r.begin, &kExprTooTall};
+    if (height > kMaxExprHeight) throw SyntaxError{base + r.begin, &kExprTooTall};
     exprs.push_back(std::make_unique<ast::Expr>(ast::Expr{r, std::move(node)}));
     heights.push_back(height);
   }

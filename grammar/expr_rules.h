@@ -19,7 +19,7 @@ struct nested {
   template <pegtl::apply_mode A, pegtl::rewind_mode M, template <typename...> class Action,
             template <typename...> class Control, typename ParseInput>
   static bool match(ParseInput& in, Builder& b) {
-    if (b.depth >= kMaxNesting) throw SyntaxError{b.offset(in.current()), &too_deep};
+    if (b.depth >= kMaxNesting) throw SyntaxError{in.current(), &too_deep};
     ++b.depth;
     struct Guard {
       int& d;

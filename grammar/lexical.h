@@ -40,8 +40,7 @@ struct block_comment {
       }
     }
     if (depth > 0) {
-      throw SyntaxError{static_cast<uint32_t>(start - in.begin()),
-                        inner ? &unterminated_nested : &unterminated};
+      throw SyntaxError{start, inner ? &unterminated_nested : &unterminated};
     }
     in.bump(static_cast<size_t>(p - start));
     return true;
