@@ -39,7 +39,7 @@ void pack_row(const Image& image, int row, int bit_depth, std::vector<unsigned c
   const unsigned max = bit_depth == 16 ? 65535u : 255u;
   out.clear();
   for (int i = 0; i < image.width; ++i) {
-    const glm::dvec3& c = image.pixels[static_cast<size_t>(row) * image.width + i];
+    const glm::vec3& c = image.pixels[static_cast<size_t>(row) * image.width + i];
     for (int k = 0; k < 3; ++k) {
       const unsigned v = quantise(c[k], max);
       if (bit_depth == 16) out.push_back(static_cast<unsigned char>(v >> 8));

@@ -37,7 +37,7 @@ Image render(const ir::Scene& scene, const RenderOptions& options, RenderStats* 
   Image image;
   image.width = std::max(0, options.width);
   image.height = std::max(0, options.height);
-  image.pixels.assign(static_cast<size_t>(image.width) * image.height, glm::dvec3(0.0));
+  image.pixels.assign(static_cast<size_t>(image.width) * image.height, glm::vec3(0.0f));
 
   RenderStats total;
   auto start = std::chrono::steady_clock::now();
@@ -62,7 +62,7 @@ Image render(const ir::Scene& scene, const RenderOptions& options, RenderStats* 
       const int x1 = std::min(x0 + kTileSize, image.width), y1 = std::min(y0 + kTileSize, image.height);
       for (int j = y0; j < y1; ++j)
         for (int i = x0; i < x1; ++i)
-          image.pixels[static_cast<size_t>(j) * image.width + i] = tracer.camera_ray(camera.ray(i, j));
+          image.pixels[static_cast<size_t>(j) * image.width + i] = glm::vec3(tracer.camera_ray(camera.ray(i, j)));
       pixels_done.fetch_add(static_cast<uint64_t>(x1 - x0) * (y1 - y0), std::memory_order_relaxed);
     }
     thread_stats[id] = tracer.stats();

@@ -9,11 +9,12 @@
 
 namespace povc::trace {
 
-// Linear colours, row-major, top row first.
+// Linear colours, row-major, top row first. Stored as float: ample for 16-bit output, and half
+// the memory of double (a 1024x1024 image is 12 MB, not 25).
 struct Image {
   int width = 0;
   int height = 0;
-  std::vector<glm::dvec3> pixels;
+  std::vector<glm::vec3> pixels;
 };
 
 struct RenderOptions {
