@@ -11,8 +11,28 @@ namespace povc::grammar {
 
 namespace pegtl = tao::pegtl;
 
-// Nested block comments (POV-Ray allows `/* /* */ */`), scanned in a loop rather than by
-// recursion so that deep nesting cannot exhaust the stack. An unterminated one is an error.
+// The end of the block comment opening at `p` ("/*"): just past its "*/", or null if it is
+// never closed. Comments nest (POV-Ray allows `/* /* */ */`); scanned in a loop, not by
+// recursion, so deep nesting cannot exhaust the stack. `nested` tells whether a "/*" was inside.
+inline const char* block_comment_end(const char* p, const char* end, bool* nested = nullptr) {
+  size_t depth = 1;
+  p += 2;
+  while (p < end && depth > 0) {
+    if (p + 1 < end && p[0] == '/' && p[1] == '*') {
+      ++depth;
+      if (nested) *nested = true;
+      p += 2;
+    } else if (p + 1 < end && p[0] == '*' && p[1] == '/') {
+      --depth;
+      p += 2;
+    } else {
+      ++p;
+    }
+  }
+  return depth > 0 ? nullptr : p;
+}
+
+// A block comment; an unterminated one is an error.
 struct block_comment {
   using rule_t = block_comment;
   using subs_t = pegtl::type_list<>;
@@ -22,27 +42,10 @@ struct block_comment {
   template <typename ParseInput>
   static bool match(ParseInput& in) {
     if (in.size(2) < 2 || in.peek_char(0) != '/' || in.peek_char(1) != '*') return false;
-    const char* start = in.current();
-    const char* p = start + 2;
-    const char* end = in.end();
-    size_t depth = 1;
-    bool inner = false;
-    while (p < end && depth > 0) {
-      if (p + 1 < end && p[0] == '/' && p[1] == '*') {
-        ++depth;
-        inner = true;
-        p += 2;
-      } else if (p + 1 < end && p[0] == '*' && p[1] == '/') {
-        --depth;
-        p += 2;
-      } else {
-        ++p;
-      }
-    }
-    if (depth > 0) {
-      throw SyntaxError{start, inner ? &unterminated_nested : &unterminated};
-    }
-    in.bump(static_cast<size_t>(p - start));
+    bool nested = false;
+    const char* after = block_comment_end(in.current(), in.end(), &nested);
+    if (!after) throw SyntaxError{in.current(), nested ? &unterminated_nested : &unterminated};
+    in.bump(static_cast<size_t>(after - in.current()));
     return true;
   }
 };

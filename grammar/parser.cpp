@@ -85,19 +85,8 @@ const char* skip_blank(const char* p, const char* end) {
     } else if (p + 1 < end && p[0] == '/' && p[1] == '/') {
       while (p < end && *p != '\n') ++p;
     } else if (p + 1 < end && p[0] == '/' && p[1] == '*') {
-      int depth = 0;
-      do {
-        if (p + 1 < end && p[0] == '/' && p[1] == '*') {
-          ++depth;
-          p += 2;
-        } else if (p + 1 < end && p[0] == '*' && p[1] == '/') {
-          --depth;
-          p += 2;
-        } else {
-          ++p;
-        }
-      } while (p < end && depth > 0);
-      if (depth > 0) return end;
+      p = block_comment_end(p, end);
+      if (!p) return end;
     } else {
       break;
     }
