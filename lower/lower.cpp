@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <cstring>
 #include <vector>
@@ -47,17 +48,18 @@ void advise_huge_pages([[maybe_unused]] const void* data, [[maybe_unused]] size_
 
 // The materials' deduplication: an open-addressing table of indices into the scene's materials,
 // keyed by the materials' bits (+0 and -0 differ: harmless), with no allocation per material.
+// Each slot keeps the top 32 bits of its material's hash, which also give its home slot: the
+// table grows without hashing anything again.
 class MaterialTable {
  public:
   // The index of `m` in `materials`, appended if no material there has the same bits.
   uint32_t intern(const ir::Material& m, std::vector<ir::Material>& materials) {
+    if (2 * (materials.size() + 1) > slots_.size()) grow();
     Key key;
     key_of(m, key);
-    const uint64_t h = hash(key);
-    const uint32_t tag = static_cast<uint32_t>(h >> 32);
-    if (2 * (materials.size() + 1) > slots_.size()) grow(materials);
+    const uint32_t tag = hash(key);
     const size_t mask = slots_.size() - 1;
-    for (size_t i = static_cast<size_t>(h) & mask;; i = (i + 1) & mask) {
+    for (size_t i = home(tag);; i = (i + 1) & mask) {
       Slot& s = slots_[i];
       if (s.index == kEmpty) {
         s.index = static_cast<uint32_t>(materials.size());
@@ -87,33 +89,37 @@ class MaterialTable {
          m.metallic,  m.reflection.x, m.reflection.y, m.reflection.z, m.ior};
   }
 
-  static uint64_t hash(const Key& k) {
-    uint64_t h = 1469598103934665603ull;
+  static uint32_t hash(const Key& k) {
+    uint64_t h = 1469598103934665603ull;  // FNV-1a over the values' bits, then a final mix
     for (double d : k) {
       uint64_t bits;
       std::memcpy(&bits, &d, sizeof bits);
       h = (h ^ bits) * 1099511628211ull;
     }
     h ^= h >> 29;
-    h *= 0xbf58476d1ce4e5b9ull;  // a final mix, so that the low bits (the slot) depend on every bit
-    return h ^ (h >> 32);
+    h *= 0xbf58476d1ce4e5b9ull;
+    h ^= h >> 32;
+    return static_cast<uint32_t>(h >> 32);
   }
 
-  void grow(const std::vector<ir::Material>& materials) {
-    std::vector<Slot> bigger(slots_.empty() ? 64 : 2 * slots_.size());
-    const size_t mask = bigger.size() - 1;
-    for (uint32_t idx = 0; idx < materials.size(); ++idx) {
-      Key key;
-      key_of(materials[idx], key);
-      const uint64_t h = hash(key);
-      size_t i = static_cast<size_t>(h) & mask;
-      while (bigger[i].index != kEmpty) i = (i + 1) & mask;
-      bigger[i] = {idx, static_cast<uint32_t>(h >> 32)};
+  size_t home(uint32_t tag) const { return static_cast<size_t>(tag) >> shift_; }
+
+  void grow() {
+    std::vector<Slot> old = std::move(slots_);
+    const size_t size = old.empty() ? 64 : 2 * old.size();
+    slots_.assign(size, Slot{});
+    shift_ = 32 - std::countr_zero(size);
+    const size_t mask = size - 1;
+    for (const Slot& s : old) {
+      if (s.index == kEmpty) continue;
+      size_t i = home(s.tag);
+      while (slots_[i].index != kEmpty) i = (i + 1) & mask;
+      slots_[i] = s;
     }
-    slots_ = std::move(bigger);
   }
 
   std::vector<Slot> slots_;
+  int shift_ = 32;
 };
 
 class Lowerer {

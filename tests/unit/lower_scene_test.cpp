@@ -200,6 +200,52 @@ TEST_CASE("lower scene: materials are shared by objects with the same surface") 
   CHECK(s.objects[0].material != s.objects[2].material);
 }
 
+TEST_CASE("lower scene: materials stay shared and in first-use order past many distinct ones") {
+  // Enough distinct materials to grow the deduplication table several times, each used twice.
+  std::string text;
+  for (int pass = 0; pass < 2; ++pass) {
+    for (int i = 0; i < 1000; ++i) {
+      text += "sphere { 0, 1 pigment { rgb <" + std::to_string(i) + ", 0, 0> } }\n";
+    }
+  }
+  auto r = run(text);
+  REQUIRE(r->scene);
+  const auto& s = *r->scene;
+  REQUIRE(s.objects.size() == 2000);
+  CHECK(s.materials.size() == 1000);
+  bool ok = true;
+  for (uint32_t i = 0; i < 1000; ++i) {
+    ok = ok && s.objects[i].material == i && s.objects[i + 1000].material == i && s.materials[i].color.x == i;
+  }
+  CHECK(ok);
+}
+
+TEST_CASE("lower scene: -0 and 0 make different materials (materials are compared by their bits)") {
+  auto r = run("sphere { 0, 1 pigment { rgb <-0, 0, 0> } }\nsphere { 0, 1 pigment { rgb <0, 0, 0> } }\n");
+  REQUIRE(r->scene);
+  CHECK(r->scene->materials.size() == 2);
+}
+
+TEST_CASE("lower scene: literal vectors with signs, and their general forms, give the same values") {
+  auto r = run("sphere { <-1, +2, -3.5>, 1 }\nsphere { <-1, 2, -(3.5)>, 1 }\nsphere { -2, 1 }\n"
+               "sphere { 0, 1 translate <0, -0, 0> }\nsphere { 0, 1 }\n");
+  REQUIRE(r->scene);
+  const auto& o = r->scene->objects;
+  REQUIRE(o.size() == 5);
+  for (int i = 0; i < 2; ++i) check_vec(std::get<ir::Sphere>(o[i].shape).center, -1, 2, -3.5);
+  check_vec(std::get<ir::Sphere>(o[2].shape).center, -2, -2, -2);
+  CHECK(o[3].transform.identity);  // a translation by <0, -0, 0> is still the identity
+  CHECK(o[4].transform.identity);
+}
+
+TEST_CASE("lower scene: the modifiers of a failed inner object are checked on a fresh object") {
+  // The inner sphere fails but had a texture: the outer transparent texture is not 'layered'.
+  auto r = run("object { sphere { 0, -1 texture { pigment { rgb 1 } } } texture { pigment { rgbt 1 } } }\n");
+  CHECK_FALSE(r->scene);
+  CHECK(r->errors() == 1);
+  CHECK(r->warnings() == 0);
+}
+
 TEST_CASE("lower scene: shapes, finiteness and world boxes") {
   auto r =
       run("sphere { <1,2,3>, 1 }\n"
