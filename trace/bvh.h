@@ -113,19 +113,25 @@ void Bvh::traverse(const Ray& ray, double tmin, double& tmax, uint64_t& box_test
       // The four children's entry distances, and which of them the ray enters.
       double enter[4];
       const unsigned hit = slab_test4(n, r, tmin, tmax, enter);
-      // The children entered, nearest first (insertion sort of at most four); an any-hit
-      // search takes them as they come.
-      Pending found[4];
-      int m = 0;
-      for (unsigned bits = hit; bits != 0; bits &= bits - 1) {
-        const int c = __builtin_ctz(bits);
-        const Pending p{n.child[c], n.count[c], enter[c]};
-        int j = m++;
-        if constexpr (kOrdered)
+      if (hit != 0) {
+        auto child = [&](int c) { return Pending{n.child[c], n.count[c], enter[c]}; };
+        const int first = __builtin_ctz(hit);
+        const unsigned rest = hit & (hit - 1);
+        if (!kOrdered || rest == 0) {
+          // An any-hit search takes the children as they come; a lone child needs no sorting.
+          for (unsigned bits = rest; bits != 0; bits &= bits - 1) stack[top++] = child(__builtin_ctz(bits));
+          current = child(first);
+          continue;
+        }
+        // Nearest first: an insertion sort of at most four, the farthest pushed first.
+        Pending found[4];
+        int m = 0;
+        for (unsigned bits = hit; bits != 0; bits &= bits - 1) {
+          const Pending p = child(__builtin_ctz(bits));
+          int j = m++;
           for (; j > 0 && found[j - 1].enter > p.enter; --j) found[j] = found[j - 1];
-        found[j] = p;
-      }
-      if (m > 0) {
+          found[j] = p;
+        }
         for (int j = m - 1; j > 0; --j) stack[top++] = found[j];
         current = found[0];
         continue;
