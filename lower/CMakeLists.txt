@@ -6,4 +6,4 @@ add_library(povc_lower
   surface.cpp
   symbols.cpp
   transform.cpp)
-target_link_libraries(povc_lower PUBLIC povc_ast povc_trace)
+target_link_libraries(povc_lower PUBLIC povc_ast povc_trace Threads::Threads)

@@ -6,9 +6,12 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
+#include <chrono>
 #include <bit>
 #include <cmath>
 #include <cstring>
+#include <thread>
 #include <vector>
 
 #if defined(__linux__)
@@ -45,6 +48,57 @@ void advise_huge_pages([[maybe_unused]] const void* data, [[maybe_unused]] size_
   if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
 #endif
 }
+
+// Faults the pages of the objects' array in ahead of its filling, on another thread: on a
+// virtual machine a first touch of fresh memory can cost more than everything lower/ computes
+// for it (200,000 objects: about 100 MB). The kernel fills the page tables and leaves the
+// (zero) contents alone, so this races with nothing. It keeps at most kAhead bytes ahead of
+// the filling, so that a run that stops early (errors) does not hold memory it never used.
+class Prefaulter {
+ public:
+  Prefaulter() = default;
+  Prefaulter(const Prefaulter&) = delete;
+  Prefaulter& operator=(const Prefaulter&) = delete;
+  ~Prefaulter() { stop(); }
+
+  void start([[maybe_unused]] const void* data, [[maybe_unused]] size_t bytes) {
+#if defined(__linux__) && defined(MADV_POPULATE_WRITE)
+    constexpr uintptr_t kPage = 4096;
+    constexpr size_t kWorthIt = size_t{16} << 20;
+    const uintptr_t begin = (reinterpret_cast<uintptr_t>(data) + kPage - 1) & ~(kPage - 1);
+    const uintptr_t end = (reinterpret_cast<uintptr_t>(data) + bytes) & ~(kPage - 1);
+    if (end <= begin || end - begin < kWorthIt) return;
+    filled_.store(reinterpret_cast<uintptr_t>(data), std::memory_order_relaxed);
+    thread_ = std::thread([this, begin, end] {
+      constexpr uintptr_t kChunk = uintptr_t{2} << 20;  // in order, so as to stay ahead of the filling
+      constexpr uintptr_t kAhead = uintptr_t{32} << 20;
+      for (uintptr_t p = begin; p < end; p += kChunk) {
+        while (p > filled_.load(std::memory_order_relaxed) + kAhead) {
+          if (stop_.load(std::memory_order_relaxed)) return;
+          std::this_thread::sleep_for(std::chrono::microseconds(200));
+        }
+        if (stop_.load(std::memory_order_relaxed)) return;
+        if (madvise(reinterpret_cast<void*>(p), std::min(kChunk, end - p), MADV_POPULATE_WRITE) != 0) return;
+      }
+    });
+#endif
+  }
+
+  // The array is filled up to `end` (one past the last byte written).
+  void filled(const void* end) {
+    filled_.store(reinterpret_cast<uintptr_t>(end), std::memory_order_relaxed);
+  }
+
+  void stop() {
+    stop_.store(true, std::memory_order_relaxed);
+    if (thread_.joinable()) thread_.join();
+  }
+
+ private:
+  std::thread thread_;
+  std::atomic<uintptr_t> filled_{0};
+  std::atomic<bool> stop_{false};
+};
 
 // The materials' deduplication: an open-addressing table of indices into the scene's materials,
 // keyed by the materials' bits (+0 and -0 differ: harmless), with no allocation per material.
@@ -154,6 +208,7 @@ class Lowerer {
                  st);
     }
     finish_settings();
+    prefault_.stop();
     if (diags_.has_errors()) return std::nullopt;
     return std::move(out_);
   }
@@ -170,6 +225,7 @@ class Lowerer {
     out_.materials.reserve(objects);  // at most one each; pages never used are never touched
     advise_huge_pages(out_.objects.data(), objects * sizeof(ir::Object));
     advise_huge_pages(out_.materials.data(), objects * sizeof(ir::Material));
+    prefault_.start(out_.objects.data(), objects * sizeof(ir::Object));
     symbols_.set_all_declarations(std::move(decls));
   }
 
@@ -332,6 +388,7 @@ class Lowerer {
     out.finite = is_finite(out.shape);
     if (out.finite) out.world_box = ir::world_bounds(out);  // the box of the transformed local box
     out.origin = v.origin;
+    prefault_.filled(&out + 1);
   }
 
   uint32_t material_id(const ir::Material& m) { return materials_.intern(m, out_.materials); }
@@ -359,6 +416,7 @@ class Lowerer {
   std::optional<int> max_trace_level_;
   std::optional<double> adc_bailout_;
   std::optional<double> version_;
+  Prefaulter prefault_;  // stopped before the IR leaves run()
 };
 
 }  // namespace
