@@ -23,9 +23,11 @@ double half_area(const ir::Aabb& b) {
 
 struct Item {
   ir::Aabb box;
-  Vec3 centroid;
   uint32_t id;
   uint8_t bin;  // scratch: the SAH bin at the node being split
+
+  // Not stored: 56 bytes an item rather than 80, less to move at every partition.
+  Vec3 centroid() const { return 0.5 * (box.lo + box.hi); }
 };
 
 // The binary tree, before it is collapsed: depth-first, a node's first child follows it.
@@ -44,7 +46,8 @@ Bounds measure(const std::vector<Item>& items, uint32_t begin, uint32_t end) {
   Bounds b;
   for (uint32_t k = begin; k < end; ++k) {
     grow(b.box, items[k].box);
-    grow(b.centroids, {items[k].centroid, items[k].centroid});
+    const Vec3 c = items[k].centroid();
+    grow(b.centroids, {c, c});
   }
   return b;
 }
@@ -101,11 +104,11 @@ uint32_t BinaryBuilder::build(uint32_t begin, uint32_t end, const Bounds& bounds
     const double scale = kBins / extent[axis];
     for (uint32_t k = begin; k < end; ++k) {
       Item& it = items[k];
-      it.bin = static_cast<uint8_t>(
-          std::min(kBins - 1, static_cast<int>((it.centroid[axis] - centroids.lo[axis]) * scale)));
+      const Vec3 c = it.centroid();
+      it.bin = static_cast<uint8_t>(std::min(kBins - 1, static_cast<int>((c[axis] - centroids.lo[axis]) * scale)));
       Bin& b = bins[it.bin];
       grow(b.b.box, it.box);
-      grow(b.b.centroids, {it.centroid, it.centroid});
+      grow(b.b.centroids, {c, c});
       ++b.count;
     }
     std::array<double, kBins - 1> left_cost{};
@@ -149,7 +152,7 @@ uint32_t BinaryBuilder::build(uint32_t begin, uint32_t end, const Bounds& bounds
     // All centroids together: split by order along the axis.
     mid = begin + n / 2;
     std::nth_element(items.begin() + begin, items.begin() + mid, items.begin() + end,
-                     [&](const Item& a, const Item& b) { return a.centroid[axis] < b.centroid[axis]; });
+                     [&](const Item& a, const Item& b) { return a.centroid()[axis] < b.centroid()[axis]; });
     left = measure(items, begin, mid);
     right = measure(items, mid, end);
   }
@@ -237,7 +240,7 @@ void Bvh::build(const std::vector<ir::Aabb>& boxes) {
     const Vec3 pad = 1e-9 * (Vec3(1.0) + glm::abs(b.lo) + glm::abs(b.hi));
     b.lo -= pad;
     b.hi += pad;
-    items.push_back({b, 0.5 * (b.lo + b.hi), static_cast<uint32_t>(k), 0});
+    items.push_back({b, static_cast<uint32_t>(k), 0});
   }
   BinaryBuilder builder(items);
   if (items.size() < kParallelItems) builder.nodes.reserve(2 * items.size());
