@@ -1,17 +1,11 @@
 // One walk over the AST for both printers: each node's kind, attributes and children in a fixed
 // order.
+#include "ast/overloaded.h"
 #include "ast/tree_writer.h"
 
 namespace povc::ast {
 
 namespace {
-
-template <class... F>
-struct overloaded : F... {
-  using F::operator()...;
-};
-template <class... F>
-overloaded(F...) -> overloaded<F...>;
 
 class Walker {
  public:

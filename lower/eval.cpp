@@ -8,18 +8,13 @@
 #include <string>
 #include <vector>
 
+#include "ast/overloaded.h"
+
 namespace povc::lower {
 
 namespace {
 
 constexpr double kPi = 3.1415926535897932384626;
-
-template <class... Ts>
-struct overloaded : Ts... {
-  using Ts::operator()...;
-};
-template <class... Ts>
-overloaded(Ts...) -> overloaded<Ts...>;
 
 const char* num_phrase(const Value& v) {
   switch (v.kind) {

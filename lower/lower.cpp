@@ -7,12 +7,14 @@
 #include <algorithm>
 #include <array>
 #include <atomic>
-#include <chrono>
 #include <bit>
+#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <thread>
 #include <vector>
+
+#include "ast/overloaded.h"
 
 #if defined(__linux__)
 #include <sys/mman.h>
@@ -28,13 +30,6 @@
 namespace povc::lower {
 
 namespace {
-
-template <class... Ts>
-struct overloaded : Ts... {
-  using Ts::operator()...;
-};
-template <class... Ts>
-overloaded(Ts...) -> overloaded<Ts...>;
 
 constexpr size_t kMaxErrors = 1000;
 
@@ -85,9 +80,7 @@ class Prefaulter {
   }
 
   // The array is filled up to `end` (one past the last byte written).
-  void filled(const void* end) {
-    filled_.store(reinterpret_cast<uintptr_t>(end), std::memory_order_relaxed);
-  }
+  void filled(const void* end) { filled_.store(reinterpret_cast<uintptr_t>(end), std::memory_order_relaxed); }
 
   void stop() {
     stop_.store(true, std::memory_order_relaxed);

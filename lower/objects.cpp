@@ -5,19 +5,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include "ast/overloaded.h"
 #include "lower/surface.h"
 #include "lower/transform.h"
 
 namespace povc::lower {
 
 namespace {
-
-template <class... Ts>
-struct overloaded : Ts... {
-  using Ts::operator()...;
-};
-template <class... Ts>
-overloaded(Ts...) -> overloaded<Ts...>;
 
 const char* ir_shape_name(const ir::Shape& s) {
   static constexpr const char* kNames[] = {"sphere", "box",     "cylinder", "cone",
