@@ -81,6 +81,10 @@ std::string write_png(std::FILE* f, const Image& image, int bit_depth) {
     return error.empty() ? "libpng failed" : "libpng: " + error;
   }
   png_init_io(png, f);
+  // Rendered images compress about as well at zlib's fastest level with one cheap filter, and
+  // encoding at the default settings took a fifth of a 1024x1024 sphereflake's whole run.
+  png_set_compression_level(png, 1);
+  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
   png_set_IHDR(png, info, image.width, image.height, bit_depth, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
                PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_write_info(png, info);
