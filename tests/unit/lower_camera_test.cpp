@@ -11,9 +11,11 @@
 #include "lower/eval.h"
 #include "lower/symbols.h"
 #include "lower/transform.h"
+#include "lower_test_ast.h"
 
 using namespace povc;
 using namespace povc::lower;
+using namespace povc::test_ast;
 
 namespace {
 
@@ -29,15 +31,6 @@ void check_vec(const Vec3& v, double x, double y, double z) {
 }
 
 Located<Vec3> at_(Vec3 v) { return {v, {}}; }
-
-ast::ExprPtr make(ast::Expr e) { return std::make_unique<ast::Expr>(std::move(e)); }
-ast::ExprPtr num(double v) { return make({{}, ast::Number{v}}); }
-template <class... A>
-ast::ExprPtr vec(A... comps) {
-  ast::VectorLiteral v;
-  (v.components.push_back(num(comps)), ...);
-  return make({{}, std::move(v)});
-}
 
 const double kHalf = 1 / std::sqrt(2.0);
 

@@ -9,20 +9,16 @@
 #include "ast/expr.h"
 #include "lower/eval.h"
 #include "lower/symbols.h"
+#include "lower_test_ast.h"
 
 using namespace povc;
 using namespace povc::lower;
+using namespace povc::test_ast;
 
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-SourceRange at(uint32_t b, uint32_t e) { return {0, b, e}; }
-
-ast::ExprPtr make(ast::Expr e) { return std::make_unique<ast::Expr>(std::move(e)); }
-
-ast::ExprPtr num(double v, SourceRange r = {}) { return make({r, ast::Number{v}}); }
-ast::ExprPtr name(std::string n, SourceRange r = {}) { return make({r, ast::Name{std::move(n)}}); }
 ast::ExprPtr neg(ast::ExprPtr a, SourceRange r = {}) { return make({r, ast::Unary{'-', std::move(a)}}); }
 ast::ExprPtr bin(char op, ast::ExprPtr a, ast::ExprPtr b, SourceRange r = {}) {
   return make({r, ast::Binary{op, std::move(a), std::move(b)}});
@@ -33,12 +29,6 @@ ast::ExprPtr call(std::string_view fn, SourceRange r, A... args) {  // fn: a lit
   c.function = fn;
   (c.args.push_back(std::move(args)), ...);
   return make({r, std::move(c)});
-}
-template <class... A>
-ast::ExprPtr vec(A... comps) {
-  ast::VectorLiteral v;
-  (v.components.push_back(num(comps)), ...);
-  return make({{}, std::move(v)});
 }
 ast::ExprPtr member(ast::ExprPtr o, std::string m, SourceRange r = {}) {
   return make({r, ast::Member{std::move(o), std::move(m)}});

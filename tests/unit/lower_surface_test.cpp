@@ -10,23 +10,14 @@
 #include "lower/eval.h"
 #include "lower/surface.h"
 #include "lower/symbols.h"
+#include "lower_test_ast.h"
 
 using namespace povc;
 using namespace povc::lower;
+using namespace povc::test_ast;
 
 namespace {
 
-SourceRange at(uint32_t b, uint32_t e) { return {0, b, e}; }
-
-ast::ExprPtr make(ast::Expr e) { return std::make_unique<ast::Expr>(std::move(e)); }
-ast::ExprPtr num(double v, SourceRange r = {}) { return make({r, ast::Number{v}}); }
-ast::ExprPtr name(std::string n, SourceRange r = {}) { return make({r, ast::Name{std::move(n)}}); }
-template <class... A>
-ast::ExprPtr vec(A... comps) {
-  ast::VectorLiteral v;
-  (v.components.push_back(num(comps)), ...);
-  return make({{}, std::move(v)});
-}
 ast::ExprPtr rgb(ast::ExprPtr v) {
   return make({{}, ast::ColorLiteral{ast::ColorForm::Rgb, {}, std::move(v)}});
 }

@@ -10,20 +10,14 @@
 #include "lower/eval.h"
 #include "lower/symbols.h"
 #include "lower/transform.h"
+#include "lower_test_ast.h"
 
 using namespace povc;
 using namespace povc::lower;
+using namespace povc::test_ast;
 
 namespace {
 
-ast::ExprPtr make(ast::Expr e) { return std::make_unique<ast::Expr>(std::move(e)); }
-ast::ExprPtr num(double v) { return make({{}, ast::Number{v}}); }
-template <class... A>
-ast::ExprPtr vec(A... comps) {
-  ast::VectorLiteral v;
-  (v.components.push_back(num(comps)), ...);
-  return make({{}, std::move(v)});
-}
 ast::Transform transform(ast::TransformKind k, ast::ExprPtr v) { return ast::Transform{{}, k, std::move(v)}; }
 
 struct Env {

@@ -1,0 +1,25 @@
+// Hand-built AST expressions for the lower/ unit tests (which test the passes without the
+// parser): one set of builders instead of a copy in each test file.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "ast/expr.h"
+
+namespace povc::test_ast {
+
+inline SourceRange at(uint32_t begin, uint32_t end) { return {0, begin, end}; }
+inline ast::ExprPtr make(ast::Expr e) { return std::make_unique<ast::Expr>(std::move(e)); }
+inline ast::ExprPtr num(double v, SourceRange r = {}) { return make({r, ast::Number{v}}); }
+inline ast::ExprPtr name(std::string n, SourceRange r = {}) { return make({r, ast::Name{std::move(n)}}); }
+// <a, b, ...> of plain numbers.
+template <class... A>
+ast::ExprPtr vec(A... comps) {
+  ast::VectorLiteral v;
+  (v.components.push_back(num(comps)), ...);
+  return make({{}, std::move(v)});
+}
+
+}  // namespace povc::test_ast
