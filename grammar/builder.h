@@ -106,8 +106,6 @@ struct Builder {
     exprs.push_back(std::make_unique<ast::Expr>(ast::Expr{r, std::move(node)}));
     heights.push_back(height);
   }
-  // The range from `begin` to the end of the last expression read.
-  SourceRange until_last_expr(uint32_t begin) const { return {file, begin, exprs.back()->range.end}; }
 };
 
 }  // namespace povc::grammar
