@@ -33,7 +33,7 @@ def read_time(path):
 def read_povc_stats(path):
     text = Path(path).read_text()
     out = {}
-    for key in ("parse", "lower", "build", "render"):
+    for key in ("parse", "lower", "build", "render", "write"):
         m = re.search(rf"^\s*{key}\s+([0-9.]+) s", text, re.M) or re.search(rf"{key} ([0-9.]+) s", text)
         if m:
             out[key] = float(m.group(1))
@@ -153,9 +153,9 @@ def main(argv):
         name = s["scene"]
         g = lambda key: med("render", name, "povc", 2, key)  # noqa: E731
         wall, rays, render = g("wall"), g("rays"), g("render")
-        staged = sum(v for v in (g("parse"), g("lower"), g("build"), g("render")) if v is not None)
+        staged = sum(v for v in (g("parse"), g("lower"), g("build"), g("render"), g("write")) if v is not None)
         rows.append([name, f(g("parse"), "{:.3f}"), f(g("lower"), "{:.3f}"), f(g("build"), "{:.3f}"),
-                     f(render, "{:.3f}"), f(wall - staged if wall else None, "{:.3f}"),
+                     f(render, "{:.3f}"), f(g("write"), "{:.3f}"), f(wall - staged if wall else None, "{:.3f}"),
                      f(rays / 1e6 if rays else None), f(g("reflected") / 1e6 if g("reflected") is not None else None),
                      f(g("refracted") / 1e6 if g("refracted") is not None else None),
                      f(g("shadow") / 1e6 if g("shadow") is not None else None),
@@ -163,10 +163,11 @@ def main(argv):
                      f(rays / wall / 1e6 if rays and wall else None),
                      f(g("box_tests"), "{:.1f}"), f(g("object_tests"), "{:.2f}")])
     say("## Where povc's time goes (2 threads, `--stats`)\n")
-    say("*rest* is the process's wall time outside the four stages (start-up, writing the PNG, exit). "
+    say("*write* is encoding and writing the PNG; *rest* is the process's wall time outside the five "
+        "stages (start-up, exit). "
         "Rays count every kind (camera, reflected, refracted, shadow); M rays/s is over the render "
         "stage and over the whole process.\n")
-    say(table(["scene", "parse s", "lower s", "build s", "render s", "rest s", "M rays", "M refl.",
+    say(table(["scene", "parse s", "lower s", "build s", "render s", "write s", "rest s", "M rays", "M refl.",
                "M refr.", "M shadow", "M rays/s render", "M rays/s process", "box tests/ray",
                "object tests/ray"], rows))
     say("")

@@ -48,17 +48,20 @@ std::string default_output(const std::string& scene) {
   return std::filesystem::path(scene).filename().replace_extension(".png").string();
 }
 
-void print_stats(const povc::trace::RenderStats& s, double parse_s, double lower_s, int width, int height) {
+void print_stats(const povc::trace::RenderStats& s, double parse_s, double lower_s, double write_s, int width,
+                 int height) {
   const uint64_t rays = s.camera_rays + s.reflected_rays + s.refracted_rays + s.shadow_rays;
   const double per_ray = rays ? 1.0 / static_cast<double>(rays) : 0.0;
   std::cerr << fmt::format(
       "povc stats: {}x{}\n"
-      "  parse   {:8.3f} s\n  lower   {:8.3f} s\n  build   {:8.3f} s\n  render  {:8.3f} s\n"
+      "  parse   {:8.3f} s\n  lower   {:8.3f} s\n  build   {:8.3f} s\n  render  {:8.3f} s\n  write   {:8.3f} "
+      "s\n"
       "  rays: camera {}, reflected {}, refracted {}, shadow {} (total {}, {:.2f} M/s)\n"
       "  per ray: {:.2f} box tests, {:.2f} object tests\n",
-      width, height, parse_s, lower_s, s.build_seconds, s.render_seconds, s.camera_rays, s.reflected_rays,
-      s.refracted_rays, s.shadow_rays, rays, s.render_seconds > 0 ? rays / s.render_seconds / 1e6 : 0.0,
-      static_cast<double>(s.box_tests) * per_ray, static_cast<double>(s.object_tests) * per_ray);
+      width, height, parse_s, lower_s, s.build_seconds, s.render_seconds, write_s, s.camera_rays,
+      s.reflected_rays, s.refracted_rays, s.shadow_rays, rays,
+      s.render_seconds > 0 ? rays / s.render_seconds / 1e6 : 0.0, static_cast<double>(s.box_tests) * per_ray,
+      static_cast<double>(s.object_tests) * per_ray);
 }
 
 }  // namespace
@@ -175,11 +178,13 @@ int main(int argc, char** argv) {
   const povc::trace::Image image = povc::trace::render(*ir, render_options, &stats);
 
   const std::string out = a.output.empty() ? default_output(a.scene) : a.output;
+  const auto t_write = std::chrono::steady_clock::now();
   const std::string error = povc::trace::write_image(image, out, a.bit_depth);
+  const double write_s = seconds_since(t_write);
   if (!error.empty()) {
     std::cerr << "povc: error: " << error << "\n";
     return kIoError;
   }
-  if (a.stats) print_stats(stats, parse_s, lower_s, a.width, a.height);
+  if (a.stats) print_stats(stats, parse_s, lower_s, write_s, a.width, a.height);
   return kOk;
 }

@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "trace/camera.h"
+#include "trace/huge_pages.h"
 #include "trace/progress.h"
 #include "trace/tracer.h"
 #include "trace/world.h"
@@ -37,7 +38,11 @@ Image render(const ir::Scene& scene, const RenderOptions& options, RenderStats* 
   Image image;
   image.width = std::max(0, options.width);
   image.height = std::max(0, options.height);
-  image.pixels.assign(static_cast<size_t>(image.width) * image.height, glm::vec3(0.0f));
+  // Left unset: every pixel is written below, by the thread that renders it.
+  const size_t pixel_count = static_cast<size_t>(image.width) * image.height;
+  image.pixels.reserve(pixel_count);
+  advise_huge_pages(image.pixels.data(), pixel_count * sizeof(glm::vec3));
+  image.pixels.resize(pixel_count);
 
   RenderStats total;
   auto start = std::chrono::steady_clock::now();
@@ -62,7 +67,8 @@ Image render(const ir::Scene& scene, const RenderOptions& options, RenderStats* 
       const int x1 = std::min(x0 + kTileSize, image.width), y1 = std::min(y0 + kTileSize, image.height);
       for (int j = y0; j < y1; ++j)
         for (int i = x0; i < x1; ++i)
-          image.pixels[static_cast<size_t>(j) * image.width + i] = glm::vec3(tracer.camera_ray(camera.ray(i, j)));
+          image.pixels[static_cast<size_t>(j) * image.width + i] =
+              glm::vec3(tracer.camera_ray(camera.ray(i, j)));
       pixels_done.fetch_add(static_cast<uint64_t>(x1 - x0) * (y1 - y0), std::memory_order_relaxed);
     }
     thread_stats[id] = tracer.stats();
