@@ -3,7 +3,6 @@
 #pragma once
 
 #include <memory>
-#include <string>
 #include <string_view>
 #include <variant>
 #include <vector>
@@ -22,8 +21,10 @@ struct Number {
 };
 
 // A name: a declared identifier or a built-in constant (`pi`, `x`, `y`, `z`, `t`, `u`, `v`).
+// Names, like every text in the AST, are views into the SourceFile, which outlives the AST: a
+// node owns no memory outside its pool or arena.
 struct Name {
-  std::string name;
+  std::string_view name;
 };
 
 // `-e`, `+e`.
@@ -56,7 +57,7 @@ struct VectorLiteral {
 // `e.x`, `e.red`, ...: one component of a vector or colour.
 struct Member {
   ExprPtr object;
-  std::string member;
+  std::string_view member;
 };
 
 // `rgb e`, `rgbf e`, `rgbt e`, `rgbft e`: which channels the operand's components fill.

@@ -4,7 +4,7 @@
 
 #include <memory>
 #include <optional>
-#include <string>
+#include <string_view>
 #include <variant>
 #include <vector>
 
@@ -14,9 +14,10 @@
 
 namespace povc::ast {
 
-// A name as written at a use site (`pigment { Red_Pig }`), with its position.
+// A name as written at a use site (`pigment { Red_Pig }`), with its position; a view into the
+// SourceFile.
 struct Ident {
-  std::string name;
+  std::string_view name;
   SourceRange range;
 };
 

@@ -29,7 +29,7 @@ SourceRange word_range(const Input& in, const Builder& b) {
 template <typename Input>
 ast::Ident ident(const Input& in, const Builder& b) {
   const SourceRange r = word_range(in, b);
-  return {std::string(in.begin(), r.end - r.begin), r};
+  return {std::string_view(in.begin(), r.end - r.begin), r};
 }
 
 inline double parse_number(std::string_view text, SourceRange r, Builder& b) {
@@ -100,7 +100,7 @@ struct action<name_ref> {
   template <typename Input>
   static void apply(const Input& in, Builder& b) {
     ast::Ident id = detail::ident(in, b);
-    b.push(id.range, ast::Name{std::move(id.name)});
+    b.push(id.range, ast::Name{id.name});
   }
 };
 
@@ -108,7 +108,7 @@ template <>
 struct action<constant_word> {
   template <typename Input>
   static void apply(const Input& in, Builder& b) {
-    b.push(b.range(in), ast::Name{in.string()});
+    b.push(b.range(in), ast::Name{in.string_view()});
   }
 };
 
@@ -210,7 +210,7 @@ struct action<member_text> {
     uint32_t height = 1;
     ast::ExprPtr object = b.pop_operand(height);
     const SourceRange r{b.file, object->range.begin, b.offset(in.end())};
-    b.push(r, ast::Member{std::move(object), std::string(in.begin() + 1, in.end())}, height);
+    b.push(r, ast::Member{std::move(object), std::string_view(in.begin() + 1, in.end())}, height);
   }
 };
 

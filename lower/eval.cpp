@@ -47,7 +47,7 @@ Value promote(Value v, int size, NumKind kind) {
 }
 
 // Built-in constants: `pi`, the unit vectors and the boolean words.
-std::optional<Value> builtin(const std::string& name) {
+std::optional<Value> builtin(std::string_view name) {
   if (name == "pi") return Value::of_float(kPi);
   if (name == "x") return Value::of_vector({1, 0, 0});
   if (name == "y") return Value::of_vector({0, 1, 0});
@@ -81,7 +81,7 @@ const FunctionInfo* find_function(std::string_view name) {
 }
 
 // A member name's component index: x y z t / u v / red green blue filter transmit; -1: gray.
-std::optional<int> member_index(const std::string& m) {
+std::optional<int> member_index(std::string_view m) {
   if (m == "x" || m == "u" || m == "red") return 0;
   if (m == "y" || m == "v" || m == "green") return 1;
   if (m == "z" || m == "blue") return 2;

@@ -211,7 +211,8 @@ class Lowerer {
     std::vector<std::pair<std::string, SourceRange>> decls;
     size_t objects = 0;
     for (const ast::Statement& st : scene.statements) {
-      if (const auto* d = std::get_if<ast::Declare>(&st)) decls.emplace_back(d->name.name, d->name.range);
+      if (const auto* d = std::get_if<ast::Declare>(&st))
+        decls.emplace_back(std::string(d->name.name), d->name.range);
       objects += std::holds_alternative<ast::ObjectPtr>(st);
     }
     out_.objects.reserve(objects);

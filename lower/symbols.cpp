@@ -53,17 +53,21 @@ std::string nearest_name(std::string_view name, const std::vector<std::string>& 
   return best;
 }
 
-void Symbols::declare(const std::string& name, Symbol symbol) {
-  auto [it, inserted] = table_.insert_or_assign(name, std::move(symbol));
-  if (inserted) order_.push_back(name);
+void Symbols::declare(std::string_view name, Symbol symbol) {
+  if (auto it = table_.find(name); it != table_.end()) {
+    it->second = std::move(symbol);
+    return;
+  }
+  table_.emplace(std::string(name), std::move(symbol));
+  order_.emplace_back(name);
 }
 
-const Symbol* Symbols::find(const std::string& name) const {
+const Symbol* Symbols::find(std::string_view name) const {
   auto it = table_.find(name);
   return it == table_.end() ? nullptr : &it->second;
 }
 
-void Symbols::report_undeclared(Diagnostics& diags, const std::string& name, SourceRange use) const {
+void Symbols::report_undeclared(Diagnostics& diags, std::string_view name, SourceRange use) const {
   Diagnostic& d = diags.error(use, fmt::format("undeclared identifier '{}'", name));
   // Declared later in the file: say where.
   for (const auto& [decl_name, range] : all_decls_) {
@@ -76,7 +80,7 @@ void Symbols::report_undeclared(Diagnostics& diags, const std::string& name, Sou
   if (!suggestion.empty()) d.with_help(fmt::format("did you mean '{}'?", suggestion));
 }
 
-void Symbols::report_wrong_kind(Diagnostics& diags, const std::string& name, SourceRange use,
+void Symbols::report_wrong_kind(Diagnostics& diags, std::string_view name, SourceRange use,
                                 std::string_view expected, const Symbol& found) const {
   diags.error(use, fmt::format("expected {} but '{}' is {}", expected, name, kind_phrase(found.kind)))
       .with_note(found.declared, fmt::format("'{}' is declared here", name));

@@ -23,9 +23,9 @@ std::string nearest_name(std::string_view name, const std::vector<std::string>& 
 class Symbols {
  public:
   // Adds or replaces a name.
-  void declare(const std::string& name, Symbol symbol);
+  void declare(std::string_view name, Symbol symbol);
   // The symbol a use sees now, or null.
-  const Symbol* find(const std::string& name) const;
+  const Symbol* find(std::string_view name) const;
 
   // Every declaration in the scene, in order, found before lowering starts, so that a name used
   // before its declaration is told where the declaration is.
@@ -34,13 +34,18 @@ class Symbols {
   }
 
   // "undeclared identifier 'X'", with "did you mean" help and a note at a later declaration.
-  void report_undeclared(Diagnostics& diags, const std::string& name, SourceRange use) const;
+  void report_undeclared(Diagnostics& diags, std::string_view name, SourceRange use) const;
   // "expected a colour but 'F1' is a finish", with a note at the declaration.
-  void report_wrong_kind(Diagnostics& diags, const std::string& name, SourceRange use,
+  void report_wrong_kind(Diagnostics& diags, std::string_view name, SourceRange use,
                          std::string_view expected, const Symbol& found) const;
 
  private:
-  std::unordered_map<std::string, Symbol> table_;
+  // Looked up by the AST's views without making a string of each.
+  struct NameHash {
+    using is_transparent = void;
+    size_t operator()(std::string_view s) const { return std::hash<std::string_view>{}(s); }
+  };
+  std::unordered_map<std::string, Symbol, NameHash, std::equal_to<>> table_;
   std::vector<std::string> order_;  // names in first-declaration order, for stable suggestions
   std::vector<std::pair<std::string, SourceRange>> all_decls_;
 };

@@ -30,8 +30,8 @@ ast::ExprPtr call(std::string_view fn, SourceRange r, A... args) {  // fn: a lit
   (c.args.push_back(std::move(args)), ...);
   return make({r, std::move(c)});
 }
-ast::ExprPtr member(ast::ExprPtr o, std::string m, SourceRange r = {}) {
-  return make({r, ast::Member{std::move(o), std::move(m)}});
+ast::ExprPtr member(ast::ExprPtr o, std::string_view m, SourceRange r = {}) {  // m: a literal
+  return make({r, ast::Member{std::move(o), m}});
 }
 ast::ExprPtr colour_lit(ast::ColorForm f, ast::ExprPtr v, SourceRange r = {}) {
   return make({r, ast::ColorLiteral{f, r, std::move(v)}});

@@ -4,7 +4,7 @@
 
 #include <cstdint>
 #include <memory>
-#include <string>
+#include <string_view>
 
 #include "ast/expr.h"
 
@@ -13,7 +13,9 @@ namespace povc::test_ast {
 inline SourceRange at(uint32_t begin, uint32_t end) { return {0, begin, end}; }
 inline ast::ExprPtr make(ast::Expr e) { return std::make_unique<ast::Expr>(std::move(e)); }
 inline ast::ExprPtr num(double v, SourceRange r = {}) { return make({r, ast::Number{v}}); }
-inline ast::ExprPtr name(std::string n, SourceRange r = {}) { return make({r, ast::Name{std::move(n)}}); }
+// `n` is kept as a view: pass a literal (or a string that outlives the node), as the parser
+// passes views into the SourceFile.
+inline ast::ExprPtr name(std::string_view n, SourceRange r = {}) { return make({r, ast::Name{n}}); }
 // <a, b, ...> of plain numbers.
 template <class... A>
 ast::ExprPtr vec(A... comps) {
