@@ -108,23 +108,39 @@ Vec3 Tracer::light_arriving(size_t light_index, const Vec3& point, const Vec3& t
   if (world_.blocked_collecting(ray, kShadowTolerance, distance - kShadowTolerance, hint, hint, candidates,
                                 stats_))
     return Vec3(0.0);
-  // As POV-Ray: step from crossing to crossing towards the light, filtering at each. Every
-  // crossing lies on the segment just searched, so only the candidates can be met (the boxes'
-  // padding covers the rounding of the re-originated rays).
-  auto next_crossing = [&](double remaining, SurfaceHit& found) {
-    const double tmax = remaining - kShadowTolerance;
-    if (candidates.overflow) return world_.nearest_shadow_caster(ray, kShadowTolerance, tmax, found, stats_);
-    return world_.nearest_candidate(candidates, ray, kShadowTolerance, tmax, found, stats_);
-  };
+  // As POV-Ray: step from crossing to crossing towards the light, filtering at each, each step
+  // searching beyond the last crossing plus the tolerance. Every crossing lies on the segment
+  // just searched, so only the candidates can be met (the boxes' padding covers the rounding).
+  const double end = distance - kShadowTolerance;
   Vec3 light = colour;
-  double remaining = distance;
-  SurfaceHit found;
-  while (next_crossing(remaining, found)) {
-    const Primitive& prim = world_.primitives()[found.prim];
-    if (prim.opaque) return Vec3(0.0);
-    light *= filter_colour(material_of(scene_, prim.material));
-    ray.origin = ray.at(found.local.t);
-    remaining -= found.local.t;
+  if (candidates.overflow) {
+    // Too many to keep: search the hierarchy again from each crossing.
+    double remaining = distance;
+    SurfaceHit found;
+    while (world_.nearest_shadow_caster(ray, kShadowTolerance, remaining - kShadowTolerance, found, stats_)) {
+      const Primitive& prim = world_.primitives()[found.prim];
+      if (prim.opaque) return Vec3(0.0);
+      light *= filter_colour(material_of(scene_, prim.material));
+      ray.origin = ray.at(found.local.t);
+      remaining -= found.local.t;
+    }
+    return light;
+  }
+  // Each candidate's next crossing along this ray, searched once and again only when the walk
+  // passes it: a search per crossing and candidate would be quadratic in their number.
+  double next[World::ShadowCandidates::kMax];
+  for (int c = 0; c < candidates.count; ++c)
+    next[c] = world_.first_crossing(candidates.prim[c], ray, kShadowTolerance, end, stats_);
+  for (;;) {
+    int nearest = -1;
+    for (int c = 0; c < candidates.count; ++c)
+      if (next[c] < kNoCrossing && (nearest < 0 || next[c] < next[nearest])) nearest = c;
+    if (nearest < 0) break;
+    const double at = next[nearest];
+    light *= filter_colour(material_of(scene_, world_.primitives()[candidates.prim[nearest]].material));
+    for (int c = 0; c < candidates.count; ++c)
+      if (next[c] <= at + kShadowTolerance)
+        next[c] = world_.first_crossing(candidates.prim[c], ray, at + kShadowTolerance, end, stats_);
   }
   return light;
 }

@@ -91,29 +91,6 @@ bool World::blocked_collecting(const Ray& ray, double tmin, double tmax, uint32_
   return hit;
 }
 
-bool World::nearest_candidate(ShadowCandidates& candidates, const Ray& ray, double tmin, double tmax,
-                              SurfaceHit& hit, RenderStats& stats) const {
-  bool found = false;
-  ShapeHit h;
-  double best = tmax;
-  int kept = 0;
-  for (int c = 0; c < candidates.count; ++c) {
-    const uint32_t k = candidates.prim[c];
-    ++stats.object_tests;
-    // Any crossing at all within (tmin, tmax), not only a nearer one: a candidate with none can
-    // have none further on either (the rest of the walk searches inside this segment).
-    if (!intersect(prims_[k], ray, tmin, tmax, h)) continue;
-    candidates.prim[kept++] = k;
-    if (h.t < best) {
-      best = h.t;
-      hit = {k, h};
-      found = true;
-    }
-  }
-  candidates.count = kept;
-  return found;
-}
-
 Hit World::record(const Ray& ray, const SurfaceHit& hit) const {
   const Primitive& p = prims_[hit.prim];
   return {ray.at(hit.local.t), world_normal(p, ray, hit.local), p.object, p.material, hit.local.t};

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "trace/bvh.h"
@@ -13,6 +14,8 @@
 #include "trace/render.h"
 
 namespace povc::trace {
+
+inline constexpr double kNoCrossing = std::numeric_limits<double>::infinity();
 
 // The nearest crossing found: which primitive, and the shape's own report.
 struct SurfaceHit {
@@ -58,10 +61,12 @@ class World {
   // As blocked(), and fills `candidates` in the same traversal.
   bool blocked_collecting(const Ray& ray, double tmin, double tmax, uint32_t hint, uint32_t& blocker,
                           ShadowCandidates& candidates, RenderStats& stats) const;
-  // The nearest crossing with tmin < t < tmax among the candidates (all shadow casters); drops
-  // the candidates that do not cross the ray there.
-  bool nearest_candidate(ShadowCandidates& candidates, const Ray& ray, double tmin, double tmax,
-                         SurfaceHit& hit, RenderStats& stats) const;
+  // The distance of primitive k's nearest crossing with tmin < t < tmax, or kNoCrossing.
+  double first_crossing(uint32_t k, const Ray& ray, double tmin, double tmax, RenderStats& stats) const {
+    ++stats.object_tests;
+    ShapeHit h;
+    return intersect(prims_[k], ray, tmin, tmax, h) ? h.t : kNoCrossing;
+  }
 
   Hit record(const Ray& ray, const SurfaceHit& hit) const;
 
