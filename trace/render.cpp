@@ -9,7 +9,6 @@
 #include <thread>
 
 #include "trace/camera.h"
-#include "trace/huge_pages.h"
 #include "trace/progress.h"
 #include "trace/tracer.h"
 #include "trace/world.h"
@@ -40,8 +39,6 @@ Image render(const ir::Scene& scene, const RenderOptions& options, RenderStats* 
   image.height = std::max(0, options.height);
   // Left unset: every pixel is written below, by the thread that renders it.
   const size_t pixel_count = static_cast<size_t>(image.width) * image.height;
-  image.pixels.reserve(pixel_count);
-  advise_huge_pages(image.pixels.data(), pixel_count * sizeof(glm::vec3));
   image.pixels.resize(pixel_count);
 
   RenderStats total;
