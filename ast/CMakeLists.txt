@@ -2,6 +2,8 @@ add_library(povc_ast
   source.cpp
   diagnostics.cpp
   names.cpp
+  arena.cpp
+  chunk_cache.cpp
   node_pool.cpp
   walk.cpp
   print_text.cpp

@@ -1,75 +1,48 @@
 #include "ast/node_pool.h"
 
-#include <sys/mman.h>
-
-#include <cstdlib>
-#include <mutex>
 #include <new>
-#include <vector>
 
 namespace povc::ast {
 
 namespace {
 
-constexpr std::size_t kChunk = std::size_t{2} << 20;  // one huge page
-constexpr std::size_t kAlign = 16;
-constexpr std::size_t kClasses = 16;  // sizes up to 256 bytes, in steps of 16
+thread_local Arena* scoped = nullptr;
 
-struct FreeBlock {
-  FreeBlock* next;
-};
-
-// One pool per thread: no locking on the hot path. A block freed on another thread joins that
-// thread's free list, which is harmless for blocks of one size.
-struct Pool {
-  FreeBlock* free[kClasses] = {};
-  char* cursor = nullptr;
-  char* end = nullptr;
-
-  void* allocate(std::size_t cls) {
-    if (FreeBlock* b = free[cls]) {
-      free[cls] = b->next;
-      return b;
-    }
-    const std::size_t bytes = (cls + 1) * kAlign;
-    if (static_cast<std::size_t>(end - cursor) < bytes) refill();
-    void* p = cursor;
-    cursor += bytes;
-    return p;
-  }
-
-  void refill() {
-    void* chunk = std::aligned_alloc(kChunk, kChunk);
-    if (!chunk) throw std::bad_alloc();
-#ifdef MADV_HUGEPAGE
-    madvise(chunk, kChunk, MADV_HUGEPAGE);
-#endif
-    cursor = static_cast<char*>(chunk);
-    end = cursor + kChunk;
-  }
-};
-
-thread_local Pool pool;
-
-std::size_t size_class(std::size_t size) { return (size + kAlign - 1) / kAlign - 1; }
+// The thread's own pool for small blocks, outside any scope. Never released: the nodes a thread
+// made may outlive it (the parser's workers make the statements the main thread lowers). A
+// block freed on another thread joins that thread's free list, which is harmless for blocks of
+// one size.
+Arena& thread_pool() {
+  thread_local Arena* pool = new Arena;
+  return *pool;
+}
 
 }  // namespace
 
+ArenaScope::ArenaScope(Arena& arena) : previous_(scoped) { scoped = &arena; }
+
+ArenaScope::~ArenaScope() { scoped = previous_; }
+
+Arena* ArenaScope::current() { return scoped; }
+
 void* pool_allocate(std::size_t size) {
-  if (size == 0 || size > kClasses * kAlign) return ::operator new(size);
-  return pool.allocate(size_class(size));
+  if (scoped) return scoped->allocate(size);
+  // A large block outside a scope (a long list) is the heap's, and freed back to it.
+  if (size == 0 || size > Arena::kMaxBlock) return ::operator new(size);
+  return thread_pool().allocate(size);
 }
 
 void pool_free(void* p, std::size_t size) noexcept {
   if (!p) return;
-  if (size == 0 || size > kClasses * kAlign) {
+  if (scoped) {
+    scoped->free(p, size);
+    return;
+  }
+  if (size == 0 || size > Arena::kMaxBlock) {
     ::operator delete(p);
     return;
   }
-  auto* b = static_cast<FreeBlock*>(p);
-  const std::size_t cls = size_class(size);
-  b->next = pool.free[cls];
-  pool.free[cls] = b;
+  thread_pool().free(p, size);
 }
 
 }  // namespace povc::ast

@@ -203,8 +203,8 @@ struct Version {
 using Statement = std::variant<Camera, LightSource, GlobalSettings, Background, Declare, Version, ObjectPtr>;
 
 struct Scene {
-  uint32_t file = 0;  // the Diagnostics file id of the main scene file
-  std::vector<Statement> statements;
+  uint32_t file = 0;           // the Diagnostics file id of the main scene file
+  List<Statement> statements;  // on the pools too: a run of a streamed parse is all in its arena
 };
 
 }  // namespace povc::ast
