@@ -28,6 +28,16 @@ Diagnostic& Diagnostics::error_unlocated(std::string message) {
   return list_.back();
 }
 
+void Diagnostics::append(Diagnostics&& later) {
+  if (list_.empty()) {
+    list_ = std::move(later.list_);
+  } else {
+    list_.insert(list_.end(), std::make_move_iterator(later.list_.begin()),
+                 std::make_move_iterator(later.list_.end()));
+  }
+  later.list_.clear();
+}
+
 size_t Diagnostics::error_count() const {
   return static_cast<size_t>(std::count_if(list_.begin(), list_.end(), [&](const Diagnostic& d) {
     return d.severity == Severity::Error || (werror_ && d.severity == Severity::Warning);

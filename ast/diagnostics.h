@@ -49,10 +49,16 @@ class Diagnostics {
 
   // With werror, warnings count (and print) as errors.
   void set_werror(bool on) { werror_ = on; }
+  bool werror() const { return werror_; }
   bool has_errors() const;
   size_t error_count() const;
   size_t warning_count() const;
   const std::vector<Diagnostic>& all() const { return list_; }
+  // A diagnostic already reported, for a later pass to complete (lower/ adds a note when a
+  // name used undeclared is declared further on).
+  Diagnostic& at(size_t index) { return list_.at(index); }
+  // Moves the diagnostics of `later` (reported against this engine's files) after these.
+  void append(Diagnostics&& later);
 
   // Prints every diagnostic in the order reported.
   void print(std::ostream& out) const;

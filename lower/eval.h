@@ -16,7 +16,7 @@ namespace povc::lower {
 
 class Evaluator {
  public:
-  Evaluator(const Symbols& symbols, Diagnostics& diags) : symbols_(symbols), diags_(diags) {}
+  Evaluator(Symbols& symbols, Diagnostics& diags) : symbols_(symbols), diags_(diags) {}
 
   // Any numeric value (a declaration's right-hand side). `expected` names what the context
   // wants, for the message when a name of another kind is used ("expected a colour but 'F1' is
@@ -40,7 +40,7 @@ class Evaluator {
   Colour to_colour(const Value& v);
 
   Diagnostics& diags() { return diags_; }
-  const Symbols& symbols() const { return symbols_; }
+  Symbols& symbols() { return symbols_; }
 
  private:
   std::optional<Value> eval(const ast::Expr& e, std::string_view expected);
@@ -57,7 +57,7 @@ class Evaluator {
   // Reports a non-finite result at `where`; true when the value is finite.
   bool check_finite(const Value& v, SourceRange where);
 
-  const Symbols& symbols_;
+  Symbols& symbols_;  // not const: an undeclared use is remembered there
   Diagnostics& diags_;
 };
 

@@ -1,5 +1,6 @@
 // The driver: statements in order (declarations, camera, lights, settings, objects), then the
-// IR: flat arrays, materials deduplicated, each object's world box.
+// IR: flat arrays, materials deduplicated, each object's world box. The statements may come in
+// runs (a streamed parse); nothing here depends on where the runs are cut.
 #include "lower/lower.h"
 
 #include <fmt/format.h>
@@ -48,7 +49,9 @@ void advise_huge_pages([[maybe_unused]] const void* data, [[maybe_unused]] size_
 // virtual machine a first touch of fresh memory can cost more than everything lower/ computes
 // for it (200,000 objects: about 100 MB). The kernel fills the page tables and leaves the
 // (zero) contents alone, so this races with nothing. It keeps at most kAhead bytes ahead of
-// the filling, so that a run that stops early (errors) does not hold memory it never used.
+// the filling, so that a run that stops early (errors) does not hold memory it never used, and
+// when it stops it gives back what it faulted in past the filling (the array's size may be an
+// estimate, made before a streamed scene is all parsed).
 class Prefaulter {
  public:
   Prefaulter() = default;
@@ -74,6 +77,7 @@ class Prefaulter {
         }
         if (stop_.load(std::memory_order_relaxed)) return;
         if (madvise(reinterpret_cast<void*>(p), std::min(kChunk, end - p), MADV_POPULATE_WRITE) != 0) return;
+        faulted_ = p + std::min(kChunk, end - p);
       }
     });
 #endif
@@ -82,15 +86,25 @@ class Prefaulter {
   // The array is filled up to `end` (one past the last byte written).
   void filled(const void* end) { filled_.store(reinterpret_cast<uintptr_t>(end), std::memory_order_relaxed); }
 
+  // Stops, and gives back the pages faulted in past the filling: they hold nothing, and the
+  // array is not filled further while the prefaulter stands (it is stopped before the array
+  // grows, and when lowering ends).
   void stop() {
     stop_.store(true, std::memory_order_relaxed);
-    if (thread_.joinable()) thread_.join();
+    if (!thread_.joinable()) return;
+    thread_.join();
+#if defined(__linux__) && defined(MADV_DONTNEED)
+    constexpr uintptr_t kPage = 4096;
+    const uintptr_t unused = (filled_.load(std::memory_order_relaxed) + kPage - 1) & ~(kPage - 1);
+    if (faulted_ > unused) madvise(reinterpret_cast<void*>(unused), faulted_ - unused, MADV_DONTNEED);
+#endif
   }
 
  private:
   std::thread thread_;
   std::atomic<uintptr_t> filled_{0};
   std::atomic<bool> stop_{false};
+  uintptr_t faulted_ = 0;  // the end of the pages faulted in; read after the thread is joined
 };
 
 // The materials' deduplication: an open-addressing table of indices into the scene's materials,
@@ -169,58 +183,69 @@ class MaterialTable {
   int shift_ = 32;
 };
 
-class Lowerer {
- public:
-  Lowerer(const Options& options, Diagnostics& diags)
-      : options_(options), diags_(diags), ev_(symbols_, diags) {}
+}  // namespace
 
-  std::optional<ir::Scene> run(const ast::Scene& scene) {
-    prescan(scene);
-    size_t next_check = 256;
-    for (const ast::Statement& st : scene.statements) {
-      // A scene made of errors stops after about a thousand of them (checked at doubling
-      // counts of diagnostics, so that counting stays linear).
-      if (diags_.all().size() >= next_check) {
-        next_check = 2 * diags_.all().size();
-        if (diags_.error_count() >= kMaxErrors) {
-          diags_.error_unlocated(fmt::format("too many errors ({}); stopping here", diags_.error_count()));
-          break;
-        }
-      }
-      std::visit(overloaded{
-                     [&](const ast::Camera& c) { camera(c); },
-                     [&](const ast::LightSource& l) { light(l); },
-                     [&](const ast::GlobalSettings& g) { global_settings(g); },
-                     [&](const ast::Background& b) { background(b); },
-                     [&](const ast::Declare& d) { declare(d); },
-                     [&](const ast::Version& v) { version(v); },
-                     [&](const ast::ObjectPtr& o) {
-                       if (o) object(*o);
-                     },
-                 },
-                 st);
-    }
-    finish_settings();
-    prefault_.stop();
-    if (diags_.has_errors()) return std::nullopt;
-    return std::move(out_);
+class Lowerer::Impl {
+ public:
+  Impl(const Options& options, Diagnostics& diags)
+      : options_(options), reported_to_(diags), ev_(symbols_, diags_) {
+    diags_.set_werror(diags.werror());
+    earlier_diagnostics_ = diags.all().size();
+    earlier_errors_ = diags.error_count();
   }
 
- private:
-  void prescan(const ast::Scene& scene) {
-    std::vector<std::pair<std::string, SourceRange>> decls;
-    size_t objects = 0;
-    for (const ast::Statement& st : scene.statements) {
-      if (const auto* d = std::get_if<ast::Declare>(&st))
-        decls.emplace_back(std::string(d->name.name), d->name.range);
-      objects += std::holds_alternative<ast::ObjectPtr>(st);
-    }
+  void begin(size_t objects) {
     out_.objects.reserve(objects);
     out_.materials.reserve(objects);  // at most one each; pages never used are never touched
     advise_huge_pages(out_.objects.data(), objects * sizeof(ir::Object));
     advise_huge_pages(out_.materials.data(), objects * sizeof(ir::Material));
     prefault_.start(out_.objects.data(), objects * sizeof(ir::Object));
-    symbols_.set_all_declarations(std::move(decls));
+  }
+
+  void add(std::span<const ast::Statement> statements) {
+    for (const ast::Statement& st : statements) {
+      if (!stopped_) statement(st);
+      // Every declaration, lowered or not, settles the earlier uses of its name.
+      if (const auto* d = std::get_if<ast::Declare>(&st))
+        symbols_.note_declaration(diags_, d->name.name, d->name.range);
+    }
+  }
+
+  std::optional<ir::Scene> finish() {
+    finish_settings();
+    prefault_.stop();
+    reported_to_.append(std::move(diags_));
+    if (reported_to_.has_errors()) return std::nullopt;
+    return std::move(out_);
+  }
+
+ private:
+  void statement(const ast::Statement& st) {
+    // A scene made of errors stops after about a thousand of them (checked at doubling counts
+    // of diagnostics, so that counting stays linear). The count takes in what the caller had
+    // reported before.
+    const size_t reported = earlier_diagnostics_ + diags_.all().size();
+    if (reported >= next_check_) {
+      next_check_ = 2 * reported;
+      const size_t errors = earlier_errors_ + diags_.error_count();
+      if (errors >= kMaxErrors) {
+        diags_.error_unlocated(fmt::format("too many errors ({}); stopping here", errors));
+        stopped_ = true;
+        return;
+      }
+    }
+    std::visit(overloaded{
+                   [&](const ast::Camera& c) { camera(c); },
+                   [&](const ast::LightSource& l) { light(l); },
+                   [&](const ast::GlobalSettings& g) { global_settings(g); },
+                   [&](const ast::Background& b) { background(b); },
+                   [&](const ast::Declare& d) { declare(d); },
+                   [&](const ast::Version& v) { version(v); },
+                   [&](const ast::ObjectPtr& o) {
+                     if (o) object(*o);
+                   },
+               },
+               st);
   }
 
   void camera(const ast::Camera& c) {
@@ -374,6 +399,9 @@ class Lowerer {
   void object(const ast::Object& o) {
     ObjectValue v;  // evaluated in place, then copied once into the IR
     if (eval_object_into(ev_, o, v) != ObjectStatus::Ok) return;
+    // More objects than begin() was told: the array moves, and the prefaulter must not follow
+    // the old one.
+    if (out_.objects.size() == out_.objects.capacity()) prefault_.stop();
     ir::Object& out = out_.objects.emplace_back();
     out.shape = v.shape;
     out.transform = to_ir(v.transform);
@@ -400,7 +428,13 @@ class Lowerer {
   }
 
   const Options& options_;
-  Diagnostics& diags_;
+  Diagnostics& reported_to_;
+  // This scene's diagnostics until finish(); the first two counts are reported_to_'s before.
+  Diagnostics diags_;
+  size_t earlier_diagnostics_ = 0;
+  size_t earlier_errors_ = 0;
+  size_t next_check_ = 256;
+  bool stopped_ = false;  // too many errors: the rest is not lowered
   Symbols symbols_;
   Evaluator ev_;
   ir::Scene out_;
@@ -410,13 +444,27 @@ class Lowerer {
   std::optional<int> max_trace_level_;
   std::optional<double> adc_bailout_;
   std::optional<double> version_;
-  Prefaulter prefault_;  // stopped before the IR leaves run()
+  Prefaulter prefault_;  // stopped before the IR leaves finish()
 };
 
-}  // namespace
+Lowerer::Lowerer(const Options& options, Diagnostics& diags)
+    : impl_(std::make_unique<Impl>(options, diags)) {}
+
+Lowerer::~Lowerer() = default;
+
+void Lowerer::begin(size_t objects) { impl_->begin(objects); }
+
+void Lowerer::add(std::span<const ast::Statement> statements) { impl_->add(statements); }
+
+std::optional<ir::Scene> Lowerer::finish() { return impl_->finish(); }
 
 std::optional<ir::Scene> lower(const ast::Scene& scene, const Options& options, Diagnostics& diags) {
-  return Lowerer(options, diags).run(scene);
+  Lowerer lowerer(options, diags);
+  size_t objects = 0;
+  for (const ast::Statement& st : scene.statements) objects += std::holds_alternative<ast::ObjectPtr>(st);
+  lowerer.begin(objects);
+  lowerer.add(scene.statements);
+  return lowerer.finish();
 }
 
 }  // namespace povc::lower

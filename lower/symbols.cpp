@@ -67,17 +67,29 @@ const Symbol* Symbols::find(std::string_view name) const {
   return it == table_.end() ? nullptr : &it->second;
 }
 
-void Symbols::report_undeclared(Diagnostics& diags, std::string_view name, SourceRange use) const {
+void Symbols::report_undeclared(Diagnostics& diags, std::string_view name, SourceRange use) {
   Diagnostic& d = diags.error(use, fmt::format("undeclared identifier '{}'", name));
-  // Declared later in the file: say where.
-  for (const auto& [decl_name, range] : all_decls_) {
-    if (decl_name == name && range.file == use.file && range.begin > use.begin) {
-      d.with_note(range, fmt::format("'{}' is declared here, after its use", name));
-      return;
-    }
-  }
   const std::string suggestion = nearest_name(name, order_);
   if (!suggestion.empty()) d.with_help(fmt::format("did you mean '{}'?", suggestion));
+  auto it = undeclared_.find(name);
+  if (it == undeclared_.end()) it = undeclared_.emplace(std::string(name), std::vector<Use>{}).first;
+  it->second.push_back({use, diags.all().size() - 1});
+}
+
+void Symbols::note_declaration(Diagnostics& diags, std::string_view name, SourceRange range) {
+  if (undeclared_.empty()) return;
+  const auto it = undeclared_.find(name);
+  if (it == undeclared_.end()) return;
+  // The first declaration after a use is the one its note names.
+  std::vector<Use>& uses = it->second;
+  std::erase_if(uses, [&](const Use& u) {
+    if (u.range.file != range.file || range.begin <= u.range.begin) return false;
+    Diagnostic& d = diags.at(u.diagnostic);
+    d.help.clear();  // the suggestion, its only help: the declaration is what the user wants
+    d.with_note(range, fmt::format("'{}' is declared here, after its use", name));
+    return true;
+  });
+  if (uses.empty()) undeclared_.erase(it);
 }
 
 void Symbols::report_wrong_kind(Diagnostics& diags, std::string_view name, SourceRange use,

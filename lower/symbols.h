@@ -1,6 +1,7 @@
 // Declared names, in statement order: `#declare` and `#local` add or replace a name; a use sees
 // only the declarations before it. Also the messages for a name that is missing or of the wrong
-// kind, with a suggestion of the nearest declared name.
+// kind, with a suggestion of the nearest declared name, or a note at the declaration when it
+// comes later in the file.
 #pragma once
 
 #include <string>
@@ -27,14 +28,16 @@ class Symbols {
   // The symbol a use sees now, or null.
   const Symbol* find(std::string_view name) const;
 
-  // Every declaration in the scene, in order, found before lowering starts, so that a name used
-  // before its declaration is told where the declaration is.
-  void set_all_declarations(std::vector<std::pair<std::string, SourceRange>> decls) {
-    all_decls_ = std::move(decls);
-  }
+  // "undeclared identifier 'X'", with "did you mean" help (the nearest name declared so far).
+  // The use is remembered until a declaration of the name turns up further on.
+  void report_undeclared(Diagnostics& diags, std::string_view name, SourceRange use);
+  // Tells of a declaration, in file order, as the statements arrive (also those left unlowered
+  // after too many errors): an undeclared use of its name earlier in the file now points at it
+  // ("'X' is declared here, after its use") instead of suggesting another name. `diags` is the
+  // engine the uses were reported in. A scene may arrive in runs whose AST is freed as soon as
+  // they are lowered, so the uses are settled as the declarations come, not by a look ahead.
+  void note_declaration(Diagnostics& diags, std::string_view name, SourceRange range);
 
-  // "undeclared identifier 'X'", with "did you mean" help and a note at a later declaration.
-  void report_undeclared(Diagnostics& diags, std::string_view name, SourceRange use) const;
   // "expected a colour but 'F1' is a finish", with a note at the declaration.
   void report_wrong_kind(Diagnostics& diags, std::string_view name, SourceRange use,
                          std::string_view expected, const Symbol& found) const;
@@ -47,7 +50,12 @@ class Symbols {
   };
   std::unordered_map<std::string, Symbol, NameHash, std::equal_to<>> table_;
   std::vector<std::string> order_;  // names in first-declaration order, for stable suggestions
-  std::vector<std::pair<std::string, SourceRange>> all_decls_;
+  // Undeclared uses not yet seen declared later: the use and its diagnostic's index, by name.
+  struct Use {
+    SourceRange range;
+    size_t diagnostic;
+  };
+  std::unordered_map<std::string, std::vector<Use>, NameHash, std::equal_to<>> undeclared_;
 };
 
 }  // namespace povc::lower

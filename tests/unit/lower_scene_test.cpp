@@ -91,6 +91,29 @@ TEST_CASE("lower scene: a name used before its declaration is undeclared there, 
   CHECK(r->file->locate(d->notes[0].range.begin).line == 2);
 }
 
+TEST_CASE("lower scene: a later declaration's note replaces the suggestion and names the first one") {
+  auto r =
+      run("#declare Radius = 1;\n"
+          "#declare Self = Self + 1;\n"
+          "sphere { 0, Radiuz }\n"
+          "#declare Radiuz = 2;\n"
+          "#declare Radiuz = 3;\n");
+  CHECK(r->listing() ==
+        "2:17: error: undeclared identifier 'Self'\n"
+        "3:13: error: undeclared identifier 'Radiuz'\n");
+  // A name used in its own declaration is not "declared after its use".
+  const Diagnostic* self = r->find("undeclared identifier 'Self'");
+  REQUIRE(self);
+  CHECK(self->notes.empty());
+  // 'Radius' is close, but the user meant the 'Radiuz' declared on line 4 (not on line 5).
+  const Diagnostic* d = r->find("undeclared identifier 'Radiuz'");
+  REQUIRE(d);
+  CHECK(d->help.empty());
+  REQUIRE(d->notes.size() == 1);
+  CHECK(d->notes[0].message == "'Radiuz' is declared here, after its use");
+  CHECK(r->file->locate(d->notes[0].range.begin).line == 4);
+}
+
 TEST_CASE("lower scene: a name of the wrong kind names both kinds") {
   auto r =
       run("#declare F1 = finish { phong 1 }\n"
@@ -227,8 +250,9 @@ TEST_CASE("lower scene: -0 and 0 make different materials (materials are compare
 }
 
 TEST_CASE("lower scene: literal vectors with signs, and their general forms, give the same values") {
-  auto r = run("sphere { <-1, +2, -3.5>, 1 }\nsphere { <-1, 2, -(3.5)>, 1 }\nsphere { -2, 1 }\n"
-               "sphere { 0, 1 translate <0, -0, 0> }\nsphere { 0, 1 }\n");
+  auto r =
+      run("sphere { <-1, +2, -3.5>, 1 }\nsphere { <-1, 2, -(3.5)>, 1 }\nsphere { -2, 1 }\n"
+          "sphere { 0, 1 translate <0, -0, 0> }\nsphere { 0, 1 }\n");
   REQUIRE(r->scene);
   const auto& o = r->scene->objects;
   REQUIRE(o.size() == 5);
