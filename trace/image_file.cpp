@@ -18,6 +18,8 @@
 #include <cstring>
 #include <vector>
 
+#include "trace/quantise.h"
+
 namespace povc::trace {
 namespace {
 
@@ -28,24 +30,21 @@ bool ends_with_ppm(const std::string& path) {
   return ext == ".ppm";
 }
 
-// floor(clamp(c, 0, 1) * max + 0.5) (SEMANTICS.md, Output).
-unsigned quantise(double c, unsigned max) {
-  if (!(c > 0)) return 0;  // also NaN
-  if (c > 1) c = 1;
-  return static_cast<unsigned>(std::floor(c * max + 0.5));
-}
-
 // One row of samples, big-endian for 16 bits (as both PNG and PPM want).
 void pack_row(const Image& image, int row, int bit_depth, std::vector<unsigned char>& out) {
-  const unsigned max = bit_depth == 16 ? 65535u : 255u;
-  out.clear();
-  for (int i = 0; i < image.width; ++i) {
-    const glm::vec3& c = image.pixels[static_cast<size_t>(row) * image.width + i];
-    for (int k = 0; k < 3; ++k) {
-      const unsigned v = quantise(c[k], max);
-      if (bit_depth == 16) out.push_back(static_cast<unsigned char>(v >> 8));
-      out.push_back(static_cast<unsigned char>(v & 0xFF));
+  static_assert(sizeof(glm::vec3) == 3 * sizeof(float), "pixels are read as one run of floats");
+  const size_t samples = static_cast<size_t>(image.width) * 3;
+  const float* in = &image.pixels[static_cast<size_t>(row) * image.width].x;  // r, g, b, r, ...
+  out.resize(samples * (bit_depth / 8));
+  unsigned char* o = out.data();
+  if (bit_depth == 16) {
+    for (size_t s = 0; s < samples; ++s) {
+      const unsigned v = quantise(in[s], 65535u);
+      o[2 * s] = static_cast<unsigned char>(v >> 8);
+      o[2 * s + 1] = static_cast<unsigned char>(v);
     }
+  } else {
+    for (size_t s = 0; s < samples; ++s) o[s] = static_cast<unsigned char>(quantise(in[s], 255u));
   }
 }
 
