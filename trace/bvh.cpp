@@ -1,59 +1,105 @@
 #include "trace/bvh.h"
 
+#include <xmmintrin.h>
+
 #include <algorithm>
 #include <array>
+#include <cmath>
+#include <cstring>
+#include <limits>
 #include <thread>
 
 namespace povc::trace {
 namespace {
 
+// The build works in single precision, three lanes of an SSE register per box corner: it only
+// chooses the tree's shape and its boxes, and the boxes are rounded outwards, so they still
+// contain every object (the nodes get them back in double). Half the bytes to move at every
+// partition, and one instruction grows a box.
 constexpr int kBins = 16;
 constexpr uint32_t kMaxLeafItems = 4;
 constexpr int kMaxDepth = 60;  // binary depth; the 4-wide tree is about half as deep
 
-ir::Aabb empty_box() { return {Vec3(1e300), Vec3(-1e300)}; }
-void grow(ir::Aabb& b, const ir::Aabb& o) {
-  b.lo = glm::min(b.lo, o.lo);
-  b.hi = glm::max(b.hi, o.hi);
+struct Box {
+  __m128 lo, hi;  // lanes x, y, z; lane 3 is not part of the box
+};
+
+Box empty_box() {
+  return {_mm_set1_ps(std::numeric_limits<float>::infinity()),
+          _mm_set1_ps(-std::numeric_limits<float>::infinity())};
 }
-double half_area(const ir::Aabb& b) {
-  const Vec3 e = glm::max(b.hi - b.lo, Vec3(0.0));
-  return e.x * e.y + e.y * e.z + e.z * e.x;
+void grow(Box& b, const Box& o) {
+  b.lo = _mm_min_ps(b.lo, o.lo);
+  b.hi = _mm_max_ps(b.hi, o.hi);
+}
+void grow(Box& b, __m128 p) {
+  b.lo = _mm_min_ps(b.lo, p);
+  b.hi = _mm_max_ps(b.hi, p);
+}
+float lane(__m128 v, int axis) {
+  alignas(16) float f[4];
+  _mm_store_ps(f, v);
+  return f[axis];
+}
+double half_area(const Box& b) {
+  alignas(16) float e[4];
+  _mm_store_ps(e, _mm_max_ps(_mm_sub_ps(b.hi, b.lo), _mm_setzero_ps()));
+  return static_cast<double>(e[0]) * e[1] + static_cast<double>(e[1]) * e[2] +
+         static_cast<double>(e[2]) * e[0];
 }
 
+// The nearest float at or below / at or above x.
+float float_below(double x) {
+  const float f = static_cast<float>(x);
+  return static_cast<double>(f) > x ? std::nextafter(f, -std::numeric_limits<float>::infinity()) : f;
+}
+float float_above(double x) {
+  const float f = static_cast<float>(x);
+  return static_cast<double>(f) < x ? std::nextafter(f, std::numeric_limits<float>::infinity()) : f;
+}
+
+// An object's box, 32 bytes; lane 3 of `lo` holds the object's number (as bits).
 struct Item {
-  ir::Aabb box;
-  uint32_t id;
-  uint8_t bin;  // scratch: the SAH bin at the node being split
+  alignas(16) float lo[4];
+  alignas(16) float hi[4];
 
-  // Not stored: 56 bytes an item rather than 80, less to move at every partition.
-  Vec3 centroid() const { return 0.5 * (box.lo + box.hi); }
+  Box box() const { return {_mm_load_ps(lo), _mm_load_ps(hi)}; }
+  // Twice the centroid (the factor cancels wherever centroids are compared); lane 3 is cleared
+  // first, so that the number's bits never take part in arithmetic.
+  __m128 centre2() const {
+    const __m128 xyz = _mm_castsi128_ps(_mm_set_epi32(0, -1, -1, -1));
+    return _mm_add_ps(_mm_and_ps(_mm_load_ps(lo), xyz), _mm_load_ps(hi));
+  }
+  uint32_t id() const {
+    uint32_t v;
+    std::memcpy(&v, &lo[3], sizeof v);
+    return v;
+  }
 };
 
 // The binary tree, before it is collapsed: depth-first, a node's first child follows it.
 struct BinaryNode {
-  ir::Aabb box;
+  Box box;
   uint32_t index = 0;  // leaf: first item; inner: its second child
   uint32_t count = 0;  // leaf: number of items; inner: 0
 };
 
 struct Bounds {
-  ir::Aabb box = empty_box();       // of the items' boxes
-  ir::Aabb centroids = empty_box();  // of their centroids
+  Box box = empty_box();      // of the items' boxes
+  Box centres = empty_box();  // of their (doubled) centroids
 };
 
 Bounds measure(const std::vector<Item>& items, uint32_t begin, uint32_t end) {
   Bounds b;
   for (uint32_t k = begin; k < end; ++k) {
-    grow(b.box, items[k].box);
-    const Vec3 c = items[k].centroid();
-    grow(b.centroids, {c, c});
+    grow(b.box, items[k].box());
+    grow(b.centres, items[k].centre2());
   }
   return b;
 }
 
 // Above this many items the root's two halves are built on two threads.
-constexpr uint32_t kParallelItems = 20000;
+constexpr uint32_t kParallelItems = 4096;
 
 class BinaryBuilder {
  public:
@@ -80,7 +126,6 @@ uint32_t BinaryBuilder::build(uint32_t begin, uint32_t end, const Bounds& bounds
   const uint32_t index = static_cast<uint32_t>(nodes.size());
   nodes.emplace_back();
   nodes[index].box = bounds.box;
-  const ir::Aabb& centroids = bounds.centroids;
   const uint32_t n = end - begin;
   auto make_leaf = [&] {
     nodes[index].index = begin;
@@ -89,8 +134,10 @@ uint32_t BinaryBuilder::build(uint32_t begin, uint32_t end, const Bounds& bounds
   };
   if (n <= 1) return make_leaf();
 
-  const Vec3 extent = centroids.hi - centroids.lo;
-  const int axis = (extent.x >= extent.y && extent.x >= extent.z) ? 0 : (extent.y >= extent.z ? 1 : 2);
+  alignas(16) float lo[4], extent[4];
+  _mm_store_ps(lo, bounds.centres.lo);
+  _mm_store_ps(extent, _mm_sub_ps(bounds.centres.hi, bounds.centres.lo));
+  const int axis = (extent[0] >= extent[1] && extent[0] >= extent[2]) ? 0 : (extent[1] >= extent[2] ? 1 : 2);
   uint32_t mid = begin + n / 2;
   bool split_found = false;
   Bounds left, right;
@@ -101,20 +148,28 @@ uint32_t BinaryBuilder::build(uint32_t begin, uint32_t end, const Bounds& bounds
       uint32_t count = 0;
     };
     std::array<Bin, kBins> bins;
-    const double scale = kBins / extent[axis];
+    // A small node needs no more bins than items: the sweeps over the bins cost more than the
+    // binning there.
+    const int bin_count = static_cast<int>(std::min<uint32_t>(kBins, n));
+    const float origin = lo[axis], scale = bin_count / extent[axis];
+    // f >= 1 also sends a NaN (a box reaching infinity) to bin 0 rather than to undefined behaviour.
+    auto bin_at = [&](__m128 c) {
+      const float f = (lane(c, axis) - origin) * scale;
+      return f >= 1 ? static_cast<int>(std::min(f, static_cast<float>(bin_count - 1))) : 0;
+    };
+    auto bin_of = [&](const Item& it) { return bin_at(it.centre2()); };
     for (uint32_t k = begin; k < end; ++k) {
-      Item& it = items[k];
-      const Vec3 c = it.centroid();
-      it.bin = static_cast<uint8_t>(std::min(kBins - 1, static_cast<int>((c[axis] - centroids.lo[axis]) * scale)));
-      Bin& b = bins[it.bin];
-      grow(b.b.box, it.box);
-      grow(b.b.centroids, {c, c});
+      const Item& it = items[k];
+      const __m128 c = it.centre2();
+      Bin& b = bins[bin_at(c)];
+      grow(b.b.box, it.box());
+      grow(b.b.centres, c);
       ++b.count;
     }
     std::array<double, kBins - 1> left_cost{};
-    ir::Aabb acc = empty_box();
+    Box acc = empty_box();
     uint32_t count = 0;
-    for (int i = 0; i < kBins - 1; ++i) {
+    for (int i = 0; i < bin_count - 1; ++i) {
       grow(acc, bins[i].b.box);
       count += bins[i].count;
       left_cost[i] = count ? half_area(acc) * count : 0;
@@ -123,7 +178,7 @@ uint32_t BinaryBuilder::build(uint32_t begin, uint32_t end, const Bounds& bounds
     count = 0;
     double best_cost = 1e300;
     int best_split = -1;
-    for (int i = kBins - 1; i > 0; --i) {
+    for (int i = bin_count - 1; i > 0; --i) {
       grow(acc, bins[i].b.box);
       count += bins[i].count;
       const double cost = left_cost[i - 1] + (count ? half_area(acc) * count : 0);
@@ -137,13 +192,13 @@ uint32_t BinaryBuilder::build(uint32_t begin, uint32_t end, const Bounds& bounds
     if (n <= kMaxLeafItems && best_cost + half_area(bounds.box) >= leaf_cost) return make_leaf();
     if (best_split > 0) {
       Item* m = std::partition(items.data() + begin, items.data() + end,
-                               [&](const Item& it) { return it.bin < best_split; });
+                               [&](const Item& it) { return bin_of(it) < best_split; });
       mid = static_cast<uint32_t>(m - items.data());
       split_found = mid > begin && mid < end;
-      for (int i = 0; i < kBins; ++i) {
+      for (int i = 0; i < bin_count; ++i) {
         Bounds& side = i < best_split ? left : right;
         grow(side.box, bins[i].b.box);
-        grow(side.centroids, bins[i].b.centroids);
+        grow(side.centres, bins[i].b.centres);
       }
     }
   }
@@ -151,8 +206,9 @@ uint32_t BinaryBuilder::build(uint32_t begin, uint32_t end, const Bounds& bounds
     if (n <= kMaxLeafItems) return make_leaf();
     // All centroids together: split by order along the axis.
     mid = begin + n / 2;
-    std::nth_element(items.begin() + begin, items.begin() + mid, items.begin() + end,
-                     [&](const Item& a, const Item& b) { return a.centroid()[axis] < b.centroid()[axis]; });
+    std::nth_element(
+        items.begin() + begin, items.begin() + mid, items.begin() + end,
+        [&](const Item& a, const Item& b) { return lane(a.centre2(), axis) < lane(b.centre2(), axis); });
     left = measure(items, begin, mid);
     right = measure(items, mid, end);
   }
@@ -196,7 +252,8 @@ uint32_t collapse(const std::vector<BinaryNode>& bin, uint32_t b, std::vector<Bv
     while (n < 4) {
       int open = -1;
       for (int c = 0; c < n; ++c)
-        if (bin[kids[c]].count == 0 && (open < 0 || half_area(bin[kids[c]].box) > half_area(bin[kids[open]].box)))
+        if (bin[kids[c]].count == 0 &&
+            (open < 0 || half_area(bin[kids[c]].box) > half_area(bin[kids[open]].box)))
           open = c;
       if (open < 0) break;
       const uint32_t k = kids[open];
@@ -205,10 +262,14 @@ uint32_t collapse(const std::vector<BinaryNode>& bin, uint32_t b, std::vector<Bv
     }
   }
   for (int c = 0; c < 4; ++c) {
-    const ir::Aabb box = c < n ? bin[kids[c]].box : ir::Aabb{Vec3(1e300), Vec3(-1e300)};
+    alignas(16) float lo[4] = {1e30f, 1e30f, 1e30f, 0}, hi[4] = {-1e30f, -1e30f, -1e30f, 0};  // empty
+    if (c < n) {
+      _mm_store_ps(lo, bin[kids[c]].box.lo);
+      _mm_store_ps(hi, bin[kids[c]].box.hi);
+    }
     for (int a = 0; a < 3; ++a) {
-      out[index].bounds[a][c] = box.lo[a];
-      out[index].bounds[a + 3][c] = box.hi[a];
+      out[index].bounds[a][c] = lo[a];
+      out[index].bounds[a + 3][c] = hi[a];
     }
     uint32_t child = 0, count = 0;
     if (c < n) {
@@ -232,23 +293,29 @@ void Bvh::build(const std::vector<ir::Aabb>& boxes) {
   nodes_.clear();
   order_.clear();
   if (boxes.empty()) return;
-  std::vector<Item> items;
-  items.reserve(boxes.size());
+  std::vector<Item> items(boxes.size());
   for (size_t k = 0; k < boxes.size(); ++k) {
-    // A hair of padding, so that rounding never lets a ray slip past the box of a surface it hits.
-    ir::Aabb b = boxes[k];
+    // A hair of padding, so that rounding never lets a ray slip past the box of a surface it
+    // hits; then outwards to float.
+    const ir::Aabb& b = boxes[k];
     const Vec3 pad = 1e-9 * (Vec3(1.0) + glm::abs(b.lo) + glm::abs(b.hi));
-    b.lo -= pad;
-    b.hi += pad;
-    items.push_back({b, static_cast<uint32_t>(k), 0});
+    Item& it = items[k];
+    for (int a = 0; a < 3; ++a) {
+      it.lo[a] = float_below(b.lo[a] - pad[a]);
+      it.hi[a] = float_above(b.hi[a] + pad[a]);
+    }
+    const uint32_t id = static_cast<uint32_t>(k);
+    std::memcpy(&it.lo[3], &id, sizeof id);
+    it.hi[3] = 0;
   }
   BinaryBuilder builder(items);
   if (items.size() < kParallelItems) builder.nodes.reserve(2 * items.size());
-  builder.build(0, static_cast<uint32_t>(items.size()), measure(items, 0, static_cast<uint32_t>(items.size())), 0);
+  builder.build(0, static_cast<uint32_t>(items.size()),
+                measure(items, 0, static_cast<uint32_t>(items.size())), 0);
   nodes_.reserve(builder.nodes.size() / 2 + 1);
   collapse(builder.nodes, 0, nodes_);
   order_.reserve(items.size());
-  for (const Item& it : items) order_.push_back(it.id);
+  for (const Item& it : items) order_.push_back(it.id());
 }
 
 }  // namespace povc::trace
