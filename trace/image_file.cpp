@@ -1,6 +1,6 @@
-// PNG through libpng, or binary PPM for a name ending in .ppm. The bytes go to a temporary file
-// in the target's directory, which is renamed over the target only once complete, so a failure
-// never leaves a partial image nor damages an existing file.
+// PNG through libpng, or binary PPM for a name ending in .ppm, band by band. The bytes go to a
+// temporary file in the target's directory, which is renamed over the target only once
+// complete, so a failure never leaves a partial image nor damages an existing file.
 #include "trace/image_file.h"
 
 #include <fcntl.h>
@@ -16,6 +16,7 @@
 #include <csetjmp>
 #include <cstdio>
 #include <cstring>
+#include <memory>
 #include <vector>
 
 #include "trace/quantise.h"
@@ -48,16 +49,41 @@ void pack_row(const Image& image, int row, int bit_depth, std::vector<unsigned c
   }
 }
 
-std::string write_ppm(std::FILE* f, const Image& image, int bit_depth) {
-  if (std::fprintf(f, "P6\n%d %d\n%u\n", image.width, image.height, bit_depth == 16 ? 65535u : 255u) < 0)
-    return "cannot write the PPM header";
-  std::vector<unsigned char> row;
-  for (int j = 0; j < image.height; ++j) {
-    pack_row(image, j, bit_depth, row);
-    if (std::fwrite(row.data(), 1, row.size(), f) != row.size()) return "cannot write the PPM data";
+}  // namespace
+
+class ImageWriter::Encoder {
+ public:
+  virtual ~Encoder() = default;
+  virtual std::string start(std::FILE* f, int width, int height, int bit_depth) = 0;
+  virtual std::string rows(const Image& image, int first, int count) = 0;
+  virtual std::string end() = 0;
+};
+
+namespace {
+
+class PpmEncoder final : public ImageWriter::Encoder {
+ public:
+  std::string start(std::FILE* f, int width, int height, int bit_depth) override {
+    f_ = f;
+    bit_depth_ = bit_depth;
+    if (std::fprintf(f, "P6\n%d %d\n%u\n", width, height, bit_depth == 16 ? 65535u : 255u) < 0)
+      return "cannot write the PPM header";
+    return {};
   }
-  return {};
-}
+  std::string rows(const Image& image, int first, int count) override {
+    for (int j = first; j < first + count; ++j) {
+      pack_row(image, j, bit_depth_, row_);
+      if (std::fwrite(row_.data(), 1, row_.size(), f_) != row_.size()) return "cannot write the PPM data";
+    }
+    return {};
+  }
+  std::string end() override { return {}; }
+
+ private:
+  std::FILE* f_ = nullptr;
+  int bit_depth_ = 8;
+  std::vector<unsigned char> row_;
+};
 
 void png_error_to_message(png_structp png, png_const_charp message) {
   *static_cast<std::string*>(png_get_error_ptr(png)) = message;
@@ -65,40 +91,57 @@ void png_error_to_message(png_structp png, png_const_charp message) {
 }
 void png_ignore_warning(png_structp, png_const_charp) {}
 
-std::string write_png(std::FILE* f, const Image& image, int bit_depth) {
-  std::string error;
-  png_structp png =
-      png_create_write_struct(PNG_LIBPNG_VER_STRING, &error, png_error_to_message, png_ignore_warning);
-  if (!png) return "cannot initialise libpng";
-  png_infop info = png_create_info_struct(png);
-  if (!info) {
-    png_destroy_write_struct(&png, nullptr);
-    return "cannot initialise libpng";
+// libpng reports errors by longjmp to the last setjmp: each call into it sets its own.
+class PngEncoder final : public ImageWriter::Encoder {
+ public:
+  ~PngEncoder() override {
+    if (png_) png_destroy_write_struct(&png_, info_ ? &info_ : nullptr);
   }
-  std::vector<unsigned char> row;  // declared before setjmp: its lifetime must span the longjmp
-  if (setjmp(png_jmpbuf(png))) {
-    png_destroy_write_struct(&png, &info);
-    return error.empty() ? "libpng failed" : "libpng: " + error;
+
+  std::string start(std::FILE* f, int width, int height, int bit_depth) override {
+    bit_depth_ = bit_depth;
+    png_ =
+        png_create_write_struct(PNG_LIBPNG_VER_STRING, &message_, png_error_to_message, png_ignore_warning);
+    if (!png_) return "cannot initialise libpng";
+    info_ = png_create_info_struct(png_);
+    if (!info_) return "cannot initialise libpng";
+    if (setjmp(png_jmpbuf(png_))) return failure();
+    png_init_io(png_, f);
+    // Rendered images compress about as well at zlib's fastest level with one cheap filter, and
+    // encoding at the default settings took a fifth of a 1024x1024 sphereflake's whole run.
+    // After the SUB filter, flat areas are runs of zeros: run-length matching (Z_RLE) is faster
+    // still and gave smaller files (sphereflake 1024x1024: 24 ms not 29, 708 KB not 750).
+    png_set_compression_level(png_, 1);
+    png_set_compression_strategy(png_, Z_RLE);
+    png_set_filter(png_, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
+    png_set_IHDR(png_, info_, width, height, bit_depth, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
+                 PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+    png_write_info(png_, info_);
+    return {};
   }
-  png_init_io(png, f);
-  // Rendered images compress about as well at zlib's fastest level with one cheap filter, and
-  // encoding at the default settings took a fifth of a 1024x1024 sphereflake's whole run. After
-  // the SUB filter, flat areas are runs of zeros: run-length matching (Z_RLE) is faster still
-  // and gave smaller files (sphereflake 1024x1024: 24 ms not 29, 708 KB not 750).
-  png_set_compression_level(png, 1);
-  png_set_compression_strategy(png, Z_RLE);
-  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
-  png_set_IHDR(png, info, image.width, image.height, bit_depth, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
-               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-  png_write_info(png, info);
-  for (int j = 0; j < image.height; ++j) {
-    pack_row(image, j, bit_depth, row);
-    png_write_row(png, row.data());
+  std::string rows(const Image& image, int first, int count) override {
+    if (setjmp(png_jmpbuf(png_))) return failure();
+    for (int j = first; j < first + count; ++j) {
+      pack_row(image, j, bit_depth_, row_);
+      png_write_row(png_, row_.data());
+    }
+    return {};
   }
-  png_write_end(png, nullptr);
-  png_destroy_write_struct(&png, &info);
-  return {};
-}
+  std::string end() override {
+    if (setjmp(png_jmpbuf(png_))) return failure();
+    png_write_end(png_, nullptr);
+    return {};
+  }
+
+ private:
+  std::string failure() const { return message_.empty() ? "libpng failed" : "libpng: " + message_; }
+
+  png_structp png_ = nullptr;
+  png_infop info_ = nullptr;
+  int bit_depth_ = 8;
+  std::string message_;
+  std::vector<unsigned char> row_;  // a member: its lifetime spans any longjmp
+};
 
 std::string directory_of(const std::string& path) {
   const auto slash = path.find_last_of('/');
@@ -113,39 +156,95 @@ std::string base_name(const std::string& path) {
 
 }  // namespace
 
-std::string write_image(const Image& image, const std::string& path, int bit_depth) {
-  if (bit_depth != 8 && bit_depth != 16) return fmt::format("unsupported bit depth {} (8 or 16)", bit_depth);
-  if (image.width <= 0 || image.height <= 0) return "the image is empty";
-  if (image.pixels.size() != static_cast<size_t>(image.width) * image.height)
-    return "the image's pixel count does not match its size";
-  if (path.empty() || path.back() == '/') return fmt::format("'{}' is not a file name", path);
-
+std::unique_ptr<ImageWriter> ImageWriter::open(const std::string& path, int width, int height, int bit_depth,
+                                               std::string& error) {
+  if (bit_depth != 8 && bit_depth != 16) {
+    error = fmt::format("unsupported bit depth {} (8 or 16)", bit_depth);
+    return nullptr;
+  }
+  if (width <= 0 || height <= 0) {
+    error = "the image is empty";
+    return nullptr;
+  }
+  if (path.empty() || path.back() == '/') {
+    error = fmt::format("'{}' is not a file name", path);
+    return nullptr;
+  }
   // A hidden temporary next to the target, so that rename() stays within one file system.
   std::string temp = directory_of(path) + "/." + base_name(path) + ".XXXXXX";
   const int fd = mkstemp(temp.data());
-  if (fd < 0)
-    return fmt::format("cannot create a file in '{}': {}", directory_of(path), std::strerror(errno));
+  if (fd < 0) {
+    error = fmt::format("cannot create a file in '{}': {}", directory_of(path), std::strerror(errno));
+    return nullptr;
+  }
   // mkstemp makes the file private; give it the permissions an ordinary new file would get.
   const mode_t mask = umask(0);
   umask(mask);
   fchmod(fd, 0666 & ~mask);
-
-  std::FILE* f = fdopen(fd, "wb");
-  if (!f) {
-    const std::string why = std::strerror(errno);
+  std::unique_ptr<ImageWriter> w(new ImageWriter());
+  w->path_ = path;
+  w->temp_ = temp;
+  w->file_ = fdopen(fd, "wb");
+  if (!w->file_) {
+    error = fmt::format("cannot write '{}': {}", temp, std::strerror(errno));
     close(fd);
-    unlink(temp.c_str());
-    return fmt::format("cannot write '{}': {}", temp, why);
+    return nullptr;  // the destructor removes the temporary file
   }
-  std::string error = ends_with_ppm(path) ? write_ppm(f, image, bit_depth) : write_png(f, image, bit_depth);
-  if (std::fflush(f) != 0 && error.empty())
-    error = fmt::format("cannot write '{}': {}", path, std::strerror(errno));
-  if (std::fclose(f) != 0 && error.empty())
-    error = fmt::format("cannot write '{}': {}", path, std::strerror(errno));
-  if (error.empty() && std::rename(temp.c_str(), path.c_str()) != 0)
-    error = fmt::format("cannot write '{}': {}", path, std::strerror(errno));
-  if (!error.empty()) unlink(temp.c_str());
-  return error;
+  w->width_ = width;
+  w->height_ = height;
+  w->bit_depth_ = bit_depth;
+  if (ends_with_ppm(path))
+    w->encoder_ = std::make_unique<PpmEncoder>();
+  else
+    w->encoder_ = std::make_unique<PngEncoder>();
+  error = w->encoder_->start(w->file_, width, height, bit_depth);
+  if (!error.empty()) return nullptr;
+  return w;
+}
+
+ImageWriter::~ImageWriter() {
+  encoder_.reset();
+  if (file_) std::fclose(file_);
+  if (!temp_.empty()) unlink(temp_.c_str());
+}
+
+std::string ImageWriter::write_rows(const Image& image, int first, int count) {
+  if (!error_.empty()) return error_;
+  if (image.width != width_ || image.height != height_ ||
+      image.pixels.size() != static_cast<size_t>(image.width) * image.height)
+    return error_ = "the image's size does not match the file's";
+  if (first != rows_done_ || count < 0 || first + count > height_)
+    return error_ = fmt::format("rows {} to {} are out of order", first, first + count - 1);
+  error_ = encoder_->rows(image, first, count);
+  rows_done_ += count;
+  return error_;
+}
+
+std::string ImageWriter::finish() {
+  if (!error_.empty()) return error_;
+  if (rows_done_ != height_)
+    return error_ = fmt::format("only {} of {} rows were written", rows_done_, height_);
+  error_ = encoder_->end();
+  encoder_.reset();
+  if (std::fflush(file_) != 0 && error_.empty())
+    error_ = fmt::format("cannot write '{}': {}", path_, std::strerror(errno));
+  if (std::fclose(file_) != 0 && error_.empty())
+    error_ = fmt::format("cannot write '{}': {}", path_, std::strerror(errno));
+  file_ = nullptr;
+  if (error_.empty() && std::rename(temp_.c_str(), path_.c_str()) != 0)
+    error_ = fmt::format("cannot write '{}': {}", path_, std::strerror(errno));
+  if (error_.empty()) temp_.clear();  // renamed: nothing left to remove
+  return error_;
+}
+
+std::string write_image(const Image& image, const std::string& path, int bit_depth) {
+  if (image.pixels.size() != static_cast<size_t>(std::max(0, image.width)) * std::max(0, image.height))
+    return "the image's pixel count does not match its size";
+  std::string error;
+  auto writer = ImageWriter::open(path, image.width, image.height, bit_depth, error);
+  if (!writer) return error;
+  error = writer->write_rows(image, 0, image.height);
+  return error.empty() ? writer->finish() : error;
 }
 
 }  // namespace povc::trace

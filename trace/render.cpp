@@ -1,4 +1,5 @@
-// render(): the image is cut into tiles that worker threads take in turn from an atomic counter.
+// render(): the image is cut into tiles that worker threads take in turn from an atomic counter;
+// the calling thread hands finished bands of rows to the caller (an image file being written).
 // Pixels depend only on the scene, so the image is the same for any number of threads; each
 // thread keeps its own statistics, summed at the end.
 #include "trace/render.h"
@@ -6,6 +7,9 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <condition_variable>
+#include <mutex>
+#include <optional>
 #include <thread>
 
 #include "trace/camera.h"
@@ -56,6 +60,11 @@ Image render(const ir::Scene& scene, const RenderOptions& options, RenderStats* 
 
   std::atomic<int> next_tile{0};
   std::atomic<uint64_t> pixels_done{0};
+  // Per band of tile rows, how many of its tiles are finished; a worker that finishes one wakes
+  // the calling thread, which hands out complete bands in order and redraws the progress line.
+  std::vector<std::atomic<int>> band_tiles(tiles_y);
+  std::mutex wake_mutex;
+  std::condition_variable wake;
   std::vector<RenderStats> thread_stats(threads);
   auto work = [&](int id) {
     Tracer tracer(scene, world);
@@ -67,6 +76,12 @@ Image render(const ir::Scene& scene, const RenderOptions& options, RenderStats* 
           image.pixels[static_cast<size_t>(j) * image.width + i] =
               glm::vec3(tracer.camera_ray(camera.ray(i, j)));
       pixels_done.fetch_add(static_cast<uint64_t>(x1 - x0) * (y1 - y0), std::memory_order_relaxed);
+      // Release: the band's pixels are visible to whoever sees the count complete.
+      if (band_tiles[tile / tiles_x].fetch_add(1, std::memory_order_release) + 1 == tiles_x ||
+          options.progress) {
+        std::lock_guard<std::mutex> lock(wake_mutex);
+        wake.notify_one();
+      }
     }
     thread_stats[id] = tracer.stats();
   };
@@ -74,14 +89,25 @@ Image render(const ir::Scene& scene, const RenderOptions& options, RenderStats* 
   std::vector<std::thread> pool;
   pool.reserve(threads);
   for (int id = 0; id < threads; ++id) pool.emplace_back(work, id);
-  if (options.progress) {
+  {
     const uint64_t all = image.pixels.size();
-    ProgressLine line(all);
-    while (pixels_done.load(std::memory_order_relaxed) < all) {
-      line.update(pixels_done.load(std::memory_order_relaxed));
-      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    std::optional<ProgressLine> line;
+    if (options.progress) line.emplace(all);
+    int next_band = 0;
+    auto band_done = [&](int band) { return band_tiles[band].load(std::memory_order_acquire) == tiles_x; };
+    while (next_band < tiles_y) {
+      {
+        std::unique_lock<std::mutex> lock(wake_mutex);
+        wake.wait_for(lock, std::chrono::milliseconds(50), [&] { return band_done(next_band); });
+      }
+      if (line) line->update(pixels_done.load(std::memory_order_relaxed));
+      while (next_band < tiles_y && band_done(next_band)) {
+        const int first = next_band * kTileSize;
+        if (options.on_rows) options.on_rows(image, first, std::min(kTileSize, image.height - first));
+        ++next_band;
+      }
     }
-    line.finish(all);
+    if (line) line->finish(all);
   }
   for (std::thread& t : pool) t.join();
 

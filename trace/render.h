@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <utility>
@@ -42,6 +43,10 @@ struct RenderOptions {
   int height = 512;
   int threads = 0;        // 0: all cores
   bool progress = false;  // a progress line on stderr
+  // Called on the calling thread with each band of finished rows, top to bottom, while the
+  // rest is still being rendered (every row once, all of them before render() returns): an
+  // image file can be written as the image is made.
+  std::function<void(const Image& image, int first_row, int row_count)> on_rows;
 };
 
 struct RenderStats {

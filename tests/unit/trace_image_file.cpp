@@ -158,3 +158,58 @@ TEST_CASE("a failed write leaves no file and does not clobber an existing one") 
   CHECK(fs::is_directory(dir.path / "taken"));
   CHECK(dir.entries() == 2);  // keep.png and taken: no temporary left
 }
+
+// A 5x7 gradient, so that every row differs.
+static Image gradient() {
+  Image im;
+  im.width = 5;
+  im.height = 7;
+  for (int j = 0; j < im.height; ++j)
+    for (int i = 0; i < im.width; ++i) im.pixels.push_back({i / 4.0f, j / 6.0f, 0.5f});
+  return im;
+}
+
+TEST_CASE("ImageWriter: written in bands, the same bytes as in one go") {
+  TempDir dir;
+  const Image im = gradient();
+  for (const char* name : {"a.png", "a.ppm"}) {
+    CAPTURE(name);
+    REQUIRE(write_image(im, dir / (std::string("whole_") + name)) == "");
+    std::string error;
+    auto w = ImageWriter::open(dir / name, im.width, im.height, 8, error);
+    REQUIRE(w);
+    CHECK(error == "");
+    CHECK(w->write_rows(im, 0, 3) == "");
+    CHECK(w->write_rows(im, 3, 1) == "");
+    CHECK(w->write_rows(im, 4, 3) == "");
+    CHECK(w->finish() == "");
+    CHECK(read_all(dir / name) == read_all(dir / (std::string("whole_") + name)));
+  }
+}
+
+TEST_CASE("ImageWriter: an unwritable target fails at open; rows out of order or missing fail") {
+  TempDir dir;
+  const Image im = gradient();
+  std::string error;
+  CHECK_FALSE(ImageWriter::open(dir / "missing/a.png", im.width, im.height, 8, error));
+  CHECK(error.find("cannot create a file in") != std::string::npos);
+  CHECK(dir.entries() == 0);
+  {
+    auto w = ImageWriter::open(dir / "a.png", im.width, im.height, 8, error);
+    REQUIRE(w);
+    CHECK(w->write_rows(im, 2, 1) != "");  // row 0 comes first
+    CHECK(w->finish() != "");              // and the error sticks
+  }
+  {
+    auto w = ImageWriter::open(dir / "b.png", im.width, im.height, 8, error);
+    REQUIRE(w);
+    CHECK(w->write_rows(im, 0, 6) == "");
+    CHECK(w->finish().find("only 6 of 7 rows") != std::string::npos);
+  }
+  {
+    auto w = ImageWriter::open(dir / "c.png", im.width, im.height, 8, error);
+    REQUIRE(w);
+    CHECK(w->write_rows(im, 0, 4) == "");
+  }                           // dropped unfinished
+  CHECK(dir.entries() == 0);  // no file and no temporary left by any of them
+}

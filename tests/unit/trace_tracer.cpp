@@ -1,6 +1,8 @@
 // Whole-ray behaviour: the lighting sum at a hit, shadows, reflection and transmission, weights
 // and depth cut-offs, the camera's starting media. Small scenes whose pixels are worked by hand.
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "tests/unit/trace_test_util.h"
 #include "trace/render.h"
@@ -196,7 +198,7 @@ TEST_CASE("render: the same bytes for any thread count, stats filled") {
   red.reflection = Vec3(0.3);
   add_object(s, ir::Sphere{{0, 0.5, 4}, 1}, add_material(s, red));
   add_object(s, ir::Plane{{0, 1, 0}, -0.5}, add_material(s, ir::Material{}));
-  RenderOptions one{70, 50, 1, false}, four{70, 50, 4, false};
+  RenderOptions one{70, 50, 1, false, {}}, four{70, 50, 4, false, {}};
   RenderStats stats1, stats4;
   const Image a = render(s, one, &stats1), b = render(s, four, &stats4);
   REQUIRE(a.pixels.size() == 70u * 50u);
@@ -209,4 +211,32 @@ TEST_CASE("render: the same bytes for any thread count, stats filled") {
   CHECK(stats1.shadow_rays == stats4.shadow_rays);
   CHECK(stats1.box_tests > 0);
   CHECK(stats1.object_tests > 0);  // (not equal: the shadow cache's hints depend on the tile order)
+}
+
+TEST_CASE("render: on_rows sees every row once, top to bottom, already final") {
+  ir::Scene s;
+  s.settings.ambient_light = Vec3(1.0);
+  s.lights.push_back({{-3, 5, -4}, Vec3(1.0), {}});
+  ir::Material red;
+  red.color = {0.9, 0.2, 0.2};
+  add_object(s, ir::Sphere{{0, 0.5, 4}, 1}, add_material(s, red));
+  for (int threads : {1, 3}) {
+    CAPTURE(threads);
+    RenderOptions options{45, 70, threads, false, {}};  // 70 rows: bands of 32, 32 and 6
+    std::vector<glm::vec3> seen;
+    int next_row = 0, calls = 0;
+    options.on_rows = [&](const Image& image, int first, int count) {
+      CHECK(first == next_row);
+      CHECK(count > 0);
+      next_row = first + count;
+      ++calls;
+      seen.insert(seen.end(), image.pixels.begin() + static_cast<ptrdiff_t>(first) * image.width,
+                  image.pixels.begin() + static_cast<ptrdiff_t>(first + count) * image.width);
+    };
+    const Image image = render(s, options);
+    CHECK(next_row == 70);
+    CHECK(calls == 3);
+    REQUIRE(seen.size() == image.pixels.size());
+    CHECK(std::equal(seen.begin(), seen.end(), image.pixels.begin()));
+  }
 }
