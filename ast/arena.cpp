@@ -10,9 +10,10 @@ namespace povc::ast {
 
 namespace {
 
-// A block up to this size is carved from the current chunk, so a chunk is never more than a
-// sixteenth short when a new one has to be started; a larger one gets a chunk to itself.
-constexpr std::size_t kCarveLimit = kChunkBytes / 16;
+// A block up to this size is carved from the current chunk (a run's statement list is one, of a
+// few hundred KB), so a chunk is at most a quarter short when a new one has to be started; a
+// larger block gets a chunk to itself.
+constexpr std::size_t kCarveLimit = kChunkBytes / 4;
 
 }  // namespace
 

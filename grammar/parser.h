@@ -1,8 +1,11 @@
 // The front end's entry points: read a scene file, and parse its text into the AST.
 #pragma once
 
+#include <cstddef>
+#include <functional>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -20,6 +23,27 @@ std::shared_ptr<const SourceFile> read_source(const std::string& path, Diagnosti
 // runs of whole statements; the result and the diagnostics are the same for any count.
 std::optional<ast::Scene> parse(std::shared_ptr<const SourceFile> file, Diagnostics& diags,
                                 unsigned threads = 0);
+
+// A run of whole top-level statements of a streamed parse. Valid only while the consumer runs:
+// its nodes are in an arena that is released when the consumer returns.
+using RunConsumer = std::function<void(std::span<const ast::Statement>)>;
+
+struct StreamOptions {
+  unsigned threads = 0;  // parsing threads; 0: one per core (at most 8)
+  // About how much text a run holds. A run's AST is some 15 times its text, and up to threads + 1
+  // runs are held: 256 KB keeps that near 20 MB on two cores (1 MB: 60 MB, for no gain in time).
+  size_t run_bytes = size_t{256} << 10;
+};
+
+// Parses a scene as parse() does, but hands its statements to `consume` run by run, in file
+// order, on the calling thread, while threads parse the next few runs (at most threads + 1 are
+// held, parsed or being parsed). Each run lives in its own arena, freed as soon as it has been
+// consumed, so that memory holds a few runs' AST, never the whole scene's. Diagnostics are
+// parse()'s, whatever the threads and run sizes. Returns false on a syntax error (or a bad
+// number); consume is not called from the first run with an error on, and what it made of the
+// runs before is for the caller to drop.
+bool parse_streamed(std::shared_ptr<const SourceFile> file, Diagnostics& diags, const RunConsumer& consume,
+                    const StreamOptions& options = {});
 
 namespace detail {
 // Where parse() may cut the text into `parts` runs of whole statements (for tests).

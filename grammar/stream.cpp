@@ -1,0 +1,184 @@
+// parse_streamed(): the text cut into runs of about run_bytes as it is parsed, each run parsed
+// in its own arena by one of the parsing threads, and the runs handed on in file order and freed.
+#include <algorithm>
+#include <condition_variable>
+#include <exception>
+#include <mutex>
+#include <thread>
+
+#include "ast/arena.h"
+#include "ast/chunk_cache.h"
+#include "ast/node_pool.h"
+#include "grammar/parser.h"
+#include "grammar/runs.h"
+
+namespace povc::grammar {
+
+namespace {
+
+// One run: its text, and once parsed its statements (in its arena) and its errors.
+struct Run {
+  const char* begin = nullptr;
+  const char* end = nullptr;
+  std::unique_ptr<ast::Arena> arena;
+  std::span<const ast::Statement> statements;
+  std::vector<Diagnostic> reported;
+  std::optional<SyntaxError> error;
+  std::vector<OpenBracket> open;  // the brackets open where a syntax error stopped the run
+  std::exception_ptr failure;     // anything else a parse threw (out of memory)
+  bool parsed = false;
+};
+
+class RunStream {
+ public:
+  RunStream(const SourceFile& file, uint32_t file_id, Diagnostics& diags, const StreamOptions& options)
+      : file_(file),
+        file_id_(file_id),
+        diags_(diags),
+        run_bytes_(std::max<size_t>(options.run_bytes, 1)),
+        threads_(options.threads ? options.threads : std::clamp(std::thread::hardware_concurrency(), 1u, 8u)),
+        rest_(file.text().data()) {}
+
+  ~RunStream() {
+    {
+      std::lock_guard lock(mutex_);
+      stop_ = true;
+    }
+    room_.notify_all();
+    for (auto& w : workers_) w.join();
+  }
+
+  bool run(const RunConsumer& consume) {
+    if (threads_ <= 1 || file_.text().size() <= run_bytes_) {
+      // Each run parsed here, just before it is consumed: no thread to start.
+      while (Run* r = cut_next()) {
+        parse(*r);
+        if (!deliver(*r, consume)) break;
+      }
+      return ok_;
+    }
+    for (unsigned i = 0; i < threads_; ++i) workers_.emplace_back([this] { work(); });
+    for (size_t i = 0;; ++i) {
+      Run* r = nullptr;
+      {
+        std::unique_lock lock(mutex_);
+        parsed_.wait(
+            lock, [&] { return (i < runs_.size() && runs_[i]->parsed) || (all_cut_ && i == runs_.size()); });
+        if (i == runs_.size()) break;
+        r = runs_[i].get();
+      }
+      const bool go_on = deliver(*r, consume);
+      {
+        std::lock_guard lock(mutex_);
+        ++consumed_;
+        stop_ = stop_ || !go_on;
+      }
+      room_.notify_all();
+      if (!go_on) break;
+    }
+    return ok_;
+  }
+
+ private:
+  // A parsing thread: it takes the next run while fewer than threads + 1 are held.
+  void work() {
+    for (;;) {
+      Run* r = nullptr;
+      {
+        std::unique_lock lock(mutex_);
+        room_.wait(lock, [&] { return stop_ || all_cut_ || runs_.size() < consumed_ + threads_ + 1; });
+        if (stop_ || all_cut_) return;
+        r = cut_locked();
+      }
+      parse(*r);
+      {
+        std::lock_guard lock(mutex_);
+        r->parsed = true;
+      }
+      parsed_.notify_all();
+    }
+  }
+
+  Run* cut_next() {
+    std::lock_guard lock(mutex_);
+    return all_cut_ ? nullptr : cut_locked();
+  }
+
+  // Cuts the next run off the rest of the text (under the lock: runs start where the last
+  // one ended). A text that cannot be cut further is one last run.
+  Run* cut_locked() {
+    const char* end = file_.text().data() + file_.text().size();
+    const char* target = static_cast<size_t>(end - rest_) > run_bytes_ ? rest_ + run_bytes_ : end;
+    const char* cut = target == end ? end : run_end(rest_, target, end);
+    if (!cut) cut = end;
+    auto run = std::make_unique<Run>();
+    run->begin = rest_;
+    run->end = cut;
+    rest_ = cut;
+    all_cut_ = cut == end;
+    runs_.push_back(std::move(run));
+    return runs_.back().get();
+  }
+
+  void parse(Run& r) const {
+    try {
+      r.arena = std::make_unique<ast::Arena>();
+      ast::ArenaScope scope(*r.arena);
+      // The builder is taken apart inside the scope: what a failed parse left on its stacks
+      // goes back to the arena. The statements stay, in the arena, until it is released.
+      ParsedRun parsed{Builder(file_id_, file_.text().data())};
+      parse_run(r.begin, r.end, file_.path(), parsed);
+      r.statements = r.arena->keep(std::move(parsed.builder.scene.statements));
+      r.reported = std::move(parsed.builder.reported);
+      r.error = parsed.error;
+      if (r.error) r.open = parsed.builder.open;
+    } catch (...) {
+      r.failure = std::current_exception();
+    }
+  }
+
+  // Reports a run's errors in file order and hands its statements on while no error has come;
+  // then frees the run's AST. False after a syntax error: a one-pass parse stops there.
+  bool deliver(Run& r, const RunConsumer& consume) {
+    if (r.failure) std::rethrow_exception(r.failure);
+    ok_ = report_run(r.reported, r.error, r.open, file_, file_id_, diags_) && ok_;
+    if (ok_) consume(r.statements);
+    r.statements = {};
+    r.arena.reset();
+    return !r.error;
+  }
+
+  const SourceFile& file_;
+  const uint32_t file_id_;
+  Diagnostics& diags_;
+  const size_t run_bytes_;
+  const unsigned threads_;
+  bool ok_ = true;  // only the consuming thread reads and writes it
+
+  std::mutex mutex_;
+  std::condition_variable parsed_;  // a run was parsed
+  std::condition_variable room_;    // a run was consumed, or the stream stops
+  std::vector<std::unique_ptr<Run>> runs_;
+  const char* rest_;  // where the next run starts
+  bool all_cut_ = false;
+  size_t consumed_ = 0;
+  bool stop_ = false;
+  std::vector<std::thread> workers_;
+};
+
+}  // namespace
+
+bool parse_streamed(std::shared_ptr<const SourceFile> file, Diagnostics& diags, const RunConsumer& consume,
+                    const StreamOptions& options) {
+  const uint32_t id = diags.add_file(file);
+  bool ok = false;
+  {
+    RunStream stream(*file, id, diags, options);
+    ok = stream.run(consume);
+  }
+  // No more AST is coming: the memory the runs' arenas kept for each other goes back.
+  ast::release_recycled_chunks();
+  return ok;
+}
+
+}  // namespace povc::grammar
