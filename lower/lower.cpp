@@ -69,7 +69,8 @@ class Prefaulter {
     filled_.store(reinterpret_cast<uintptr_t>(data), std::memory_order_relaxed);
     thread_ = std::thread([this, begin, end] {
       constexpr uintptr_t kChunk = uintptr_t{2} << 20;  // in order, so as to stay ahead of the filling
-      constexpr uintptr_t kAhead = uintptr_t{32} << 20;
+      // Enough to stay ahead of a filling that waits on the parser; more is only held longer.
+      constexpr uintptr_t kAhead = uintptr_t{8} << 20;
       for (uintptr_t p = begin; p < end; p += kChunk) {
         while (p > filled_.load(std::memory_order_relaxed) + kAhead) {
           if (stop_.load(std::memory_order_relaxed)) return;
