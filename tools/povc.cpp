@@ -7,6 +7,8 @@
 #include <chrono>
 #include <filesystem>
 #include <iostream>
+#include <optional>
+#include <span>
 #include <thread>
 
 #include "ast/printer.h"
@@ -62,6 +64,92 @@ void print_stats(const povc::trace::RenderStats& s, double parse_s, double lower
       s.reflected_rays, s.refracted_rays, s.shadow_rays, rays,
       s.render_seconds > 0 ? rays / s.render_seconds / 1e6 : 0.0, static_cast<double>(s.box_tests) * per_ray,
       static_cast<double>(s.object_tests) * per_ray);
+}
+
+// What the front end hands on: the IR, and the times of its stages.
+struct FrontEnd {
+  std::optional<povc::ir::Scene> ir;
+  double parse_seconds = 0;
+  double lower_seconds = 0;  // lowering overlaps parsing: this is the time spent lowering
+};
+
+constexpr int kContinue = -1;  // read_scene(): the scene is ready to render
+
+// Prints the diagnostics; --quiet leaves out a run's warnings when it has no error.
+void report(const Args& a, const povc::Diagnostics& diags) {
+  if (a.quiet && !diags.has_errors()) return;
+  diags.print(std::cerr);
+}
+
+// --dump-ast: the whole scene parsed into one AST, printed.
+int dump_ast(const Args& a) {
+  povc::Diagnostics diags;
+  diags.set_werror(a.werror);
+  auto file = povc::grammar::read_source(a.scene, diags);
+  if (!file) {
+    report(a, diags);
+    return kIoError;
+  }
+  auto parsed = povc::grammar::parse(file, diags);
+  report(a, diags);
+  if (!parsed) return kSceneError;
+  // Deliberately never freed: a large scene's AST has millions of nodes, and taking them apart
+  // one by one just before the process exits would cost a noticeable share of the run.
+  const povc::ast::Scene* scene = new povc::ast::Scene(std::move(*parsed));
+  std::cout << (a.json ? povc::ast::print_json(*scene, *file) : povc::ast::print_text(*scene, *file));
+  return diags.has_errors() ? kSceneError : kOk;
+}
+
+// Reads, parses and lowers the scene and reports its diagnostics; --check and --dump-ir end
+// here. The scene is lowered run by run as it is parsed, each run's AST freed once lowered:
+// memory holds a few runs' AST, never the whole scene's, and lowering overlaps parsing. The
+// source text and the diagnostics go when this returns: the renderer needs neither.
+int read_scene(const Args& a, FrontEnd& front) {
+  povc::Diagnostics diags;
+  diags.set_werror(a.werror);
+  const auto t_parse = std::chrono::steady_clock::now();
+  auto file = povc::grammar::read_source(a.scene, diags);
+  if (!file) {
+    report(a, diags);
+    return kIoError;
+  }
+  povc::lower::Options lower_options;
+  lower_options.compat = a.compat == "povray37" ? povc::ir::Compat::Povray37 : povc::ir::Compat::Assignment;
+  lower_options.max_depth = a.max_depth;
+  lower_options.min_weight = a.min_weight;
+  povc::lower::Lowerer lowerer(lower_options, diags);
+  // Sizes the IR's arrays before the objects are counted: an object statement takes more than
+  // 64 bytes of text in any scene worth streaming (more objects only cost the arrays a move).
+  lowerer.begin(file->text().size() / 64 + 16);
+  double lower_s = 0;
+  const bool parsed =
+      povc::grammar::parse_streamed(file, diags, [&](std::span<const povc::ast::Statement> run) {
+        const auto t = std::chrono::steady_clock::now();
+        lowerer.add(run);
+        lower_s += seconds_since(t);
+      });
+  if (!parsed) {
+    report(a, diags);
+    return kSceneError;
+  }
+  const auto t_finish = std::chrono::steady_clock::now();
+  front.ir = lowerer.finish();
+  front.lower_seconds = lower_s + seconds_since(t_finish);
+  front.parse_seconds = seconds_since(t_parse) - front.lower_seconds;
+  report(a, diags);
+  if (!front.ir || diags.has_errors()) return kSceneError;
+  if (a.check) {
+    if (a.stats) {
+      std::cerr << fmt::format("povc stats: parse {:.3f} s, lower {:.3f} s\n", front.parse_seconds,
+                               front.lower_seconds);
+    }
+    return kOk;
+  }
+  if (a.dump_ir) {
+    std::cout << povc::ir::dump(*front.ir);
+    return kOk;
+  }
+  return kContinue;
 }
 
 }  // namespace
@@ -123,51 +211,12 @@ int main(int argc, char** argv) {
     return kUsageError;
   }
 
-  povc::Diagnostics diags;
-  diags.set_werror(a.werror);
-  auto report = [&] {
-    if (a.quiet && !diags.has_errors()) return;
-    diags.print(std::cerr);
-  };
-
-  const auto t_parse = std::chrono::steady_clock::now();
-  auto file = povc::grammar::read_source(a.scene, diags);
-  if (!file) {
-    report();
-    return kIoError;
-  }
-  auto parsed = povc::grammar::parse(file, diags);
-  const double parse_s = seconds_since(t_parse);
-  if (!parsed) {
-    report();
-    return kSceneError;
-  }
-  // Deliberately never freed: a large scene's AST has millions of nodes, and taking them apart
-  // one by one just before the process exits would cost a noticeable share of the run.
-  const povc::ast::Scene* scene = new povc::ast::Scene(std::move(*parsed));
-  if (a.dump_ast) {
-    report();
-    std::cout << (a.json ? povc::ast::print_json(*scene, *file) : povc::ast::print_text(*scene, *file));
-    return diags.has_errors() ? kSceneError : kOk;
-  }
-
-  const auto t_lower = std::chrono::steady_clock::now();
-  povc::lower::Options lower_options;
-  lower_options.compat = a.compat == "povray37" ? povc::ir::Compat::Povray37 : povc::ir::Compat::Assignment;
-  lower_options.max_depth = a.max_depth;
-  lower_options.min_weight = a.min_weight;
-  auto ir = povc::lower::lower(*scene, lower_options, diags);
-  const double lower_s = seconds_since(t_lower);
-  report();
-  if (!ir || diags.has_errors()) return kSceneError;
-  if (a.check) {
-    if (a.stats) std::cerr << fmt::format("povc stats: parse {:.3f} s, lower {:.3f} s\n", parse_s, lower_s);
-    return kOk;
-  }
-  if (a.dump_ir) {
-    std::cout << povc::ir::dump(*ir);
-    return kOk;
-  }
+  if (a.dump_ast) return dump_ast(a);
+  FrontEnd front;
+  if (const int status = read_scene(a, front); status != kContinue) return status;
+  const double parse_s = front.parse_seconds;
+  const double lower_s = front.lower_seconds;
+  const povc::ir::Scene& ir = *front.ir;
 
   povc::trace::RenderOptions render_options;
   render_options.width = a.width;
@@ -175,7 +224,7 @@ int main(int argc, char** argv) {
   render_options.threads = a.threads;
   render_options.progress = !a.quiet && isatty(STDERR_FILENO);
   povc::trace::RenderStats stats;
-  const povc::trace::Image image = povc::trace::render(*ir, render_options, &stats);
+  const povc::trace::Image image = povc::trace::render(ir, render_options, &stats);
 
   const std::string out = a.output.empty() ? default_output(a.scene) : a.output;
   const auto t_write = std::chrono::steady_clock::now();
