@@ -31,8 +31,9 @@ using RunConsumer = std::function<void(std::span<const ast::Statement>)>;
 struct StreamOptions {
   unsigned threads = 0;  // parsing threads; 0: one per core (at most 8)
   // About how much text a run holds. A run's AST is some 15 times its text, and up to threads + 1
-  // runs are held: 256 KB keeps that near 20 MB on two cores (1 MB: 60 MB, for no gain in time).
-  size_t run_bytes = size_t{256} << 10;
+  // runs are held. On two cores, 200,000 objects: 1 MB runs peak at 220 MB in --check, 512 KB at
+  // 201 MB in the same time, 128 KB at 177 MB but 10% slower (more runs to hand over).
+  size_t run_bytes = size_t{512} << 10;
 };
 
 // Parses a scene as parse() does, but hands its statements to `consume` run by run, in file

@@ -232,7 +232,7 @@ TEST_CASE("streamed lowering: the too-many-errors cut-off falls at the same stat
 }
 
 TEST_CASE("streamed lowering: the default run size on all cores, and the memory given back") {
-  const std::string text = scene(4000, slips);  // about 1.7 MB: several default runs
+  const std::string text = scene(8000, slips);  // about 3 MB: several default runs
   const Outcome reference = whole(text, povray37());
   const Outcome s = streamed(text, povray37(), 0, grammar::StreamOptions{}.run_bytes);
   CHECK(s.runs >= 4);
