@@ -50,17 +50,19 @@ std::string default_output(const std::string& scene) {
   return std::filesystem::path(scene).filename().replace_extension(".png").string();
 }
 
-void print_stats(const povc::trace::RenderStats& s, double parse_s, double lower_s, double write_s, int width,
-                 int height) {
+// write_s: writing the image after rendering ended; encode_s: all the writing, most of it
+// overlapping the render.
+void print_stats(const povc::trace::RenderStats& s, double parse_s, double lower_s, double write_s,
+                 double encode_s, int width, int height) {
   const uint64_t rays = s.camera_rays + s.reflected_rays + s.refracted_rays + s.shadow_rays;
   const double per_ray = rays ? 1.0 / static_cast<double>(rays) : 0.0;
   std::cerr << fmt::format(
       "povc stats: {}x{}\n"
       "  parse   {:8.3f} s\n  lower   {:8.3f} s\n  build   {:8.3f} s\n  render  {:8.3f} s\n  write   {:8.3f} "
-      "s\n"
+      "s after rendering ({:.3f} s in all, overlapping it)\n"
       "  rays: camera {}, reflected {}, refracted {}, shadow {} (total {}, {:.2f} M/s)\n"
       "  per ray: {:.2f} box tests, {:.2f} object tests\n",
-      width, height, parse_s, lower_s, s.build_seconds, s.render_seconds, write_s, s.camera_rays,
+      width, height, parse_s, lower_s, s.build_seconds, s.render_seconds, write_s, encode_s, s.camera_rays,
       s.reflected_rays, s.refracted_rays, s.shadow_rays, rays,
       s.render_seconds > 0 ? rays / s.render_seconds / 1e6 : 0.0, static_cast<double>(s.box_tests) * per_ray,
       static_cast<double>(s.object_tests) * per_ray);
@@ -218,22 +220,36 @@ int main(int argc, char** argv) {
   const double lower_s = front.lower_seconds;
   const povc::ir::Scene& ir = *front.ir;
 
+  // The output file is opened before rendering: a target that cannot be written is reported
+  // at once, and the image is encoded band by band while the rest of it renders.
+  const std::string out = a.output.empty() ? default_output(a.scene) : a.output;
+  std::string error;
+  auto writer = povc::trace::ImageWriter::open(out, a.width, a.height, a.bit_depth, error);
+  if (!writer) {
+    std::cerr << "povc: error: " << error << "\n";
+    return kIoError;
+  }
+  double encode_s = 0;
   povc::trace::RenderOptions render_options;
   render_options.width = a.width;
   render_options.height = a.height;
   render_options.threads = a.threads;
   render_options.progress = !a.quiet && isatty(STDERR_FILENO);
+  render_options.on_rows = [&](const povc::trace::Image& image, int first, int count) {
+    const auto t = std::chrono::steady_clock::now();
+    writer->write_rows(image, first, count);  // an error sticks and is reported by finish()
+    encode_s += seconds_since(t);
+  };
   povc::trace::RenderStats stats;
   const povc::trace::Image image = povc::trace::render(ir, render_options, &stats);
-
-  const std::string out = a.output.empty() ? default_output(a.scene) : a.output;
-  const auto t_write = std::chrono::steady_clock::now();
-  const std::string error = povc::trace::write_image(image, out, a.bit_depth);
-  const double write_s = seconds_since(t_write);
+  const auto t_finish = std::chrono::steady_clock::now();
+  error = writer->finish();
+  const double write_s = seconds_since(t_finish);
+  encode_s += write_s;
   if (!error.empty()) {
     std::cerr << "povc: error: " << error << "\n";
     return kIoError;
   }
-  if (a.stats) print_stats(stats, parse_s, lower_s, write_s, a.width, a.height);
+  if (a.stats) print_stats(stats, parse_s, lower_s, write_s, encode_s, a.width, a.height);
   return kOk;
 }
