@@ -55,8 +55,8 @@ Aabb local_bounds(const Shape& shape) { return std::visit(LocalBounds{}, shape);
 
 Aabb world_bounds(const Object& object) {
   const Aabb local = local_bounds(object.shape);
-  if (object.transform.identity || std::isinf(local.lo.x)) return local;
-  const Mat4& m = object.transform.to_world;
+  if (object.transform->identity || std::isinf(local.lo.x)) return local;
+  const Mat4& m = object.transform->to_world;
   Aabb b = around(Vec3(m * glm::dvec4(local.lo, 1.0)));
   for (int corner = 1; corner < 8; ++corner) {
     const Vec3 p((corner & 1) ? local.hi.x : local.lo.x, (corner & 2) ? local.hi.y : local.lo.y,

@@ -3,11 +3,11 @@
 #pragma once
 
 #include <cstdint>
+#include <glm/glm.hpp>
+#include <memory>
 #include <string>
 #include <variant>
 #include <vector>
-
-#include <glm/glm.hpp>
 
 #include "ast/source.h"
 
@@ -47,7 +47,7 @@ struct Cone {
 };
 struct Plane {
   Vec3 normal{0.0, 1.0, 0.0};  // unit length
-  double distance = 0;          // surface: normal . P = distance
+  double distance = 0;         // surface: normal . P = distance
 };
 // A x^2 + B y^2 + C z^2 + D xy + E xz + F yz + G x + H y + I z + J = 0; inside where <= 0.
 struct Quadric {
@@ -68,6 +68,33 @@ struct Transform {
   bool identity = true;
   Mat4 to_world{1.0};
   Mat4 to_local{1.0};  // inverse of to_world; normals go to world with transpose(to_local)
+};
+
+// An object's transform, held out of line: most objects have none, and held inline it took 264
+// of an object's 488 bytes (200,000 objects: 53 MB). A value like any other (copies copy it);
+// an identity transform is stored as nothing.
+class ObjectTransform {
+ public:
+  ObjectTransform() = default;
+  ObjectTransform(const Transform& t) { *this = t; }  // NOLINT: converts, as the inline member did
+  ObjectTransform(const ObjectTransform& o) : p_(o.p_ ? std::make_unique<Transform>(*o.p_) : nullptr) {}
+  ObjectTransform(ObjectTransform&&) noexcept = default;
+  ObjectTransform& operator=(const ObjectTransform& o) {
+    if (this != &o) p_ = o.p_ ? std::make_unique<Transform>(*o.p_) : nullptr;
+    return *this;
+  }
+  ObjectTransform& operator=(ObjectTransform&&) noexcept = default;
+  ObjectTransform& operator=(const Transform& t) {
+    p_ = t.identity ? nullptr : std::make_unique<Transform>(t);
+    return *this;
+  }
+
+  const Transform& get() const { return p_ ? *p_ : kIdentity; }
+  const Transform* operator->() const { return &get(); }
+
+ private:
+  static inline const Transform kIdentity{};
+  std::unique_ptr<Transform> p_;
 };
 
 // ---- surfaces ------------------------------------------------------------------------------
@@ -91,12 +118,12 @@ struct Material {
 
 struct Object {
   Shape shape;
-  Transform transform;
+  ObjectTransform transform;
   uint32_t material = 0;  // index into Scene::materials
   bool no_shadow = false;
-  bool finite = true;     // false for plane and quadric: no bounding box, tested on every ray
-  Aabb world_box;         // valid when finite
-  SourceRange origin;     // where the object was written
+  bool finite = true;  // false for plane and quadric: no bounding box, tested on every ray
+  Aabb world_box;      // valid when finite
+  SourceRange origin;  // where the object was written
 };
 
 struct Light {

@@ -109,7 +109,7 @@ Primitive make_primitive(const ir::Object& object, uint32_t index, const ir::Mat
   const Vec3 fil = material.color * material.filter + Vec3(material.transmit);
   p.opaque = fil == Vec3(0.0);
   p.ior = material.ior;
-  std::visit(Builder{p, object.transform}, object.shape);
+  std::visit(Builder{p, object.transform.get()}, object.shape);
   return p;
 }
 

@@ -54,7 +54,7 @@ void check_vec(const ir::Vec3& v, double x, double y, double z) {
 }
 
 ir::Vec3 to_world(const ir::Object& o, ir::Vec3 p) {
-  return ir::Vec3(o.transform.to_world * glm::dvec4(p, 1.0));
+  return ir::Vec3(o.transform->to_world * glm::dvec4(p, 1.0));
 }
 
 }  // namespace
@@ -258,8 +258,8 @@ TEST_CASE("lower scene: literal vectors with signs, and their general forms, giv
   REQUIRE(o.size() == 5);
   for (int i = 0; i < 2; ++i) check_vec(std::get<ir::Sphere>(o[i].shape).center, -1, 2, -3.5);
   check_vec(std::get<ir::Sphere>(o[2].shape).center, -2, -2, -2);
-  CHECK(o[3].transform.identity);  // a translation by <0, -0, 0> is still the identity
-  CHECK(o[4].transform.identity);
+  CHECK(o[3].transform->identity);  // a translation by <0, -0, 0> is still the identity
+  CHECK(o[4].transform->identity);
 }
 
 TEST_CASE("lower scene: the modifiers of a failed inner object are checked on a fresh object") {
@@ -284,7 +284,7 @@ TEST_CASE("lower scene: shapes, finiteness and world boxes") {
   REQUIRE(o.size() == 7);
   check_vec(o[0].world_box.lo, 0, 1, 2);
   check_vec(o[0].world_box.hi, 2, 3, 4);
-  CHECK(o[0].transform.identity);
+  CHECK(o[0].transform->identity);
   check_vec(o[1].world_box.lo, -1, -2, -2);
   check_vec(o[1].world_box.hi, 3, 2, 2);
   const auto& b = std::get<ir::Box>(o[2].shape);

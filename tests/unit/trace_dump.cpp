@@ -25,9 +25,8 @@ TEST_CASE("dump: settings, camera, lights, materials, objects") {
   plane.shape = ir::Plane{{0, 1, 0}, -1};
   plane.finite = false;
   plane.no_shadow = true;
-  plane.transform.identity = false;
-  plane.transform.to_world = glm::translate(ir::Mat4(1.0), ir::Vec3(0, -0.5, 0));
-  plane.transform.to_local = glm::inverse(plane.transform.to_world);
+  const ir::Mat4 to_world = glm::translate(ir::Mat4(1.0), ir::Vec3(0, -0.5, 0));
+  plane.transform = ir::Transform{false, to_world, glm::inverse(to_world)};
   s.objects.push_back(plane);
   CHECK(ir::dump(s) ==
         "settings\n"
