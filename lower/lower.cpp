@@ -34,17 +34,6 @@ namespace {
 
 constexpr size_t kMaxErrors = 1000;
 
-// Asks for huge pages for a large array about to be filled: one page fault per 2 MiB instead
-// of one per 4 KiB (with 200,000 objects the IR is about 100 MB). Only a hint.
-void advise_huge_pages([[maybe_unused]] const void* data, [[maybe_unused]] size_t bytes) {
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
-  constexpr uintptr_t kHuge = uintptr_t{2} << 20;
-  const uintptr_t begin = (reinterpret_cast<uintptr_t>(data) + kHuge - 1) & ~(kHuge - 1);
-  const uintptr_t end = (reinterpret_cast<uintptr_t>(data) + bytes) & ~(kHuge - 1);
-  if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
-#endif
-}
-
 // Faults the pages of the objects' array in ahead of its filling, on another thread: on a
 // virtual machine a first touch of fresh memory can cost more than everything lower/ computes
 // for it (200,000 objects: about 100 MB). The kernel fills the page tables and leaves the
@@ -198,8 +187,6 @@ class Lowerer::Impl {
   void begin(size_t objects) {
     out_.objects.reserve(objects);
     out_.materials.reserve(objects);  // at most one each; pages never used are never touched
-    advise_huge_pages(out_.objects.data(), objects * sizeof(ir::Object));
-    advise_huge_pages(out_.materials.data(), objects * sizeof(ir::Material));
     prefault_.start(out_.objects.data(), objects * sizeof(ir::Object));
   }
 
