@@ -188,7 +188,8 @@ TEST_CASE("the camera starts inside every object that contains it, infinite ones
   CHECK(media[2] == 2);
 }
 
-TEST_CASE("render: the same bytes for any thread count, stats filled") {
+// A shiny red sphere over a plane under one light: reflections, highlights and shadows.
+static ir::Scene sphere_over_plane() {
   ir::Scene s;
   s.settings.ambient_light = Vec3(1.0);
   s.lights.push_back({{-3, 5, -4}, Vec3(1.0), {}});
@@ -198,6 +199,11 @@ TEST_CASE("render: the same bytes for any thread count, stats filled") {
   red.reflection = Vec3(0.3);
   add_object(s, ir::Sphere{{0, 0.5, 4}, 1}, add_material(s, red));
   add_object(s, ir::Plane{{0, 1, 0}, -0.5}, add_material(s, ir::Material{}));
+  return s;
+}
+
+TEST_CASE("render: the same bytes for any thread count, stats filled") {
+  const ir::Scene s = sphere_over_plane();
   RenderOptions one{70, 50, 1, false, {}}, four{70, 50, 4, false, {}};
   RenderStats stats1, stats4;
   const Image a = render(s, one, &stats1), b = render(s, four, &stats4);
@@ -214,12 +220,7 @@ TEST_CASE("render: the same bytes for any thread count, stats filled") {
 }
 
 TEST_CASE("render: on_rows sees every row once, top to bottom, already final") {
-  ir::Scene s;
-  s.settings.ambient_light = Vec3(1.0);
-  s.lights.push_back({{-3, 5, -4}, Vec3(1.0), {}});
-  ir::Material red;
-  red.color = {0.9, 0.2, 0.2};
-  add_object(s, ir::Sphere{{0, 0.5, 4}, 1}, add_material(s, red));
+  const ir::Scene s = sphere_over_plane();
   for (int threads : {1, 3}) {
     CAPTURE(threads);
     RenderOptions options{45, 70, threads, false, {}};  // 70 rows: bands of 32, 32 and 6
