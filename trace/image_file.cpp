@@ -170,6 +170,12 @@ std::unique_ptr<ImageWriter> ImageWriter::open(const std::string& path, int widt
     error = fmt::format("'{}' is not a file name", path);
     return nullptr;
   }
+  // Known before any rendering: rename() would refuse it only at the end.
+  struct stat target;
+  if (stat(path.c_str(), &target) == 0 && S_ISDIR(target.st_mode)) {
+    error = fmt::format("'{}' is a directory", path);
+    return nullptr;
+  }
   // A hidden temporary next to the target, so that rename() stays within one file system.
   std::string temp = directory_of(path) + "/." + base_name(path) + ".XXXXXX";
   const int fd = mkstemp(temp.data());

@@ -151,10 +151,10 @@ TEST_CASE("a failed write leaves no file and does not clobber an existing one") 
   CHECK(write_image(broken, dir / "keep.png") != "");
   CHECK(write_image(sample(), dir / "keep.png", 12) != "");
   CHECK(read_all(dir / "keep.png") == "keep");
-  // The target is a directory: the rename fails, the temporary is removed, the directory stays.
+  // The target is a directory: refused up front, the directory stays.
   fs::create_directories(dir.path / "taken");
   { std::ofstream(dir / "taken/inside") << "x"; }
-  CHECK(write_image(sample(), dir / "taken") != "");
+  CHECK(write_image(sample(), dir / "taken").find("is a directory") != std::string::npos);
   CHECK(fs::is_directory(dir.path / "taken"));
   CHECK(dir.entries() == 2);  // keep.png and taken: no temporary left
 }
