@@ -21,6 +21,7 @@ void use_canonical_space(Primitive& p, const ir::Transform& xf, const Affine& ca
 struct Builder {
   Primitive& p;
   const ir::Transform& xf;
+  SmoothNormals* smooth;
 
   void operator()(const ir::Sphere& s) {
     p.kind = ShapeKind::Sphere;
@@ -95,13 +96,15 @@ struct Builder {
                              normals * t.n[0], normals * t.n[1], normals * t.n[2]);
     p.degenerate = s.flat.degenerate;
     p.kind = ShapeKind::SmoothTriangle;
-    p.smooth_triangle = s;
+    p.triangle = s.flat;
+    if (smooth) *smooth = s.normals;
   }
 };
 
 }  // namespace
 
-Primitive make_primitive(const ir::Object& object, uint32_t index, const ir::Material& material) {
+Primitive make_primitive(const ir::Object& object, uint32_t index, const ir::Material& material,
+                         SmoothNormals* smooth) {
   Primitive p;
   p.object = index;
   p.material = object.material;
@@ -109,7 +112,7 @@ Primitive make_primitive(const ir::Object& object, uint32_t index, const ir::Mat
   const Vec3 fil = material.color * material.filter + Vec3(material.transmit);
   p.opaque = fil == Vec3(0.0);
   p.ior = material.ior;
-  std::visit(Builder{p, object.transform.get()}, object.shape);
+  std::visit(Builder{p, object.transform.get(), smooth}, object.shape);
   return p;
 }
 

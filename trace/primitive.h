@@ -33,7 +33,10 @@ struct Primitive {
   bool finite = true;        // has a bounding box (all but plane and quadric)
   bool degenerate = false;   // can never be hit (zero size)
   uint32_t object = 0;       // index into ir::Scene::objects
-  Affine to_shape;           // world -> shape space
+  // A smooth triangle's vertex normals, in a table beside the primitives (World's): kept out
+  // of the union, which they would make 104 bytes larger for every primitive.
+  uint32_t smooth = 0;
+  Affine to_shape;  // world -> shape space
   union {
     SphereShape sphere;
     BoxShape box;
@@ -41,14 +44,16 @@ struct Primitive {
     ConeShape cone;
     PlaneShape plane;
     QuadricShape quadric;
-    TriangleShape triangle;
-    SmoothTriangleShape smooth_triangle;
+    TriangleShape triangle;  // also a smooth triangle's face
   };
   uint32_t material = 0;
   double ior = 1;
 };
 
-Primitive make_primitive(const ir::Object& object, uint32_t index, const ir::Material& material);
+// A smooth triangle's vertex normals go to `smooth` (if given); the caller stores them and sets
+// Primitive::smooth to where.
+Primitive make_primitive(const ir::Object& object, uint32_t index, const ir::Material& material,
+                         SmoothNormals* smooth = nullptr);
 
 // Calls f with the concrete shape: a switch on the kind, no virtual call.
 template <class F>
@@ -60,8 +65,7 @@ template <class F>
     case ShapeKind::Cone: return f(p.cone);
     case ShapeKind::Plane: return f(p.plane);
     case ShapeKind::Quadric: return f(p.quadric);
-    case ShapeKind::Triangle: return f(p.triangle);
-    default: return f(p.smooth_triangle);
+    default: return f(p.triangle);  // Triangle and SmoothTriangle: the same face
   }
 }
 
@@ -76,8 +80,13 @@ template <class F>
   return with_shape(p, [&](const auto& s) { return intersect(s, o, d, tmin, tmax, hit); });
 }
 
-// The unit world-space normal at a hit, as the shape defines it (not yet turned to face the ray).
-inline Vec3 world_normal(const Primitive& p, const Ray& ray, const ShapeHit& hit) {
+// The unit world-space normal at a hit, as the shape defines it (not yet turned to face the ray);
+// `smooth` is the table Primitive::smooth indexes.
+inline Vec3 world_normal(const Primitive& p, const Ray& ray, const ShapeHit& hit,
+                         const SmoothNormals* smooth) {
+  // Smooth triangles live in world space: their normal is interpolated there.
+  if (p.kind == ShapeKind::SmoothTriangle)
+    return glm::normalize(normal(p.triangle, smooth[p.smooth], ray.at(hit.t)));
   Vec3 n;
   if (p.transformed) {
     const Vec3 local = p.to_shape.point(ray.origin) + hit.t * p.to_shape.vector(ray.direction);

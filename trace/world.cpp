@@ -4,9 +4,10 @@ namespace povc::trace {
 
 World::World(const ir::Scene& scene) {
   static const ir::Material kDefault;  // only if lower/ left a dangling index
-  auto primitive = [&](uint32_t k) {
+  auto primitive = [&](uint32_t k, SmoothNormals* smooth = nullptr) {
     const ir::Object& o = scene.objects[k];
-    return make_primitive(o, k, o.material < scene.materials.size() ? scene.materials[o.material] : kDefault);
+    return make_primitive(o, k, o.material < scene.materials.size() ? scene.materials[o.material] : kDefault,
+                          smooth);
   };
   // First pass: which objects go into the hierarchy, and their boxes. The primitives are made
   // again afterwards, straight into their final order, so no second copy of them is ever held.
@@ -33,12 +34,20 @@ World::World(const ir::Scene& scene) {
     bvh_.build(boxes);
   }
   prims_.reserve(scene.objects.size());
-  for (uint32_t item : bvh_.order()) prims_.push_back(primitive(finite[item]));
+  auto add = [&](uint32_t k) {
+    SmoothNormals normals;
+    prims_.push_back(primitive(k, &normals));
+    if (prims_.back().kind == ShapeKind::SmoothTriangle) {
+      prims_.back().smooth = static_cast<uint32_t>(smooth_.size());
+      smooth_.push_back(normals);
+    }
+  };
+  for (uint32_t item : bvh_.order()) add(finite[item]);
   for (uint32_t k : infinite) {
     unbounded_.push_back(static_cast<uint32_t>(prims_.size()));
-    prims_.push_back(primitive(k));
+    add(k);
   }
-  for (uint32_t k : degenerate) prims_.push_back(primitive(k));  // never hit; kept so every object has one
+  for (uint32_t k : degenerate) add(k);  // never hit; kept so every object has one
   scene_order_.resize(prims_.size());
   for (uint32_t k = 0; k < prims_.size(); ++k) scene_order_[prims_[k].object] = k;
 }
@@ -59,7 +68,8 @@ bool World::blocked(const Ray& ray, double tmin, double tmax, uint32_t hint, uin
   for (uint32_t k : unbounded_)
     if (k != hint && test(k, limit)) return true;
   bool hit = false;
-  bvh_.traverse<false>(ray, tmin, limit, stats.box_tests, [&](uint32_t k, double& l) { return hit = test(k, l); });
+  bvh_.traverse<false>(ray, tmin, limit, stats.box_tests,
+                       [&](uint32_t k, double& l) { return hit = test(k, l); });
   return hit;
 }
 
@@ -87,13 +97,15 @@ bool World::blocked_collecting(const Ray& ray, double tmin, double tmax, uint32_
   for (uint32_t k : unbounded_)
     if (k != hint && test(k, limit)) return true;
   bool hit = false;
-  bvh_.traverse<false>(ray, tmin, limit, stats.box_tests, [&](uint32_t k, double& l) { return hit = test(k, l); });
+  bvh_.traverse<false>(ray, tmin, limit, stats.box_tests,
+                       [&](uint32_t k, double& l) { return hit = test(k, l); });
   return hit;
 }
 
 Hit World::record(const Ray& ray, const SurfaceHit& hit) const {
   const Primitive& p = prims_[hit.prim];
-  return {ray.at(hit.local.t), world_normal(p, ray, hit.local), p.object, p.material, hit.local.t};
+  return {ray.at(hit.local.t), world_normal(p, ray, hit.local, smooth_.data()), p.object, p.material,
+          hit.local.t};
 }
 
 InteriorStack World::containing(const Vec3& point) const {

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
+#include <vector>
 
 #include "trace/ir.h"
 #include "trace/primitive.h"
@@ -39,8 +40,20 @@ inline ir::Object object(ir::Shape shape, ir::Transform xf = {}) {
   return o;
 }
 
+// The smooth triangles' normals of the primitives prim() made (a World keeps its own).
+inline std::vector<SmoothNormals>& smooth_normals() {
+  static std::vector<SmoothNormals> table;
+  return table;
+}
+
 inline Primitive prim(ir::Shape shape, ir::Transform xf = {}) {
-  return make_primitive(object(shape, xf), 0, ir::Material{});
+  SmoothNormals normals;
+  Primitive p = make_primitive(object(shape, xf), 0, ir::Material{}, &normals);
+  if (p.kind == ShapeKind::SmoothTriangle) {
+    p.smooth = static_cast<uint32_t>(smooth_normals().size());
+    smooth_normals().push_back(normals);
+  }
+  return p;
 }
 
 inline Ray ray(Vec3 origin, Vec3 direction) { return {origin, glm::normalize(direction)}; }
@@ -55,7 +68,7 @@ inline double hit_distance(const Primitive& p, const Ray& r) {
 inline Vec3 hit_normal(const Primitive& p, const Ray& r) {
   ShapeHit h;
   REQUIRE(intersect(p, r, 1e-4, 1e7, h));
-  return world_normal(p, r, h);
+  return world_normal(p, r, h, smooth_normals().data());
 }
 
 }  // namespace povc::trace::test

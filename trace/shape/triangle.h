@@ -20,11 +20,16 @@ struct TriangleShape {
   bool degenerate = false;     // zero area: never hit
 };
 
-struct SmoothTriangleShape {
-  TriangleShape flat;
+// What a smooth triangle adds to its flat face: the vertex normals and how to interpolate them.
+struct SmoothNormals {
   Vec3 n1{0.0}, n2{0.0}, n3{0.0};
   Vec3 perp{0.0};  // (P - p1) . perp goes from 0 at p1 to 1 on the edge p2 p3
   int v_axis = 0;  // the largest axis of p3 - p2
+};
+
+struct SmoothTriangleShape {
+  TriangleShape flat;
+  SmoothNormals normals;
 };
 
 namespace detail {
@@ -71,17 +76,18 @@ inline SmoothTriangleShape make_smooth_triangle(const Vec3& a, const Vec3& b, co
   SmoothTriangleShape s;
   bool swapped = false;
   s.flat = make_triangle(a, b, c, &swapped);
-  s.n1 = swapped ? nb : na;
-  s.n2 = swapped ? na : nb;
-  s.n3 = nc;
+  SmoothNormals& m = s.normals;
+  m.n1 = swapped ? nb : na;
+  m.n2 = swapped ? na : nb;
+  m.n3 = nc;
   TriangleShape& t = s.flat;
   if (t.degenerate) return s;
-  s.v_axis = detail::largest_axis(t.p3 - t.p2);
+  m.v_axis = detail::largest_axis(t.p3 - t.p2);
   const Vec3 edge = glm::normalize(t.p2 - t.p3);
   const Vec3 to_p1 = t.p1 - t.p3;
   const Vec3 perp = glm::normalize(edge * glm::dot(to_p1, edge) - to_p1);
-  s.perp = perp / -glm::dot(to_p1, perp);
-  const double x = glm::dot(t.normal, s.n1), y = glm::dot(t.normal, s.n2), z = glm::dot(t.normal, s.n3);
+  m.perp = perp / -glm::dot(to_p1, perp);
+  const double x = glm::dot(t.normal, m.n1), y = glm::dot(t.normal, m.n2), z = glm::dot(t.normal, m.n3);
   if (!((x < 0 && y < 0 && z < 0) || (x > 0 && y > 0 && z > 0))) t.degenerate = true;
   return s;
 }
@@ -102,23 +108,18 @@ inline bool intersect(const TriangleShape& t, const Vec3& o, const Vec3& d, doub
   return true;
 }
 
-inline bool intersect(const SmoothTriangleShape& t, const Vec3& o, const Vec3& d, double tmin, double tmax,
-                      ShapeHit& hit) {
-  return intersect(t.flat, o, d, tmin, tmax, hit);
-}
-
 inline Vec3 normal(const TriangleShape& t, const Vec3&, const ShapeHit&) { return t.normal; }
 
-inline Vec3 normal(const SmoothTriangleShape& t, const Vec3& p, const ShapeHit&) {
-  const Vec3 from_p1 = p - t.flat.p1;
+// The interpolated (unnormalised) normal at p on the face.
+inline Vec3 normal(const TriangleShape& flat, const SmoothNormals& t, const Vec3& p) {
+  const Vec3 from_p1 = p - flat.p1;
   const double u = glm::dot(from_p1, t.perp);
   if (u < kEpsilon) return t.n1;
   const int k = t.v_axis;
-  const double v = (from_p1[k] / u + t.flat.p1[k] - t.flat.p2[k]) / (t.flat.p3[k] - t.flat.p2[k]);
+  const double v = (from_p1[k] / u + flat.p1[k] - flat.p2[k]) / (flat.p3[k] - flat.p2[k]);
   return t.n1 + u * (t.n2 - t.n1 + v * (t.n3 - t.n2));
 }
 
 inline bool inside(const TriangleShape&, const Vec3&) { return false; }
-inline bool inside(const SmoothTriangleShape&, const Vec3&) { return false; }
 
 }  // namespace povc::trace
