@@ -52,17 +52,9 @@ World::World(const ir::Scene& scene) {
   for (uint32_t k = 0; k < prims_.size(); ++k) scene_order_[prims_[k].object] = k;
 }
 
-bool World::blocked(const Ray& ray, double tmin, double tmax, uint32_t hint, uint32_t& blocker,
-                    RenderStats& stats) const {
-  ShapeHit h;
-  auto test = [&](uint32_t k, double& limit) {
-    const Primitive& p = prims_[k];
-    if (!p.casts_shadow || !p.opaque) return false;
-    ++stats.object_tests;
-    if (!intersect(p, ray, tmin, limit, h)) return false;
-    blocker = k;
-    return true;
-  };
+template <class Test>
+bool World::any_blocker(const Ray& ray, double tmin, double tmax, uint32_t hint, RenderStats& stats,
+                        Test&& test) const {
   double limit = tmax;
   if (hint != kNone && test(hint, limit)) return true;
   for (uint32_t k : unbounded_)
@@ -73,10 +65,25 @@ bool World::blocked(const Ray& ray, double tmin, double tmax, uint32_t hint, uin
   return hit;
 }
 
+bool World::blocked(const Ray& ray, double tmin, double tmax, uint32_t hint, uint32_t& blocker,
+                    RenderStats& stats) const {
+  ShapeHit h;
+  return any_blocker(ray, tmin, tmax, hint, stats, [&](uint32_t k, double& limit) {
+    const Primitive& p = prims_[k];
+    if (!p.casts_shadow || !p.opaque) return false;
+    ++stats.object_tests;
+    if (!intersect(p, ray, tmin, limit, h)) return false;
+    blocker = k;
+    return true;
+  });
+}
+
 bool World::blocked_collecting(const Ray& ray, double tmin, double tmax, uint32_t hint, uint32_t& blocker,
                                ShadowCandidates& candidates, RenderStats& stats) const {
   ShapeHit h;
-  auto test = [&](uint32_t k, double& limit) {
+  // The hint goes first only if opaque: a transparent one is collected where the walk finds it.
+  if (hint != kNone && !prims_[hint].opaque) hint = kNone;
+  return any_blocker(ray, tmin, tmax, hint, stats, [&](uint32_t k, double& limit) {
     const Primitive& p = prims_[k];
     if (!p.casts_shadow) return false;
     if (!p.opaque) {
@@ -90,16 +97,7 @@ bool World::blocked_collecting(const Ray& ray, double tmin, double tmax, uint32_
     if (!intersect(p, ray, tmin, limit, h)) return false;
     blocker = k;
     return true;
-  };
-  double limit = tmax;
-  // The hint goes first only if opaque: a transparent one is collected where the walk finds it.
-  if (hint != kNone && prims_[hint].opaque && test(hint, limit)) return true;
-  for (uint32_t k : unbounded_)
-    if (k != hint && test(k, limit)) return true;
-  bool hit = false;
-  bvh_.traverse<false>(ray, tmin, limit, stats.box_tests,
-                       [&](uint32_t k, double& l) { return hit = test(k, l); });
-  return hit;
+  });
 }
 
 Hit World::record(const Ray& ray, const SurfaceHit& hit) const {

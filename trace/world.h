@@ -76,6 +76,11 @@ class World {
  private:
   template <bool kShadow>
   bool nearest_if(const Ray& ray, double tmin, double tmax, SurfaceHit& hit, RenderStats& stats) const;
+  // The any-hit search both blocked() forms share: the hint first, then the infinite objects,
+  // then the hierarchy; test(k, limit) says whether primitive k blocks the ray.
+  template <class Test>
+  bool any_blocker(const Ray& ray, double tmin, double tmax, uint32_t hint, RenderStats& stats,
+                   Test&& test) const;
 
   // The finite primitives first, in the BVH's item order (a leaf's objects sit together), then
   // the infinite ones.
