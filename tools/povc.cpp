@@ -241,7 +241,7 @@ int main(int argc, char** argv) {
     encode_s += seconds_since(t);
   };
   povc::trace::RenderStats stats;
-  const povc::trace::Image image = povc::trace::render(ir, render_options, &stats);
+  povc::trace::render(ir, render_options, &stats);  // the image went to the writer band by band
   const auto t_finish = std::chrono::steady_clock::now();
   error = writer->finish();
   const double write_s = seconds_since(t_finish);

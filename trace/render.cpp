@@ -42,8 +42,7 @@ Image render(const ir::Scene& scene, const RenderOptions& options, RenderStats* 
   image.width = std::max(0, options.width);
   image.height = std::max(0, options.height);
   // Left unset: every pixel is written below, by the thread that renders it.
-  const size_t pixel_count = static_cast<size_t>(image.width) * image.height;
-  image.pixels.resize(pixel_count);
+  image.pixels.resize(static_cast<size_t>(image.width) * image.height);
 
   RenderStats total;
   auto start = std::chrono::steady_clock::now();
