@@ -55,7 +55,8 @@ class ImageWriter::Encoder {
  public:
   virtual ~Encoder() = default;
   virtual std::string start(std::FILE* f, int width, int height, int bit_depth) = 0;
-  virtual std::string rows(const Image& image, int first, int count) = 0;
+  // One row of packed samples (pack_row's).
+  virtual std::string row(const std::vector<unsigned char>& samples) = 0;
   virtual std::string end() = 0;
 };
 
@@ -65,24 +66,19 @@ class PpmEncoder final : public ImageWriter::Encoder {
  public:
   std::string start(std::FILE* f, int width, int height, int bit_depth) override {
     f_ = f;
-    bit_depth_ = bit_depth;
     if (std::fprintf(f, "P6\n%d %d\n%u\n", width, height, bit_depth == 16 ? 65535u : 255u) < 0)
       return "cannot write the PPM header";
     return {};
   }
-  std::string rows(const Image& image, int first, int count) override {
-    for (int j = first; j < first + count; ++j) {
-      pack_row(image, j, bit_depth_, row_);
-      if (std::fwrite(row_.data(), 1, row_.size(), f_) != row_.size()) return "cannot write the PPM data";
-    }
+  std::string row(const std::vector<unsigned char>& samples) override {
+    if (std::fwrite(samples.data(), 1, samples.size(), f_) != samples.size())
+      return "cannot write the PPM data";
     return {};
   }
   std::string end() override { return {}; }
 
  private:
   std::FILE* f_ = nullptr;
-  int bit_depth_ = 8;
-  std::vector<unsigned char> row_;
 };
 
 void png_error_to_message(png_structp png, png_const_charp message) {
@@ -99,7 +95,6 @@ class PngEncoder final : public ImageWriter::Encoder {
   }
 
   std::string start(std::FILE* f, int width, int height, int bit_depth) override {
-    bit_depth_ = bit_depth;
     png_ =
         png_create_write_struct(PNG_LIBPNG_VER_STRING, &message_, png_error_to_message, png_ignore_warning);
     if (!png_) return "cannot initialise libpng";
@@ -119,12 +114,9 @@ class PngEncoder final : public ImageWriter::Encoder {
     png_write_info(png_, info_);
     return {};
   }
-  std::string rows(const Image& image, int first, int count) override {
+  std::string row(const std::vector<unsigned char>& samples) override {
     if (setjmp(png_jmpbuf(png_))) return failure();
-    for (int j = first; j < first + count; ++j) {
-      pack_row(image, j, bit_depth_, row_);
-      png_write_row(png_, row_.data());
-    }
+    png_write_row(png_, samples.data());
     return {};
   }
   std::string end() override {
@@ -138,9 +130,7 @@ class PngEncoder final : public ImageWriter::Encoder {
 
   png_structp png_ = nullptr;
   png_infop info_ = nullptr;
-  int bit_depth_ = 8;
   std::string message_;
-  std::vector<unsigned char> row_;  // a member: its lifetime spans any longjmp
 };
 
 std::string directory_of(const std::string& path) {
@@ -221,7 +211,10 @@ std::string ImageWriter::write_rows(const Image& image, int first, int count) {
     return error_ = "the image's size does not match the file's";
   if (first != rows_done_ || count < 0 || first + count > height_)
     return error_ = fmt::format("rows {} to {} are out of order", first, first + count - 1);
-  error_ = encoder_->rows(image, first, count);
+  for (int j = first; j < first + count && error_.empty(); ++j) {
+    pack_row(image, j, bit_depth_, row_);
+    error_ = encoder_->row(row_);
+  }
   rows_done_ += count;
   return error_;
 }

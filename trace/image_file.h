@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "trace/render.h"
 
@@ -38,6 +39,7 @@ class ImageWriter {
   std::FILE* file_ = nullptr;
   std::unique_ptr<Encoder> encoder_;
   int width_ = 0, height_ = 0, bit_depth_ = 8, rows_done_ = 0;
+  std::vector<unsigned char> row_;  // one row packed for the encoder
   std::string error_;
 };
 
