@@ -8,7 +8,7 @@
 // so the caller lays its objects out in that order and a leaf's objects sit together in memory.
 #pragma once
 
-#include <emmintrin.h>  // SSE2: part of every x86-64
+#include <immintrin.h>  // SSE2 (part of every x86-64), AVX where the build targets it
 
 #include <cstdint>
 #include <vector>
@@ -54,10 +54,23 @@ inline bool ray_enters_box(const double* b, const RaySlabs& r, double tmin, doub
   return tmin <= tmax;
 }
 
-// The slab test on a node's four children at once (two SSE2 lanes at a time): bit c of the
-// result is set if the ray enters child c within (tmin, tmax), at enter[c]. max/min take their
-// second operand when either is a NaN, which leaves the interval as it was, like the scalar test.
+// The slab test on a node's four children at once: bit c of the result is set if the ray
+// enters child c within (tmin, tmax), at enter[c]. max/min take their second operand when either
+// is a NaN, which leaves the interval as it was, like the scalar test. Four lanes in one AVX
+// register where the build targets AVX, else two SSE2 halves: the same arithmetic either way.
 inline unsigned slab_test4(const BvhNode4& n, const RaySlabs& r, double tmin, double tmax, double enter[4]) {
+#ifdef __AVX__
+  __m256d lo = _mm256_set1_pd(tmin), hi = _mm256_set1_pd(tmax);
+  for (int a = 0; a < 3; ++a) {
+    const __m256d o = _mm256_set1_pd(r.origin[a]), inv = _mm256_set1_pd(r.inv_dir[a]);
+    const __m256d tn = _mm256_mul_pd(_mm256_sub_pd(_mm256_load_pd(n.bounds[r.near[a]]), o), inv);
+    const __m256d tf = _mm256_mul_pd(_mm256_sub_pd(_mm256_load_pd(n.bounds[r.far[a]]), o), inv);
+    lo = _mm256_max_pd(tn, lo);
+    hi = _mm256_min_pd(tf, hi);
+  }
+  _mm256_storeu_pd(enter, lo);
+  return static_cast<unsigned>(_mm256_movemask_pd(_mm256_cmp_pd(lo, hi, _CMP_LE_OQ)));
+#else
   unsigned bits = 0;
   for (int half = 0; half < 4; half += 2) {
     __m128d lo = _mm_set1_pd(tmin), hi = _mm_set1_pd(tmax);
@@ -72,6 +85,7 @@ inline unsigned slab_test4(const BvhNode4& n, const RaySlabs& r, double tmin, do
     bits |= static_cast<unsigned>(_mm_movemask_pd(_mm_cmple_pd(lo, hi))) << half;
   }
   return bits;
+#endif
 }
 
 class Bvh {
