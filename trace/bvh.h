@@ -117,27 +117,40 @@ void Bvh::traverse(const Ray& ray, double tmin, double& tmax, uint64_t& box_test
   } stack[256];
   int top = 0;
   Pending current{0, 0, tmin};
+  uint64_t nodes_tested = 0;  // counted here, not through box_tests, which visit() may alias
   for (;;) {
     if (current.count != 0) {
       for (uint32_t k = current.index; k < current.index + current.count; ++k)
-        if (visit(k, tmax)) return;
+        if (visit(k, tmax)) {
+          box_tests += 4 * nodes_tested;
+          return;
+        }
     } else {
       const BvhNode4& n = nodes_[current.index];
-      box_tests += 4;
+      ++nodes_tested;
       // The four children's entry distances, and which of them the ray enters.
       double enter[4];
       const unsigned hit = slab_test4(n, r, tmin, tmax, enter);
       if (hit != 0) {
         auto child = [&](int c) { return Pending{n.child[c], n.count[c], enter[c]}; };
         const int first = __builtin_ctz(hit);
-        const unsigned rest = hit & (hit - 1);
+        unsigned rest = hit & (hit - 1);
         if (!kOrdered || rest == 0) {
           // An any-hit search takes the children as they come; a lone child needs no sorting.
-          for (unsigned bits = rest; bits != 0; bits &= bits - 1) stack[top++] = child(__builtin_ctz(bits));
+          for (; rest != 0; rest &= rest - 1) stack[top++] = child(__builtin_ctz(rest));
           current = child(first);
           continue;
         }
-        // Nearest first: an insertion sort of at most four, the farthest pushed first.
+        const int second = __builtin_ctz(rest);
+        rest &= rest - 1;
+        if (rest == 0) {
+          // Two (the commonest case after one): the nearer now, the farther waits.
+          const bool swap = enter[second] < enter[first];
+          stack[top++] = child(swap ? first : second);
+          current = child(swap ? second : first);
+          continue;
+        }
+        // Three or four, nearest first: an insertion sort, the farthest pushed first.
         Pending found[4];
         int m = 0;
         for (unsigned bits = hit; bits != 0; bits &= bits - 1) {
@@ -153,7 +166,10 @@ void Bvh::traverse(const Ray& ray, double tmin, double& tmax, uint64_t& box_test
     }
     // Next: the nearest waiting child the ray can still reach before its current tmax.
     for (;;) {
-      if (top == 0) return;
+      if (top == 0) {
+        box_tests += 4 * nodes_tested;
+        return;
+      }
       current = stack[--top];
       if (current.enter <= tmax) break;
     }
