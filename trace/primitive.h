@@ -80,6 +80,21 @@ template <class F>
   return with_shape(p, [&](const auto& s) { return intersect(s, o, d, tmin, tmax, hit); });
 }
 
+// Every crossing, nearest first, where the shape lists them (shape_hit.h); -1 where it does not.
+inline int crossings(const Primitive& p, const Ray& ray, ShapeHit out[kMaxListedCrossings]) {
+  Vec3 o = ray.origin, d = ray.direction;
+  if (p.transformed) {
+    o = p.to_shape.point(o);
+    d = p.to_shape.vector(d);
+  }
+  return with_shape(p, [&](const auto& s) {
+    if constexpr (requires { crossings(s, o, d, out); })
+      return crossings(s, o, d, out);
+    else
+      return -1;
+  });
+}
+
 // The unit world-space normal at a hit, as the shape defines it (not yet turned to face the ray);
 // `smooth` is the table Primitive::smooth indexes.
 inline Vec3 world_normal(const Primitive& p, const Ray& ray, const ShapeHit& hit,

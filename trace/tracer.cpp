@@ -126,21 +126,38 @@ Vec3 Tracer::light_arriving(size_t light_index, const Vec3& point, const Vec3& t
     }
     return light;
   }
-  // Each candidate's next crossing along this ray, searched once and again only when the walk
-  // passes it: a search per crossing and candidate would be quadratic in their number.
-  double next[World::ShadowCandidates::kMax];
-  for (int c = 0; c < candidates.count; ++c)
-    next[c] = world_.first_crossing(candidates.prim[c], ray, kShadowTolerance, end, stats_);
+  // Each candidate's next crossing along this ray, searched again only when the walk passes it
+  // (a search per crossing and candidate would be quadratic in their number). A shape that
+  // lists its crossings is intersected once; the list then gives what each search would.
+  struct Candidate {  // no initialisers: the array is filled only as far as it is used
+    double next;
+    int listed;  // how many crossings `t` lists, or -1: search each time
+    int taken;   // how many of them the walk has passed
+    double t[kMaxListedCrossings];
+  } cand[World::ShadowCandidates::kMax];
+  auto next_after = [&](Candidate& c, uint32_t prim, double from) {
+    if (c.listed < 0) return world_.first_crossing(prim, ray, from, end, stats_);
+    while (c.taken < c.listed && !(c.t[c.taken] > from)) ++c.taken;
+    return c.taken < c.listed && c.t[c.taken] < end ? c.t[c.taken] : kNoCrossing;
+  };
+  for (int k = 0; k < candidates.count; ++k) {
+    Candidate& c = cand[k];
+    ShapeHit listed[kMaxListedCrossings];
+    c.listed = world_.listed_crossings(candidates.prim[k], ray, listed, stats_);
+    for (int j = 0; j < c.listed; ++j) c.t[j] = listed[j].t;
+    c.taken = 0;
+    c.next = next_after(c, candidates.prim[k], kShadowTolerance);
+  }
   for (;;) {
     int nearest = -1;
     for (int c = 0; c < candidates.count; ++c)
-      if (next[c] < kNoCrossing && (nearest < 0 || next[c] < next[nearest])) nearest = c;
+      if (cand[c].next < kNoCrossing && (nearest < 0 || cand[c].next < cand[nearest].next)) nearest = c;
     if (nearest < 0) break;
-    const double at = next[nearest];
+    const double at = cand[nearest].next;
     light *= filter_colour(material_of(scene_, world_.primitives()[candidates.prim[nearest]].material));
     for (int c = 0; c < candidates.count; ++c)
-      if (next[c] <= at + kShadowTolerance)
-        next[c] = world_.first_crossing(candidates.prim[c], ray, at + kShadowTolerance, end, stats_);
+      if (cand[c].next <= at + kShadowTolerance)
+        cand[c].next = next_after(cand[c], candidates.prim[c], at + kShadowTolerance);
   }
   return light;
 }

@@ -68,6 +68,14 @@ class World {
     return intersect(prims_[k], ray, tmin, tmax, h) ? h.t : kNoCrossing;
   }
 
+  // Every crossing of primitive k along the ray, nearest first, if its shape lists them all at
+  // once (then one test serves a whole shadow walk); else -1, and first_crossing() it is.
+  int listed_crossings(uint32_t k, const Ray& ray, ShapeHit out[kMaxListedCrossings], RenderStats& stats) const {
+    const int n = crossings(prims_[k], ray, out);
+    if (n >= 0) ++stats.object_tests;
+    return n;
+  }
+
   Hit record(const Ray& ray, const SurfaceHit& hit) const;
 
   // The objects whose inside contains p: a camera ray's starting media, bottom to top.

@@ -70,6 +70,31 @@ TEST_CASE("box: faces, from inside, misses and an edge-on ray") {
   CHECK_FALSE(inside(b, {1.5, 0, 0}));
 }
 
+TEST_CASE("crossings: spheres and boxes list both, nearest first, other shapes do not list") {
+  ShapeHit c[kMaxListedCrossings];
+  // Unit sphere at z = 5: in at 4, out at 6; scaled by 2 (world distances): in at 3, out at 7.
+  REQUIRE(crossings(prim(ir::Sphere{{0, 0, 5}, 1}), ray({0, 0, 0}, {0, 0, 1}), c) == 2);
+  CHECK(c[0].t == doctest::Approx(4));
+  CHECK(c[1].t == doctest::Approx(6));
+  const Primitive big = prim(ir::Sphere{{0, 0, 2.5}, 1}, transform(glm::scale(ir::Mat4(1.0), ir::Vec3(2))));
+  REQUIRE(crossings(big, ray({0, 0, 0}, {0, 0, 1}), c) == 2);
+  CHECK(c[0].t == doctest::Approx(3));
+  CHECK(c[1].t == doctest::Approx(7));
+  CHECK(crossings(prim(ir::Sphere{{0, 0, 5}, 1}), ray({0, 0, 0}, {1, 0, 0}), c) == 0);
+  // A box from outside (in through -z, out through +z), and from inside (the entry is t = 0).
+  const Primitive b = prim(ir::Box{{-1, -1, -1}, {1, 1, 1}});
+  REQUIRE(crossings(b, ray({0, 0, -5}, {0, 0, 1}), c) == 2);
+  CHECK(c[0].t == doctest::Approx(4));
+  CHECK(c[0].part == 4);
+  CHECK(c[1].t == doctest::Approx(6));
+  CHECK(c[1].part == 5);
+  REQUIRE(crossings(b, ray({0, 0, 0}, {0, 0, 1}), c) == 2);
+  CHECK(c[0].t == 0);
+  CHECK(c[1].t == doctest::Approx(1));
+  CHECK(crossings(b, ray({2, 0, -5}, {0, 0, 1}), c) == 0);
+  CHECK(crossings(prim(ir::Cylinder{{0, 0, 0}, {0, 1, 0}, 1, false}), ray({0, 0.5, -5}, {0, 0, 1}), c) == -1);
+}
+
 TEST_CASE("box: corners given in any order are sorted") {
   const Primitive b = prim(ir::Box{{1, 1, 1}, {-1, -1, -1}});
   CHECK(hit_distance(b, ray({0, 0, -5}, {0, 0, 1})) == doctest::Approx(4));

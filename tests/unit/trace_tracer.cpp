@@ -93,6 +93,30 @@ TEST_CASE("shadows: opaque blocks, filters tint twice, no_shadow is ignored") {
   check_vec(ignored.light_arriving(0, {0, 0, 0}, {0, 1, 0}, 10), {1, 1, 1});
 }
 
+TEST_CASE("shadows: a walk through listed (sphere, box) and searched (cylinder) crossings, interleaved") {
+  // Along +y from the origin to a light at y = 20: a sphere (y 5..11) around a box (y 7..9),
+  // then a cylinder (y 12..13). Each filters one channel by half at every crossing.
+  ir::Scene s;
+  s.lights.push_back({{0, 20, 0}, Vec3(1.0), {}});
+  auto glass = [&](Vec3 colour) {
+    ir::Material m;
+    m.color = colour;
+    m.filter = 1;
+    return add_material(s, m);
+  };
+  add_object(s, ir::Sphere{{0, 8, 0}, 3}, glass({0.5, 1, 1}));
+  add_object(s, ir::Box{{-1, 7, -1}, {1, 9, 1}}, glass({1, 0.5, 1}));
+  add_object(s, ir::Cylinder{{0, 12, 0}, {0, 13, 0}, 1, false}, glass({1, 1, 0.5}));
+  const World world(s);
+  Tracer tracer(s, world);
+  check_vec(tracer.light_arriving(0, {0, 0, 0}, {0, 1, 0}, 20), {0.25, 0.25, 0.25});
+  // From inside the box, lights at y = 12, 12.5 and 20: the box's exit, the sphere's exit, then
+  // the cylinder's two crossings.
+  check_vec(tracer.light_arriving(0, {0, 8, 0}, {0, 1, 0}, 4), {0.5, 0.5, 1});
+  check_vec(tracer.light_arriving(0, {0, 8, 0}, {0, 1, 0}, 4.5), {0.5, 0.5, 0.5});
+  check_vec(tracer.light_arriving(0, {0, 8, 0}, {0, 1, 0}, 20), {0.5, 0.5, 0.25});
+}
+
 TEST_CASE("reflection: what the mirror sees, scaled by the reflection colour") {
   // The ray along +z hits the mirror head-on and comes straight back: it sees the background.
   ir::Scene s;

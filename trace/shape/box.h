@@ -14,13 +14,13 @@ struct BoxShape {
   Vec3 hi{1.0};
 };
 
-inline bool intersect(const BoxShape& b, const Vec3& o, const Vec3& d, double tmin, double tmax,
-                      ShapeHit& hit) {
+// Where the ray enters and leaves, each with its side; a ray from inside "enters" at t = 0.
+inline int crossings(const BoxShape& b, const Vec3& o, const Vec3& d, ShapeHit out[kMaxListedCrossings]) {
   double near = 0, far = 2e10;  // POV-Ray: tmin = 0, tmax = BOUND_HUGE
   int near_side = 0, far_side = 0;
   for (int axis = 0; axis < 3; ++axis) {
     if (d[axis] >= -kEpsilon && d[axis] <= kEpsilon) {
-      if (o[axis] < b.lo[axis] || o[axis] > b.hi[axis]) return false;  // parallel and outside
+      if (o[axis] < b.lo[axis] || o[axis] > b.hi[axis]) return 0;  // parallel and outside
       continue;
     }
     // Where the ray enters and leaves this slab, and through which side.
@@ -31,26 +31,26 @@ inline bool intersect(const BoxShape& b, const Vec3& o, const Vec3& d, double tm
       std::swap(t_enter, t_leave);
       std::swap(enter_side, leave_side);
     }
-    if (t_leave < near) return false;
+    if (t_leave < near) return 0;
     if (t_leave <= far) {
       far = t_leave;
       far_side = leave_side;
     }
     if (t_enter >= near) {
-      if (t_enter > far) return false;
+      if (t_enter > far) return 0;
       near = t_enter;
       near_side = enter_side;
     }
   }
-  if (near > tmin && near < tmax) {
-    hit = {near, near_side};
-    return true;
-  }
-  if (far > tmin && far < tmax) {
-    hit = {far, far_side};
-    return true;
-  }
-  return false;
+  out[0] = {near, near_side};
+  out[1] = {far, far_side};
+  return 2;
+}
+
+inline bool intersect(const BoxShape& b, const Vec3& o, const Vec3& d, double tmin, double tmax,
+                      ShapeHit& hit) {
+  ShapeHit c[kMaxListedCrossings];
+  return first_within(c, crossings(b, o, d, c), tmin, tmax, hit);
 }
 
 inline Vec3 normal(const BoxShape&, const Vec3&, const ShapeHit& hit) {

@@ -13,4 +13,19 @@ struct ShapeHit {
   int part = 0;  // box: side 0..5 (axis = part / 2); cylinder, cone: kBase, kCap or kSide
 };
 
+// Convex shapes whose routine finds every crossing at once (sphere, box) list them, nearest
+// first, through crossings(shape, o, d, out) -> count; a walk that meets the same object more
+// than once (a shadow ray through glass) then intersects it once. Their intersect() is the
+// first listed crossing within (tmin, tmax), so both give the same distances, bit for bit.
+inline constexpr int kMaxListedCrossings = 2;
+
+inline bool first_within(const ShapeHit* crossings, int count, double tmin, double tmax, ShapeHit& hit) {
+  for (int k = 0; k < count; ++k)
+    if (crossings[k].t > tmin && crossings[k].t < tmax) {
+      hit = crossings[k];
+      return true;
+    }
+  return false;
+}
+
 }  // namespace povc::trace

@@ -13,29 +13,27 @@ struct SphereShape {
   double radius = 1;
 };
 
-inline bool intersect(const SphereShape& s, const Vec3& o, const Vec3& d, double tmin, double tmax,
-                      ShapeHit& hit) {
+// Both crossings (entry first), or none.
+inline int crossings(const SphereShape& s, const Vec3& o, const Vec3& d, ShapeHit out[kMaxListedCrossings]) {
   const Vec3 oc = s.center - o;
   const double a = glm::dot(d, d);
   const double b = glm::dot(oc, d);  // a * (distance to the closest approach)
   const double oc2 = glm::dot(oc, oc);
   const double r2 = s.radius * s.radius;
-  if (oc2 >= r2 && b < 0) return false;  // outside and moving away
+  if (oc2 >= r2 && b < 0) return 0;  // outside and moving away
   // disc / a is the squared half chord; a grazing ray (half chord ~ 0) misses, as in POV-Ray.
   const double disc = b * b - a * (oc2 - r2);
-  if (disc <= kEpsilon * a) return false;
+  if (disc <= kEpsilon * a) return 0;
   const double root = std::sqrt(disc);
-  const double t1 = (b - root) / a;
-  if (t1 > tmin && t1 < tmax) {
-    hit.t = t1;
-    return true;
-  }
-  const double t2 = (b + root) / a;
-  if (t2 > tmin && t2 < tmax) {
-    hit.t = t2;
-    return true;
-  }
-  return false;
+  out[0] = {(b - root) / a, 0};
+  out[1] = {(b + root) / a, 0};
+  return 2;
+}
+
+inline bool intersect(const SphereShape& s, const Vec3& o, const Vec3& d, double tmin, double tmax,
+                      ShapeHit& hit) {
+  ShapeHit c[kMaxListedCrossings];
+  return first_within(c, crossings(s, o, d, c), tmin, tmax, hit);
 }
 
 inline Vec3 normal(const SphereShape& s, const Vec3& p, const ShapeHit&) { return (p - s.center) / s.radius; }
