@@ -14,11 +14,11 @@ namespace {
 
 // The build works in single precision, three lanes of an SSE register per box corner: it only
 // chooses the tree's shape and its boxes, and the boxes are rounded outwards, so they still
-// contain every object (the nodes get them back in double). Half the bytes to move at every
+// contain every object (the nodes keep them so). Half the bytes to move at every
 // partition, and one instruction grows a box.
 constexpr int kBins = 16;
 constexpr uint32_t kMaxLeafItems = 4;
-constexpr int kMaxDepth = 60;  // binary depth; the 4-wide tree is about half as deep
+constexpr int kMaxDepth = 60;  // binary depth; the 8-wide tree is about a third as deep
 
 struct Box {
   __m128 lo, hi;  // lanes x, y, z; lane 3 is not part of the box
@@ -46,16 +46,6 @@ double half_area(const Box& b) {
   _mm_store_ps(e, _mm_max_ps(_mm_sub_ps(b.hi, b.lo), _mm_setzero_ps()));
   return static_cast<double>(e[0]) * e[1] + static_cast<double>(e[1]) * e[2] +
          static_cast<double>(e[2]) * e[0];
-}
-
-// The nearest float at or below / at or above x.
-float float_below(double x) {
-  const float f = static_cast<float>(x);
-  return static_cast<double>(f) > x ? std::nextafter(f, -std::numeric_limits<float>::infinity()) : f;
-}
-float float_above(double x) {
-  const float f = static_cast<float>(x);
-  return static_cast<double>(f) < x ? std::nextafter(f, std::numeric_limits<float>::infinity()) : f;
 }
 
 // An object's box, 32 bytes; lane 3 of `lo` holds the object's number (as bits).
@@ -237,19 +227,21 @@ uint32_t BinaryBuilder::build(uint32_t begin, uint32_t end, const Bounds& bounds
   return index;
 }
 
-// Collapses binary node `b` (inner) and the levels below it into 4-wide nodes appended to `out`:
-// the child with the largest surface is opened until there are four (or only leaves are left).
-uint32_t collapse(const std::vector<BinaryNode>& bin, uint32_t b, std::vector<BvhNode4>& out) {
+// Collapses binary node `b` (inner) and the levels below it into W-wide nodes appended to `out`:
+// the child with the largest surface is opened until there are W (or only leaves are left).
+template <class Node>
+uint32_t collapse(const std::vector<BinaryNode>& bin, uint32_t b, std::vector<Node>& out) {
+  constexpr int W = Node::kWidth;
   const uint32_t index = static_cast<uint32_t>(out.size());
   out.emplace_back();
-  std::array<uint32_t, 4> kids{};
+  std::array<uint32_t, W> kids{};
   int n = 0;
   if (bin[b].count != 0) {
     kids[n++] = b;  // a leaf at the root: one child
   } else {
     kids[n++] = b + 1;
     kids[n++] = bin[b].index;
-    while (n < 4) {
+    while (n < W) {
       int open = -1;
       for (int c = 0; c < n; ++c)
         if (bin[kids[c]].count == 0 &&
@@ -261,7 +253,7 @@ uint32_t collapse(const std::vector<BinaryNode>& bin, uint32_t b, std::vector<Bv
       kids[n++] = bin[k].index;
     }
   }
-  for (int c = 0; c < 4; ++c) {
+  for (int c = 0; c < W; ++c) {
     alignas(16) float lo[4] = {1e30f, 1e30f, 1e30f, 0}, hi[4] = {-1e30f, -1e30f, -1e30f, 0};  // empty
     if (c < n) {
       _mm_store_ps(lo, bin[kids[c]].box.lo);
@@ -290,7 +282,8 @@ uint32_t collapse(const std::vector<BinaryNode>& bin, uint32_t b, std::vector<Bv
 }  // namespace
 
 void Bvh::build(const std::vector<ir::Aabb>& boxes) {
-  nodes_.clear();
+  narrow_.clear();
+  wide_.clear();
   order_.clear();
   if (boxes.empty()) return;
   std::vector<Item> items(boxes.size());
@@ -312,8 +305,13 @@ void Bvh::build(const std::vector<ir::Aabb>& boxes) {
   if (items.size() < kParallelItems) builder.nodes.reserve(2 * items.size());
   builder.build(0, static_cast<uint32_t>(items.size()),
                 measure(items, 0, static_cast<uint32_t>(items.size())), 0);
-  nodes_.reserve(builder.nodes.size() / 2 + 1);
-  collapse(builder.nodes, 0, nodes_);
+  if (items.size() >= kWideFrom) {
+    wide_.reserve(builder.nodes.size() / 6 + 1);
+    collapse(builder.nodes, 0, wide_);
+  } else {
+    narrow_.reserve(builder.nodes.size() / 2 + 1);
+    collapse(builder.nodes, 0, narrow_);
+  }
   order_.reserve(items.size());
   for (const Item& it : items) order_.push_back(it.id());
 }

@@ -1,8 +1,12 @@
 // A bounding volume hierarchy over the finite objects' world boxes. Built as a binary tree with
-// the binned surface area heuristic, then collapsed into a 4-wide tree: each node holds the boxes
-// of its (up to) four children side by side, so one ray meets all four with a handful of vector
+// the binned surface area heuristic, then collapsed into a 4- or 8-wide tree: each node holds
+// the boxes of its children side by side, so one ray meets them all with a handful of vector
 // operations. Traversal enters the children nearest first; the others wait on a stack with their
 // entry distance, and are dropped once a hit has come closer.
+//
+// The 8-wide tree is in single precision, which only ever says "maybe": its boxes are rounded
+// outwards and its slab test is conservative (RaySlabs8), so a ray that meets an object always
+// enters every box around it. The object tests decide, in double; the pictures are the same.
 //
 // Items are numbered by their position in order(): a leaf covers a run of consecutive positions,
 // so the caller lays its objects out in that order and a leaf's objects sit together in memory.
@@ -10,6 +14,7 @@
 
 #include <immintrin.h>  // SSE2 (part of every x86-64), AVX where the build targets it
 
+#include <bit>
 #include <cstdint>
 #include <vector>
 
@@ -18,7 +23,19 @@
 
 namespace povc::trace {
 
+// Two node forms. Where the tree is shallow (small scenes), 4 children a node in double: the
+// exact test. Where it is deep, 8 children a node in single precision: fewer levels for a ray
+// to descend, in the same few vector operations a node (8-wide measured 5-9% faster on the
+// 20,000- and 200,000-object fields, 4-5% slower on the 500-object glass scene, where more of a
+// node's children are entered and the branches that sort and push them mispredict more).
+// Each node type names its ray form (Slabs), made once per ray.
+struct RaySlabs;
+struct RaySlabs8;
+
 struct alignas(32) BvhNode4 {
+  static constexpr int kWidth = 4;
+  using Scalar = double;
+  using Slabs = RaySlabs;
   // bounds[0..2]: lo.x, lo.y, lo.z; bounds[3..5]: hi.x, hi.y, hi.z; lane k is child k. An empty
   // slot has an inverted box (lo > hi) that no ray enters.
   double bounds[6][4];
@@ -26,8 +43,32 @@ struct alignas(32) BvhNode4 {
   uint32_t count[4];  // leaf child: number of items (> 0); inner child: 0
 };
 
-// What the slab test needs of a ray, computed once per ray: for each axis the offset into the
-// bounds of the plane the ray meets first, so the test has no branches.
+struct alignas(32) BvhNode8 {
+  static constexpr int kWidth = 8;
+  using Scalar = float;
+  using Slabs = RaySlabs8;
+  float bounds[6][8];  // as BvhNode4's, rounded outwards to float
+  uint32_t child[8];
+  uint32_t count[8];
+};
+
+// The nearest float at or below / at or above x (finite). Bit steps rather than std::nextafter,
+// which is a library call: these run six times per ray.
+inline float float_below(double x) {
+  const float f = static_cast<float>(x);
+  if (!(static_cast<double>(f) > x)) return f;
+  const uint32_t b = std::bit_cast<uint32_t>(f);
+  return std::bit_cast<float>(f > 0 ? b - 1 : f < 0 ? b + 1 : 0x80000001u);  // 0: -denorm_min
+}
+inline float float_above(double x) {
+  const float f = static_cast<float>(x);
+  if (!(static_cast<double>(f) < x)) return f;
+  const uint32_t b = std::bit_cast<uint32_t>(f);
+  return std::bit_cast<float>(f > 0 ? b + 1 : f < 0 ? b - 1 : 0x00000001u);  // 0: +denorm_min
+}
+
+// What the double slab test needs of a ray, computed once per ray: for each axis the offset into
+// the bounds of the plane the ray meets first, so the test has no branches.
 struct RaySlabs {
   Vec3 origin, inv_dir;
   int near[3], far[3];
@@ -40,9 +81,34 @@ struct RaySlabs {
   }
 };
 
+// The same for the single-precision test, which must never say "no" where the exact test says
+// "yes": the origin is rounded to float in the direction that can only bring each plane's t
+// earlier (near planes) or later (far planes). The rest of the error (one subtraction, one
+// product and the direction's inverse in float, tmin and tmax in float) is a few parts in 2^24
+// of each t: kEarlier and kLater widen the interval by 2^-20 of itself.
+struct RaySlabs8 {
+  float origin_near[3], origin_far[3], inv_dir[3];
+  int near[3], far[3];
+
+  static constexpr float kEarlier = 1.0f - 0x1p-20f, kLater = 1.0f + 0x1p-20f;
+
+  explicit RaySlabs8(const Ray& ray) {
+    for (int a = 0; a < 3; ++a) {
+      const double inv = 1.0 / ray.direction[a];
+      const bool negative = inv < 0;
+      near[a] = negative ? a + 3 : a;
+      far[a] = negative ? a : a + 3;
+      // t = (plane - o) * inv: a larger o brings t earlier when inv > 0, later when inv < 0.
+      origin_near[a] = negative ? float_below(ray.origin[a]) : float_above(ray.origin[a]);
+      origin_far[a] = negative ? float_above(ray.origin[a]) : float_below(ray.origin[a]);
+      inv_dir[a] = static_cast<float>(inv);
+    }
+  }
+};
+
 // The slab test on one box (lo.xyz, hi.xyz): whether the ray meets it within (tmin, tmax), and
 // where it enters. Written so that a NaN (0 * inf, a ray lying in a slab's plane) leaves the
-// interval as it was. BvhNode4 does the same arithmetic four lanes at a time.
+// interval as it was. The node tests do the same arithmetic several lanes at a time.
 inline bool ray_enters_box(const double* b, const RaySlabs& r, double tmin, double tmax, double& enter) {
   for (int a = 0; a < 3; ++a) {
     const double t0 = (b[r.near[a]] - r.origin[a]) * r.inv_dir[a];
@@ -54,11 +120,27 @@ inline bool ray_enters_box(const double* b, const RaySlabs& r, double tmin, doub
   return tmin <= tmax;
 }
 
-// The slab test on a node's four children at once: bit c of the result is set if the ray
-// enters child c within (tmin, tmax), at enter[c]. max/min take their second operand when either
-// is a NaN, which leaves the interval as it was, like the scalar test. Four lanes in one AVX
-// register where the build targets AVX, else two SSE2 halves: the same arithmetic either way.
-inline unsigned slab_test4(const BvhNode4& n, const RaySlabs& r, double tmin, double tmax, double enter[4]) {
+// In single precision, on a box rounded outwards: whether the ray may meet it within (tmin,
+// tmax), where tmin > 0, and a t no later than where it enters.
+inline bool ray_enters_box(const float* b, const RaySlabs8& r, double tmin, double tmax, float& enter) {
+  float lo = static_cast<float>(tmin), hi = static_cast<float>(tmax);
+  for (int a = 0; a < 3; ++a) {
+    const float t0 = (b[r.near[a]] - r.origin_near[a]) * r.inv_dir[a];
+    const float t1 = (b[r.far[a]] - r.origin_far[a]) * r.inv_dir[a];
+    lo = t0 > lo ? t0 : lo;
+    hi = t1 < hi ? t1 : hi;
+  }
+  lo *= RaySlabs8::kEarlier;
+  hi *= RaySlabs8::kLater;
+  enter = lo;
+  return lo <= hi;
+}
+
+// The slab test on a node's children at once: bit c of the result is set if the ray enters (may
+// enter) child c within (tmin, tmax), at enter[c]. max/min take their second operand when either
+// is a NaN, which leaves the interval as it was, like the scalar tests. One AVX register a node
+// where the build targets AVX, else SSE halves or quarters: the same arithmetic either way.
+inline unsigned slab_test(const BvhNode4& n, const RaySlabs& r, double tmin, double tmax, double enter[4]) {
 #ifdef __AVX__
   __m256d lo = _mm256_set1_pd(tmin), hi = _mm256_set1_pd(tmax);
   for (int a = 0; a < 3; ++a) {
@@ -88,33 +170,87 @@ inline unsigned slab_test4(const BvhNode4& n, const RaySlabs& r, double tmin, do
 #endif
 }
 
+inline unsigned slab_test(const BvhNode8& n, const RaySlabs8& r, double tmin, double tmax, float enter[8]) {
+  const float tmin_f = static_cast<float>(tmin), tmax_f = static_cast<float>(tmax);
+#ifdef __AVX__
+  __m256 lo = _mm256_set1_ps(tmin_f), hi = _mm256_set1_ps(tmax_f);
+  for (int a = 0; a < 3; ++a) {
+    const __m256 inv = _mm256_set1_ps(r.inv_dir[a]);
+    const __m256 tn =
+        _mm256_mul_ps(_mm256_sub_ps(_mm256_load_ps(n.bounds[r.near[a]]), _mm256_set1_ps(r.origin_near[a])), inv);
+    const __m256 tf =
+        _mm256_mul_ps(_mm256_sub_ps(_mm256_load_ps(n.bounds[r.far[a]]), _mm256_set1_ps(r.origin_far[a])), inv);
+    lo = _mm256_max_ps(tn, lo);
+    hi = _mm256_min_ps(tf, hi);
+  }
+  lo = _mm256_mul_ps(lo, _mm256_set1_ps(RaySlabs8::kEarlier));
+  hi = _mm256_mul_ps(hi, _mm256_set1_ps(RaySlabs8::kLater));
+  _mm256_storeu_ps(enter, lo);
+  return static_cast<unsigned>(_mm256_movemask_ps(_mm256_cmp_ps(lo, hi, _CMP_LE_OQ)));
+#else
+  unsigned bits = 0;
+  for (int half = 0; half < 8; half += 4) {
+    __m128 lo = _mm_set1_ps(tmin_f), hi = _mm_set1_ps(tmax_f);
+    for (int a = 0; a < 3; ++a) {
+      const __m128 inv = _mm_set1_ps(r.inv_dir[a]);
+      const __m128 tn =
+          _mm_mul_ps(_mm_sub_ps(_mm_load_ps(&n.bounds[r.near[a]][half]), _mm_set1_ps(r.origin_near[a])), inv);
+      const __m128 tf =
+          _mm_mul_ps(_mm_sub_ps(_mm_load_ps(&n.bounds[r.far[a]][half]), _mm_set1_ps(r.origin_far[a])), inv);
+      lo = _mm_max_ps(tn, lo);
+      hi = _mm_min_ps(tf, hi);
+    }
+    lo = _mm_mul_ps(lo, _mm_set1_ps(RaySlabs8::kEarlier));
+    hi = _mm_mul_ps(hi, _mm_set1_ps(RaySlabs8::kLater));
+    _mm_storeu_ps(enter + half, lo);
+    bits |= static_cast<unsigned>(_mm_movemask_ps(_mm_cmple_ps(lo, hi))) << half;
+  }
+  return bits;
+#endif
+}
+
 class Bvh {
  public:
+  // From this many items the tree is 8-wide, below it 4-wide (see BvhNode4).
+  static constexpr size_t kWideFrom = 4096;
+
   // boxes[k] bounds item k. Afterwards item positions p refer to item order()[p].
   void build(const std::vector<ir::Aabb>& boxes);
 
-  const std::vector<BvhNode4>& nodes() const { return nodes_; }
+  int width() const { return wide_.empty() ? 4 : 8; }
+  size_t node_count() const { return wide_.empty() ? narrow_.size() : wide_.size(); }
   const std::vector<uint32_t>& order() const { return order_; }
 
   // Calls visit(position, tmax) for every item in a leaf whose box the ray enters within
   // (tmin, tmax); visit may shrink tmax (closest hit) and returns true to stop (any hit).
   // kOrdered: visit nearer boxes first (what a closest-hit search wants).
   template <bool kOrdered = true, class Visit>
-  void traverse(const Ray& ray, double tmin, double& tmax, uint64_t& box_tests, Visit&& visit) const;
+  void traverse(const Ray& ray, double tmin, double& tmax, uint64_t& box_tests, Visit&& visit) const {
+    if (!wide_.empty())
+      walk<kOrdered>(wide_, ray, tmin, tmax, box_tests, visit);
+    else if (!narrow_.empty())
+      walk<kOrdered>(narrow_, ray, tmin, tmax, box_tests, visit);
+  }
 
  private:
-  std::vector<BvhNode4> nodes_;
+  template <bool kOrdered, class Node, class Visit>
+  static void walk(const std::vector<Node>& nodes, const Ray& ray, double tmin, double& tmax,
+                   uint64_t& box_tests, Visit& visit);
+
+  std::vector<BvhNode4> narrow_;  // one of the two holds the tree
+  std::vector<BvhNode8> wide_;
   std::vector<uint32_t> order_;
 };
 
-template <bool kOrdered, class Visit>
-void Bvh::traverse(const Ray& ray, double tmin, double& tmax, uint64_t& box_tests, Visit&& visit) const {
-  if (nodes_.empty()) return;
-  const RaySlabs r(ray);
+template <bool kOrdered, class Node, class Visit>
+void Bvh::walk(const std::vector<Node>& nodes, const Ray& ray, double tmin, double& tmax, uint64_t& box_tests,
+               Visit& visit) {
+  constexpr int W = Node::kWidth;
+  const typename Node::Slabs r(ray);
   struct Pending {
-    uint32_t index, count;  // as BvhNode4::child and count
+    uint32_t index, count;  // as a node's child and count
     double enter;
-  } stack[256];
+  } stack[256];  // at most 7 a level
   int top = 0;
   Pending current{0, 0, tmin};
   uint64_t nodes_tested = 0;  // counted here, not through box_tests, which visit() may alias
@@ -122,22 +258,35 @@ void Bvh::traverse(const Ray& ray, double tmin, double& tmax, uint64_t& box_test
     if (current.count != 0) {
       for (uint32_t k = current.index; k < current.index + current.count; ++k)
         if (visit(k, tmax)) {
-          box_tests += 4 * nodes_tested;
+          box_tests += W * nodes_tested;
           return;
         }
     } else {
-      const BvhNode4& n = nodes_[current.index];
+      const Node& n = nodes[current.index];
       ++nodes_tested;
-      // The four children's entry distances, and which of them the ray enters.
-      double enter[4];
-      const unsigned hit = slab_test4(n, r, tmin, tmax, enter);
+      // The children's entry distances, and which of them the ray may enter.
+      typename Node::Scalar enter[W];
+      const unsigned hit = slab_test(n, r, tmin, tmax, enter);
       if (hit != 0) {
         auto child = [&](int c) { return Pending{n.child[c], n.count[c], enter[c]}; };
         const int first = __builtin_ctz(hit);
         unsigned rest = hit & (hit - 1);
-        if (!kOrdered || rest == 0) {
-          // An any-hit search takes the children as they come; a lone child needs no sorting.
-          for (; rest != 0; rest &= rest - 1) stack[top++] = child(__builtin_ctz(rest));
+        if (rest == 0) {
+          current = child(first);  // a lone child needs no sorting
+          continue;
+        }
+        if (!kOrdered) {
+          // An any-hit search takes the children as they come. In an 8-wide node every slot is
+          // written and only the entered ones kept: a loop as long as the number entered
+          // mispredicts its end (measured: 10% of the any-hit search's mispredictions).
+          if constexpr (W == 8) {
+            for (int c = 0; c < W; ++c) {
+              stack[top] = child(c);
+              top += (rest >> c) & 1;
+            }
+          } else {
+            for (; rest != 0; rest &= rest - 1) stack[top++] = child(__builtin_ctz(rest));
+          }
           current = child(first);
           continue;
         }
@@ -150,8 +299,8 @@ void Bvh::traverse(const Ray& ray, double tmin, double& tmax, uint64_t& box_test
           current = child(swap ? second : first);
           continue;
         }
-        // Three or four, nearest first: an insertion sort, the farthest pushed first.
-        Pending found[4];
+        // More, nearest first: an insertion sort, the farthest pushed first.
+        Pending found[W];
         int m = 0;
         for (unsigned bits = hit; bits != 0; bits &= bits - 1) {
           const Pending p = child(__builtin_ctz(bits));
@@ -167,7 +316,7 @@ void Bvh::traverse(const Ray& ray, double tmin, double& tmax, uint64_t& box_test
     // Next: the nearest waiting child the ray can still reach before its current tmax.
     for (;;) {
       if (top == 0) {
-        box_tests += 4 * nodes_tested;
+        box_tests += W * nodes_tested;
         return;
       }
       current = stack[--top];

@@ -11,11 +11,16 @@ using namespace povc;
 using namespace povc::trace;
 using namespace povc::trace::test;
 
-TEST_CASE("slab test: through, beside, behind, and a ray lying in a face's plane") {
+TEST_CASE("slab test: through, beside, behind, and a ray lying in a face's plane, double and float") {
   const double box[6] = {0, 0, 0, 1, 1, 1};  // [0, 1]^3
+  const float box_f[6] = {0, 0, 0, 1, 1, 1};
   auto enters = [&](Vec3 o, Vec3 d, double tmax = 1e30) {
     double enter;
-    return ray_enters_box(box, RaySlabs(Ray{o, d}), 0, tmax, enter);
+    float enter_f;
+    const bool exact = ray_enters_box(box, RaySlabs(Ray{o, d}), 0, tmax, enter);
+    // The float test may only say more; on these rays it says the same.
+    CHECK(ray_enters_box(box_f, RaySlabs8(Ray{o, d}), 1e-9, tmax, enter_f) == exact);
+    return exact;
   };
   CHECK(enters({-1, 0.5, 0.5}, {1, 0, 0}));
   CHECK_FALSE(enters({-1, 1.5, 0.5}, {1, 0, 0}));
@@ -26,17 +31,60 @@ TEST_CASE("slab test: through, beside, behind, and a ray lying in a face's plane
   CHECK_FALSE(enters({-1, 0.5, 0.5}, glm::normalize(Vec3(1, 1, 0))));  // y = x + 1.5 misses
 }
 
-TEST_CASE("slab test: the entry distance") {
+TEST_CASE("slab test: the entry distance, in float never later than the true one") {
   const double box[6] = {1, -1, -1, 3, 1, 1};
+  const float box_f[6] = {1, -1, -1, 3, 1, 1};
   double enter = -1;
   REQUIRE(ray_enters_box(box, RaySlabs(Ray{{0, 0, 0}, {1, 0, 0}}), 0, 1e30, enter));
   CHECK(enter == doctest::Approx(1));
   REQUIRE(ray_enters_box(box, RaySlabs(Ray{{2, 0, 0}, {1, 0, 0}}), 0, 1e30, enter));
   CHECK(enter == 0);  // starting inside: the interval's own start
+  float enter_f = -1;
+  REQUIRE(ray_enters_box(box_f, RaySlabs8(Ray{{0, 0, 0}, {1, 0, 0}}), 1e-4, 1e30, enter_f));
+  CHECK(enter_f == doctest::Approx(1).epsilon(1e-5));
+  CHECK(enter_f <= 1.0f);
+  REQUIRE(ray_enters_box(box_f, RaySlabs8(Ray{{2, 0, 0}, {1, 0, 0}}), 1e-4, 1e30, enter_f));
+  CHECK(enter_f <= 1e-4f);
 }
 
-TEST_CASE("BVH nearest hits equal brute force over many objects") {
-  // A fixed pseudo-random cloud of spheres, boxes and triangles, and a plane.
+TEST_CASE("slab test in single precision: a ray to any point of a box's surface enters it") {
+  // Origins far from the box (so that float rounds them), aimed at corners, edges and faces of
+  // boxes whose bounds are floats (no outward rounding to help): the ray meets the closed box at
+  // that point, so the conservative test must say so, however the rounding falls. tmax is the
+  // hit's distance. (Without the rounding of the origin and the widening, a third of these
+  // checks fail; with the rounding alone, one in seven.)
+  uint64_t seed = 777;
+  auto rnd = [&seed] {
+    seed = seed * 6364136223846793005ull + 1442695040888963407ull;
+    return static_cast<double>(seed >> 11) / static_cast<double>(1ull << 53);
+  };
+  int tested = 0;
+  for (int k = 0; k < 20000; ++k) {
+    auto as_float = [](double x) { return static_cast<double>(static_cast<float>(x)); };
+    const Vec3 lo(as_float(rnd() * 200 - 100), as_float(rnd() * 200 - 100), as_float(rnd() * 200 - 100));
+    const Vec3 hi(as_float(lo.x + rnd() * 3 + 1e-3), as_float(lo.y + rnd() * 3 + 1e-3),
+                  as_float(lo.z + rnd() * 3 + 1e-3));
+    const float box[6] = {float(lo.x), float(lo.y), float(lo.z), float(hi.x), float(hi.y), float(hi.z)};
+    // A point on the surface: each coordinate at lo, at hi, or inside; at least one on a face.
+    Vec3 target;
+    for (int a = 0; a < 3; ++a) {
+      const double u = rnd();
+      target[a] = u < 0.3 ? lo[a] : u < 0.6 ? hi[a] : lo[a] + rnd() * (hi[a] - lo[a]);
+    }
+    target[k % 3] = (k / 3) % 2 ? hi[k % 3] : lo[k % 3];
+    const Vec3 origin(rnd() * 2000 - 1000, rnd() * 2000 - 1000, rnd() * 2000 - 1000);
+    const Vec3 d = glm::normalize(target - origin);
+    const double t = glm::length(target - origin);
+    float enter;
+    CHECK(ray_enters_box(box, RaySlabs8(Ray{origin, d}), 1e-4, t, enter));
+    CHECK(enter <= t);
+    ++tested;
+  }
+  CHECK(tested == 20000);
+}
+
+// A fixed pseudo-random cloud of `count` spheres, boxes and triangles, and a plane; 2,000 rays.
+void check_against_brute_force(int count, int width) {
   uint64_t seed = 12345;
   auto rnd = [&seed] {
     seed = seed * 6364136223846793005ull + 1442695040888963407ull;
@@ -44,8 +92,9 @@ TEST_CASE("BVH nearest hits equal brute force over many objects") {
   };
   ir::Scene s;
   s.materials.push_back({});
-  for (int k = 0; k < 300; ++k) {
-    const Vec3 c(rnd() * 20 - 10, rnd() * 20 - 10, rnd() * 20 - 10);
+  const double side = 20 * std::cbrt(count / 300.0);  // the density of the 300-object cloud
+  for (int k = 0; k < count; ++k) {
+    const Vec3 c = side * Vec3(rnd() - 0.5, rnd() - 0.5, rnd() - 0.5);
     ir::Object o;
     switch (k % 3) {
       case 0: o = object(ir::Sphere{c, 0.2 + rnd()}); break;
@@ -54,14 +103,15 @@ TEST_CASE("BVH nearest hits equal brute force over many objects") {
     }
     s.objects.push_back(o);
   }
-  s.objects.push_back(object(ir::Plane{{0, 1, 0}, -12}));
+  s.objects.push_back(object(ir::Plane{{0, 1, 0}, -0.6 * side}));
   const World world(s);
-  CHECK(world.bvh().nodes().size() > 1);
+  REQUIRE(world.bvh().width() == width);
+  CHECK(world.bvh().node_count() > 1);
   RenderStats stats;
   int hits = 0;
   for (int k = 0; k < 2000; ++k) {
-    const Ray r =
-        ray({rnd() * 30 - 15, rnd() * 30 - 15, rnd() * 30 - 15}, {rnd() - 0.5, rnd() - 0.5, rnd() - 0.5});
+    const Ray r = ray(1.5 * side * Vec3(rnd() - 0.5, rnd() - 0.5, rnd() - 0.5),
+                      {rnd() - 0.5, rnd() - 0.5, rnd() - 0.5});
     double best = std::numeric_limits<double>::infinity();
     uint32_t best_k = 0;
     for (const Primitive& p : world.primitives()) {
@@ -82,5 +132,10 @@ TEST_CASE("BVH nearest hits equal brute force over many objects") {
   }
   CHECK(hits > 100);
   // The hierarchy prunes: far fewer object tests than objects per ray.
-  CHECK(stats.object_tests < 2000u * 301u / 4);
+  CHECK(stats.object_tests < 2000u * static_cast<uint64_t>(count + 1) / 4);
+}
+
+TEST_CASE("BVH nearest hits equal brute force over many objects, 4-wide and 8-wide") {
+  check_against_brute_force(300, 4);
+  check_against_brute_force(static_cast<int>(Bvh::kWideFrom) + 1000, 8);
 }
