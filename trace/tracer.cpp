@@ -101,7 +101,8 @@ Vec3 Tracer::light_arriving(size_t light_index, const Vec3& point, const Vec3& t
   uint32_t& hint = last_blocker_[light_index];
   const Vec3& colour = scene_.lights[light_index].color;
   if (!world_.has_transparent_shadow_casters()) {
-    if (world_.blocked(ray, kShadowTolerance, distance - kShadowTolerance, hint, hint, stats_)) return Vec3(0.0);
+    if (world_.blocked(ray, kShadowTolerance, distance - kShadowTolerance, hint, hint, stats_))
+      return Vec3(0.0);
     return colour;
   }
   World::ShadowCandidates candidates;

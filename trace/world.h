@@ -70,7 +70,8 @@ class World {
 
   // Every crossing of primitive k along the ray, nearest first, if its shape lists them all at
   // once (then one test serves a whole shadow walk); else -1, and first_crossing() it is.
-  int listed_crossings(uint32_t k, const Ray& ray, ShapeHit out[kMaxListedCrossings], RenderStats& stats) const {
+  int listed_crossings(uint32_t k, const Ray& ray, ShapeHit out[kMaxListedCrossings],
+                       RenderStats& stats) const {
     const int n = crossings(prims_[k], ray, out);
     if (n >= 0) ++stats.object_tests;
     return n;

@@ -1,0 +1,201 @@
+// The BVH's nodes and the slab tests that meet a ray with all of a node's children at once.
+// Two forms: 4 children in double (exact), 8 children in single precision (conservative: it
+// never rejects a box the exact test enters). Bvh (bvh.h) picks one by the tree's size.
+#pragma once
+
+#include <immintrin.h>  // SSE2 (part of every x86-64), AVX where the build targets it
+
+#include <bit>
+#include <cstdint>
+
+#include "trace/ray.h"
+
+namespace povc::trace {
+
+// Two node forms. Where the tree is shallow (small scenes), 4 children a node in double: the
+// exact test. Where it is deep, 8 children a node in single precision: fewer levels for a ray
+// to descend, in the same few vector operations a node (8-wide measured 5-9% faster on the
+// 20,000- and 200,000-object fields, 4-5% slower on the 500-object glass scene, where more of a
+// node's children are entered and the branches that sort and push them mispredict more).
+// Each node type names its ray form (Slabs), made once per ray.
+struct RaySlabs;
+struct RaySlabs8;
+
+struct alignas(32) BvhNode4 {
+  static constexpr int kWidth = 4;
+  using Scalar = double;
+  using Slabs = RaySlabs;
+  // bounds[0..2]: lo.x, lo.y, lo.z; bounds[3..5]: hi.x, hi.y, hi.z; lane k is child k. An empty
+  // slot has an inverted box (lo > hi) that no ray enters.
+  double bounds[6][4];
+  uint32_t child[4];  // inner child: its node index; leaf child: its first item position
+  uint32_t count[4];  // leaf child: number of items (> 0); inner child: 0
+};
+
+struct alignas(32) BvhNode8 {
+  static constexpr int kWidth = 8;
+  using Scalar = float;
+  using Slabs = RaySlabs8;
+  float bounds[6][8];  // as BvhNode4's, rounded outwards to float
+  uint32_t child[8];
+  uint32_t count[8];
+};
+
+// The nearest float at or below / at or above x (finite). Bit steps rather than std::nextafter,
+// which is a library call: these run six times per ray.
+inline float float_below(double x) {
+  const float f = static_cast<float>(x);
+  if (!(static_cast<double>(f) > x)) return f;
+  const uint32_t b = std::bit_cast<uint32_t>(f);
+  return std::bit_cast<float>(f > 0 ? b - 1 : f < 0 ? b + 1 : 0x80000001u);  // 0: -denorm_min
+}
+inline float float_above(double x) {
+  const float f = static_cast<float>(x);
+  if (!(static_cast<double>(f) < x)) return f;
+  const uint32_t b = std::bit_cast<uint32_t>(f);
+  return std::bit_cast<float>(f > 0 ? b + 1 : f < 0 ? b - 1 : 0x00000001u);  // 0: +denorm_min
+}
+
+// What the double slab test needs of a ray, computed once per ray: for each axis the offset into
+// the bounds of the plane the ray meets first, so the test has no branches.
+struct RaySlabs {
+  Vec3 origin, inv_dir;
+  int near[3], far[3];
+
+  explicit RaySlabs(const Ray& ray) : origin(ray.origin), inv_dir(Vec3(1.0) / ray.direction) {
+    for (int a = 0; a < 3; ++a) {
+      near[a] = inv_dir[a] < 0 ? a + 3 : a;
+      far[a] = inv_dir[a] < 0 ? a : a + 3;
+    }
+  }
+};
+
+// The same for the single-precision test, which must never say "no" where the exact test says
+// "yes": the origin is rounded to float in the direction that can only bring each plane's t
+// earlier (near planes) or later (far planes). The rest of the error (one subtraction, one
+// product and the direction's inverse in float, tmin and tmax in float) is a few parts in 2^24
+// of each t: kEarlier and kLater widen the interval by 2^-20 of itself.
+struct RaySlabs8 {
+  float origin_near[3], origin_far[3], inv_dir[3];
+  int near[3], far[3];
+
+  static constexpr float kEarlier = 1.0f - 0x1p-20f, kLater = 1.0f + 0x1p-20f;
+
+  explicit RaySlabs8(const Ray& ray) {
+    for (int a = 0; a < 3; ++a) {
+      const double inv = 1.0 / ray.direction[a];
+      const bool negative = inv < 0;
+      near[a] = negative ? a + 3 : a;
+      far[a] = negative ? a : a + 3;
+      // t = (plane - o) * inv: a larger o brings t earlier when inv > 0, later when inv < 0.
+      origin_near[a] = negative ? float_below(ray.origin[a]) : float_above(ray.origin[a]);
+      origin_far[a] = negative ? float_above(ray.origin[a]) : float_below(ray.origin[a]);
+      inv_dir[a] = static_cast<float>(inv);
+    }
+  }
+};
+
+// The slab test on one box (lo.xyz, hi.xyz): whether the ray meets it within (tmin, tmax), and
+// where it enters. Written so that a NaN (0 * inf, a ray lying in a slab's plane) leaves the
+// interval as it was. The node tests do the same arithmetic several lanes at a time.
+inline bool ray_enters_box(const double* b, const RaySlabs& r, double tmin, double tmax, double& enter) {
+  for (int a = 0; a < 3; ++a) {
+    const double t0 = (b[r.near[a]] - r.origin[a]) * r.inv_dir[a];
+    const double t1 = (b[r.far[a]] - r.origin[a]) * r.inv_dir[a];
+    tmin = t0 > tmin ? t0 : tmin;
+    tmax = t1 < tmax ? t1 : tmax;
+  }
+  enter = tmin;
+  return tmin <= tmax;
+}
+
+// In single precision, on a box rounded outwards: whether the ray may meet it within (tmin,
+// tmax), where tmin > 0, and a t no later than where it enters.
+inline bool ray_enters_box(const float* b, const RaySlabs8& r, double tmin, double tmax, float& enter) {
+  float lo = static_cast<float>(tmin), hi = static_cast<float>(tmax);
+  for (int a = 0; a < 3; ++a) {
+    const float t0 = (b[r.near[a]] - r.origin_near[a]) * r.inv_dir[a];
+    const float t1 = (b[r.far[a]] - r.origin_far[a]) * r.inv_dir[a];
+    lo = t0 > lo ? t0 : lo;
+    hi = t1 < hi ? t1 : hi;
+  }
+  lo *= RaySlabs8::kEarlier;
+  hi *= RaySlabs8::kLater;
+  enter = lo;
+  return lo <= hi;
+}
+
+// The slab test on a node's children at once: bit c of the result is set if the ray enters (may
+// enter) child c within (tmin, tmax), at enter[c]. max/min take their second operand when either
+// is a NaN, which leaves the interval as it was, like the scalar tests. One AVX register a node
+// where the build targets AVX, else SSE halves or quarters: the same arithmetic either way.
+inline unsigned slab_test(const BvhNode4& n, const RaySlabs& r, double tmin, double tmax, double enter[4]) {
+#ifdef __AVX__
+  __m256d lo = _mm256_set1_pd(tmin), hi = _mm256_set1_pd(tmax);
+  for (int a = 0; a < 3; ++a) {
+    const __m256d o = _mm256_set1_pd(r.origin[a]), inv = _mm256_set1_pd(r.inv_dir[a]);
+    const __m256d tn = _mm256_mul_pd(_mm256_sub_pd(_mm256_load_pd(n.bounds[r.near[a]]), o), inv);
+    const __m256d tf = _mm256_mul_pd(_mm256_sub_pd(_mm256_load_pd(n.bounds[r.far[a]]), o), inv);
+    lo = _mm256_max_pd(tn, lo);
+    hi = _mm256_min_pd(tf, hi);
+  }
+  _mm256_storeu_pd(enter, lo);
+  return static_cast<unsigned>(_mm256_movemask_pd(_mm256_cmp_pd(lo, hi, _CMP_LE_OQ)));
+#else
+  unsigned bits = 0;
+  for (int half = 0; half < 4; half += 2) {
+    __m128d lo = _mm_set1_pd(tmin), hi = _mm_set1_pd(tmax);
+    for (int a = 0; a < 3; ++a) {
+      const __m128d o = _mm_set1_pd(r.origin[a]), inv = _mm_set1_pd(r.inv_dir[a]);
+      const __m128d tn = _mm_mul_pd(_mm_sub_pd(_mm_load_pd(&n.bounds[r.near[a]][half]), o), inv);
+      const __m128d tf = _mm_mul_pd(_mm_sub_pd(_mm_load_pd(&n.bounds[r.far[a]][half]), o), inv);
+      lo = _mm_max_pd(tn, lo);
+      hi = _mm_min_pd(tf, hi);
+    }
+    _mm_storeu_pd(enter + half, lo);
+    bits |= static_cast<unsigned>(_mm_movemask_pd(_mm_cmple_pd(lo, hi))) << half;
+  }
+  return bits;
+#endif
+}
+
+inline unsigned slab_test(const BvhNode8& n, const RaySlabs8& r, double tmin, double tmax, float enter[8]) {
+  const float tmin_f = static_cast<float>(tmin), tmax_f = static_cast<float>(tmax);
+#ifdef __AVX__
+  __m256 lo = _mm256_set1_ps(tmin_f), hi = _mm256_set1_ps(tmax_f);
+  for (int a = 0; a < 3; ++a) {
+    const __m256 inv = _mm256_set1_ps(r.inv_dir[a]);
+    const __m256 tn = _mm256_mul_ps(
+        _mm256_sub_ps(_mm256_load_ps(n.bounds[r.near[a]]), _mm256_set1_ps(r.origin_near[a])), inv);
+    const __m256 tf = _mm256_mul_ps(
+        _mm256_sub_ps(_mm256_load_ps(n.bounds[r.far[a]]), _mm256_set1_ps(r.origin_far[a])), inv);
+    lo = _mm256_max_ps(tn, lo);
+    hi = _mm256_min_ps(tf, hi);
+  }
+  lo = _mm256_mul_ps(lo, _mm256_set1_ps(RaySlabs8::kEarlier));
+  hi = _mm256_mul_ps(hi, _mm256_set1_ps(RaySlabs8::kLater));
+  _mm256_storeu_ps(enter, lo);
+  return static_cast<unsigned>(_mm256_movemask_ps(_mm256_cmp_ps(lo, hi, _CMP_LE_OQ)));
+#else
+  unsigned bits = 0;
+  for (int half = 0; half < 8; half += 4) {
+    __m128 lo = _mm_set1_ps(tmin_f), hi = _mm_set1_ps(tmax_f);
+    for (int a = 0; a < 3; ++a) {
+      const __m128 inv = _mm_set1_ps(r.inv_dir[a]);
+      const __m128 tn =
+          _mm_mul_ps(_mm_sub_ps(_mm_load_ps(&n.bounds[r.near[a]][half]), _mm_set1_ps(r.origin_near[a])), inv);
+      const __m128 tf =
+          _mm_mul_ps(_mm_sub_ps(_mm_load_ps(&n.bounds[r.far[a]][half]), _mm_set1_ps(r.origin_far[a])), inv);
+      lo = _mm_max_ps(tn, lo);
+      hi = _mm_min_ps(tf, hi);
+    }
+    lo = _mm_mul_ps(lo, _mm_set1_ps(RaySlabs8::kEarlier));
+    hi = _mm_mul_ps(hi, _mm_set1_ps(RaySlabs8::kLater));
+    _mm_storeu_ps(enter + half, lo);
+    bits |= static_cast<unsigned>(_mm_movemask_ps(_mm_cmple_ps(lo, hi))) << half;
+  }
+  return bits;
+#endif
+}
+
+}  // namespace povc::trace
