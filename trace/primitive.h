@@ -69,24 +69,26 @@ template <class F>
   }
 }
 
+// A world ray's origin and direction, taken into the shape's space in place (the direction not
+// normalised, so that t stays a world distance).
+[[gnu::always_inline]] inline void to_shape_space(const Primitive& p, Vec3& origin, Vec3& direction) {
+  if (!p.transformed) return;
+  origin = p.to_shape.point(origin);
+  direction = p.to_shape.vector(direction);
+}
+
 // The nearest crossing with tmin < t < tmax; t is a world distance for a unit world direction.
 [[gnu::always_inline]] inline bool intersect(const Primitive& p, const Ray& ray, double tmin, double tmax,
                                              ShapeHit& hit) {
   Vec3 o = ray.origin, d = ray.direction;
-  if (p.transformed) {
-    o = p.to_shape.point(o);
-    d = p.to_shape.vector(d);
-  }
+  to_shape_space(p, o, d);
   return with_shape(p, [&](const auto& s) { return intersect(s, o, d, tmin, tmax, hit); });
 }
 
 // Every crossing, nearest first, where the shape lists them (shape_hit.h); -1 where it does not.
 inline int crossings(const Primitive& p, const Ray& ray, ShapeHit out[kMaxListedCrossings]) {
   Vec3 o = ray.origin, d = ray.direction;
-  if (p.transformed) {
-    o = p.to_shape.point(o);
-    d = p.to_shape.vector(d);
-  }
+  to_shape_space(p, o, d);
   return with_shape(p, [&](const auto& s) {
     if constexpr (requires { crossings(s, o, d, out); })
       return crossings(s, o, d, out);
@@ -102,14 +104,12 @@ inline Vec3 world_normal(const Primitive& p, const Ray& ray, const ShapeHit& hit
   // Smooth triangles live in world space: their normal is interpolated there.
   if (p.kind == ShapeKind::SmoothTriangle)
     return glm::normalize(normal(p.triangle, smooth[p.smooth], ray.at(hit.t)));
-  Vec3 n;
-  if (p.transformed) {
-    const Vec3 local = p.to_shape.point(ray.origin) + hit.t * p.to_shape.vector(ray.direction);
-    // Normals go back with the inverse transpose of the world -> shape map.
-    n = glm::transpose(p.to_shape.m) * with_shape(p, [&](const auto& s) { return normal(s, local, hit); });
-  } else {
-    n = with_shape(p, [&](const auto& s) { return normal(s, ray.at(hit.t), hit); });
-  }
+  Vec3 o = ray.origin, d = ray.direction;
+  to_shape_space(p, o, d);
+  const Vec3 local = o + hit.t * d;
+  Vec3 n = with_shape(p, [&](const auto& s) { return normal(s, local, hit); });
+  // Normals go back with the inverse transpose of the world -> shape map.
+  if (p.transformed) n = glm::transpose(p.to_shape.m) * n;
   return glm::normalize(n);
 }
 
