@@ -9,8 +9,8 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 add_compile_options(-Wall -Wextra)
 
-# The BVH's slab test takes a node's four boxes in one AVX register where the CPU has AVX2 (the
-# same arithmetic as the SSE2 path, so the same pictures; 8% off field_20000's render). povc is
+# The BVH's slab tests take a node's boxes in one AVX register where the CPU has AVX2 (the same
+# arithmetic as the SSE path, so the same pictures; 8% off field_20000's render at 4-wide). povc is
 # built where it runs, so the build host decides; POVC_AVX2=OFF builds for any x86-64. The whole
 # program gets the flag, so that inline code is the same in every file. FMA stays off: a fused
 # multiply-add rounds differently from POV-Ray's separate ones.

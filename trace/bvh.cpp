@@ -14,11 +14,11 @@ namespace {
 
 // The build works in single precision, three lanes of an SSE register per box corner: it only
 // chooses the tree's shape and its boxes, and the boxes are rounded outwards, so they still
-// contain every object (the nodes keep them so). Half the bytes to move at every
-// partition, and one instruction grows a box.
+// contain every object (the nodes keep these boxes, in double or float). Half the bytes to
+// move at every partition, and one instruction grows a box.
 constexpr int kBins = 16;
 constexpr uint32_t kMaxLeafItems = 4;
-constexpr int kMaxDepth = 60;  // binary depth; the 8-wide tree is about a third as deep
+constexpr int kMaxDepth = 60;  // binary depth; a 4-wide tree is about half as deep, an 8-wide a third
 
 struct Box {
   __m128 lo, hi;  // lanes x, y, z; lane 3 is not part of the box

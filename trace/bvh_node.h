@@ -1,6 +1,12 @@
 // The BVH's nodes and the slab tests that meet a ray with all of a node's children at once.
-// Two forms: 4 children in double (exact), 8 children in single precision (conservative: it
-// never rejects a box the exact test enters). Bvh (bvh.h) picks one by the tree's size.
+//
+// Two node forms. Where the tree is shallow (small scenes), 4 children a node in double: the
+// exact test. Where it is deep, 8 children a node in single precision, conservative (it never
+// rejects a box the exact test enters): fewer levels for a ray to descend, in the same few
+// vector operations a node (8-wide measured 5-9% faster on the 20,000- and 200,000-object
+// fields, 4-5% slower on the 500-object glass scene, where more of a node's children are entered
+// and the branches that sort and push them mispredict more). Bvh (bvh.h) picks one by the
+// tree's size. Each node type names its ray form (Slabs), made once per ray.
 #pragma once
 
 #include <immintrin.h>  // SSE2 (part of every x86-64), AVX where the build targets it
@@ -12,12 +18,6 @@
 
 namespace povc::trace {
 
-// Two node forms. Where the tree is shallow (small scenes), 4 children a node in double: the
-// exact test. Where it is deep, 8 children a node in single precision: fewer levels for a ray
-// to descend, in the same few vector operations a node (8-wide measured 5-9% faster on the
-// 20,000- and 200,000-object fields, 4-5% slower on the 500-object glass scene, where more of a
-// node's children are entered and the branches that sort and push them mispredict more).
-// Each node type names its ray form (Slabs), made once per ray.
 struct RaySlabs;
 struct RaySlabs8;
 
