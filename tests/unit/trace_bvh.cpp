@@ -11,6 +11,23 @@ using namespace povc;
 using namespace povc::trace;
 using namespace povc::trace::test;
 
+namespace {
+
+// A fixed pseudo-random sequence in [0, 1): the same on every machine (a 64-bit LCG).
+class Uniform {
+ public:
+  explicit Uniform(uint64_t seed) : state_(seed) {}
+  double operator()() {
+    state_ = state_ * 6364136223846793005ull + 1442695040888963407ull;
+    return static_cast<double>(state_ >> 11) / static_cast<double>(1ull << 53);
+  }
+
+ private:
+  uint64_t state_;
+};
+
+}  // namespace
+
 TEST_CASE("slab test: through, beside, behind, and a ray lying in a face's plane, double and float") {
   const double box[6] = {0, 0, 0, 1, 1, 1};  // [0, 1]^3
   const float box_f[6] = {0, 0, 0, 1, 1, 1};
@@ -53,12 +70,7 @@ TEST_CASE("slab test in single precision: a ray to any point of a box's surface 
   // that point, so the conservative test must say so, however the rounding falls. tmax is the
   // hit's distance. (Without the rounding of the origin and the widening, a third of these
   // checks fail; with the rounding alone, one in seven.)
-  uint64_t seed = 777;
-  auto rnd = [&seed] {
-    seed = seed * 6364136223846793005ull + 1442695040888963407ull;
-    return static_cast<double>(seed >> 11) / static_cast<double>(1ull << 53);
-  };
-  int tested = 0;
+  Uniform rnd(777);
   for (int k = 0; k < 20000; ++k) {
     auto as_float = [](double x) { return static_cast<double>(static_cast<float>(x)); };
     const Vec3 lo(as_float(rnd() * 200 - 100), as_float(rnd() * 200 - 100), as_float(rnd() * 200 - 100));
@@ -78,18 +90,12 @@ TEST_CASE("slab test in single precision: a ray to any point of a box's surface 
     float enter;
     CHECK(ray_enters_box(box, RaySlabs8(Ray{origin, d}), 1e-4, t, enter));
     CHECK(enter <= t);
-    ++tested;
   }
-  CHECK(tested == 20000);
 }
 
 // A fixed pseudo-random cloud of `count` spheres, boxes and triangles, and a plane; 2,000 rays.
 void check_against_brute_force(int count, int width) {
-  uint64_t seed = 12345;
-  auto rnd = [&seed] {
-    seed = seed * 6364136223846793005ull + 1442695040888963407ull;
-    return static_cast<double>(seed >> 11) / static_cast<double>(1ull << 53);
-  };
+  Uniform rnd(12345);
   ir::Scene s;
   s.materials.push_back({});
   const double side = 20 * std::cbrt(count / 300.0);  // the density of the 300-object cloud
