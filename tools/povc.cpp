@@ -124,12 +124,16 @@ int read_scene(const Args& a, FrontEnd& front) {
   // 64 bytes of text in any scene worth streaming (more objects only cost the arrays a move).
   lowerer.begin(file->text().size() / 64 + 16);
   double lower_s = 0;
-  const bool parsed =
-      povc::grammar::parse_streamed(file, diags, [&](std::span<const povc::ast::Statement> run) {
+  povc::grammar::StreamOptions stream_options;
+  stream_options.threads = static_cast<unsigned>(a.threads);
+  const bool parsed = povc::grammar::parse_streamed(
+      file, diags,
+      [&](std::span<const povc::ast::Statement> run) {
         const auto t = std::chrono::steady_clock::now();
         lowerer.add(run);
         lower_s += seconds_since(t);
-      });
+      },
+      stream_options);
   if (!parsed) {
     report(a, diags);
     return kSceneError;
@@ -185,7 +189,7 @@ int main(int argc, char** argv) {
                  "Ray weight threshold in [0, 1]: rays of lower weight are not traced (default: the scene's "
                  "adc_bailout, or 1/255)")
       ->check(CLI::Range(0.0, 1.0));
-  app.add_option("-t,--threads", a.threads, "Render threads (default: all cores)")
+  app.add_option("-t,--threads", a.threads, "Threads to parse, build and render with (default: all cores)")
       ->check(CLI::Range(0, 1024));
   app.add_option(
          "--compat", a.compat,

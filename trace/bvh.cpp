@@ -9,6 +9,9 @@
 #include <limits>
 #include <thread>
 
+#include "trace/parallel.h"
+#include "trace/uninitialised.h"
+
 namespace povc::trace {
 namespace {
 
@@ -88,33 +91,34 @@ Bounds measure(const std::vector<Item>& items, uint32_t begin, uint32_t end) {
   return b;
 }
 
-// Above this many items the root's two halves are built on two threads.
+// Above this many items the root's two halves are built on two threads (if there are two).
 constexpr uint32_t kParallelItems = 4096;
+
+// The binary tree over items [begin, end) has at most 2 (end - begin) - 1 nodes (a leaf holds
+// at least one item), so each subtree's nodes go into a range of that size reserved for it in
+// one array: the two halves of the root fill theirs at once, on two threads, and no subtree is
+// ever copied. Unused slots are never written (nor, in a large array, their pages touched).
+using BinaryNodes = std::vector<BinaryNode, UninitialisedAllocator<BinaryNode>>;
 
 class BinaryBuilder {
  public:
-  explicit BinaryBuilder(std::vector<Item>& items) : items_(items) {}
-  std::vector<BinaryNode> nodes;
+  BinaryBuilder(std::vector<Item>& items, BinaryNodes& nodes, uint32_t first, int threads)
+      : items_(items), nodes_(nodes), next_(first), threads_(threads) {}
 
   // The subtree over items [begin, end), whose bounds are known (the parent's bins give them).
   uint32_t build(uint32_t begin, uint32_t end, const Bounds& bounds, int depth);
 
  private:
-  // Appends another builder's nodes (a subtree built apart), fixing its inner nodes' links.
-  void append(const std::vector<BinaryNode>& sub) {
-    const uint32_t offset = static_cast<uint32_t>(nodes.size());
-    for (BinaryNode n : sub) {
-      if (n.count == 0) n.index += offset;
-      nodes.push_back(n);
-    }
-  }
   std::vector<Item>& items_;
+  BinaryNodes& nodes_;
+  uint32_t next_;  // the next free slot of this builder's range
+  int threads_;
 };
 
 uint32_t BinaryBuilder::build(uint32_t begin, uint32_t end, const Bounds& bounds, int depth) {
   std::vector<Item>& items = items_;
-  const uint32_t index = static_cast<uint32_t>(nodes.size());
-  nodes.emplace_back();
+  BinaryNodes& nodes = nodes_;
+  const uint32_t index = next_++;
   nodes[index].box = bounds.box;
   const uint32_t n = end - begin;
   auto make_leaf = [&] {
@@ -204,20 +208,14 @@ uint32_t BinaryBuilder::build(uint32_t begin, uint32_t end, const Bounds& bounds
   }
   if (depth >= kMaxDepth) return make_leaf();
   uint32_t second;
-  if (depth == 0 && n >= kParallelItems) {
-    // The halves own disjoint item ranges: one is built on another thread, then both are
-    // appended in depth-first order.
-    BinaryBuilder first_half(items), second_half(items);
-    first_half.nodes.reserve(2 * (mid - begin));
-    second_half.nodes.reserve(2 * (end - mid));
+  if (depth == 0 && n >= kParallelItems && threads_ > 1) {
+    // The halves own disjoint item ranges and node ranges: the first follows this node (the
+    // tree stays depth-first), the second starts past the most the first can take.
+    second = next_ + 2 * (mid - begin) - 1;
+    BinaryBuilder first_half(items, nodes, next_, 1), second_half(items, nodes, second, 1);
     std::thread worker([&] { first_half.build(begin, mid, left, depth + 1); });
     second_half.build(mid, end, right, depth + 1);
     worker.join();
-    nodes.reserve(nodes.size() + first_half.nodes.size() + second_half.nodes.size());
-    append(first_half.nodes);
-    first_half.nodes = {};
-    second = static_cast<uint32_t>(nodes.size());
-    append(second_half.nodes);
   } else {
     build(begin, mid, left, depth + 1);
     second = build(mid, end, right, depth + 1);
@@ -230,7 +228,7 @@ uint32_t BinaryBuilder::build(uint32_t begin, uint32_t end, const Bounds& bounds
 // Collapses binary node `b` (inner) and the levels below it into W-wide nodes appended to `out`:
 // the child with the largest surface is opened until there are W (or only leaves are left).
 template <class Node>
-uint32_t collapse(const std::vector<BinaryNode>& bin, uint32_t b, std::vector<Node>& out) {
+uint32_t collapse(const BinaryNodes& bin, uint32_t b, std::vector<Node>& out) {
   constexpr int W = Node::kWidth;
   const uint32_t index = static_cast<uint32_t>(out.size());
   out.emplace_back();
@@ -281,16 +279,16 @@ uint32_t collapse(const std::vector<BinaryNode>& bin, uint32_t b, std::vector<No
 
 }  // namespace
 
-void Bvh::build(const std::vector<ir::Aabb>& boxes) {
+void Bvh::build(std::span<const ir::Aabb> boxes, std::span<const uint32_t> ids, int threads) {
   narrow_.clear();
   wide_.clear();
   order_.clear();
-  if (boxes.empty()) return;
-  std::vector<Item> items(boxes.size());
-  for (size_t k = 0; k < boxes.size(); ++k) {
+  if (ids.empty()) return;
+  std::vector<Item> items(ids.size());
+  for (size_t k = 0; k < ids.size(); ++k) {
     // A hair of padding, so that rounding never lets a ray slip past the box of a surface it
     // hits; then outwards to float.
-    const ir::Aabb& b = boxes[k];
+    const ir::Aabb& b = boxes[ids[k]];
     const Vec3 pad = 1e-9 * (Vec3(1.0) + glm::abs(b.lo) + glm::abs(b.hi));
     Item& it = items[k];
     for (int a = 0; a < 3; ++a) {
@@ -301,16 +299,17 @@ void Bvh::build(const std::vector<ir::Aabb>& boxes) {
     std::memcpy(&it.lo[3], &id, sizeof id);
     it.hi[3] = 0;
   }
-  BinaryBuilder builder(items);
-  if (items.size() < kParallelItems) builder.nodes.reserve(2 * items.size());
+  BinaryNodes nodes(2 * items.size() - 1);
+  BinaryBuilder builder(items, nodes, 0, thread_count(threads));
   builder.build(0, static_cast<uint32_t>(items.size()),
                 measure(items, 0, static_cast<uint32_t>(items.size())), 0);
+  // Room for what the collapsed tree will likely need (more than it, untouched, costs nothing).
   if (items.size() >= kWideFrom) {
-    wide_.reserve(builder.nodes.size() / 6 + 1);
-    collapse(builder.nodes, 0, wide_);
+    wide_.reserve(items.size() / 4 + 1);
+    collapse(nodes, 0, wide_);
   } else {
-    narrow_.reserve(builder.nodes.size() / 2 + 1);
-    collapse(builder.nodes, 0, narrow_);
+    narrow_.reserve(items.size() / 2 + 1);
+    collapse(nodes, 0, narrow_);
   }
   order_.reserve(items.size());
   for (const Item& it : items) order_.push_back(it.id());

@@ -13,6 +13,7 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "trace/bvh_node.h"
@@ -26,8 +27,9 @@ class Bvh {
   // From this many items the tree is 8-wide, below it 4-wide (see BvhNode4).
   static constexpr size_t kWideFrom = 4096;
 
-  // boxes[k] bounds item k. Afterwards item positions p refer to item order()[p].
-  void build(const std::vector<ir::Aabb>& boxes);
+  // Item k is bounded by boxes[ids[k]]; afterwards item positions p refer to item order()[p].
+  // Up to `threads` threads build it (0: one per core).
+  void build(std::span<const ir::Aabb> boxes, std::span<const uint32_t> ids, int threads = 0);
 
   int width() const { return wide_.empty() ? 4 : 8; }
   size_t node_count() const { return wide_.empty() ? narrow_.size() : wide_.size(); }

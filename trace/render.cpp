@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "trace/camera.h"
+#include "trace/parallel.h"
 #include "trace/progress.h"
 #include "trace/tracer.h"
 #include "trace/world.h"
@@ -46,7 +47,7 @@ Image render(const ir::Scene& scene, const RenderOptions& options, RenderStats* 
 
   RenderStats total;
   auto start = std::chrono::steady_clock::now();
-  const World world(scene);
+  const World world(scene, options.threads);
   total.build_seconds = seconds_since(start);
 
   start = std::chrono::steady_clock::now();
@@ -54,8 +55,7 @@ Image render(const ir::Scene& scene, const RenderOptions& options, RenderStats* 
   const int tiles_x = (image.width + kTileSize - 1) / kTileSize;
   const int tiles_y = (image.height + kTileSize - 1) / kTileSize;
   const int tile_count = tiles_x * tiles_y;
-  int threads = options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency());
-  threads = std::clamp(threads, 1, std::max(1, tile_count));
+  const int threads = std::clamp(thread_count(options.threads), 1, std::max(1, tile_count));
 
   std::atomic<int> next_tile{0};
   std::atomic<uint64_t> pixels_done{0};

@@ -9,26 +9,9 @@
 #include <vector>
 
 #include "trace/ir.h"
+#include "trace/uninitialised.h"
 
 namespace povc::trace {
-
-// Leaves elements default-initialised on resize(): the renderer writes every pixel, and zeroing
-// a large image first cost a serial pass over memory that no thread had touched yet.
-template <class T>
-struct UninitialisedAllocator : std::allocator<T> {
-  template <class U>
-  struct rebind {
-    using other = UninitialisedAllocator<U>;
-  };
-  using std::allocator<T>::allocator;
-  template <class U, class... Args>
-  void construct(U* p, Args&&... args) {
-    if constexpr (sizeof...(Args) == 0)
-      ::new (static_cast<void*>(p)) U;
-    else
-      ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
-  }
-};
 
 // Linear colours, row-major, top row first. Stored as float: ample for 16-bit output, and half
 // the memory of double (a 1024x1024 image is 12 MB, not 25).

@@ -1,55 +1,86 @@
 #include "trace/world.h"
 
+#include <algorithm>
+#include <utility>
+
+#include "trace/parallel.h"
+
 namespace povc::trace {
 
-World::World(const ir::Scene& scene) {
+World::World(const ir::Scene& scene, int threads) {
   static const ir::Material kDefault;  // only if lower/ left a dangling index
   auto primitive = [&](uint32_t k, SmoothNormals* smooth = nullptr) {
     const ir::Object& o = scene.objects[k];
     return make_primitive(o, k, o.material < scene.materials.size() ? scene.materials[o.material] : kDefault,
                           smooth);
   };
-  // First pass: which objects go into the hierarchy, and their boxes. The primitives are made
-  // again afterwards, straight into their final order, so no second copy of them is ever held.
-  iors_.reserve(scene.objects.size());
+  // Both passes share the objects out among the threads; below this many a thread, fewer.
+  constexpr uint32_t kPerThread = 8192;
+  const auto n = static_cast<uint32_t>(scene.objects.size());
+
+  // First pass: where each object goes (the hierarchy, the infinite list, or nowhere) and the
+  // boxes of those in the hierarchy. The primitives are made again afterwards, straight into
+  // their final order, so no second copy of them is ever held.
+  enum Place : uint8_t { kInHierarchy, kInfinite, kDegenerate };
+  std::vector<uint8_t> place(n);
+  iors_.resize(n);
   std::vector<uint32_t> finite, infinite, degenerate;
   {
-    std::vector<ir::Aabb> boxes;
-    for (uint32_t k = 0; k < scene.objects.size(); ++k) {
-      const Primitive p = primitive(k);
-      iors_.push_back(p.ior);
-      if (p.degenerate) {
-        degenerate.push_back(k);
-        continue;
+    std::vector<ir::Aabb, UninitialisedAllocator<ir::Aabb>> boxes(n);  // the finite ones' only
+    std::vector<uint8_t> transparent(static_cast<size_t>(thread_count(threads)), 0);
+    parallel_parts(n, threads, kPerThread, [&](uint32_t begin, uint32_t end, int part) {
+      for (uint32_t k = begin; k < end; ++k) {
+        const Primitive p = primitive(k);
+        iors_[k] = p.ior;
+        if (p.degenerate) {
+          place[k] = kDegenerate;
+          continue;
+        }
+        if (p.casts_shadow && !p.opaque) transparent[part] = 1;
+        // The box is ours, not lower/'s copy, so the hierarchy always matches the intersection code.
+        if (p.finite && scene.objects[k].finite) {
+          boxes[k] = ir::world_bounds(scene.objects[k]);
+          place[k] = kInHierarchy;
+        } else {
+          place[k] = kInfinite;
+        }
       }
-      if (p.casts_shadow && !p.opaque) transparent_casters_ = true;
-      // The box is ours, not lower/'s copy, so the hierarchy always matches the intersection code.
-      if (p.finite && scene.objects[k].finite) {
-        boxes.push_back(ir::world_bounds(scene.objects[k]));
-        finite.push_back(k);
-      } else {
-        infinite.push_back(k);
-      }
-    }
-    bvh_.build(boxes);
+    });
+    transparent_casters_ = std::find(transparent.begin(), transparent.end(), 1) != transparent.end();
+    for (uint32_t k = 0; k < n; ++k)
+      (place[k] == kInHierarchy ? finite : place[k] == kInfinite ? infinite : degenerate).push_back(k);
+    bvh_.build(boxes, finite, threads);
   }
-  prims_.reserve(scene.objects.size());
-  auto add = [&](uint32_t k) {
-    SmoothNormals normals;
-    prims_.push_back(primitive(k, &normals));
-    if (prims_.back().kind == ShapeKind::SmoothTriangle) {
-      prims_.back().smooth = static_cast<uint32_t>(smooth_.size());
-      smooth_.push_back(normals);
-    }
-  };
-  for (uint32_t item : bvh_.order()) add(finite[item]);
+
+  // Second pass: the primitives in their final order, the finite ones in the hierarchy's item
+  // order (a leaf's objects sit together), then the infinite ones, then the degenerate ones
+  // (never hit; kept so every object has one). Each thread makes its own part in place.
+  std::vector<uint32_t> object_at;  // the object behind each primitive
+  object_at.reserve(n);
+  for (uint32_t item : bvh_.order()) object_at.push_back(finite[item]);
   for (uint32_t k : infinite) {
-    unbounded_.push_back(static_cast<uint32_t>(prims_.size()));
-    add(k);
+    unbounded_.push_back(static_cast<uint32_t>(object_at.size()));
+    object_at.push_back(k);
   }
-  for (uint32_t k : degenerate) add(k);  // never hit; kept so every object has one
-  scene_order_.resize(prims_.size());
-  for (uint32_t k = 0; k < prims_.size(); ++k) scene_order_[prims_[k].object] = k;
+  object_at.insert(object_at.end(), degenerate.begin(), degenerate.end());
+  prims_.resize(n);
+  scene_order_.resize(n);
+  // Smooth triangles' normals, per part, with the primitive each belongs to.
+  std::vector<std::vector<std::pair<uint32_t, SmoothNormals>>> normals(
+      static_cast<size_t>(thread_count(threads)));
+  parallel_parts(n, threads, kPerThread, [&](uint32_t begin, uint32_t end, int part) {
+    for (uint32_t i = begin; i < end; ++i) {
+      SmoothNormals sn;
+      prims_[i] = primitive(object_at[i], &sn);
+      scene_order_[object_at[i]] = i;
+      if (prims_[i].kind == ShapeKind::SmoothTriangle) normals[part].emplace_back(i, sn);
+    }
+  });
+  for (const auto& list : normals)
+    for (const auto& [i, sn] : list) {
+      prims_[i].smooth = static_cast<uint32_t>(smooth_.size());
+      smooth_.push_back(sn);
+    }
 }
 
 template <class Test>

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <span>
 #include <vector>
 
 #include "trace/bvh.h"
@@ -12,6 +13,7 @@
 #include "trace/ir.h"
 #include "trace/primitive.h"
 #include "trace/render.h"
+#include "trace/uninitialised.h"
 
 namespace povc::trace {
 
@@ -25,9 +27,10 @@ struct SurfaceHit {
 
 class World {
  public:
-  explicit World(const ir::Scene& scene);
+  // Built on up to `threads` threads (0: one per core).
+  explicit World(const ir::Scene& scene, int threads = 0);
 
-  const std::vector<Primitive>& primitives() const { return prims_; }
+  std::span<const Primitive> primitives() const { return prims_; }
   const std::vector<double>& iors() const { return iors_; }
   const Bvh& bvh() const { return bvh_; }
   // Whether any object lets light through (then shadow rays must collect filter colours).
@@ -93,7 +96,7 @@ class World {
 
   // The finite primitives first, in the BVH's item order (a leaf's objects sit together), then
   // the infinite ones.
-  std::vector<Primitive> prims_;
+  std::vector<Primitive, UninitialisedAllocator<Primitive>> prims_;
   std::vector<SmoothNormals> smooth_;  // smooth triangles' normals (Primitive::smooth)
   std::vector<double> iors_;           // per object, for the interior stack
   std::vector<uint32_t> unbounded_;    // infinite primitives

@@ -145,3 +145,57 @@ TEST_CASE("BVH nearest hits equal brute force over many objects, 4-wide and 8-wi
   check_against_brute_force(300, 4);
   check_against_brute_force(static_cast<int>(Bvh::kWideFrom) + 1000, 8);
 }
+
+TEST_CASE("World: built on 1 thread or on 3, the same primitives in the same order, the same hits") {
+  // 30,000 objects, so that each of 3 threads gets a part: spheres (every 97th of radius 0,
+  // degenerate), smooth triangles, boxes, and two planes among them.
+  Uniform rnd(4242);
+  ir::Scene s;
+  s.materials.push_back({});
+  for (int k = 0; k < 30000; ++k) {
+    const Vec3 c = 60.0 * Vec3(rnd() - 0.5, rnd() - 0.5, rnd() - 0.5);
+    switch (k % 3) {
+      case 0: s.objects.push_back(object(ir::Sphere{c, k % 97 == 0 ? 0.0 : 0.1 + rnd() * 0.3})); break;
+      case 1: s.objects.push_back(object(ir::Box{c, c + Vec3(rnd(), rnd(), rnd()) * 0.5})); break;
+      default: {
+        // Vertex normals near the face's (or POV-Ray would call the triangle degenerate).
+        const Vec3 a = c + Vec3(rnd(), 0, rnd()) + 0.1, b = c + Vec3(0, rnd(), rnd()) + 0.1;
+        const Vec3 n = glm::normalize(glm::cross(a - c, b - c));
+        s.objects.push_back(
+            object(ir::SmoothTriangle{{c, a, b}, {n, n + Vec3(0.1, 0, 0), n + Vec3(0, 0.1, 0)}}));
+        break;
+      }
+    }
+    if (k == 12345 || k == 23456) s.objects.push_back(object(ir::Plane{{0, 1, 0}, -40.0 - k * 1e-3}));
+  }
+  const World one(s, 1), three(s, 3);
+  REQUIRE(one.primitives().size() == s.objects.size());
+  REQUIRE(three.primitives().size() == s.objects.size());
+  CHECK(one.bvh().node_count() == three.bvh().node_count());
+  CHECK(one.bvh().order() == three.bvh().order());
+  int degenerate = 0;
+  for (size_t i = 0; i < s.objects.size(); ++i) {
+    const Primitive &a = one.primitives()[i], &b = three.primitives()[i];
+    REQUIRE(a.object == b.object);
+    CHECK(a.kind == b.kind);
+    CHECK(a.smooth == b.smooth);
+    CHECK(a.degenerate == b.degenerate);
+    degenerate += a.degenerate;
+  }
+  CHECK(degenerate == 104);  // k = 0, 291, ... below 30,000: one sphere in 97 of every third object
+  RenderStats stats;
+  int hits = 0;
+  for (int k = 0; k < 500; ++k) {
+    const Ray r =
+        ray(80.0 * Vec3(rnd() - 0.5, rnd() - 0.5, rnd() - 0.5), {rnd() - 0.5, rnd() - 0.5, rnd() - 0.5});
+    SurfaceHit ha, hb;
+    const bool a = one.nearest(r, 1e-4, 1e30, ha, stats), b = three.nearest(r, 1e-4, 1e30, hb, stats);
+    REQUIRE(a == b);
+    if (!a) continue;
+    ++hits;
+    CHECK(ha.prim == hb.prim);
+    CHECK(ha.local.t == hb.local.t);
+    CHECK(one.record(r, ha).normal == three.record(r, hb).normal);
+  }
+  CHECK(hits > 100);
+}
