@@ -239,13 +239,16 @@ int main(int argc, char** argv) {
   render_options.height = a.height;
   render_options.threads = a.threads;
   render_options.progress = !a.quiet && isatty(STDERR_FILENO);
-  render_options.on_rows = [&](const povc::trace::Image& image, int first, int count) {
-    const auto t = std::chrono::steady_clock::now();
-    writer->write_rows(image, first, count);  // an error sticks and is reported by finish()
-    encode_s += seconds_since(t);
-  };
   povc::trace::RenderStats stats;
-  povc::trace::render(ir, render_options, &stats);  // the image went to the writer band by band
+  // The image goes to the writer band by band; it is never held whole.
+  povc::trace::render_rows(
+      ir, render_options,
+      [&](const povc::trace::Rows& rows) {
+        const auto t = std::chrono::steady_clock::now();
+        writer->write_rows(rows);  // an error sticks and is reported by finish()
+        encode_s += seconds_since(t);
+      },
+      &stats);
   const auto t_finish = std::chrono::steady_clock::now();
   error = writer->finish();
   const double write_s = seconds_since(t_finish);

@@ -32,10 +32,10 @@ bool ends_with_ppm(const std::string& path) {
 }
 
 // One row of samples, big-endian for 16 bits (as both PNG and PPM want).
-void pack_row(const Image& image, int row, int bit_depth, std::vector<unsigned char>& out) {
+void pack_row(const glm::vec3* row, int width, int bit_depth, std::vector<unsigned char>& out) {
   static_assert(sizeof(glm::vec3) == 3 * sizeof(float), "pixels are read as one run of floats");
-  const size_t samples = static_cast<size_t>(image.width) * 3;
-  const float* in = &image.pixels[static_cast<size_t>(row) * image.width].x;  // r, g, b, r, ...
+  const size_t samples = static_cast<size_t>(width) * 3;
+  const float* in = &row->x;  // r, g, b, r, ...
   out.resize(samples * (bit_depth / 8));
   unsigned char* o = out.data();
   if (bit_depth == 16) {
@@ -204,19 +204,28 @@ ImageWriter::~ImageWriter() {
   if (!temp_.empty()) unlink(temp_.c_str());
 }
 
+std::string ImageWriter::write_rows(const Rows& rows) {
+  if (!error_.empty()) return error_;
+  if (rows.width != width_ || (rows.count > 0 && !rows.pixels))
+    return error_ = "the rows' width does not match the file's";
+  if (rows.first != rows_done_ || rows.count < 0 || rows.first + rows.count > height_)
+    return error_ = fmt::format("rows {} to {} are out of order", rows.first, rows.first + rows.count - 1);
+  for (int j = 0; j < rows.count && error_.empty(); ++j) {
+    pack_row(rows.pixels + static_cast<size_t>(j) * width_, width_, bit_depth_, row_);
+    error_ = encoder_->row(row_);
+  }
+  rows_done_ += rows.count;
+  return error_;
+}
+
 std::string ImageWriter::write_rows(const Image& image, int first, int count) {
   if (!error_.empty()) return error_;
   if (image.width != width_ || image.height != height_ ||
       image.pixels.size() != static_cast<size_t>(image.width) * image.height)
     return error_ = "the image's size does not match the file's";
-  if (first != rows_done_ || count < 0 || first + count > height_)
+  if (first < 0 || count < 0 || first + count > height_)
     return error_ = fmt::format("rows {} to {} are out of order", first, first + count - 1);
-  for (int j = first; j < first + count && error_.empty(); ++j) {
-    pack_row(image, j, bit_depth_, row_);
-    error_ = encoder_->row(row_);
-  }
-  rows_done_ += count;
-  return error_;
+  return write_rows(rows_of(image, first, count));
 }
 
 std::string ImageWriter::finish() {

@@ -24,8 +24,10 @@ class ImageWriter {
   ImageWriter(const ImageWriter&) = delete;
   ImageWriter& operator=(const ImageWriter&) = delete;
 
-  // Rows [first, first + count) of `image`, which must follow the rows written so far. Returns
-  // an empty string, or what went wrong (then every later call fails the same way).
+  // The next rows: they must follow the rows written so far. Returns an empty string, or what
+  // went wrong (then every later call fails the same way).
+  std::string write_rows(const Rows& rows);
+  // Rows [first, first + count) of a whole image.
   std::string write_rows(const Image& image, int first, int count);
   // Completes the file and renames it over the target; all rows must have been written.
   std::string finish();

@@ -1,5 +1,6 @@
-// render(): the image is cut into tiles that worker threads take in turn from an atomic counter;
-// the calling thread hands finished bands of rows to the caller (an image file being written).
+// render_rows(): the image is cut into tiles that worker threads take in turn from an atomic
+// counter; the calling thread hands finished bands of rows to the caller (an image file being
+// written).
 // Pixels depend only on the scene, so the image is the same for any number of threads; each
 // thread keeps its own statistics, summed at the end.
 #include "trace/render.h"
@@ -8,6 +9,8 @@
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
+#include <cstddef>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <thread>
@@ -36,14 +39,44 @@ void add(RenderStats& total, const RenderStats& s) {
   total.object_tests += s.object_tests;
 }
 
+// The pixels of the bands being rendered. A band's buffer is taken when its first tile starts
+// and given back once its rows are handed on; given-back buffers are reused, so the memory
+// stays that of the few bands in flight (already faulted in).
+class BandBuffers {
+ public:
+  BandBuffers(int bands, size_t pixels_per_band) : held_(bands), size_(pixels_per_band) {}
+
+  glm::vec3* take(int band) {
+    std::lock_guard lock(mutex_);
+    std::unique_ptr<glm::vec3[]>& held = held_[band];
+    if (!held) {
+      if (free_.empty()) {
+        held = std::make_unique_for_overwrite<glm::vec3[]>(size_);  // every pixel is written
+      } else {
+        held = std::move(free_.back());
+        free_.pop_back();
+      }
+    }
+    return held.get();
+  }
+  // Once band `band` has been handed on, its buffer goes back.
+  void give_back(int band) {
+    std::lock_guard lock(mutex_);
+    if (held_[band]) free_.push_back(std::move(held_[band]));
+  }
+
+ private:
+  std::mutex mutex_;
+  std::vector<std::unique_ptr<glm::vec3[]>> held_;  // per band
+  std::vector<std::unique_ptr<glm::vec3[]>> free_;
+  size_t size_;
+};
+
 }  // namespace
 
-Image render(const ir::Scene& scene, const RenderOptions& options, RenderStats* stats) {
-  Image image;
-  image.width = std::max(0, options.width);
-  image.height = std::max(0, options.height);
-  // Left unset: every pixel is written below, by the thread that renders it.
-  image.pixels.resize(static_cast<size_t>(image.width) * image.height);
+void render_rows(const ir::Scene& scene, const RenderOptions& options,
+                 const std::function<void(const Rows&)>& on_rows, RenderStats* stats) {
+  const int width = std::max(0, options.width), height = std::max(0, options.height);
 
   RenderStats total;
   auto start = std::chrono::steady_clock::now();
@@ -51,12 +84,13 @@ Image render(const ir::Scene& scene, const RenderOptions& options, RenderStats* 
   total.build_seconds = seconds_since(start);
 
   start = std::chrono::steady_clock::now();
-  const CameraRays camera(scene.camera, image.width, image.height);
-  const int tiles_x = (image.width + kTileSize - 1) / kTileSize;
-  const int tiles_y = (image.height + kTileSize - 1) / kTileSize;
+  const CameraRays camera(scene.camera, width, height);
+  const int tiles_x = (width + kTileSize - 1) / kTileSize;
+  const int tiles_y = (height + kTileSize - 1) / kTileSize;
   const int tile_count = tiles_x * tiles_y;
   const int threads = std::clamp(thread_count(options.threads), 1, std::max(1, tile_count));
 
+  BandBuffers buffers(tiles_y, static_cast<size_t>(width) * kTileSize);
   std::atomic<int> next_tile{0};
   std::atomic<uint64_t> pixels_done{0};
   // Per band of tile rows, how many of its tiles are finished; a worker that finishes one wakes
@@ -68,16 +102,16 @@ Image render(const ir::Scene& scene, const RenderOptions& options, RenderStats* 
   auto work = [&](int id) {
     Tracer tracer(scene, world);
     for (int tile; (tile = next_tile.fetch_add(1, std::memory_order_relaxed)) < tile_count;) {
-      const int x0 = (tile % tiles_x) * kTileSize, y0 = (tile / tiles_x) * kTileSize;
-      const int x1 = std::min(x0 + kTileSize, image.width), y1 = std::min(y0 + kTileSize, image.height);
+      const int band = tile / tiles_x;
+      const int x0 = (tile % tiles_x) * kTileSize, y0 = band * kTileSize;
+      const int x1 = std::min(x0 + kTileSize, width), y1 = std::min(y0 + kTileSize, height);
+      glm::vec3* rows = buffers.take(band);
       for (int j = y0; j < y1; ++j)
         for (int i = x0; i < x1; ++i)
-          image.pixels[static_cast<size_t>(j) * image.width + i] =
-              glm::vec3(tracer.camera_ray(camera.ray(i, j)));
+          rows[static_cast<size_t>(j - y0) * width + i] = glm::vec3(tracer.camera_ray(camera.ray(i, j)));
       pixels_done.fetch_add(static_cast<uint64_t>(x1 - x0) * (y1 - y0), std::memory_order_relaxed);
       // Release: the band's pixels are visible to whoever sees the count complete.
-      if (band_tiles[tile / tiles_x].fetch_add(1, std::memory_order_release) + 1 == tiles_x ||
-          options.progress) {
+      if (band_tiles[band].fetch_add(1, std::memory_order_release) + 1 == tiles_x || options.progress) {
         std::lock_guard<std::mutex> lock(wake_mutex);
         wake.notify_one();
       }
@@ -89,7 +123,7 @@ Image render(const ir::Scene& scene, const RenderOptions& options, RenderStats* 
   pool.reserve(threads);
   for (int id = 0; id < threads; ++id) pool.emplace_back(work, id);
   {
-    const uint64_t all = image.pixels.size();
+    const uint64_t all = static_cast<uint64_t>(width) * height;
     std::optional<ProgressLine> line;
     if (options.progress) line.emplace(all);
     int next_band = 0;
@@ -102,7 +136,8 @@ Image render(const ir::Scene& scene, const RenderOptions& options, RenderStats* 
       if (line) line->update(pixels_done.load(std::memory_order_relaxed));
       while (next_band < tiles_y && band_done(next_band)) {
         const int first = next_band * kTileSize;
-        if (options.on_rows) options.on_rows(image, first, std::min(kTileSize, image.height - first));
+        on_rows(Rows{width, first, std::min(kTileSize, height - first), buffers.take(next_band)});
+        buffers.give_back(next_band);
         ++next_band;
       }
     }
@@ -113,6 +148,20 @@ Image render(const ir::Scene& scene, const RenderOptions& options, RenderStats* 
   total.render_seconds = seconds_since(start);
   for (const RenderStats& s : thread_stats) add(total, s);
   if (stats) *stats = total;
+}
+
+Image render(const ir::Scene& scene, const RenderOptions& options, RenderStats* stats) {
+  Image image;
+  image.width = std::max(0, options.width);
+  image.height = std::max(0, options.height);
+  image.pixels.resize(static_cast<size_t>(image.width) * image.height);
+  render_rows(
+      scene, options,
+      [&](const Rows& rows) {
+        std::copy_n(rows.pixels, static_cast<size_t>(rows.count) * rows.width,
+                    image.pixels.begin() + static_cast<ptrdiff_t>(rows.first) * rows.width);
+      },
+      stats);
   return image;
 }
 

@@ -21,15 +21,23 @@ struct Image {
   std::vector<glm::vec3, UninitialisedAllocator<glm::vec3>> pixels;
 };
 
+// Finished rows of an image: rows [first, first + count), `width` pixels each, row-major.
+struct Rows {
+  int width = 0;
+  int first = 0;
+  int count = 0;
+  const glm::vec3* pixels = nullptr;  // row `first`'s first pixel
+};
+
+inline Rows rows_of(const Image& image, int first, int count) {
+  return {image.width, first, count, image.pixels.data() + static_cast<size_t>(first) * image.width};
+}
+
 struct RenderOptions {
   int width = 512;
   int height = 512;
   int threads = 0;        // 0: all cores
   bool progress = false;  // a progress line on stderr
-  // Called on the calling thread with each band of finished rows, top to bottom, while the
-  // rest is still being rendered (every row once, all of them before render() returns): an
-  // image file can be written as the image is made.
-  std::function<void(const Image& image, int first_row, int row_count)> on_rows;
 };
 
 struct RenderStats {
@@ -43,6 +51,14 @@ struct RenderStats {
   uint64_t object_tests = 0;
 };
 
+// Renders the image band by band and hands each band of finished rows to on_rows, on the
+// calling thread, top to bottom, while the rest is still being rendered (every row once, all
+// of them before render_rows() returns). Only the bands in flight are held: an image file is
+// written as it is made, and the whole image never takes memory.
+void render_rows(const ir::Scene& scene, const RenderOptions& options,
+                 const std::function<void(const Rows&)>& on_rows, RenderStats* stats = nullptr);
+
+// The whole image.
 Image render(const ir::Scene& scene, const RenderOptions& options, RenderStats* stats = nullptr);
 
 }  // namespace povc::trace

@@ -228,7 +228,7 @@ static ir::Scene sphere_over_plane() {
 
 TEST_CASE("render: the same bytes for any thread count, stats filled") {
   const ir::Scene s = sphere_over_plane();
-  RenderOptions one{70, 50, 1, false, {}}, four{70, 50, 4, false, {}};
+  RenderOptions one{70, 50, 1, false}, four{70, 50, 4, false};
   RenderStats stats1, stats4;
   const Image a = render(s, one, &stats1), b = render(s, four, &stats4);
   REQUIRE(a.pixels.size() == 70u * 50u);
@@ -243,21 +243,21 @@ TEST_CASE("render: the same bytes for any thread count, stats filled") {
   CHECK(stats1.object_tests > 0);  // (not equal: the shadow cache's hints depend on the tile order)
 }
 
-TEST_CASE("render: on_rows sees every row once, top to bottom, already final") {
+TEST_CASE("render_rows: every row once, top to bottom, the same pixels as the whole image") {
   const ir::Scene s = sphere_over_plane();
   for (int threads : {1, 3}) {
     CAPTURE(threads);
-    RenderOptions options{45, 70, threads, false, {}};  // 70 rows: bands of 32, 32 and 6
+    const RenderOptions options{45, 70, threads, false};  // 70 rows: bands of 32, 32 and 6
     std::vector<glm::vec3> seen;
     int next_row = 0, calls = 0;
-    options.on_rows = [&](const Image& image, int first, int count) {
-      CHECK(first == next_row);
-      CHECK(count > 0);
-      next_row = first + count;
+    render_rows(s, options, [&](const Rows& rows) {
+      CHECK(rows.width == 45);
+      CHECK(rows.first == next_row);
+      CHECK(rows.count > 0);
+      next_row = rows.first + rows.count;
       ++calls;
-      seen.insert(seen.end(), image.pixels.begin() + static_cast<ptrdiff_t>(first) * image.width,
-                  image.pixels.begin() + static_cast<ptrdiff_t>(first + count) * image.width);
-    };
+      seen.insert(seen.end(), rows.pixels, rows.pixels + static_cast<ptrdiff_t>(rows.count) * rows.width);
+    });
     const Image image = render(s, options);
     CHECK(next_row == 70);
     CHECK(calls == 3);
