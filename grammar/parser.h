@@ -31,9 +31,11 @@ using RunConsumer = std::function<void(std::span<const ast::Statement>)>;
 struct StreamOptions {
   unsigned threads = 0;  // parsing threads; 0: one per core (at most 8)
   // About how much text a run holds. A run's AST is some 15 times its text, and up to threads + 1
-  // runs are held. On two cores, 200,000 objects: 1 MB runs peak at 220 MB in --check, 512 KB at
-  // 201 MB in the same time, 128 KB at 177 MB but 10% slower (more runs to hand over).
-  size_t run_bytes = size_t{512} << 10;
+  // runs are held. On two cores, 200,000 objects in --check: 512 KB runs peak at 155 MB, 256 KB
+  // at 137 MB, in the same time (0.35 s, alternating runs); the 20,000-object scene's whole run
+  // peaks at 33 MB rather than 49 (less fresh memory: 0.44 s rather than 0.45). Earlier, 128 KB
+  // measured 10% slower than 512 KB; now within the noise of it, and no better than 256 KB.
+  size_t run_bytes = size_t{256} << 10;
 };
 
 // Parses a scene as parse() does, but hands its statements to `consume` run by run, in file
