@@ -396,7 +396,6 @@ class Lowerer::Impl {
     out.material = material_id(make_material(v.texture, v.interior));
     out.no_shadow = v.no_shadow;
     out.finite = is_finite(out.shape);
-    if (out.finite) out.world_box = ir::world_bounds(out);  // the box of the transformed local box
     out.origin = v.origin;
     prefault_.filled(&out + 1);
   }

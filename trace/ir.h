@@ -2,6 +2,7 @@
 // trace/ executes it. No AST pointers: only numbers, indices and source ranges for messages.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <glm/glm.hpp>
 #include <memory>
@@ -56,9 +57,31 @@ struct Quadric {
 struct Triangle {
   Vec3 p[3];
 };
+// A smooth triangle's vertex normals, held out of line: the shape variant is as large as its
+// largest alternative, and inline they made every object 64 bytes larger. A value like any
+// other (copies copy them).
+class VertexNormals {
+ public:
+  VertexNormals() : n_(std::make_unique<std::array<Vec3, 3>>()) {}
+  VertexNormals(const Vec3& a, const Vec3& b, const Vec3& c)  // NOLINT: {a, b, c} as the array was
+      : n_(std::make_unique<std::array<Vec3, 3>>(std::array<Vec3, 3>{a, b, c})) {}
+  VertexNormals(const VertexNormals& o) : n_(std::make_unique<std::array<Vec3, 3>>(*o.n_)) {}
+  VertexNormals(VertexNormals&&) noexcept = default;
+  VertexNormals& operator=(const VertexNormals& o) {
+    if (this != &o) n_ = std::make_unique<std::array<Vec3, 3>>(*o.n_);
+    return *this;
+  }
+  VertexNormals& operator=(VertexNormals&&) noexcept = default;
+
+  const Vec3& operator[](int k) const { return (*n_)[k]; }
+
+ private:
+  std::unique_ptr<std::array<Vec3, 3>> n_;  // never null, unless moved from
+};
+
 struct SmoothTriangle {
   Vec3 p[3];
-  Vec3 n[3];
+  VertexNormals n;
 };
 
 using Shape = std::variant<Sphere, Box, Cylinder, Cone, Plane, Quadric, Triangle, SmoothTriangle>;
@@ -122,8 +145,7 @@ struct Object {
   uint32_t material = 0;  // index into Scene::materials
   bool no_shadow = false;
   bool finite = true;  // false for plane and quadric: no bounding box, tested on every ray
-  Aabb world_box;      // valid when finite
-  SourceRange origin;  // where the object was written
+  SourceRange origin;  // where the object was written (its world box: world_bounds())
 };
 
 struct Light {

@@ -103,7 +103,10 @@ std::string dump(const Scene& scene) {
     line(fmt::format("    material {}{}{}", o.material, o.no_shadow ? " no_shadow" : "",
                      o.finite ? "" : " infinite"));
     if (!o.transform->identity) line(fmt::format("    to_world {}", matrix(o.transform->to_world)));
-    if (o.finite) line(fmt::format("    world_box {} {}", vec(o.world_box.lo), vec(o.world_box.hi)));
+    if (o.finite) {
+      const Aabb box = world_bounds(o);
+      line(fmt::format("    world_box {} {}", vec(box.lo), vec(box.hi)));
+    }
   }
   return out;
 }

@@ -282,11 +282,11 @@ TEST_CASE("lower scene: shapes, finiteness and world boxes") {
   REQUIRE(r->scene);
   const auto& o = r->scene->objects;
   REQUIRE(o.size() == 7);
-  check_vec(o[0].world_box.lo, 0, 1, 2);
-  check_vec(o[0].world_box.hi, 2, 3, 4);
+  check_vec(ir::world_bounds(o[0]).lo, 0, 1, 2);
+  check_vec(ir::world_bounds(o[0]).hi, 2, 3, 4);
   CHECK(o[0].transform->identity);
-  check_vec(o[1].world_box.lo, -1, -2, -2);
-  check_vec(o[1].world_box.hi, 3, 2, 2);
+  check_vec(ir::world_bounds(o[1]).lo, -1, -2, -2);
+  check_vec(ir::world_bounds(o[1]).hi, 3, 2, 2);
   const auto& b = std::get<ir::Box>(o[2].shape);
   check_vec(b.lo, -1, 0, 1);
   check_vec(b.hi, 1, 1, 2);
@@ -300,11 +300,11 @@ TEST_CASE("lower scene: shapes, finiteness and world boxes") {
   CHECK(c->open);
   CHECK(c->radius == 1);
   CHECK(std::get<ir::Cylinder>(o[5].shape).open);
-  check_vec(o[5].world_box.lo, -0.5, 0, -0.5);
-  check_vec(o[5].world_box.hi, 0.5, 2, 0.5);
+  check_vec(ir::world_bounds(o[5]).lo, -0.5, 0, -0.5);
+  check_vec(ir::world_bounds(o[5]).hi, 0.5, 2, 0.5);
   // The unit box turned about z: x in [-1, 0], y in [0, 1].
-  check_vec(o[6].world_box.lo, -1, 0, 0);
-  check_vec(o[6].world_box.hi, 0, 1, 1);
+  check_vec(ir::world_bounds(o[6]).lo, -1, 0, 0);
+  check_vec(ir::world_bounds(o[6]).hi, 0, 1, 1);
   CHECK(r->file->locate(o[6].origin.begin).line == 7);
 }
 

@@ -19,7 +19,6 @@ TEST_CASE("dump: settings, camera, lights, materials, objects") {
   s.materials.push_back(m);
   ir::Object sphere;
   sphere.shape = ir::Sphere{{0, 0, 0}, 2};
-  sphere.world_box = {{-2, -2, -2}, {2, 2, 2}};
   s.objects.push_back(sphere);
   ir::Object plane;
   plane.shape = ir::Plane{{0, 1, 0}, -1};

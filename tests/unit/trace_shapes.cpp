@@ -266,6 +266,18 @@ TEST_CASE("smooth triangle: interpolated normals") {
   CHECK(hit_distance(bad, r) == -1);
 }
 
+TEST_CASE("ir::SmoothTriangle: its normals (held out of line) are copied with it") {
+  ir::SmoothTriangle a{{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {{0, 0, 1}, {1, 0, 1}, {0, 1, 1}}};
+  ir::SmoothTriangle b = a;
+  CHECK(&b.n[1] != &a.n[1]);
+  CHECK(b.n[1] == Vec3(1, 0, 1));
+  ir::Shape shape = b;  // into the variant and out again
+  b = ir::SmoothTriangle{{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {{0, 0, -1}, {0, 0, -1}, {0, 0, -1}}};
+  CHECK(b.n[2] == Vec3(0, 0, -1));
+  CHECK(std::get<ir::SmoothTriangle>(shape).n[2] == Vec3(0, 1, 1));
+  CHECK(a.n[0] == Vec3(0, 0, 1));
+}
+
 TEST_CASE("world_bounds: the local box's corners through the transform") {
   // Unit sphere scaled by 2 and moved to (1, 2, 3).
   ir::Object s = object(ir::Sphere{{0, 0, 0}, 1}, transform(glm::translate(ir::Mat4(1.0), ir::Vec3(1, 2, 3)) *

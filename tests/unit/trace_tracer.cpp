@@ -24,7 +24,6 @@ void add_object(ir::Scene& s, ir::Shape shape, uint32_t material, bool no_shadow
   ir::Object o = object(shape);
   o.material = material;
   o.no_shadow = no_shadow;
-  o.world_box = ir::world_bounds(o);
   s.objects.push_back(o);
 }
 
