@@ -188,6 +188,7 @@ class Lowerer::Impl {
     out_.objects.reserve(objects);
     out_.materials.reserve(objects);  // at most one each; pages never used are never touched
     prefault_.start(out_.objects.data(), objects * sizeof(ir::Object));
+    prefault_materials_.start(out_.materials.data(), objects * sizeof(ir::Material));
   }
 
   void add(std::span<const ast::Statement> statements) {
@@ -202,6 +203,7 @@ class Lowerer::Impl {
   std::optional<ir::Scene> finish() {
     finish_settings();
     prefault_.stop();
+    prefault_materials_.stop();
     reported_to_.append(std::move(diags_));
     if (reported_to_.has_errors()) return std::nullopt;
     return std::move(out_);
@@ -400,7 +402,13 @@ class Lowerer::Impl {
     prefault_.filled(&out + 1);
   }
 
-  uint32_t material_id(const ir::Material& m) { return materials_.intern(m, out_.materials); }
+  uint32_t material_id(const ir::Material& m) {
+    // As for the objects: a full array moves, and its prefaulter stops first.
+    if (out_.materials.size() == out_.materials.capacity()) prefault_materials_.stop();
+    const uint32_t id = materials_.intern(m, out_.materials);
+    prefault_materials_.filled(out_.materials.data() + out_.materials.size());
+    return id;
+  }
 
   void finish_settings() {
     ir::Settings& s = out_.settings;
@@ -431,7 +439,8 @@ class Lowerer::Impl {
   std::optional<int> max_trace_level_;
   std::optional<double> adc_bailout_;
   std::optional<double> version_;
-  Prefaulter prefault_;  // stopped before the IR leaves finish()
+  Prefaulter prefault_;            // the objects' array; stopped before the IR leaves finish()
+  Prefaulter prefault_materials_;  // the materials' array (about one per object in some scenes)
 };
 
 Lowerer::Lowerer(const Options& options, Diagnostics& diags)
