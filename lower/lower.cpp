@@ -101,11 +101,22 @@ class Prefaulter {
 // keyed by the materials' bits (+0 and -0 differ: harmless), with no allocation per material.
 // Each slot keeps the top 32 bits of its material's hash, which also give its home slot: the
 // table grows without hashing anything again.
+//
+// The table lists the first kMaxListed distinct materials and then stops growing: a larger one
+// no longer fits in a core's cache, and every probe became a miss (field_200000, one material
+// per object: 512,000 slots, 4 MB, about a third of lowering's own time). Sharing materials is
+// only a saving of memory, never a change to the picture; a scene with more distinct materials
+// than that keeps a copy per object for those past the listed ones, which is what it takes
+// anyway when they are all different.
 class MaterialTable {
  public:
-  // The index of `m` in `materials`, appended if no material there has the same bits.
+  static constexpr size_t kMaxListed = 16384;  // 32,768 slots of 8 bytes
+
+  // The index of `m` in `materials`: that of a listed material with the same bits, else `m`
+  // appended (and listed, while there is room).
   uint32_t intern(const ir::Material& m, std::vector<ir::Material>& materials) {
-    if (2 * (materials.size() + 1) > slots_.size()) grow();
+    const bool listing = listed_ < kMaxListed;
+    if (listing && 2 * (listed_ + 1) > slots_.size()) grow();
     Key key;
     key_of(m, key);
     const uint32_t tag = hash(key);
@@ -113,10 +124,13 @@ class MaterialTable {
     for (size_t i = home(tag);; i = (i + 1) & mask) {
       Slot& s = slots_[i];
       if (s.index == kEmpty) {
-        s.index = static_cast<uint32_t>(materials.size());
-        s.tag = tag;
+        const auto index = static_cast<uint32_t>(materials.size());
         materials.push_back(m);
-        return s.index;
+        if (listing) {
+          s = {index, tag};
+          ++listed_;
+        }
+        return index;
       }
       if (s.tag == tag) {
         Key other;
@@ -170,6 +184,7 @@ class MaterialTable {
   }
 
   std::vector<Slot> slots_;
+  size_t listed_ = 0;
   int shift_ = 32;
 };
 
