@@ -103,14 +103,15 @@ class Prefaulter {
 // table grows without hashing anything again.
 //
 // The table lists the first kMaxListed distinct materials and then stops growing: a larger one
-// no longer fits in a core's cache, and every probe became a miss (field_200000, one material
-// per object: 512,000 slots, 4 MB, about a third of lowering's own time). Sharing materials is
+// no longer stays in a core's cache, and every probe became a miss (field_200000, one material
+// per object: 512,000 slots, 4 MB, about a third of lowering's own time; at 256 KB the probes
+// still missed, next to the AST and arrays that lowering streams through). Sharing materials is
 // only a saving of memory, never a change to the picture; a scene with more distinct materials
 // than that keeps a copy per object for those past the listed ones, which is what it takes
 // anyway when they are all different.
 class MaterialTable {
  public:
-  static constexpr size_t kMaxListed = 16384;  // 32,768 slots of 8 bytes
+  static constexpr size_t kMaxListed = 4096;  // 8,192 slots of 8 bytes
 
   // The index of `m` in `materials`: that of a listed material with the same bits, else `m`
   // appended (and listed, while there is room).

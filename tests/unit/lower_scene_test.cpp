@@ -243,21 +243,21 @@ TEST_CASE("lower scene: materials stay shared and in first-use order past many d
   CHECK(ok);
 }
 
-TEST_CASE("lower scene: past 16,384 distinct materials, the first ones are still shared, later ones not") {
-  // The deduplication lists the first 16,384 distinct materials only (lower.cpp, MaterialTable):
-  // 16,500 distinct ones, then a repeat of the first (shared) and of the last (a copy).
+TEST_CASE("lower scene: past 4,096 distinct materials, the first ones are still shared, later ones not") {
+  // The deduplication lists the first 4,096 distinct materials only (lower.cpp, MaterialTable):
+  // 4,200 distinct ones, then a repeat of the first (shared) and of the last (a copy).
   std::string text;
-  for (int i = 0; i < 16500; ++i)
+  for (int i = 0; i < 4200; ++i)
     text += "sphere { 0, 1 pigment { rgb <" + std::to_string(i) + ", 0, 0> } }\n";
-  text += "sphere { 0, 1 pigment { rgb <0, 0, 0> } }\nsphere { 0, 1 pigment { rgb <16499, 0, 0> } }\n";
+  text += "sphere { 0, 1 pigment { rgb <0, 0, 0> } }\nsphere { 0, 1 pigment { rgb <4199, 0, 0> } }\n";
   auto r = run(text);
   REQUIRE(r->scene);
   const auto& s = *r->scene;
-  REQUIRE(s.objects.size() == 16502);
-  CHECK(s.materials.size() == 16501);
-  CHECK(s.objects[16500].material == 0);
-  CHECK(s.objects[16501].material == 16500);
-  CHECK(s.materials[16500].color.x == 16499);
+  REQUIRE(s.objects.size() == 4202);
+  CHECK(s.materials.size() == 4201);
+  CHECK(s.objects[4200].material == 0);
+  CHECK(s.objects[4201].material == 4200);
+  CHECK(s.materials[4200].color.x == 4199);
 }
 
 TEST_CASE("lower scene: -0 and 0 make different materials (materials are compared by their bits)") {
