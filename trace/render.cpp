@@ -94,56 +94,71 @@ void render_rows(const ir::Scene& scene, const RenderOptions& options,
   std::atomic<int> next_tile{0};
   std::atomic<uint64_t> pixels_done{0};
   // Per band of tile rows, how many of its tiles are finished; a worker that finishes one wakes
-  // the calling thread, which hands out complete bands in order and redraws the progress line.
+  // the calling thread, which hands out complete bands in order and redraws the progress line
+  // (with one thread, the calling thread renders and does both itself).
   std::vector<std::atomic<int>> band_tiles(tiles_y);
   std::mutex wake_mutex;
   std::condition_variable wake;
   std::vector<RenderStats> thread_stats(threads);
-  auto work = [&](int id) {
-    Tracer tracer(scene, world);
-    for (int tile; (tile = next_tile.fetch_add(1, std::memory_order_relaxed)) < tile_count;) {
-      const int band = tile / tiles_x;
-      const int x0 = (tile % tiles_x) * kTileSize, y0 = band * kTileSize;
-      const int x1 = std::min(x0 + kTileSize, width), y1 = std::min(y0 + kTileSize, height);
-      glm::vec3* rows = buffers.take(band);
-      for (int j = y0; j < y1; ++j)
-        for (int i = x0; i < x1; ++i)
-          rows[static_cast<size_t>(j - y0) * width + i] = glm::vec3(tracer.camera_ray(camera.ray(i, j)));
-      pixels_done.fetch_add(static_cast<uint64_t>(x1 - x0) * (y1 - y0), std::memory_order_relaxed);
-      // Release: the band's pixels are visible to whoever sees the count complete.
-      if (band_tiles[band].fetch_add(1, std::memory_order_release) + 1 == tiles_x || options.progress) {
-        std::lock_guard<std::mutex> lock(wake_mutex);
-        wake.notify_one();
-      }
-    }
-    thread_stats[id] = tracer.stats();
+  auto render_tile = [&](Tracer& tracer, int tile) {
+    const int band = tile / tiles_x;
+    const int x0 = (tile % tiles_x) * kTileSize, y0 = band * kTileSize;
+    const int x1 = std::min(x0 + kTileSize, width), y1 = std::min(y0 + kTileSize, height);
+    glm::vec3* rows = buffers.take(band);
+    for (int j = y0; j < y1; ++j)
+      for (int i = x0; i < x1; ++i)
+        rows[static_cast<size_t>(j - y0) * width + i] = glm::vec3(tracer.camera_ray(camera.ray(i, j)));
+    pixels_done.fetch_add(static_cast<uint64_t>(x1 - x0) * (y1 - y0), std::memory_order_relaxed);
+    // Release: the band's pixels are visible to whoever sees the count complete.
+    return band_tiles[band].fetch_add(1, std::memory_order_release) + 1 == tiles_x;
   };
 
-  std::vector<std::thread> pool;
-  pool.reserve(threads);
-  for (int id = 0; id < threads; ++id) pool.emplace_back(work, id);
-  {
-    const uint64_t all = static_cast<uint64_t>(width) * height;
-    std::optional<ProgressLine> line;
-    if (options.progress) line.emplace(all);
-    int next_band = 0;
-    auto band_done = [&](int band) { return band_tiles[band].load(std::memory_order_acquire) == tiles_x; };
+  const uint64_t all = static_cast<uint64_t>(width) * height;
+  std::optional<ProgressLine> line;
+  if (options.progress) line.emplace(all);
+  int next_band = 0;
+  auto band_done = [&](int band) { return band_tiles[band].load(std::memory_order_acquire) == tiles_x; };
+  // Hands on the complete bands, in order, from the next one due.
+  auto deliver = [&] {
+    if (line) line->update(pixels_done.load(std::memory_order_relaxed));
+    for (; next_band < tiles_y && band_done(next_band); ++next_band) {
+      const int first = next_band * kTileSize;
+      on_rows(Rows{width, first, std::min(kTileSize, height - first), buffers.take(next_band)});
+      buffers.give_back(next_band);
+    }
+  };
+
+  if (threads == 1) {
+    // One thread means one: the calling thread renders, and hands each band on as it completes
+    // (tiles go in order), rather than leaving the encoding to a second core.
+    Tracer tracer(scene, world);
+    for (int tile = 0; tile < tile_count; ++tile)
+      if (render_tile(tracer, tile) || options.progress) deliver();
+    thread_stats[0] = tracer.stats();
+  } else {
+    auto work = [&](int id) {
+      Tracer tracer(scene, world);
+      for (int tile; (tile = next_tile.fetch_add(1, std::memory_order_relaxed)) < tile_count;) {
+        if (render_tile(tracer, tile) || options.progress) {
+          std::lock_guard<std::mutex> lock(wake_mutex);
+          wake.notify_one();
+        }
+      }
+      thread_stats[id] = tracer.stats();
+    };
+    std::vector<std::thread> pool;
+    pool.reserve(threads);
+    for (int id = 0; id < threads; ++id) pool.emplace_back(work, id);
     while (next_band < tiles_y) {
       {
         std::unique_lock<std::mutex> lock(wake_mutex);
         wake.wait_for(lock, std::chrono::milliseconds(50), [&] { return band_done(next_band); });
       }
-      if (line) line->update(pixels_done.load(std::memory_order_relaxed));
-      while (next_band < tiles_y && band_done(next_band)) {
-        const int first = next_band * kTileSize;
-        on_rows(Rows{width, first, std::min(kTileSize, height - first), buffers.take(next_band)});
-        buffers.give_back(next_band);
-        ++next_band;
-      }
+      deliver();
     }
-    if (line) line->finish(all);
+    for (std::thread& t : pool) t.join();
   }
-  for (std::thread& t : pool) t.join();
+  if (line) line->finish(all);
 
   total.render_seconds = seconds_since(start);
   for (const RenderStats& s : thread_stats) add(total, s);
