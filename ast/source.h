@@ -1,7 +1,9 @@
 // A scene's text and the map from byte offsets to line:col, so that every stage can point at it.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -22,18 +24,23 @@ struct LineCol {
 
 class SourceFile {
  public:
-  SourceFile(std::string path, std::string text);
+  SourceFile(std::string path, std::string_view text);
+  // Takes `size` bytes at `text` (a file read straight into memory that nothing zeroed first).
+  SourceFile(std::string path, std::unique_ptr<char[]> text, size_t size);
 
   const std::string& path() const { return path_; }
-  const std::string& text() const { return text_; }
+  std::string_view text() const { return {text_.get(), size_}; }
   LineCol locate(uint32_t offset) const;
   // The text of a 1-based line, without its line terminator.
   std::string_view line_text(uint32_t line) const;
   uint32_t line_count() const { return static_cast<uint32_t>(line_starts_.size()); }
 
  private:
+  void index_lines();
+
   std::string path_;
-  std::string text_;
+  std::unique_ptr<char[]> text_;
+  size_t size_ = 0;
   std::vector<uint32_t> line_starts_;
 };
 

@@ -1,12 +1,13 @@
 #include "grammar/parser.h"
 
+#include <fcntl.h>
 #include <fmt/format.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <thread>
 
 #include "grammar/lexical.h"
@@ -21,7 +22,15 @@ const ErrorInfo block_comment::unterminated_nested{
     {},
     "comments nest: each '/*' inside a comment needs its own '*/'"};
 
-std::shared_ptr<const SourceFile> read_source(const std::string& path, Diagnostics& diags) {
+namespace {
+
+// Below this size a scene is read and parsed on one thread: starting another costs more than
+// it saves.
+constexpr size_t kParallelBytes = size_t{4} << 20;
+
+}  // namespace
+
+std::shared_ptr<const SourceFile> read_source(const std::string& path, Diagnostics& diags, unsigned threads) {
   namespace fs = std::filesystem;
   std::error_code ec;
   const fs::file_status st = fs::status(path, ec);
@@ -38,31 +47,46 @@ std::shared_ptr<const SourceFile> read_source(const std::string& path, Diagnosti
     diags.error_unlocated(fmt::format("'{}' is larger than 2 GiB; povc reads scenes up to 2 GiB", path));
     return nullptr;
   }
-  std::ifstream f(path, std::ios::binary);
-  if (!f) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) {
     diags.error_unlocated(fmt::format("cannot open '{}': {}", path, std::strerror(errno)));
     return nullptr;
   }
-  // Read straight into the string: a 100 MB scene should not be copied through a stream buffer.
-  std::string s(ec ? 0 : static_cast<size_t>(size), '\0');
-  f.read(s.data(), static_cast<std::streamsize>(s.size()));
-  if (ec || static_cast<size_t>(f.gcount()) != s.size()) {
+  // Read straight into memory that nothing zeroes first, a large file in two halves on two
+  // threads: the copy's first touches of fresh memory cost more than the copy on a virtual
+  // machine, and they are shared out this way (25.8 MB: one thread idles otherwise).
+  const size_t bytes = ec ? 0 : static_cast<size_t>(size);
+  auto text = std::make_unique_for_overwrite<char[]>(bytes);
+  auto read_range = [&](size_t from, size_t to) {
+    while (from < to) {
+      const ssize_t got = ::pread(fd, text.get() + from, to - from, static_cast<off_t>(from));
+      if (got < 0 && errno == EINTR) continue;
+      if (got <= 0) return false;  // an error, or the file shrank since it was measured
+      from += static_cast<size_t>(got);
+    }
+    return true;
+  };
+  bool ok = true;
+  if (bytes >= kParallelBytes && threads != 1) {
+    bool second = true;
+    std::thread other([&] { second = read_range(bytes / 2, bytes); });
+    ok = read_range(0, bytes / 2);
+    other.join();
+    ok = ok && second;
+  } else {
+    ok = read_range(0, bytes);
+  }
+  ::close(fd);
+  if (ec || !ok) {
     diags.error_unlocated(fmt::format("cannot read '{}'", path));
     return nullptr;
   }
-  return std::make_shared<const SourceFile>(path, std::move(s));
+  return std::make_shared<const SourceFile>(path, std::move(text), bytes);
 }
-
-namespace {
-
-// Below this size a scene is parsed on one thread: starting another costs more than it saves.
-constexpr size_t kParallelBytes = size_t{4} << 20;
-
-}  // namespace
 
 namespace detail {
 
-std::vector<const char*> split_points(const std::string& text, size_t parts) {
+std::vector<const char*> split_points(std::string_view text, size_t parts) {
   std::vector<const char*> cuts;
   const char* begin = text.data();
   const char* end = begin + text.size();
@@ -82,7 +106,7 @@ std::vector<const char*> split_points(const std::string& text, size_t parts) {
 std::optional<ast::Scene> parse(std::shared_ptr<const SourceFile> file, Diagnostics& diags,
                                 unsigned threads) {
   const uint32_t id = diags.add_file(file);
-  const std::string& text = file->text();
+  const std::string_view text = file->text();
   if (threads == 0) threads = std::clamp(std::thread::hardware_concurrency(), 1u, 8u);
   const std::vector<const char*> cuts = text.size() >= kParallelBytes && threads > 1
                                             ? detail::split_points(text, threads)

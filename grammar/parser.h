@@ -7,6 +7,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "ast/diagnostics.h"
@@ -14,9 +15,10 @@
 
 namespace povc::grammar {
 
-// Reads a scene file. A missing file, a directory or an unreadable file gets an error in diags
-// and a null result.
-std::shared_ptr<const SourceFile> read_source(const std::string& path, Diagnostics& diags);
+// Reads a scene file, a large one on up to 2 threads (`threads`: 0, one per core). A missing
+// file, a directory or an unreadable file gets an error in diags and a null result.
+std::shared_ptr<const SourceFile> read_source(const std::string& path, Diagnostics& diags,
+                                              unsigned threads = 0);
 
 // Parses a scene. Registers the file with diags; on a syntax error (or a bad number) reports it
 // and returns nothing. A large file is parsed on up to `threads` threads (0: one per core), in
@@ -50,7 +52,7 @@ bool parse_streamed(std::shared_ptr<const SourceFile> file, Diagnostics& diags, 
 
 namespace detail {
 // Where parse() may cut the text into `parts` runs of whole statements (for tests).
-std::vector<const char*> split_points(const std::string& text, size_t parts);
+std::vector<const char*> split_points(std::string_view text, size_t parts);
 }  // namespace detail
 
 }  // namespace povc::grammar

@@ -21,7 +21,7 @@ struct Token {
 
 bool word_char(unsigned char c) { return std::isalnum(c) || c == '_'; }
 
-Token token_at(const std::string& text, uint32_t at) {
+Token token_at(std::string_view text, uint32_t at) {
   const auto size = static_cast<uint32_t>(text.size());
   if (at >= size) {
     // Point just past the last token rather than at trailing blank lines.

@@ -110,7 +110,7 @@ int read_scene(const Args& a, FrontEnd& front) {
   povc::Diagnostics diags;
   diags.set_werror(a.werror);
   const auto t_parse = std::chrono::steady_clock::now();
-  auto file = povc::grammar::read_source(a.scene, diags);
+  auto file = povc::grammar::read_source(a.scene, diags, static_cast<unsigned>(a.threads));
   if (!file) {
     report(a, diags);
     return kIoError;
