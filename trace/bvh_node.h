@@ -78,6 +78,7 @@ struct RaySlabs {
 struct RaySlabs8 {
   float origin_near[3], origin_far[3], inv_dir[3];
   int near[3], far[3];
+  int near_at[3], far_at[3];  // the same rows as offsets into a BvhNode8's bounds, in floats
 
   static constexpr float kEarlier = 1.0f - 0x1p-20f, kLater = 1.0f + 0x1p-20f;
 
@@ -87,6 +88,8 @@ struct RaySlabs8 {
       const bool negative = inv < 0;
       near[a] = negative ? a + 3 : a;
       far[a] = negative ? a : a + 3;
+      near_at[a] = 8 * near[a];  // an index the load's addressing scales itself (a row is 32 bytes)
+      far_at[a] = 8 * far[a];
       // t = (plane - o) * inv: a larger o brings t earlier when inv > 0, later when inv < 0.
       origin_near[a] = negative ? float_below(ray.origin[a]) : float_above(ray.origin[a]);
       origin_far[a] = negative ? float_above(ray.origin[a]) : float_below(ray.origin[a]);
@@ -166,9 +169,9 @@ inline unsigned slab_test(const BvhNode8& n, const RaySlabs8& r, double tmin, do
   for (int a = 0; a < 3; ++a) {
     const __m256 inv = _mm256_set1_ps(r.inv_dir[a]);
     const __m256 tn = _mm256_mul_ps(
-        _mm256_sub_ps(_mm256_load_ps(n.bounds[r.near[a]]), _mm256_set1_ps(r.origin_near[a])), inv);
+        _mm256_sub_ps(_mm256_load_ps(&n.bounds[0][0] + r.near_at[a]), _mm256_set1_ps(r.origin_near[a])), inv);
     const __m256 tf = _mm256_mul_ps(
-        _mm256_sub_ps(_mm256_load_ps(n.bounds[r.far[a]]), _mm256_set1_ps(r.origin_far[a])), inv);
+        _mm256_sub_ps(_mm256_load_ps(&n.bounds[0][0] + r.far_at[a]), _mm256_set1_ps(r.origin_far[a])), inv);
     lo = _mm256_max_ps(tn, lo);
     hi = _mm256_min_ps(tf, hi);
   }
