@@ -23,8 +23,8 @@ World::World(const ir::Scene& scene, int threads) {
   // The primitives' array is made now but written only in the second pass. A large one is
   // faulted in meanwhile on a thread of its own (200,000 objects: 48 MB): the first pass and
   // the hierarchy's build leave a core idle at times, and on a virtual machine first touches
-  // of fresh memory cost more than making the primitives. The kernel only fills page tables
-  // (with zero pages of memory), so this races with nothing.
+  // of fresh memory cost more than making the primitives. The kernel only maps zeroed pages
+  // in and leaves any written ones alone, so this races with nothing.
   prims_.resize(n);
   std::jthread populate;  // joined on the way out, whatever happens
 #if defined(__linux__) && defined(MADV_POPULATE_WRITE)
