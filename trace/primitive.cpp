@@ -8,14 +8,14 @@ namespace {
 // Shapes intersected in their own object space just take the object's transform.
 void use_object_space(Primitive& p, const ir::Transform& xf) {
   p.transformed = !xf.identity;
-  p.to_shape = Affine::from(xf.to_local);
+  p.local.to_shape = Affine::from(xf.to_local);
 }
 
 // Cylinders and cones: world -> object -> canonical.
 void use_canonical_space(Primitive& p, const ir::Transform& xf, const Affine& canonical_to_object) {
   const Affine to_local = xf.identity ? Affine{} : Affine::from(xf.to_local);
   p.transformed = true;
-  p.to_shape = compose(inverse(canonical_to_object), to_local);
+  p.local.to_shape = compose(inverse(canonical_to_object), to_local);
 }
 
 struct Builder {
@@ -25,20 +25,20 @@ struct Builder {
 
   void operator()(const ir::Sphere& s) {
     p.kind = ShapeKind::Sphere;
-    p.sphere = SphereShape{s.center, s.radius};
+    p.local.sphere = SphereShape{s.center, s.radius};
     p.degenerate = !(s.radius > 0);
     use_object_space(p, xf);
   }
   void operator()(const ir::Box& b) {
     p.kind = ShapeKind::Box;
-    p.box = BoxShape{glm::min(b.lo, b.hi), glm::max(b.lo, b.hi)};
+    p.local.box = BoxShape{glm::min(b.lo, b.hi), glm::max(b.lo, b.hi)};
     use_object_space(p, xf);
   }
   void operator()(const ir::Cylinder& c) {
     Affine frame;
     p.degenerate = !cylinder_frame(c.base, c.cap, c.radius, frame) || !(c.radius > 0);
     p.kind = ShapeKind::Cylinder;
-    p.cylinder = CylinderShape{!c.open};
+    p.local.cylinder = CylinderShape{!c.open};
     if (!p.degenerate) use_canonical_space(p, xf, frame);
   }
   void operator()(const ir::Cone& c) {
@@ -48,11 +48,11 @@ struct Builder {
       case ConeForm::Degenerate: p.degenerate = true; return;
       case ConeForm::Cylinder:
         p.kind = ShapeKind::Cylinder;
-        p.cylinder = CylinderShape{!c.open};
+        p.local.cylinder = CylinderShape{!c.open};
         break;
       case ConeForm::Cone:
         p.kind = ShapeKind::Cone;
-        p.cone = ConeShape{dist, !c.open};
+        p.local.cone = ConeShape{dist, !c.open};
         break;
     }
     use_canonical_space(p, xf, frame);
@@ -77,7 +77,7 @@ struct Builder {
   }
   void operator()(const ir::Quadric& q) {
     p.kind = ShapeKind::Quadric;
-    p.quadric = q;
+    p.local.quadric = q;
     p.finite = false;
     use_object_space(p, xf);
   }
@@ -111,7 +111,6 @@ Primitive make_primitive(const ir::Object& object, uint32_t index, const ir::Mat
   p.casts_shadow = !object.no_shadow;
   const Vec3 fil = material.color * material.filter + Vec3(material.transmit);
   p.opaque = fil == Vec3(0.0);
-  p.ior = material.ior;
   std::visit(Builder{p, object.transform.get(), smooth}, object.shape);
   return p;
 }

@@ -20,11 +20,12 @@ namespace povc::trace {
 
 enum class ShapeKind : uint8_t { Sphere, Box, Cylinder, Cone, Plane, Quadric, Triangle, SmoothTriangle };
 
-// Laid out for the intersection loop: the flags, the map and the shape's data sit together at
-// the front, so a test touches few cache lines. Exactly one member of the union is live, the
-// one named by `kind`.
+// Laid out for the intersection loop: the flags, then the map and the shape's data, so a test
+// touches few cache lines. Planes and triangles live in world space and need no map: their data
+// shares its bytes (200 bytes a primitive, not 240). Exactly one shape is live, the one named
+// by `kind`; `local.to_shape` only where `transformed`.
 struct Primitive {
-  Primitive() : sphere() {}
+  Primitive() : local() {}
 
   ShapeKind kind = ShapeKind::Sphere;
   bool transformed = false;  // world -> shape space is not the identity
@@ -33,21 +34,27 @@ struct Primitive {
   bool finite = true;        // has a bounding box (all but plane and quadric)
   bool degenerate = false;   // can never be hit (zero size)
   uint32_t object = 0;       // index into ir::Scene::objects
+  uint32_t material = 0;
   // A smooth triangle's vertex normals, in a table beside the primitives (World's): kept out
   // of the union, which they would make 104 bytes larger for every primitive.
   uint32_t smooth = 0;
-  Affine to_shape;  // world -> shape space
-  union {
-    SphereShape sphere;
-    BoxShape box;
-    CylinderShape cylinder;
-    ConeShape cone;
-    PlaneShape plane;
-    QuadricShape quadric;
-    TriangleShape triangle;  // also a smooth triangle's face
+  // Shapes intersected in a space of their own, and the map into it.
+  struct Local {
+    Local() : sphere() {}
+    Affine to_shape;  // world -> shape space
+    union {
+      SphereShape sphere;
+      BoxShape box;
+      CylinderShape cylinder;
+      ConeShape cone;
+      QuadricShape quadric;
+    };
   };
-  uint32_t material = 0;
-  double ior = 1;
+  union {
+    Local local;
+    PlaneShape plane;        // world space
+    TriangleShape triangle;  // world space; also a smooth triangle's face
+  };
 };
 
 // A smooth triangle's vertex normals go to `smooth` (if given); the caller stores them and sets
@@ -59,12 +66,12 @@ Primitive make_primitive(const ir::Object& object, uint32_t index, const ir::Mat
 template <class F>
 [[gnu::always_inline]] inline decltype(auto) with_shape(const Primitive& p, F&& f) {
   switch (p.kind) {
-    case ShapeKind::Sphere: return f(p.sphere);
-    case ShapeKind::Box: return f(p.box);
-    case ShapeKind::Cylinder: return f(p.cylinder);
-    case ShapeKind::Cone: return f(p.cone);
+    case ShapeKind::Sphere: return f(p.local.sphere);
+    case ShapeKind::Box: return f(p.local.box);
+    case ShapeKind::Cylinder: return f(p.local.cylinder);
+    case ShapeKind::Cone: return f(p.local.cone);
     case ShapeKind::Plane: return f(p.plane);
-    case ShapeKind::Quadric: return f(p.quadric);
+    case ShapeKind::Quadric: return f(p.local.quadric);
     default: return f(p.triangle);  // Triangle and SmoothTriangle: the same face
   }
 }
@@ -73,8 +80,8 @@ template <class F>
 // normalised, so that t stays a world distance).
 [[gnu::always_inline]] inline void to_shape_space(const Primitive& p, Vec3& origin, Vec3& direction) {
   if (!p.transformed) return;
-  origin = p.to_shape.point(origin);
-  direction = p.to_shape.vector(direction);
+  origin = p.local.to_shape.point(origin);
+  direction = p.local.to_shape.vector(direction);
 }
 
 // The nearest crossing with tmin < t < tmax; t is a world distance for a unit world direction.
@@ -109,13 +116,13 @@ inline Vec3 world_normal(const Primitive& p, const Ray& ray, const ShapeHit& hit
   const Vec3 local = o + hit.t * d;
   Vec3 n = with_shape(p, [&](const auto& s) { return normal(s, local, hit); });
   // Normals go back with the inverse transpose of the world -> shape map.
-  if (p.transformed) n = glm::transpose(p.to_shape.m) * n;
+  if (p.transformed) n = glm::transpose(p.local.to_shape.m) * n;
   return glm::normalize(n);
 }
 
 inline bool inside(const Primitive& p, const Vec3& world_point) {
   if (p.degenerate) return false;
-  const Vec3 q = p.transformed ? p.to_shape.point(world_point) : world_point;
+  const Vec3 q = p.transformed ? p.local.to_shape.point(world_point) : world_point;
   return with_shape(p, [&](const auto& s) { return inside(s, q); });
 }
 

@@ -12,10 +12,12 @@ namespace povc::trace {
 
 World::World(const ir::Scene& scene, int threads) {
   static const ir::Material kDefault;  // only if lower/ left a dangling index
+  auto material = [&](uint32_t k) -> const ir::Material& {
+    const uint32_t m = scene.objects[k].material;
+    return m < scene.materials.size() ? scene.materials[m] : kDefault;
+  };
   auto primitive = [&](uint32_t k, SmoothNormals* smooth = nullptr) {
-    const ir::Object& o = scene.objects[k];
-    return make_primitive(o, k, o.material < scene.materials.size() ? scene.materials[o.material] : kDefault,
-                          smooth);
+    return make_primitive(scene.objects[k], k, material(k), smooth);
   };
   // Both passes share the objects out among the threads; below this many a thread, fewer.
   constexpr uint32_t kPerThread = 8192;
@@ -49,7 +51,7 @@ World::World(const ir::Scene& scene, int threads) {
     parallel_parts(n, threads, kPerThread, [&](uint32_t begin, uint32_t end, int part) {
       for (uint32_t k = begin; k < end; ++k) {
         const Primitive p = primitive(k);
-        iors_[k] = p.ior;
+        iors_[k] = material(k).ior;
         if (p.degenerate) {
           place[k] = kDegenerate;
           continue;
