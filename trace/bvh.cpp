@@ -70,6 +70,8 @@ struct Item {
   }
 };
 
+using Items = std::vector<Item, UninitialisedAllocator<Item>>;
+
 // The binary tree, before it is collapsed: depth-first, a node's first child follows it.
 struct BinaryNode {
   Box box;
@@ -82,7 +84,7 @@ struct Bounds {
   Box centres = empty_box();  // of their (doubled) centroids
 };
 
-Bounds measure(const std::vector<Item>& items, uint32_t begin, uint32_t end) {
+Bounds measure(const Items& items, uint32_t begin, uint32_t end) {
   Bounds b;
   for (uint32_t k = begin; k < end; ++k) {
     grow(b.box, items[k].box());
@@ -102,21 +104,21 @@ using BinaryNodes = std::vector<BinaryNode, UninitialisedAllocator<BinaryNode>>;
 
 class BinaryBuilder {
  public:
-  BinaryBuilder(std::vector<Item>& items, BinaryNodes& nodes, uint32_t first, int threads)
+  BinaryBuilder(Items& items, BinaryNodes& nodes, uint32_t first, int threads)
       : items_(items), nodes_(nodes), next_(first), threads_(threads) {}
 
   // The subtree over items [begin, end), whose bounds are known (the parent's bins give them).
   uint32_t build(uint32_t begin, uint32_t end, const Bounds& bounds, int depth);
 
  private:
-  std::vector<Item>& items_;
+  Items& items_;
   BinaryNodes& nodes_;
   uint32_t next_;  // the next free slot of this builder's range
   int threads_;
 };
 
 uint32_t BinaryBuilder::build(uint32_t begin, uint32_t end, const Bounds& bounds, int depth) {
-  std::vector<Item>& items = items_;
+  Items& items = items_;
   BinaryNodes& nodes = nodes_;
   const uint32_t index = next_++;
   nodes[index].box = bounds.box;
@@ -284,21 +286,23 @@ void Bvh::build(std::span<const ir::Aabb> boxes, std::span<const uint32_t> ids, 
   wide_.clear();
   order_.clear();
   if (ids.empty()) return;
-  std::vector<Item> items(ids.size());
-  for (size_t k = 0; k < ids.size(); ++k) {
-    // A hair of padding, so that rounding never lets a ray slip past the box of a surface it
-    // hits; then outwards to float.
-    const ir::Aabb& b = boxes[ids[k]];
-    const Vec3 pad = 1e-9 * (Vec3(1.0) + glm::abs(b.lo) + glm::abs(b.hi));
-    Item& it = items[k];
-    for (int a = 0; a < 3; ++a) {
-      it.lo[a] = float_below(b.lo[a] - pad[a]);
-      it.hi[a] = float_above(b.hi[a] + pad[a]);
-    }
-    const uint32_t id = static_cast<uint32_t>(k);
-    std::memcpy(&it.lo[3], &id, sizeof id);
-    it.hi[3] = 0;
-  }
+  Items items(ids.size());  // each written once, by the part that makes it
+  parallel_parts(static_cast<uint32_t>(ids.size()), threads, kParallelItems,
+                 [&](uint32_t begin, uint32_t end, int) {
+                   for (uint32_t k = begin; k < end; ++k) {
+                     // A hair of padding, so that rounding never lets a ray slip past the box of a surface it
+                     // hits; then outwards to float.
+                     const ir::Aabb& b = boxes[ids[k]];
+                     const Vec3 pad = 1e-9 * (Vec3(1.0) + glm::abs(b.lo) + glm::abs(b.hi));
+                     Item& it = items[k];
+                     for (int a = 0; a < 3; ++a) {
+                       it.lo[a] = float_below(b.lo[a] - pad[a]);
+                       it.hi[a] = float_above(b.hi[a] + pad[a]);
+                     }
+                     std::memcpy(&it.lo[3], &k, sizeof k);
+                     it.hi[3] = 0;
+                   }
+                 });
   BinaryNodes nodes(2 * items.size() - 1);
   BinaryBuilder builder(items, nodes, 0, thread_count(threads));
   builder.build(0, static_cast<uint32_t>(items.size()),
