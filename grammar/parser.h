@@ -31,7 +31,7 @@ std::optional<ast::Scene> parse(std::shared_ptr<const SourceFile> file, Diagnost
 using RunConsumer = std::function<void(std::span<const ast::Statement>)>;
 
 struct StreamOptions {
-  unsigned threads = 0;  // parsing threads; 0: one per core (at most 8)
+  unsigned threads = 0;  // parsing threads, at most 8; 0: one per core
   // About how much text a run holds. A run's AST is some 15 times its text, and up to threads + 1
   // runs are held. On two cores, 200,000 objects in --check: 512 KB runs peak at 155 MB, 256 KB
   // at 137 MB, in the same time (0.35 s, alternating runs); the 20,000-object scene's whole run

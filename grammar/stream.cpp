@@ -36,7 +36,8 @@ class RunStream {
         file_id_(file_id),
         diags_(diags),
         run_bytes_(std::max<size_t>(options.run_bytes, 1)),
-        threads_(options.threads ? options.threads : std::clamp(std::thread::hardware_concurrency(), 1u, 8u)),
+        // At most 8, however many are asked for: each may hold a run's AST.
+        threads_(std::clamp(options.threads ? options.threads : std::thread::hardware_concurrency(), 1u, 8u)),
         rest_(file.text().data()) {}
 
   ~RunStream() {
