@@ -8,15 +8,17 @@ namespace povc {
 SourceFile::SourceFile(std::string path, std::string_view text)
     : path_(std::move(path)), text_(std::make_unique_for_overwrite<char[]>(text.size())), size_(text.size()) {
   std::memcpy(text_.get(), text.data(), text.size());
-  index_lines();
 }
 
 SourceFile::SourceFile(std::string path, std::unique_ptr<char[]> text, size_t size)
-    : path_(std::move(path)), text_(std::move(text)), size_(text_ ? size : 0) {
-  index_lines();
+    : path_(std::move(path)), text_(std::move(text)), size_(text_ ? size : 0) {}
+
+const std::vector<uint32_t>& SourceFile::line_starts() const {
+  std::call_once(indexed_, [this] { index_lines(); });
+  return line_starts_;
 }
 
-void SourceFile::index_lines() {
+void SourceFile::index_lines() const {
   line_starts_.push_back(0);
   // memchr rather than a loop over every byte: a 25 MB scene's lines are found in a few ms.
   const char* begin = text_.get();
@@ -29,15 +31,17 @@ void SourceFile::index_lines() {
 
 LineCol SourceFile::locate(uint32_t offset) const {
   offset = std::min<uint32_t>(offset, static_cast<uint32_t>(size_));
-  auto it = std::upper_bound(line_starts_.begin(), line_starts_.end(), offset);
-  const auto line = static_cast<uint32_t>(it - line_starts_.begin());
-  return {line, offset - line_starts_[line - 1] + 1};
+  const std::vector<uint32_t>& starts = line_starts();
+  auto it = std::upper_bound(starts.begin(), starts.end(), offset);
+  const auto line = static_cast<uint32_t>(it - starts.begin());
+  return {line, offset - starts[line - 1] + 1};
 }
 
 std::string_view SourceFile::line_text(uint32_t line) const {
-  if (line == 0 || line > line_starts_.size()) return {};
-  const uint32_t begin = line_starts_[line - 1];
-  uint32_t end = line < line_starts_.size() ? line_starts_[line] : static_cast<uint32_t>(size_);
+  const std::vector<uint32_t>& starts = line_starts();
+  if (line == 0 || line > starts.size()) return {};
+  const uint32_t begin = starts[line - 1];
+  uint32_t end = line < starts.size() ? starts[line] : static_cast<uint32_t>(size_);
   std::string_view s(text_.get() + begin, end - begin);
   while (!s.empty() && (s.back() == '\n' || s.back() == '\r')) s.remove_suffix(1);
   return s;

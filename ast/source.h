@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -33,15 +34,19 @@ class SourceFile {
   LineCol locate(uint32_t offset) const;
   // The text of a 1-based line, without its line terminator.
   std::string_view line_text(uint32_t line) const;
-  uint32_t line_count() const { return static_cast<uint32_t>(line_starts_.size()); }
+  uint32_t line_count() const { return static_cast<uint32_t>(line_starts().size()); }
 
  private:
-  void index_lines();
+  // Where each line starts, found the first time a position is asked for (a scene without a
+  // diagnostic never needs it; a 25 MB one takes a few ms to index, before parsing could start).
+  const std::vector<uint32_t>& line_starts() const;
+  void index_lines() const;
 
   std::string path_;
   std::unique_ptr<char[]> text_;
   size_t size_ = 0;
-  std::vector<uint32_t> line_starts_;
+  mutable std::once_flag indexed_;
+  mutable std::vector<uint32_t> line_starts_;
 };
 
 }  // namespace povc
