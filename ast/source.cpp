@@ -7,7 +7,7 @@ namespace povc {
 
 SourceFile::SourceFile(std::string path, std::string_view text)
     : path_(std::move(path)), text_(std::make_unique_for_overwrite<char[]>(text.size())), size_(text.size()) {
-  std::memcpy(text_.get(), text.data(), text.size());
+  if (!text.empty()) std::memcpy(text_.get(), text.data(), text.size());
 }
 
 SourceFile::SourceFile(std::string path, std::unique_ptr<char[]> text, size_t size)

@@ -8,6 +8,7 @@
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
+#include <system_error>
 #include <thread>
 
 #include "grammar/lexical.h"
@@ -67,15 +68,18 @@ std::shared_ptr<const SourceFile> read_source(const std::string& path, Diagnosti
     return true;
   };
   bool ok = true;
+  std::thread other;
+  bool second = true;
   if (bytes >= kParallelBytes && threads != 1) {
-    bool second = true;
-    std::thread other([&] { second = read_range(bytes / 2, bytes); });
-    ok = read_range(0, bytes / 2);
-    other.join();
-    ok = ok && second;
-  } else {
-    ok = read_range(0, bytes);
+    try {
+      other = std::thread([&] { second = read_range(bytes / 2, bytes); });
+    } catch (const std::system_error&) {
+      // No thread to be had: this one reads it all.
+    }
   }
+  ok = read_range(0, other.joinable() ? bytes / 2 : bytes);
+  if (other.joinable()) other.join();
+  ok = ok && second;
   ::close(fd);
   if (ec || !ok) {
     diags.error_unlocated(fmt::format("cannot read '{}'", path));

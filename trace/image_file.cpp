@@ -206,8 +206,8 @@ ImageWriter::~ImageWriter() {
 
 std::string ImageWriter::write_rows(const Rows& rows) {
   if (!error_.empty()) return error_;
-  if (rows.width != width_ || (rows.count > 0 && !rows.pixels))
-    return error_ = "the rows' width does not match the file's";
+  if (rows.width != width_) return error_ = "the rows' width does not match the file's";
+  if (rows.count > 0 && !rows.pixels) return error_ = "the rows hold no pixels";
   if (rows.first != rows_done_ || rows.count < 0 || rows.first + rows.count > height_)
     return error_ = fmt::format("rows {} to {} are out of order", rows.first, rows.first + rows.count - 1);
   for (int j = 0; j < rows.count && error_.empty(); ++j) {

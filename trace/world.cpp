@@ -3,6 +3,7 @@
 #include <sys/mman.h>
 
 #include <algorithm>
+#include <system_error>
 #include <thread>
 #include <utility>
 
@@ -33,8 +34,12 @@ World::World(const ir::Scene& scene, int threads) {
   if (thread_count(threads) > 1 && n * sizeof(Primitive) >= (size_t{16} << 20)) {
     const uintptr_t page = 4096, at = reinterpret_cast<uintptr_t>(prims_.data());
     const uintptr_t begin = (at + page - 1) & ~(page - 1), end = (at + n * sizeof(Primitive)) & ~(page - 1);
-    populate = std::jthread(
-        [begin, end] { madvise(reinterpret_cast<void*>(begin), end - begin, MADV_POPULATE_WRITE); });
+    try {
+      populate = std::jthread(
+          [begin, end] { madvise(reinterpret_cast<void*>(begin), end - begin, MADV_POPULATE_WRITE); });
+    } catch (const std::system_error&) {
+      // No thread to be had: the second pass takes the faults, as without this.
+    }
   }
 #endif
 
