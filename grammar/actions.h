@@ -8,6 +8,7 @@
 #include <cstdlib>
 
 #include "grammar/builder.h"
+#include "grammar/decimal.h"
 #include "grammar/scene_rules.h"
 
 namespace povc::grammar {
@@ -35,7 +36,7 @@ ast::Ident ident(const Input& in, const Builder& b) {
 
 inline double parse_number(std::string_view text, SourceRange r, Builder& b) {
   double value = 0;
-  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  const auto [ptr, ec] = read_decimal(text, value);
   if (ec == std::errc::result_out_of_range) {
     // from_chars does not say which way it went out of range; strtod does.
     const std::string copy(text);

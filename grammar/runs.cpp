@@ -1,5 +1,7 @@
 #include "grammar/runs.h"
 
+#include <emmintrin.h>  // SSE2, part of every x86-64
+
 #include <cctype>
 #include <cstring>
 
@@ -48,29 +50,30 @@ const char* skip_blank(const char* p, const char* end) {
   return p;
 }
 
-// The bytes the cut scan stops at: braces, strings and comments; everything else is passed over
-// a table look-up at a time (the scan goes over every byte of a streamed scene, under a lock).
-struct StopBytes {
-  bool stop[256] = {};
-  constexpr StopBytes() {
-    stop[static_cast<unsigned char>('{')] = true;
-    stop[static_cast<unsigned char>('}')] = true;
-    stop[static_cast<unsigned char>('"')] = true;
-    stop[static_cast<unsigned char>('/')] = true;
+// The first byte at or after p that the cut scan must look at (a brace, a quote or a slash),
+// or end. The scan goes over every byte of a streamed scene, under a lock: 16 bytes a step.
+const char* next_stop(const char* p, const char* end) {
+  const __m128i open = _mm_set1_epi8('{'), close = _mm_set1_epi8('}'), quote = _mm_set1_epi8('"'),
+                slash = _mm_set1_epi8('/');
+  for (; end - p >= 16; p += 16) {
+    const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p));
+    const __m128i hit = _mm_or_si128(_mm_or_si128(_mm_cmpeq_epi8(v, open), _mm_cmpeq_epi8(v, close)),
+                                     _mm_or_si128(_mm_cmpeq_epi8(v, quote), _mm_cmpeq_epi8(v, slash)));
+    if (const int bits = _mm_movemask_epi8(hit)) return p + __builtin_ctz(static_cast<unsigned>(bits));
   }
-};
-constexpr StopBytes kStop;
+  for (; p < end; ++p)
+    if (*p == '{' || *p == '}' || *p == '"' || *p == '/') return p;
+  return end;
+}
 
 }  // namespace
 
 const char* run_end(const char* from, const char* target, const char* end) {
   const char* p = from;
   size_t depth = 0;
-  while (p < end) {
-    if (!kStop.stop[static_cast<unsigned char>(*p)]) {
-      ++p;
-      continue;
-    }
+  for (;;) {
+    p = next_stop(p, end);
+    if (p == end) break;
     const char c = *p;
     if (c == '/') {
       const char* q = skip_blank(p, end);  // a comment, or a lone '/'
