@@ -100,15 +100,20 @@ Vec3 Tracer::light_arriving(size_t light_index, const Vec3& point, const Vec3& t
   Ray ray{point, to_light};
   uint32_t& hint = last_blocker_[light_index];
   const Vec3& colour = scene_.lights[light_index].color;
+  // The hint is kept only while it keeps shadowing: after a ray that reaches the light, the
+  // next is seldom stopped by the same object (field_20000: 12% of such tries hit), and a
+  // missed try costs a whole object test.
   if (!world_.has_transparent_shadow_casters()) {
     if (world_.blocked(ray, kShadowTolerance, distance - kShadowTolerance, hint, hint, stats_))
       return Vec3(0.0);
+    hint = World::kNone;
     return colour;
   }
   World::ShadowCandidates candidates;
   if (world_.blocked_collecting(ray, kShadowTolerance, distance - kShadowTolerance, hint, hint, candidates,
                                 stats_))
     return Vec3(0.0);
+  hint = World::kNone;
   // As POV-Ray: step from crossing to crossing towards the light, filtering at each, each step
   // searching beyond the last crossing plus the tolerance. Every crossing lies on the segment
   // just searched, so only the candidates can be met (the boxes' padding covers the rounding).
