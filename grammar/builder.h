@@ -47,6 +47,9 @@ struct Builder {
   const char* base;
   ast::Scene scene;
   int depth = 0;
+  // Whether simple expressions take the quick reader (fast_expr.h); off only in the tests that
+  // check it against the full grammar.
+  bool quick_exprs = true;
 
   std::vector<ast::ExprPtr> exprs;
   std::vector<uint32_t> heights;  // the tree height of each expression in `exprs`

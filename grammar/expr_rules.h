@@ -3,6 +3,7 @@
 #pragma once
 
 #include "grammar/builder.h"
+#include "grammar/fast_expr.h"
 #include "grammar/lexical.h"
 
 namespace povc::grammar {
@@ -145,7 +146,10 @@ template <char Op, typename Operand>
 struct binary_tail : pegtl::seq<punct<Op>, operand_after<Op, Operand>> {};
 
 struct term : pegtl::seq<unary, pegtl::star<pegtl::sor<binary_tail<'*', unary>, binary_tail<'/', unary>>>> {};
-struct expr : pegtl::seq<term, pegtl::star<pegtl::sor<binary_tail<'+', term>, binary_tail<'-', term>>>> {};
+struct full_expr : pegtl::seq<term, pegtl::star<pegtl::sor<binary_tail<'+', term>, binary_tail<'-', term>>>> {
+};
+// A lone number or vector of numbers by the quick reader (fast_expr.h), anything else in full.
+struct expr : pegtl::sor<fast_expr, full_expr> {};
 
 // ---- colour positions ------------------------------------------------------------------------
 // [color|colour] then an expression, optionally followed by channel items (`White filter 0.5`),
