@@ -235,22 +235,26 @@ uint32_t collapse(const BinaryNodes& bin, uint32_t b, std::vector<Node>& out) {
   const uint32_t index = static_cast<uint32_t>(out.size());
   out.emplace_back();
   std::array<uint32_t, W> kids{};
+  // Each kid's surface, or -1 for a leaf (which is never opened): computed once per kid.
+  std::array<double, W> area{};
   int n = 0;
+  auto add = [&](int slot, uint32_t k) {
+    kids[slot] = k;
+    area[slot] = bin[k].count != 0 ? -1.0 : half_area(bin[k].box);
+  };
   if (bin[b].count != 0) {
-    kids[n++] = b;  // a leaf at the root: one child
+    add(n++, b);  // a leaf at the root: one child
   } else {
-    kids[n++] = b + 1;
-    kids[n++] = bin[b].index;
+    add(n++, b + 1);
+    add(n++, bin[b].index);
     while (n < W) {
       int open = -1;
       for (int c = 0; c < n; ++c)
-        if (bin[kids[c]].count == 0 &&
-            (open < 0 || half_area(bin[kids[c]].box) > half_area(bin[kids[open]].box)))
-          open = c;
+        if (area[c] >= 0 && (open < 0 || area[c] > area[open])) open = c;
       if (open < 0) break;
       const uint32_t k = kids[open];
-      kids[open] = k + 1;
-      kids[n++] = bin[k].index;
+      add(open, k + 1);
+      add(n++, bin[k].index);
     }
   }
   for (int c = 0; c < W; ++c) {
