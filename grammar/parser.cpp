@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
+#include <exception>
 #include <filesystem>
 #include <system_error>
 #include <thread>
@@ -123,12 +124,28 @@ std::optional<ast::Scene> parse(std::shared_ptr<const SourceFile> file, Diagnost
   std::vector<std::unique_ptr<ParsedRun>> runs;
   for (size_t i = 0; i + 1 < bounds.size(); ++i)
     runs.push_back(std::make_unique<ParsedRun>(Builder(id, text.data())));
+  // A run that fails (out of memory) is rethrown here once every thread has stopped.
+  std::vector<std::exception_ptr> failed(runs.size());
+  auto parse_part = [&](size_t i) {
+    try {
+      parse_run(bounds[i], bounds[i + 1], file->path(), *runs[i]);
+    } catch (...) {
+      failed[i] = std::current_exception();
+    }
+  };
   std::vector<std::thread> workers;
+  workers.reserve(runs.size());
   for (size_t i = 1; i < runs.size(); ++i) {
-    workers.emplace_back(parse_run, bounds[i], bounds[i + 1], std::cref(file->path()), std::ref(*runs[i]));
+    try {
+      workers.emplace_back(parse_part, i);
+    } catch (const std::system_error&) {
+      parse_part(i);  // no thread to be had: this one parses it
+    }
   }
-  parse_run(bounds[0], bounds[1], file->path(), *runs[0]);
+  parse_part(0);
   for (auto& w : workers) w.join();
+  for (const std::exception_ptr& e : failed)
+    if (e) std::rethrow_exception(e);
 
   // Report in file order, up to the first syntax error (a one-pass parse stops there).
   bool ok = true;

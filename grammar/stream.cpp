@@ -4,6 +4,7 @@
 #include <condition_variable>
 #include <exception>
 #include <mutex>
+#include <system_error>
 #include <thread>
 
 #include "ast/arena.h"
@@ -58,13 +59,28 @@ class RunStream {
       }
       return ok_;
     }
-    for (unsigned i = 0; i < threads_; ++i) workers_.emplace_back([this] { work(); });
+    for (unsigned i = 0; i < threads_; ++i) {
+      try {
+        workers_.emplace_back([this] { work(); });
+      } catch (const std::system_error&) {
+        break;  // fewer threads than asked for
+      }
+    }
+    if (workers_.empty()) {
+      while (Run* r = cut_next()) {  // none at all: as with one thread
+        parse(*r);
+        if (!deliver(*r, consume)) break;
+      }
+      return ok_;
+    }
     for (size_t i = 0;; ++i) {
       Run* r = nullptr;
       {
         std::unique_lock lock(mutex_);
-        parsed_.wait(
-            lock, [&] { return (i < runs_.size() && runs_[i]->parsed) || (all_cut_ && i == runs_.size()); });
+        parsed_.wait(lock, [&] {
+          return failure_ || (i < runs_.size() && runs_[i]->parsed) || (all_cut_ && i == runs_.size());
+        });
+        if (failure_) std::rethrow_exception(failure_);
         if (i == runs_.size()) break;
         r = runs_[i].get();
       }
@@ -83,18 +99,28 @@ class RunStream {
  private:
   // A parsing thread: it takes the next run while fewer than threads + 1 are held.
   void work() {
-    for (;;) {
-      Run* r = nullptr;
-      {
-        std::unique_lock lock(mutex_);
-        room_.wait(lock, [&] { return stop_ || all_cut_ || runs_.size() < consumed_ + threads_ + 1; });
-        if (stop_ || all_cut_) return;
-        r = cut_locked();
+    try {
+      for (;;) {
+        Run* r = nullptr;
+        {
+          std::unique_lock lock(mutex_);
+          room_.wait(lock, [&] { return stop_ || all_cut_ || runs_.size() < consumed_ + threads_ + 1; });
+          if (stop_ || all_cut_) return;
+          r = cut_locked();
+        }
+        parse(*r);  // a failure inside the parse stays with its run
+        {
+          std::lock_guard lock(mutex_);
+          r->parsed = true;
+        }
+        parsed_.notify_all();
       }
-      parse(*r);
+    } catch (...) {
+      // Cutting a run failed (out of memory): the stream stops, and the consumer rethrows.
       {
         std::lock_guard lock(mutex_);
-        r->parsed = true;
+        if (!failure_) failure_ = std::current_exception();
+        stop_ = true;
       }
       parsed_.notify_all();
     }
@@ -115,9 +141,9 @@ class RunStream {
     auto run = std::make_unique<Run>();
     run->begin = rest_;
     run->end = cut;
+    runs_.push_back(std::move(run));  // first: if it throws, nothing has been cut
     rest_ = cut;
     all_cut_ = cut == end;
-    runs_.push_back(std::move(run));
     return runs_.back().get();
   }
 
@@ -164,6 +190,7 @@ class RunStream {
   bool all_cut_ = false;
   size_t consumed_ = 0;
   bool stop_ = false;
+  std::exception_ptr failure_;  // a parsing thread's own failure (not a run's)
   std::vector<std::thread> workers_;
 };
 

@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -56,20 +57,25 @@ class Prefaulter {
     const uintptr_t end = (reinterpret_cast<uintptr_t>(data) + bytes) & ~(kPage - 1);
     if (end <= begin || end - begin < kWorthIt) return;
     filled_.store(reinterpret_cast<uintptr_t>(data), std::memory_order_relaxed);
-    thread_ = std::thread([this, begin, end] {
-      constexpr uintptr_t kChunk = uintptr_t{2} << 20;  // in order, so as to stay ahead of the filling
-      // Enough to stay ahead of a filling that waits on the parser; more is only held longer.
-      constexpr uintptr_t kAhead = uintptr_t{8} << 20;
-      for (uintptr_t p = begin; p < end; p += kChunk) {
-        while (p > filled_.load(std::memory_order_relaxed) + kAhead) {
+    try {
+      thread_ = std::thread([this, begin, end] {
+        constexpr uintptr_t kChunk = uintptr_t{2} << 20;  // in order, so as to stay ahead of the filling
+        // Enough to stay ahead of a filling that waits on the parser; more is only held longer.
+        constexpr uintptr_t kAhead = uintptr_t{8} << 20;
+        for (uintptr_t p = begin; p < end; p += kChunk) {
+          while (p > filled_.load(std::memory_order_relaxed) + kAhead) {
+            if (stop_.load(std::memory_order_relaxed)) return;
+            std::this_thread::sleep_for(std::chrono::microseconds(200));
+          }
           if (stop_.load(std::memory_order_relaxed)) return;
-          std::this_thread::sleep_for(std::chrono::microseconds(200));
+          if (madvise(reinterpret_cast<void*>(p), std::min(kChunk, end - p), MADV_POPULATE_WRITE) != 0)
+            return;
+          faulted_ = p + std::min(kChunk, end - p);
         }
-        if (stop_.load(std::memory_order_relaxed)) return;
-        if (madvise(reinterpret_cast<void*>(p), std::min(kChunk, end - p), MADV_POPULATE_WRITE) != 0) return;
-        faulted_ = p + std::min(kChunk, end - p);
-      }
-    });
+      });
+    } catch (const std::system_error&) {
+      // No thread to be had: the filling takes the faults itself.
+    }
 #endif
   }
 

@@ -19,7 +19,7 @@
 
 namespace {
 
-enum Exit { kOk = 0, kSceneError = 1, kUsageError = 2, kIoError = 3 };
+enum Exit { kOk = 0, kSceneError = 1, kUsageError = 2, kIoError = 3, kSystemError = 4 };
 
 struct Args {
   std::string scene;
@@ -158,6 +158,9 @@ int read_scene(const Args& a, FrontEnd& front) {
   return kContinue;
 }
 
+// Everything after the command line: the chosen stage, or all of them.
+int run(const Args& a);
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -203,7 +206,8 @@ int main(int argc, char** argv) {
   app.add_flag("-q,--quiet", a.quiet, "No progress line and no warnings");
   app.add_flag("--werror", a.werror, "Treat warnings as errors");
   app.footer(
-      "Exit status: 0 success, 1 error in the scene, 2 bad command line, 3 input/output error.\n"
+      "Exit status: 0 success, 1 error in the scene, 2 bad command line, 3 input/output error, 4 out of\n"
+      "memory (or another failure of the system).\n"
       "Example: povc --render scenes/assignment.pov -o assignment.png --max-depth 5 --min-weight 0.004");
 
   try {
@@ -217,6 +221,21 @@ int main(int argc, char** argv) {
     return kUsageError;
   }
 
+  // Out of memory, or no thread to be had where one is needed: a message and a status, not a
+  // crash. Nothing is left half written (ImageWriter renames its file only when finished).
+  try {
+    return run(a);
+  } catch (const std::bad_alloc&) {
+    std::cerr << "povc: error: out of memory\n";
+  } catch (const std::exception& e) {
+    std::cerr << "povc: error: " << e.what() << "\n";
+  }
+  return kSystemError;
+}
+
+namespace {
+
+int run(const Args& a) {
   if (a.dump_ast) return dump_ast(a);
   FrontEnd front;
   if (const int status = read_scene(a, front); status != kContinue) return status;
@@ -260,3 +279,5 @@ int main(int argc, char** argv) {
   if (a.stats) print_stats(stats, parse_s, lower_s, write_s, encode_s, a.width, a.height);
   return kOk;
 }
+
+}  // namespace

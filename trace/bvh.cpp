@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <system_error>
 #include <thread>
 
 #include "trace/parallel.h"
@@ -215,9 +216,14 @@ uint32_t BinaryBuilder::build(uint32_t begin, uint32_t end, const Bounds& bounds
     // tree stays depth-first), the second starts past the most the first can take.
     second = next_ + 2 * (mid - begin) - 1;
     BinaryBuilder first_half(items, nodes, next_, 1), second_half(items, nodes, second, 1);
-    std::thread worker([&] { first_half.build(begin, mid, left, depth + 1); });
+    std::thread worker;
+    try {
+      worker = std::thread([&] { first_half.build(begin, mid, left, depth + 1); });
+    } catch (const std::system_error&) {
+      first_half.build(begin, mid, left, depth + 1);  // no thread to be had: both halves here
+    }
     second_half.build(mid, end, right, depth + 1);
-    worker.join();
+    if (worker.joinable()) worker.join();
   } else {
     build(begin, mid, left, depth + 1);
     second = build(mid, end, right, depth + 1);

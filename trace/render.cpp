@@ -10,9 +10,11 @@
 #include <chrono>
 #include <condition_variable>
 #include <cstddef>
+#include <exception>
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <system_error>
 #include <thread>
 
 #include "trace/camera.h"
@@ -136,27 +138,46 @@ void render_rows(const ir::Scene& scene, const RenderOptions& options,
       if (render_tile(tracer, tile) || options.progress) deliver();
     thread_stats[0] = tracer.stats();
   } else {
+    // A thread that fails (out of memory) stops the rendering: its tile would never finish.
+    std::exception_ptr failure;
+    std::atomic<bool> failed{false};
     auto work = [&](int id) {
-      Tracer tracer(scene, world);
-      for (int tile; (tile = next_tile.fetch_add(1, std::memory_order_relaxed)) < tile_count;) {
-        if (render_tile(tracer, tile) || options.progress) {
-          std::lock_guard<std::mutex> lock(wake_mutex);
-          wake.notify_one();
+      try {
+        Tracer tracer(scene, world);
+        for (int tile; !failed.load(std::memory_order_relaxed) &&
+                       (tile = next_tile.fetch_add(1, std::memory_order_relaxed)) < tile_count;) {
+          if (render_tile(tracer, tile) || options.progress) {
+            std::lock_guard<std::mutex> lock(wake_mutex);
+            wake.notify_one();
+          }
         }
+        thread_stats[id] = tracer.stats();
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(wake_mutex);
+        if (!failure) failure = std::current_exception();
+        failed = true;
+        wake.notify_one();
       }
-      thread_stats[id] = tracer.stats();
     };
     std::vector<std::thread> pool;
     pool.reserve(threads);
-    for (int id = 0; id < threads; ++id) pool.emplace_back(work, id);
-    while (next_band < tiles_y) {
+    for (int id = 0; id < threads; ++id) {
+      try {
+        pool.emplace_back(work, id);
+      } catch (const std::system_error&) {
+        break;  // fewer threads than asked for
+      }
+    }
+    if (pool.empty()) work(0);  // none at all: this thread renders, then hands everything on
+    while (next_band < tiles_y && !failed) {
       {
         std::unique_lock<std::mutex> lock(wake_mutex);
-        wake.wait_for(lock, std::chrono::milliseconds(50), [&] { return band_done(next_band); });
+        wake.wait_for(lock, std::chrono::milliseconds(50), [&] { return failed || band_done(next_band); });
       }
-      deliver();
+      if (!failed) deliver();
     }
     for (std::thread& t : pool) t.join();
+    if (failure) std::rethrow_exception(failure);
   }
   if (line) line->finish(all);
 

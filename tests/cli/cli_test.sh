@@ -162,6 +162,32 @@ sys.stdout.write('spher { 0, 1 }\n')" >hundred.pov
     expect_status 1 "$povc" hundred.pov
     expect_stderr "hundred.pov:1048577:1: error: unknown keyword 'spher' at top level"
     ;;
+  out_of_memory)
+    # 60,000 spheres (4 MB) need some 100 MB; under a 40 MB address-space limit every stage that
+    # runs short gets a message and status 4, never an abort, and no image is left behind.
+    awk 'BEGIN { print "camera { location <0, 0, -30> look_at 0 }"
+                 print "light_source { <10, 10, -10> color rgb 1 }"
+                 for (i = 0; i < 60000; ++i)
+                   printf "sphere { <%.3f, %.3f, %.3f>, 0.1 pigment { rgb <0.5, 0.2, 0.9> } }\n",
+                          (i % 40) - 20, (int(i / 40) % 40) - 20, int(i / 1600) }' >many.pov
+    for mode in "--render -W 64 -H 64 -o many.png" "--check" "--dump-ast" "--render --threads 8 -W 64 -H 64 -o many.png"; do
+      # shellcheck disable=SC2086
+      (ulimit -v 40000 && exec "$povc" $mode many.pov) >out.txt 2>err.txt
+      got=$?
+      [ "$got" -eq 4 ] || fail "'$mode' under 40 MB exited $got, expected 4; stderr: $(head -c 300 err.txt)"
+      expect_stderr "povc: error: out of memory"
+      [ ! -e many.png ] || fail "'$mode' under 40 MB left an image"
+    done
+    # The same scene renders with the memory it needs.
+    expect_status 0 "$povc" --render -W 64 -H 64 -o many.png many.pov
+    # Under 20 MB a small scene still renders, on the threads that could be started (as few as
+    # none: each thread's stack takes 8 MB of address space), where it once aborted.
+    rm -f good.png
+    (ulimit -v 20000 && exec "$povc" --render --threads 4 -W 64 -H 64 -o good.png good.pov) >out.txt 2>err.txt
+    got=$?
+    [ "$got" -eq 0 ] || fail "a render under 20 MB exited $got, expected 0; stderr: $(head -c 300 err.txt)"
+    [ -s good.png ] || fail "a render under 20 MB left no image"
+    ;;
   *)
     echo "unknown case $case_name"
     exit 2
