@@ -23,31 +23,27 @@ inline constexpr double kPowersOfTen[23] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  
 inline bool read_short_decimal(std::string_view text, double& value) {
   const char* p = text.data();
   const char* const end = p + text.size();
+  auto digit = [](char c) { return static_cast<unsigned>(c - '0') < 10; };
+  // Every digit goes into m, leading zeros too: at most 19 cannot overflow 64 bits.
   uint64_t m = 0;
-  int digits = 0;  // significant digits taken into m, leading zeros excluded
-  int scale = 0;   // the power of ten m is to be multiplied by
-  bool any = false;
-  auto take = [&](char c) {
-    any = true;
-    if (m == 0 && c == '0') return;
-    m = m * 10 + static_cast<uint64_t>(c - '0');
-    ++digits;
-  };
-  for (; p < end && *p >= '0' && *p <= '9'; ++p) take(*p);
+  const char* const first = p;
+  for (; p < end && digit(*p); ++p) m = m * 10 + static_cast<uint64_t>(*p - '0');
+  int count = static_cast<int>(p - first);
+  int scale = 0;  // the power of ten m is to be multiplied by
   if (p < end && *p == '.') {
-    for (++p; p < end && *p >= '0' && *p <= '9'; ++p) {
-      take(*p);
-      --scale;
-    }
+    const char* const fraction = ++p;
+    for (; p < end && digit(*p); ++p) m = m * 10 + static_cast<uint64_t>(*p - '0');
+    scale = -static_cast<int>(p - fraction);
+    count -= scale;
   }
-  if (!any || digits > 15) return false;  // 15 digits are below 2^53; more might not be
+  if (count == 0 || count > 19 || m > (uint64_t{1} << 53)) return false;  // m must be a double exactly
   if (p < end && (*p == 'e' || *p == 'E')) {
     ++p;
     bool negative = false;
     if (p < end && (*p == '+' || *p == '-')) negative = *p++ == '-';
     if (p == end) return false;
     int e = 0;
-    for (; p < end && *p >= '0' && *p <= '9'; ++p) {
+    for (; p < end && digit(*p); ++p) {
       if (e > 1000) return false;
       e = e * 10 + (*p - '0');
     }

@@ -33,9 +33,10 @@ TEST_CASE("decimal: short decimals take the fast path and agree with from_chars"
 }
 
 TEST_CASE("decimal: what the fast path cannot do exactly goes to from_chars, with the same result") {
-  // 16 and more significant digits, powers of ten past 22, and huge or tiny exponents.
-  for (const char* text : {"1234567890123456", "0.1234567890123456789", "1e23", "1e-23", "123e300",
-                           "4.9e-324", "1e400", "17976931348623157e292", "1.0000000000000000000001"}) {
+  // Digits past 2^53 (or past 19 of them), powers of ten past 22, and huge or tiny exponents.
+  for (const char* text :
+       {"12345678901234567", "9007199254740993", "00000000000000000001", "0.1234567890123456789", "1e23",
+        "1e-23", "123e300", "4.9e-324", "1e400", "17976931348623157e292", "1.0000000000000000000001"}) {
     double fast = -1;
     CHECK_FALSE(povc::grammar::detail::read_short_decimal(text, fast));
     double v = -1, ref = -2;
