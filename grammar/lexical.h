@@ -84,7 +84,9 @@ struct identifier_text : word_text<false> {};
 struct reserved_word : word_text<true> {};
 struct identifier : padded<identifier_text> {};
 
-// Numbers: `1`, `.5`, `1.`, `2.5e-3`, `1E3`. The sign is a unary operator.
+// Numbers: `1`, `.5`, `1.`, `2.5e-3`, `1E3`. The sign is a unary operator. fast_expr.h reads the
+// same numbers (and `sep`) by hand: a change here needs the same change there (its tests compare
+// the two).
 struct digits : pegtl::plus<pegtl::digit> {};
 struct exponent : pegtl::seq<pegtl::one<'e', 'E'>, pegtl::opt<pegtl::one<'+', '-'>>, digits> {};
 struct number_digits
