@@ -117,6 +117,10 @@ TEST_CASE("fast_expr: hand-picked expressions give the grammar's AST and errors"
     same_both_ways("camera { location " + e + " look_at " + e + "}");
     same_both_ways("light_source { " + e + " color " + e + " }");
     same_both_ways("background { " + e + " }");
+    same_both_ways("#declare A = " + e);  // the text ends with the expression
+    same_both_ways("#declare B = pow(" + e + ", " + e + ");");
+    same_both_ways("#declare C = (" + e + ") * " + e + ";\r\n// " + e + "\r\n");
+    same_both_ways("object { Thing translate " + e + " scale " + e + " rotate " + e + " }");
   }
   CHECK(accepted > 20);  // both kinds are really exercised
   CHECK(accepted < static_cast<int>(exprs.size()) - 10);
