@@ -1,11 +1,11 @@
 // The expressions most scenes are made of: a number, a signed number, or a vector of them, such
 // as `0.279` or `<-84.729, 0.282, -83.985>`, possibly after a colour form (`rgb <1, 0.5, 0>`),
-// followed by anything but an operator. fast_expr reads
-// exactly these by hand, in one pass over the text, and builds the nodes the grammar's rules and
-// actions would (same nodes, ranges and heights); anything else, or anything wrong, it leaves
-// untouched for the full expression grammar, which parses it (and reports it) as always. In a
-// generated scene of 200,000 objects nearly every expression is of this form, and reading them
-// through the general rules was most of the parse.
+// followed by anything but an operator. fast_expr reads exactly these by hand, in one pass over
+// the text, and builds the nodes the grammar's rules and actions would (same nodes, ranges and
+// heights); anything else, or anything wrong, it leaves untouched for the full expression
+// grammar, which parses it (and reports it) as always. Leaving an expression to the grammar is
+// always correct, so every doubt does. In a generated scene of 200,000 objects nearly every
+// expression is of this form, and reading them through the general rules was most of the parse.
 #pragma once
 
 #include <cstddef>
@@ -46,9 +46,8 @@ inline const char* skip_sep(const char* p, const char* end) {
 // Returns its end, or null.
 inline const char* scan_number(const char* p, const char* end) {
   const char* q = p;
-  bool whole = false;
   while (q < end && is_digit(*q)) ++q;
-  whole = q > p;
+  const bool whole = q > p;
   if (q < end && *q == '.') {
     const char* f = q + 1;
     while (f < end && is_digit(*f)) ++f;
