@@ -291,7 +291,7 @@ uint32_t collapse(const BinaryNodes& bin, uint32_t b, std::vector<Node>& out) {
 
 }  // namespace
 
-void Bvh::build(std::span<const ir::Aabb> boxes, std::span<const uint32_t> ids, int threads) {
+void Bvh::build(const std::function<ir::Aabb(uint32_t)>& box_of, std::span<const uint32_t> ids, int threads) {
   narrow_.clear();
   wide_.clear();
   order_.clear();
@@ -302,7 +302,7 @@ void Bvh::build(std::span<const ir::Aabb> boxes, std::span<const uint32_t> ids, 
                    for (uint32_t k = begin; k < end; ++k) {
                      // A hair of padding, so that rounding never lets a ray slip past the box of a surface it
                      // hits; then outwards to float.
-                     const ir::Aabb& b = boxes[ids[k]];
+                     const ir::Aabb b = box_of(ids[k]);
                      const Vec3 pad = 1e-9 * (Vec3(1.0) + glm::abs(b.lo) + glm::abs(b.hi));
                      Item& it = items[k];
                      for (int a = 0; a < 3; ++a) {

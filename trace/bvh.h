@@ -13,6 +13,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <span>
 #include <vector>
 
@@ -27,9 +28,9 @@ class Bvh {
   // From this many items the tree is 8-wide, below it 4-wide (see BvhNode4).
   static constexpr size_t kWideFrom = 4096;
 
-  // Item k is bounded by boxes[ids[k]]; afterwards item positions p refer to item order()[p].
-  // Up to `threads` threads build it (0: one per core).
-  void build(std::span<const ir::Aabb> boxes, std::span<const uint32_t> ids, int threads = 0);
+  // Item k is bounded by box_of(ids[k]), asked once for each, from up to `threads` threads at
+  // once (0: one per core); afterwards item positions p refer to item order()[p].
+  void build(const std::function<ir::Aabb(uint32_t)>& box_of, std::span<const uint32_t> ids, int threads = 0);
 
   int width() const { return wide_.empty() ? 4 : 8; }
   size_t node_count() const { return wide_.empty() ? narrow_.size() : wide_.size(); }

@@ -43,15 +43,14 @@ World::World(const ir::Scene& scene, int threads) {
   }
 #endif
 
-  // First pass: where each object goes (the hierarchy, the infinite list, or nowhere) and the
-  // boxes of those in the hierarchy. The primitives are made again afterwards, straight into
-  // their final order, so no second copy of them is ever held.
+  // First pass: where each object goes (the hierarchy, the infinite list, or nowhere). The
+  // primitives are made again afterwards, straight into their final order, so no second copy
+  // of them is ever held; the hierarchy's build asks for each object's box as it needs it.
   enum Place : uint8_t { kInHierarchy, kInfinite, kDegenerate };
   std::vector<uint8_t> place(n);
   iors_.resize(n);
   std::vector<uint32_t> finite, infinite, degenerate;
   {
-    std::vector<ir::Aabb, UninitialisedAllocator<ir::Aabb>> boxes(n);  // the finite ones' only
     std::vector<uint8_t> transparent(static_cast<size_t>(thread_count(threads)), 0);
     parallel_parts(n, threads, kPerThread, [&](uint32_t begin, uint32_t end, int part) {
       for (uint32_t k = begin; k < end; ++k) {
@@ -62,9 +61,7 @@ World::World(const ir::Scene& scene, int threads) {
           continue;
         }
         if (p.casts_shadow && !p.opaque) transparent[part] = 1;
-        // The box is ours, not lower/'s copy, so the hierarchy always matches the intersection code.
         if (p.finite && scene.objects[k].finite) {
-          boxes[k] = ir::world_bounds(scene.objects[k]);
           place[k] = kInHierarchy;
         } else {
           place[k] = kInfinite;
@@ -74,7 +71,8 @@ World::World(const ir::Scene& scene, int threads) {
     transparent_casters_ = std::find(transparent.begin(), transparent.end(), 1) != transparent.end();
     for (uint32_t k = 0; k < n; ++k)
       (place[k] == kInHierarchy ? finite : place[k] == kInfinite ? infinite : degenerate).push_back(k);
-    bvh_.build(boxes, finite, threads);
+    // The box is ours, not lower/'s copy, so the hierarchy always matches the intersection code.
+    bvh_.build([&](uint32_t k) { return ir::world_bounds(scene.objects[k]); }, finite, threads);
   }
 
   // Second pass: the primitives in their final order, the finite ones in the hierarchy's item
