@@ -73,12 +73,26 @@ struct Item {
 
 using Items = std::vector<Item, UninitialisedAllocator<Item>>;
 
-// The binary tree, before it is collapsed: depth-first, a node's first child follows it.
+// The binary tree, before it is collapsed: depth-first, a node's first child follows it. 32
+// bytes, not the 48 a Box and two words would take: its box is kept as six floats.
 struct BinaryNode {
-  Box box;
+  float lo[3], hi[3];
   uint32_t index = 0;  // leaf: first item; inner: its second child
   uint32_t count = 0;  // leaf: number of items; inner: 0
+
+  void set_box(const Box& b) {
+    alignas(16) float l[4], h[4];
+    _mm_store_ps(l, b.lo);
+    _mm_store_ps(h, b.hi);
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = l[a];
+      hi[a] = h[a];
+    }
+  }
+  // Lane 3 of each corner is whatever follows it (hi.x, index): no box operation reads it.
+  Box box() const { return {_mm_loadu_ps(lo), _mm_loadu_ps(hi)}; }
 };
+static_assert(sizeof(BinaryNode) == 32);
 
 struct Bounds {
   Box box = empty_box();      // of the items' boxes
@@ -122,7 +136,7 @@ uint32_t BinaryBuilder::build(uint32_t begin, uint32_t end, const Bounds& bounds
   Items& items = items_;
   BinaryNodes& nodes = nodes_;
   const uint32_t index = next_++;
-  nodes[index].box = bounds.box;
+  nodes[index].set_box(bounds.box);
   const uint32_t n = end - begin;
   auto make_leaf = [&] {
     nodes[index].index = begin;
@@ -246,7 +260,7 @@ uint32_t collapse(const BinaryNodes& bin, uint32_t b, std::vector<Node>& out) {
   int n = 0;
   auto add = [&](int slot, uint32_t k) {
     kids[slot] = k;
-    area[slot] = bin[k].count != 0 ? -1.0 : half_area(bin[k].box);
+    area[slot] = bin[k].count != 0 ? -1.0 : half_area(bin[k].box());
   };
   if (bin[b].count != 0) {
     add(n++, b);  // a leaf at the root: one child
@@ -264,10 +278,11 @@ uint32_t collapse(const BinaryNodes& bin, uint32_t b, std::vector<Node>& out) {
     }
   }
   for (int c = 0; c < W; ++c) {
-    alignas(16) float lo[4] = {1e30f, 1e30f, 1e30f, 0}, hi[4] = {-1e30f, -1e30f, -1e30f, 0};  // empty
+    float lo[3] = {1e30f, 1e30f, 1e30f}, hi[3] = {-1e30f, -1e30f, -1e30f};  // empty
     if (c < n) {
-      _mm_store_ps(lo, bin[kids[c]].box.lo);
-      _mm_store_ps(hi, bin[kids[c]].box.hi);
+      const BinaryNode& k = bin[kids[c]];
+      std::copy_n(k.lo, 3, lo);
+      std::copy_n(k.hi, 3, hi);
     }
     for (int a = 0; a < 3; ++a) {
       out[index].bounds[a][c] = lo[a];
