@@ -51,23 +51,19 @@ class RunStream {
   }
 
   bool run(const RunConsumer& consume) {
-    if (threads_ <= 1 || file_.text().size() <= run_bytes_) {
-      // Each run parsed here, just before it is consumed: no thread to start.
-      while (Run* r = cut_next()) {
-        parse(*r);
-        if (!deliver(*r, consume)) break;
-      }
-      return ok_;
-    }
-    for (unsigned i = 0; i < threads_; ++i) {
-      try {
-        workers_.emplace_back([this] { work(); });
-      } catch (const std::system_error&) {
-        break;  // fewer threads than asked for
+    if (threads_ > 1 && file_.text().size() > run_bytes_) {
+      for (unsigned i = 0; i < threads_; ++i) {
+        try {
+          workers_.emplace_back([this] { work(); });
+        } catch (const std::system_error&) {
+          break;  // fewer threads than asked for
+        }
       }
     }
     if (workers_.empty()) {
-      while (Run* r = cut_next()) {  // none at all: as with one thread
+      // Each run parsed here, just before it is consumed: one thread, a small text, or no
+      // thread to be had.
+      while (Run* r = cut_next()) {
         parse(*r);
         if (!deliver(*r, consume)) break;
       }

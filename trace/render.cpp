@@ -130,36 +130,29 @@ void render_rows(const ir::Scene& scene, const RenderOptions& options,
     }
   };
 
-  if (threads == 1) {
-    // One thread means one: the calling thread renders, and hands each band on as it completes
-    // (tiles go in order), rather than leaving the encoding to a second core.
-    Tracer tracer(scene, world);
-    for (int tile = 0; tile < tile_count; ++tile)
-      if (render_tile(tracer, tile) || options.progress) deliver();
-    thread_stats[0] = tracer.stats();
-  } else {
-    // A thread that fails (out of memory) stops the rendering: its tile would never finish.
-    std::exception_ptr failure;
-    std::atomic<bool> failed{false};
-    auto work = [&](int id) {
-      try {
-        Tracer tracer(scene, world);
-        for (int tile; !failed.load(std::memory_order_relaxed) &&
-                       (tile = next_tile.fetch_add(1, std::memory_order_relaxed)) < tile_count;) {
-          if (render_tile(tracer, tile) || options.progress) {
-            std::lock_guard<std::mutex> lock(wake_mutex);
-            wake.notify_one();
-          }
+  // A thread that fails (out of memory) stops the rendering: its tile would never finish.
+  std::exception_ptr failure;
+  std::atomic<bool> failed{false};
+  auto work = [&](int id) {
+    try {
+      Tracer tracer(scene, world);
+      for (int tile; !failed.load(std::memory_order_relaxed) &&
+                     (tile = next_tile.fetch_add(1, std::memory_order_relaxed)) < tile_count;) {
+        if (render_tile(tracer, tile) || options.progress) {
+          std::lock_guard<std::mutex> lock(wake_mutex);
+          wake.notify_one();
         }
-        thread_stats[id] = tracer.stats();
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(wake_mutex);
-        if (!failure) failure = std::current_exception();
-        failed = true;
-        wake.notify_one();
       }
-    };
-    std::vector<std::thread> pool;
+      thread_stats[id] = tracer.stats();
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(wake_mutex);
+      if (!failure) failure = std::current_exception();
+      failed = true;
+      wake.notify_one();
+    }
+  };
+  std::vector<std::thread> pool;
+  if (threads > 1) {
     pool.reserve(threads);
     for (int id = 0; id < threads; ++id) {
       try {
@@ -168,7 +161,16 @@ void render_rows(const ir::Scene& scene, const RenderOptions& options,
         break;  // fewer threads than asked for
       }
     }
-    if (pool.empty()) work(0);  // none at all: this thread renders, then hands everything on
+  }
+  if (pool.empty()) {
+    // One thread (or no other to be had) means one: the calling thread renders, and hands each
+    // band on as it completes (tiles go in order), rather than leaving the encoding to a
+    // second core.
+    Tracer tracer(scene, world);
+    for (int tile = 0; tile < tile_count; ++tile)
+      if (render_tile(tracer, tile) || options.progress) deliver();
+    thread_stats[0] = tracer.stats();
+  } else {
     while (next_band < tiles_y && !failed) {
       {
         std::unique_lock<std::mutex> lock(wake_mutex);
