@@ -312,21 +312,22 @@ void Bvh::build(const std::function<ir::Aabb(uint32_t)>& box_of, std::span<const
   order_.clear();
   if (ids.empty()) return;
   Items items(ids.size());  // each written once, by the part that makes it
+  auto make_item = [&](uint32_t k) {
+    // A hair of padding, so that rounding never lets a ray slip past the box of a surface it
+    // hits; then outwards to float.
+    const ir::Aabb b = box_of(ids[k]);
+    const Vec3 pad = 1e-9 * (Vec3(1.0) + glm::abs(b.lo) + glm::abs(b.hi));
+    Item& it = items[k];
+    for (int a = 0; a < 3; ++a) {
+      it.lo[a] = float_below(b.lo[a] - pad[a]);
+      it.hi[a] = float_above(b.hi[a] + pad[a]);
+    }
+    std::memcpy(&it.lo[3], &k, sizeof k);
+    it.hi[3] = 0;
+  };
   parallel_parts(static_cast<uint32_t>(ids.size()), threads, kParallelItems,
                  [&](uint32_t begin, uint32_t end, int) {
-                   for (uint32_t k = begin; k < end; ++k) {
-                     // A hair of padding, so that rounding never lets a ray slip past the box of a surface it
-                     // hits; then outwards to float.
-                     const ir::Aabb b = box_of(ids[k]);
-                     const Vec3 pad = 1e-9 * (Vec3(1.0) + glm::abs(b.lo) + glm::abs(b.hi));
-                     Item& it = items[k];
-                     for (int a = 0; a < 3; ++a) {
-                       it.lo[a] = float_below(b.lo[a] - pad[a]);
-                       it.hi[a] = float_above(b.hi[a] + pad[a]);
-                     }
-                     std::memcpy(&it.lo[3], &k, sizeof k);
-                     it.hi[3] = 0;
-                   }
+                   for (uint32_t k = begin; k < end; ++k) make_item(k);
                  });
   BinaryNodes nodes(2 * items.size() - 1);
   BinaryBuilder builder(items, nodes, 0, thread_count(threads));
