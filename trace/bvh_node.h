@@ -41,19 +41,25 @@ struct alignas(32) BvhNode8 {
   uint32_t count[8];
 };
 
-// The nearest float at or below / at or above x (finite). Bit steps rather than std::nextafter,
-// which is a library call: these run six times per ray.
+// The nearest float at or below / at or above x. Bit steps rather than std::nextafter (a library
+// call), and no branches: whether the rounding overshot, and the sign, are as good as random over
+// a scene's boxes, and a branch on each was most of the cost of making the BVH's items. In the
+// bits b of a float one step away from zero is b + 1 and one towards it b - 1; so -0 steps down
+// to -denorm_min and +0 up to +denorm_min. (+0 never overshoots x, nor -0 falls short of it: a
+// rounding keeps the sign.)
 inline float float_below(double x) {
   const float f = static_cast<float>(x);
-  if (!(static_cast<double>(f) > x)) return f;
   const uint32_t b = std::bit_cast<uint32_t>(f);
-  return std::bit_cast<float>(f > 0 ? b - 1 : f < 0 ? b + 1 : 0x80000001u);  // 0: -denorm_min
+  const uint32_t over = static_cast<double>(f) > x ? ~0u : 0u;  // all ones: step down
+  const uint32_t down = (b >> 31) != 0 ? 1u : ~0u;              // +1 or -1 in the bits
+  return std::bit_cast<float>(b + (down & over));
 }
 inline float float_above(double x) {
   const float f = static_cast<float>(x);
-  if (!(static_cast<double>(f) < x)) return f;
   const uint32_t b = std::bit_cast<uint32_t>(f);
-  return std::bit_cast<float>(f > 0 ? b + 1 : f < 0 ? b - 1 : 0x00000001u);  // 0: +denorm_min
+  const uint32_t under = static_cast<double>(f) < x ? ~0u : 0u;  // all ones: step up
+  const uint32_t up = (b >> 31) != 0 ? ~0u : 1u;
+  return std::bit_cast<float>(b + (up & under));
 }
 
 // What the double slab test needs of a ray, computed once per ray: for each axis the offset into

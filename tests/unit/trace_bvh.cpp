@@ -1,4 +1,5 @@
-// The slab test, and that the BVH finds exactly the hits a brute-force loop finds.
+// Rounding boxes outwards to float, the slab test, and that the BVH finds exactly the hits a brute-force loop finds.
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -26,7 +27,50 @@ class Uniform {
   uint64_t state_;
 };
 
+// The reference: the float nearest x, then one std::nextafter step if it went past x.
+float below_reference(double x) {
+  const float f = static_cast<float>(x);
+  return static_cast<double>(f) > x ? std::nextafter(f, -std::numeric_limits<float>::infinity()) : f;
+}
+float above_reference(double x) {
+  const float f = static_cast<float>(x);
+  return static_cast<double>(f) < x ? std::nextafter(f, std::numeric_limits<float>::infinity()) : f;
+}
+bool same_bits(float a, float b) { return std::bit_cast<uint32_t>(a) == std::bit_cast<uint32_t>(b); }
+
 }  // namespace
+
+TEST_CASE("float_below / float_above: the nearest float on that side, bit for bit as std::nextafter") {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  constexpr double kTiny = std::numeric_limits<float>::denorm_min();
+  // Zeros, ones, tiny and denormal values, the largest float and past it, infinities, an integer
+  // a float cannot hold, and two of a bench scene's coordinates.
+  // clang-format off
+  const double edges[] = {0.0, -0.0, 1.0, -1.0, 0.1, -0.1, kTiny / 4, -kTiny / 4, kTiny, -kTiny, 1e-40, -1e-40,
+                          3.4028234663852886e38, -3.4028234663852886e38, 1e39, -1e39, kInf, -kInf,
+                          16777217.0, -16777217.0, 0.003, -253.654};
+  // clang-format on
+  for (const double x : edges) {
+    CAPTURE(x);
+    CHECK(same_bits(float_below(x), below_reference(x)));
+    CHECK(same_bits(float_above(x), above_reference(x)));
+    CHECK(static_cast<double>(float_below(x)) <= x);
+    CHECK(static_cast<double>(float_above(x)) >= x);
+  }
+  // -0 rounding past a negative x goes to -denorm_min; +0 past a positive x to +denorm_min.
+  CHECK(same_bits(float_below(-kTiny / 4), -std::numeric_limits<float>::denorm_min()));
+  CHECK(same_bits(float_above(kTiny / 4), std::numeric_limits<float>::denorm_min()));
+  Uniform u(7);
+  for (int k = 0; k < 200000; ++k) {
+    // Both signs, magnitudes from 1e-45 to 1e38, and values that are floats already.
+    const double magnitude = std::pow(10.0, -45.0 + 83.0 * u());
+    double x = (u() < 0.5 ? -1 : 1) * magnitude;
+    if (k % 16 == 0) x = static_cast<float>(x);
+    CAPTURE(x);
+    REQUIRE(same_bits(float_below(x), below_reference(x)));
+    REQUIRE(same_bits(float_above(x), above_reference(x)));
+  }
+}
 
 TEST_CASE("slab test: through, beside, behind, and a ray lying in a face's plane, double and float") {
   const double box[6] = {0, 0, 0, 1, 1, 1};  // [0, 1]^3
