@@ -1,4 +1,5 @@
-// Rounding boxes outwards to float, the slab test, and that the BVH finds exactly the hits a brute-force loop finds.
+// Rounding boxes outwards to float, the slab test, and that the BVH finds exactly the hits a
+// brute-force loop finds.
 #include <bit>
 #include <cmath>
 #include <cstdint>
