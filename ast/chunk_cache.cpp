@@ -1,8 +1,5 @@
 #include "ast/chunk_cache.h"
 
-#include <sys/mman.h>
-
-#include <cstdint>
 #include <mutex>
 #include <new>
 #include <vector>
@@ -11,22 +8,11 @@ namespace povc::ast {
 
 namespace {
 
-// Chunks are mapped directly rather than taken from malloc: giving them back then really
-// returns the memory, and malloc's own thresholds are left alone for the rest of the run.
-void* map_chunk() {
-  // Twice the size, then the unaligned ends are unmapped: mmap only promises page alignment.
-  void* p = mmap(nullptr, 2 * kChunkBytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
-  if (p == MAP_FAILED) throw std::bad_alloc();
-  const auto base = reinterpret_cast<uintptr_t>(p);
-  const uintptr_t aligned = (base + kChunkBytes - 1) & ~(uintptr_t{kChunkBytes} - 1);
-  if (aligned > base) munmap(p, aligned - base);
-  const uintptr_t tail = aligned + kChunkBytes;
-  if (base + 2 * kChunkBytes > tail) munmap(reinterpret_cast<void*>(tail), base + 2 * kChunkBytes - tail);
-#ifdef MADV_HUGEPAGE
-  madvise(reinterpret_cast<void*>(aligned), kChunkBytes, MADV_HUGEPAGE);
-#endif
-  return reinterpret_cast<void*>(aligned);
-}
+// Chunks come from operator new, aligned to their size: in povc that is the process's large-page
+// allocator, which backs them with a huge page each and, once they are released, hands their
+// pages on to the later stages' large arrays.
+void* new_chunk() { return ::operator new (kChunkBytes, std::align_val_t{kChunkBytes}); }
+void delete_chunk(void* chunk) noexcept { ::operator delete (chunk, std::align_val_t{kChunkBytes}); }
 
 // Chunks change hands once per 2 MiB of AST: a mutex costs nothing here.
 struct RecycleList {
@@ -51,7 +37,7 @@ void* take_chunk() {
       return chunk;
     }
   }
-  return map_chunk();
+  return new_chunk();
 }
 
 void recycle_chunk(void* chunk) noexcept {
@@ -60,7 +46,7 @@ void recycle_chunk(void* chunk) noexcept {
   try {
     r.chunks.push_back(chunk);
   } catch (const std::bad_alloc&) {
-    munmap(chunk, kChunkBytes);  // no room to list it: give it back instead
+    delete_chunk(chunk);  // no room to list it: give it back instead
   }
 }
 
@@ -71,7 +57,7 @@ void release_recycled_chunks() noexcept {
     std::lock_guard lock(r.mutex);
     chunks.swap(r.chunks);
   }
-  for (void* c : chunks) munmap(c, kChunkBytes);
+  for (void* c : chunks) delete_chunk(c);
 }
 
 std::size_t recycled_chunk_count() {

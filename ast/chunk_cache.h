@@ -10,12 +10,12 @@ namespace povc::ast {
 
 inline constexpr std::size_t kChunkBytes = std::size_t{2} << 20;  // one huge page
 
-// A chunk of kChunkBytes, aligned to its size: a recycled one if there is one, else fresh
-// memory (with a transparent huge page hint). Throws std::bad_alloc when memory runs out.
+// A chunk of kChunkBytes, aligned to its size: a recycled one if there is one, else a new one
+// from operator new. Throws std::bad_alloc when memory runs out.
 void* take_chunk();
 // Puts a chunk from take_chunk() on the recycle list. Its contents are left as they are.
 void recycle_chunk(void* chunk) noexcept;
-// Gives every chunk on the recycle list back to the system (when no more ASTs are coming).
+// Deletes every chunk on the recycle list (when no more ASTs are coming).
 void release_recycled_chunks() noexcept;
 // How many chunks are on the recycle list (for tests).
 std::size_t recycled_chunk_count();

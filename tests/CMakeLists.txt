@@ -1,6 +1,7 @@
-# Unit tests: every tests/unit/*.cpp in one doctest binary, run by ctest case by case.
+# Unit tests: every tests/unit/*.cpp in one doctest binary, on povc's own allocator, run by ctest
+# case by case.
 file(GLOB unit_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
-add_executable(povc_unit ${unit_sources})
+add_executable(povc_unit ${unit_sources} $<TARGET_OBJECTS:povc_large_pages>)
 target_link_libraries(povc_unit PRIVATE povc_grammar povc_lower povc_trace doctest::doctest)
 include(${doctest_DIR}/doctest.cmake)
 doctest_discover_tests(povc_unit)

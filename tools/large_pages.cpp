@@ -1,23 +1,121 @@
-// The povc process's allocation policy: every large block (1 MiB and up) is rounded up to whole
-// 2 MiB pages and backed by them where the kernel offers them (transparent huge pages in
-// "madvise" mode, as on Debian). Filling a big array then costs one page fault per 2 MiB, not
+// The povc process's allocation policy. Every large block (1 MiB and up) is whole 2 MiB pages of
+// its own mapping, backed by them where the kernel offers them (transparent huge pages in
+// "madvise" mode, as on Debian): filling a big array then costs one page fault per 2 MiB, not
 // 512. On a virtual machine a page fault can cost more than the work that fills the page: on
 // the one measured, 16 us per 4 KiB fault against 0.2 ms per 2 MiB one; the 200,000-object
 // scene's BVH build went from 0.66 s to 0.22 s, and its 9,900 faults in all down to 1,300.
-// Small blocks keep malloc's usual path. Every form of delete goes to free(), which takes both.
+//
+// A freed large block is not given back to the system: its pages stay mapped in a pool, and
+// the next large blocks take them before any fresh memory (mremap moves pages by their page
+// tables, with no copy and no fault). The stages run one after another, so the later ones'
+// arrays (the BVH's, the primitives') take the pages the scene's text and AST held. Fresh memory
+// is what costs here: the kernel must clear it, and on this virtual machine also get it from
+// the host, some 1.6 ms per MB after another program ran (field_200000 touched ~150 MB). Pooled
+// pages are used before any fresh ones, so a scene with large late arrays peaks lower
+// (field_200000: 140 -> 119 MB); one without them keeps its freed blocks to the end (the small
+// bench scenes: 1.3-2.2 MB more at their peak).
+//
+// Small blocks keep malloc's usual path; a delete looks up only a pointer aligned to 2 MiB
+// (every large block is) in the table of large blocks, and frees anything else.
 #include <sys/mman.h>
 
 #include <algorithm>
 #include <cstddef>
+#include <cstdint>
 #include <cstdlib>
+#include <mutex>
 #include <new>
 
 namespace {
 
 constexpr std::size_t kHugePage = std::size_t{2} << 20;
-// Blocks from this size up go on large pages. Lower saves more faults but costs memory: a block
-// takes whole large pages (256 KiB would add 3-5 MB to every bench scene's peak).
+// Blocks from this size up are large. Lower saves more faults but costs memory: a block takes
+// whole large pages (256 KiB would add 3-5 MB to every bench scene's peak).
 constexpr std::size_t kLargeBlock = std::size_t{1} << 20;
+
+struct Range {
+  std::uintptr_t begin = 0;
+  std::size_t bytes = 0;
+};
+
+// The large blocks handed out and the pooled pages, in fixed tables: the allocator itself must
+// not allocate. With a table full, a block is an ordinary aligned one, freed by free().
+class LargeBlocks {
+ public:
+  // A block of `bytes` (a multiple of kHugePage) aligned to kHugePage; nullptr if no memory
+  // or no room in the table.
+  void* allocate(std::size_t bytes) noexcept {
+    std::lock_guard lock(mutex_);
+    if (live_count_ == kMaxLive) return nullptr;
+    const std::uintptr_t begin = reserve(bytes);
+    if (!begin) return nullptr;
+    // Pooled pages first, the most recently freed first (the likeliest to be in cache); the
+    // rest of the block is left to fault in when it is first touched.
+    std::size_t filled = 0;
+    while (filled < bytes && pooled_count_ > 0) {
+      Range& r = pooled_[pooled_count_ - 1];
+      const std::size_t n = std::min(r.bytes, bytes - filled);
+      void* to = reinterpret_cast<void*>(begin + filled);
+      if (mremap(reinterpret_cast<void*>(r.begin), n, n, MREMAP_MAYMOVE | MREMAP_FIXED, to) == MAP_FAILED) {
+        munmap(reinterpret_cast<void*>(r.begin), r.bytes);  // unmovable: given back instead
+        --pooled_count_;
+        continue;
+      }
+      filled += n;
+      r.begin += n;
+      r.bytes -= n;
+      if (r.bytes == 0) --pooled_count_;
+    }
+    live_[live_count_++] = {begin, bytes};
+    return reinterpret_cast<void*>(begin);
+  }
+
+  // Takes back a block from allocate(); false if `p` is not one.
+  bool release(void* p) noexcept {
+    const auto at = reinterpret_cast<std::uintptr_t>(p);
+    if (at == 0 || (at & (kHugePage - 1)) != 0) return false;
+    std::lock_guard lock(mutex_);
+    for (int k = 0; k < live_count_; ++k) {
+      if (live_[k].begin != at) continue;
+      const Range r = live_[k];
+      live_[k] = live_[--live_count_];
+      if (pooled_count_ < kMaxPooled) {
+        pooled_[pooled_count_++] = r;
+      } else {
+        munmap(p, r.bytes);
+      }
+      return true;
+    }
+    return false;
+  }
+
+ private:
+  // Fresh address space for `bytes`, aligned to kHugePage (mmap only promises 4 KiB): a larger
+  // mapping with its unaligned ends cut off. 0 if there is none.
+  static std::uintptr_t reserve(std::size_t bytes) noexcept {
+    void* p = mmap(nullptr, bytes + kHugePage, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    if (p == MAP_FAILED) return 0;
+    const auto base = reinterpret_cast<std::uintptr_t>(p);
+    const std::uintptr_t begin = (base + kHugePage - 1) & ~(kHugePage - 1);
+    if (begin > base) munmap(p, begin - base);
+    const std::uintptr_t end = base + bytes + kHugePage;
+    if (end > begin + bytes) munmap(reinterpret_cast<void*>(begin + bytes), end - (begin + bytes));
+#ifdef MADV_HUGEPAGE
+    madvise(reinterpret_cast<void*>(begin), bytes, MADV_HUGEPAGE);  // only a hint
+#endif
+    return begin;
+  }
+
+  static constexpr int kMaxLive = 4096;
+  static constexpr int kMaxPooled = 4096;
+  std::mutex mutex_;
+  Range live_[kMaxLive];
+  int live_count_ = 0;
+  Range pooled_[kMaxPooled];
+  int pooled_count_ = 0;
+};
+
+constinit LargeBlocks large_blocks;
 
 void* allocate(std::size_t size, std::size_t alignment = alignof(std::max_align_t)) noexcept {
   if (size < kLargeBlock) {
@@ -27,11 +125,19 @@ void* allocate(std::size_t size, std::size_t alignment = alignof(std::max_align_
   }
   const std::size_t align = std::max(alignment, kHugePage);
   const std::size_t rounded = (size + align - 1) / align * align;
+  if (align == kHugePage) {
+    if (void* p = large_blocks.allocate(rounded)) return p;
+  }
+  // A larger alignment than a large page (never asked for), or the table is full.
   void* p = std::aligned_alloc(align, rounded);
 #ifdef MADV_HUGEPAGE
   if (p) madvise(p, rounded, MADV_HUGEPAGE);  // the tail too: it is ours. Only a hint.
 #endif
   return p;
+}
+
+void deallocate(void* p) noexcept {
+  if (!large_blocks.release(p)) std::free(p);
 }
 
 void* allocate_or_throw(std::size_t size, std::size_t alignment = alignof(std::max_align_t)) {
@@ -63,15 +169,15 @@ void* operator new(std::size_t size, std::align_val_t a, const std::nothrow_t&) 
 void* operator new[](std::size_t size, std::align_val_t a, const std::nothrow_t&) noexcept {
   return allocate(size, static_cast<std::size_t>(a));
 }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
-void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }
-void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-void operator delete(void* p, std::align_val_t, const std::nothrow_t&) noexcept { std::free(p); }
-void operator delete[](void* p, std::align_val_t, const std::nothrow_t&) noexcept { std::free(p); }
+void operator delete(void* p) noexcept { deallocate(p); }
+void operator delete[](void* p) noexcept { deallocate(p); }
+void operator delete(void* p, std::size_t) noexcept { deallocate(p); }
+void operator delete[](void* p, std::size_t) noexcept { deallocate(p); }
+void operator delete(void* p, const std::nothrow_t&) noexcept { deallocate(p); }
+void operator delete[](void* p, const std::nothrow_t&) noexcept { deallocate(p); }
+void operator delete(void* p, std::align_val_t) noexcept { deallocate(p); }
+void operator delete[](void* p, std::align_val_t) noexcept { deallocate(p); }
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept { deallocate(p); }
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { deallocate(p); }
+void operator delete(void* p, std::align_val_t, const std::nothrow_t&) noexcept { deallocate(p); }
+void operator delete[](void* p, std::align_val_t, const std::nothrow_t&) noexcept { deallocate(p); }

@@ -1,10 +1,6 @@
 #include "trace/world.h"
 
-#include <sys/mman.h>
-
 #include <algorithm>
-#include <system_error>
-#include <thread>
 #include <utility>
 
 #include "trace/parallel.h"
@@ -23,26 +19,6 @@ World::World(const ir::Scene& scene, int threads) {
   // Both passes share the objects out among the threads; below this many a thread, fewer.
   constexpr uint32_t kPerThread = 8192;
   const auto n = static_cast<uint32_t>(scene.objects.size());
-  // The primitives' array is made now but written only in the second pass. A large one is
-  // faulted in meanwhile on a thread of its own (200,000 objects: 48 MB): the first pass and
-  // the hierarchy's build leave a core idle at times, and on a virtual machine first touches
-  // of fresh memory cost more than making the primitives. The kernel only maps zeroed pages
-  // in and leaves any written ones alone, so this races with nothing.
-  prims_.resize(n);
-  std::jthread populate;  // joined on the way out, whatever happens
-#if defined(__linux__) && defined(MADV_POPULATE_WRITE)
-  if (thread_count(threads) > 1 && n * sizeof(Primitive) >= (size_t{16} << 20)) {
-    const uintptr_t page = 4096, at = reinterpret_cast<uintptr_t>(prims_.data());
-    const uintptr_t begin = (at + page - 1) & ~(page - 1), end = (at + n * sizeof(Primitive)) & ~(page - 1);
-    try {
-      populate = std::jthread(
-          [begin, end] { madvise(reinterpret_cast<void*>(begin), end - begin, MADV_POPULATE_WRITE); });
-    } catch (const std::system_error&) {
-      // No thread to be had: the second pass takes the faults, as without this.
-    }
-  }
-#endif
-
   // First pass: where each object goes (the hierarchy, the infinite list, or nowhere). The
   // primitives are made again afterwards, straight into their final order, so no second copy
   // of them is ever held; the hierarchy's build asks for each object's box as it needs it.
@@ -86,7 +62,9 @@ World::World(const ir::Scene& scene, int threads) {
     object_at.push_back(k);
   }
   object_at.insert(object_at.end(), degenerate.begin(), degenerate.end());
-  if (populate.joinable()) populate.join();
+  // Only now, with the hierarchy's build arrays freed: the process's allocator hands their pages
+  // (and the scene text's) on to this one, so the primitives take little fresh memory.
+  prims_.resize(n);
   scene_order_.resize(n);
   // Smooth triangles' normals, per part, with the primitive each belongs to.
   std::vector<std::vector<std::pair<uint32_t, SmoothNormals>>> normals(
