@@ -15,8 +15,9 @@
 // (field_200000: 140 -> 119 MB); one without them keeps its freed blocks to the end (the small
 // bench scenes: 1.3-2.2 MB more at their peak).
 //
-// Small blocks keep malloc's usual path; a delete looks up only a pointer aligned to 2 MiB
-// (every large block is) in the table of large blocks, and frees anything else.
+// Smaller blocks keep malloc's usual path, those of 64 KiB and up faulted in as they are handed
+// out. A delete looks up only a pointer aligned to 2 MiB (every large block is) in the table of
+// large blocks, and frees anything else.
 #include <sys/mman.h>
 
 #include <algorithm>
@@ -32,6 +33,21 @@ constexpr std::size_t kHugePage = std::size_t{2} << 20;
 // Blocks from this size up are large. Lower saves more faults but costs memory: a block takes
 // whole large pages (256 KiB would add 3-5 MB to every bench scene's peak).
 constexpr std::size_t kLargeBlock = std::size_t{1} << 20;
+
+// A medium block's whole pages are faulted in by one call as it is handed out: on this virtual
+// machine a page fault costs some 12 us of trapping per 4 KiB page, the same pages faulted in
+// by MADV_POPULATE_WRITE 1 us (pages already there cost only the look). A block this size is
+// nearly always filled (a vector's growth, a band of pixels, the scene's text).
+constexpr std::size_t kPopulateFrom = std::size_t{64} << 10;
+
+void populate([[maybe_unused]] void* p, [[maybe_unused]] std::size_t size) noexcept {
+#if defined(MADV_POPULATE_WRITE)
+  constexpr std::uintptr_t kPage = 4096;
+  const auto at = reinterpret_cast<std::uintptr_t>(p);
+  const std::uintptr_t begin = (at + kPage - 1) & ~(kPage - 1), end = (at + size) & ~(kPage - 1);
+  if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_POPULATE_WRITE);  // a hint
+#endif
+}
 
 struct Range {
   std::uintptr_t begin = 0;
@@ -119,9 +135,13 @@ constinit LargeBlocks large_blocks;
 
 void* allocate(std::size_t size, std::size_t alignment = alignof(std::max_align_t)) noexcept {
   if (size < kLargeBlock) {
-    if (alignment <= alignof(std::max_align_t)) return std::malloc(size ? size : 1);
-    // aligned_alloc wants a multiple of the alignment (a power of two).
-    return std::aligned_alloc(alignment, (std::max<std::size_t>(size, 1) + alignment - 1) & ~(alignment - 1));
+    void* p = alignment <= alignof(std::max_align_t)
+                  ? std::malloc(size ? size : 1)
+                  // aligned_alloc wants a multiple of the alignment (a power of two).
+                  : std::aligned_alloc(alignment,
+                                       (std::max<std::size_t>(size, 1) + alignment - 1) & ~(alignment - 1));
+    if (p && size >= kPopulateFrom) populate(p, size);
+    return p;
   }
   const std::size_t align = std::max(alignment, kHugePage);
   const std::size_t rounded = (size + align - 1) / align * align;

@@ -1,12 +1,15 @@
 // povc's allocator (tools/large_pages.cpp), which this test binary runs on as povc does: large
-// blocks are whole 2 MiB pages, and a freed one's pages are moved into the next large blocks.
+// blocks are whole 2 MiB pages, and a freed one's pages are moved into the next large blocks;
+// medium blocks are faulted in as they are handed out.
 #include <doctest/doctest.h>
+#include <sys/mman.h>
 
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <initializer_list>
 #include <new>
+#include <vector>
 
 namespace {
 
@@ -93,4 +96,22 @@ TEST_CASE("large pages: a block made after one is freed takes no more memory") {
   // fresh: the resident total would rise by the block's size in between. Here it may not rise
   // (a little slack for the test's own pages).
   CHECK(after <= before + 4 * kMiB);
+}
+
+TEST_CASE("large pages: a medium block's pages are all in memory before it is first written") {
+  // Faulted in by one call as it is handed out (a trap per page costs far more on a virtual
+  // machine). mincore tells which pages of a range are resident.
+  constexpr std::size_t kPage = 4096;
+  for (const std::size_t bytes : {std::size_t{96} << 10, std::size_t{900} << 10}) {
+    CAPTURE(bytes);
+    void* p = ::operator new(bytes);
+    const auto at = reinterpret_cast<std::uintptr_t>(p);
+    const std::uintptr_t begin = (at + kPage - 1) & ~(kPage - 1), end = (at + bytes) & ~(kPage - 1);
+    std::vector<unsigned char> resident((end - begin) / kPage);
+    REQUIRE(mincore(reinterpret_cast<void*>(begin), end - begin, resident.data()) == 0);
+    std::size_t in_memory = 0;
+    for (unsigned char r : resident) in_memory += r & 1;
+    CHECK(in_memory == resident.size());
+    ::operator delete(p);
+  }
 }
