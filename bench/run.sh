@@ -42,7 +42,7 @@ else
   div=1
   out=${BENCH_OUT:-$bench/results.md}
 fi
-thread_reps=$(( reps < 5 ? reps : 5 ))   # at most 5 runs of each for the thread comparison
+thread_reps=$reps   # as many runs of each for the thread comparison as for the main one
 
 # --- tools ----------------------------------------------------------------------------------
 need() { command -v "$1" > /dev/null || { echo "bench: $1 is not installed ($2)" >&2; exit 2; }; }
