@@ -1,5 +1,5 @@
 // The driver: statements in order (declarations, camera, lights, settings, objects), then the
-// IR: flat arrays, materials deduplicated, each object's world box. The statements may come in
+// IR: flat arrays, finishes deduplicated, each object's world box. The statements may come in
 // runs (a streamed parse); nothing here depends on where the runs are cut.
 #include "lower/lower.h"
 
@@ -35,9 +35,9 @@ namespace {
 
 constexpr size_t kMaxErrors = 1000;
 
-// Faults the pages of a large IR array (the objects', the materials') in ahead of its filling,
-// on another thread: on a virtual machine a first touch of fresh memory can cost more than
-// everything lower/ computes for it (200,000 objects: about 50 MB of the two). The kernel fills
+// Faults the pages of a large IR array (the objects') in ahead of its filling, on another
+// thread: on a virtual machine a first touch of fresh memory can cost more than everything
+// lower/ computes for it (200,000 objects: 32 MB). The kernel fills
 // the page tables and leaves the (zero) contents alone, so this races with nothing. It keeps at
 // most kAhead bytes ahead of the filling, so that a run that stops early (errors) does not hold
 // memory it never used, and when it stops it gives back what it faulted in past the filling
@@ -103,36 +103,36 @@ class Prefaulter {
   uintptr_t faulted_ = 0;  // the end of the pages faulted in; read after the thread is joined
 };
 
-// The materials' deduplication: an open-addressing table of indices into the scene's materials,
-// keyed by the materials' bits (+0 and -0 differ: harmless), with no allocation per material.
-// Each slot keeps the top 32 bits of its material's hash, which also give its home slot: the
+// The finishes' deduplication: an open-addressing table of indices into the scene's finishes,
+// keyed by the finishes' bits (+0 and -0 differ: harmless), with no allocation per finish.
+// Each slot keeps the top 32 bits of its finish's hash, which also give its home slot: the
 // table grows without hashing anything again.
 //
-// The table lists the first kMaxListed distinct materials and then stops growing: a larger one
-// no longer stays in a core's cache, and every probe became a miss (field_200000, one material
-// per object: 512,000 slots, 4 MB, about a third of lowering's own time; at 256 KB the probes
-// still missed, next to the AST and arrays that lowering streams through). Sharing materials is
-// only a saving of memory, never a change to the picture; a scene with more distinct materials
-// than that keeps a copy per object for those past the listed ones, which is what it takes
-// anyway when they are all different.
-class MaterialTable {
+// The table lists the first kMaxListed distinct finishes and then stops growing: a larger one
+// no longer stays in a core's cache, and every probe became a miss (when whole materials were
+// shared, field_200000 had one per object: 512,000 slots, 4 MB, about a third of lowering's own
+// time; at 256 KB the probes still missed, next to the AST and arrays that lowering streams
+// through). Sharing finishes is only a saving of memory, never a change to the picture; a
+// scene with more distinct finishes than that keeps a copy per object for those past the
+// listed ones, which is what it takes anyway when they are all different.
+class FinishTable {
  public:
   static constexpr size_t kMaxListed = 4096;  // 8,192 slots of 8 bytes
 
-  // The index of `m` in `materials`: that of a listed material with the same bits, else `m`
+  // The index of `f` in `finishes`: that of a listed finish with the same bits, else `f`
   // appended (and listed, while there is room).
-  uint32_t intern(const ir::Material& m, std::vector<ir::Material>& materials) {
+  uint32_t intern(const ir::Finish& f, std::vector<ir::Finish>& finishes) {
     const bool listing = listed_ < kMaxListed;
     if (listing && 2 * (listed_ + 1) > slots_.size()) grow();
     Key key;
-    key_of(m, key);
+    key_of(f, key);
     const uint32_t tag = hash(key);
     const size_t mask = slots_.size() - 1;
     for (size_t i = home(tag);; i = (i + 1) & mask) {
       Slot& s = slots_[i];
       if (s.index == kEmpty) {
-        const auto index = static_cast<uint32_t>(materials.size());
-        materials.push_back(m);
+        const auto index = static_cast<uint32_t>(finishes.size());
+        finishes.push_back(f);
         if (listing) {
           s = {index, tag};
           ++listed_;
@@ -141,7 +141,7 @@ class MaterialTable {
       }
       if (s.tag == tag) {
         Key other;
-        key_of(materials[s.index], other);
+        key_of(finishes[s.index], other);
         if (std::memcmp(&key, &other, sizeof key) == 0) return s.index;
       }
     }
@@ -149,16 +149,15 @@ class MaterialTable {
 
  private:
   static constexpr uint32_t kEmpty = UINT32_MAX;
-  using Key = std::array<double, 19>;
+  using Key = std::array<double, 14>;
   struct Slot {
     uint32_t index = kEmpty;
     uint32_t tag = 0;
   };
 
-  static void key_of(const ir::Material& m, Key& k) {
-    k = {m.color.x,   m.color.y,      m.color.z,      m.filter,       m.transmit,   m.ambient.x, m.ambient.y,
-         m.ambient.z, m.diffuse,      m.brilliance,   m.phong,        m.phong_size, m.specular,  m.roughness,
-         m.metallic,  m.reflection.x, m.reflection.y, m.reflection.z, m.ior};
+  static void key_of(const ir::Finish& f, Key& k) {
+    k = {f.ambient.x, f.ambient.y, f.ambient.z, f.diffuse,      f.brilliance,   f.phong,        f.phong_size,
+         f.specular,  f.roughness, f.metallic,  f.reflection.x, f.reflection.y, f.reflection.z, f.ior};
   }
 
   static uint32_t hash(const Key& k) {
@@ -208,9 +207,7 @@ class Lowerer::Impl {
 
   void begin(size_t objects) {
     out_.objects.reserve(objects);
-    out_.materials.reserve(objects);  // at most one each; pages never used are never touched
     prefault_.start(out_.objects.data(), objects * sizeof(ir::Object));
-    prefault_materials_.start(out_.materials.data(), objects * sizeof(ir::Material));
   }
 
   void add(std::span<const ast::Statement> statements) {
@@ -225,7 +222,6 @@ class Lowerer::Impl {
   std::optional<ir::Scene> finish() {
     finish_settings();
     prefault_.stop();
-    prefault_materials_.stop();
     reported_to_.append(std::move(diags_));
     if (reported_to_.has_errors()) return std::nullopt;
     return std::move(out_);
@@ -417,19 +413,13 @@ class Lowerer::Impl {
     ir::Object& out = out_.objects.emplace_back();
     out.shape = v.shape;
     out.transform = to_ir(v.transform);
-    out.material = material_id(make_material(v.texture, v.interior));
+    const ir::Material m = make_material(v.texture, v.interior);
+    out.pigment = m;
+    out.finish = finishes_.intern(m, out_.finishes);
     out.no_shadow = v.no_shadow;
     out.finite = is_finite(out.shape);
     out.origin = v.origin;
     prefault_.filled(&out + 1);
-  }
-
-  uint32_t material_id(const ir::Material& m) {
-    // As for the objects: a full array moves, and its prefaulter stops first.
-    if (out_.materials.size() == out_.materials.capacity()) prefault_materials_.stop();
-    const uint32_t id = materials_.intern(m, out_.materials);
-    prefault_materials_.filled(out_.materials.data() + out_.materials.size());
-    return id;
   }
 
   void finish_settings() {
@@ -455,14 +445,13 @@ class Lowerer::Impl {
   Symbols symbols_;
   Evaluator ev_;
   ir::Scene out_;
-  MaterialTable materials_;
+  FinishTable finishes_;
   std::optional<SourceRange> camera_range_;
   std::optional<Vec3> ambient_light_;
   std::optional<int> max_trace_level_;
   std::optional<double> adc_bailout_;
   std::optional<double> version_;
-  Prefaulter prefault_;            // the objects' array; stopped before the IR leaves finish()
-  Prefaulter prefault_materials_;  // the materials' array (about one per object in some scenes)
+  Prefaulter prefault_;  // the objects' array; stopped before the IR leaves finish()
 };
 
 Lowerer::Lowerer(const Options& options, Diagnostics& diags)

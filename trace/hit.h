@@ -11,8 +11,7 @@ namespace povc::trace {
 struct Hit {
   Vec3 point{0.0};
   Vec3 normal{0.0, 1.0, 0.0};  // unit, world space, as the shape defines it (not yet facing the ray)
-  uint32_t object = 0;         // index into ir::Scene::objects
-  uint32_t material = 0;       // index into ir::Scene::materials
+  uint32_t object = 0;         // index into ir::Scene::objects (its pigment and finish)
   double distance = 0;         // along the (unit) ray direction
 };
 

@@ -122,11 +122,18 @@ class ObjectTransform {
 
 // ---- surfaces ------------------------------------------------------------------------------
 
-// Everything the shader needs, all defaults filled in (SEMANTICS.md, Defaults).
-struct Material {
+// An object's pigment: its one colour, with the filter and transmit channels.
+struct Pigment {
   Vec3 color{0.0};      // pigment rgb
   double filter = 0;    // pigment f
   double transmit = 0;  // pigment t
+};
+
+// The rest of an object's surface: its finish, and the ior of its interior. Held once per
+// distinct finish and shared by index: a scene's objects mostly differ in their pigments (the
+// bench's field of 200,000 objects has 2,512 finishes), and a whole material per object
+// took more of the IR's memory than the objects themselves.
+struct Finish {
   Vec3 ambient{0.1};
   double diffuse = 0.6;
   double brilliance = 1;
@@ -139,10 +146,15 @@ struct Material {
   double ior = 1;
 };
 
+// Everything the shader needs for a surface, all defaults filled in (SEMANTICS.md, Defaults):
+// an object's pigment with its finish.
+struct Material : Pigment, Finish {};
+
 struct Object {
   Shape shape;
   ObjectTransform transform;
-  uint32_t material = 0;  // index into Scene::materials
+  Pigment pigment;
+  uint32_t finish = 0;  // index into Scene::finishes
   bool no_shadow = false;
   bool finite = true;  // false for plane and quadric: no bounding box, tested on every ray
   SourceRange origin;  // where the object was written (its world box: world_bounds())
@@ -172,11 +184,19 @@ struct Settings {
 
 struct Scene {
   std::vector<Object> objects;
-  std::vector<Material> materials;
+  std::vector<Finish> finishes;
   std::vector<Light> lights;
   Camera camera;
   Settings settings;
 };
+
+// Object `k`'s surface: its pigment with its finish (a default finish if lower/ left a
+// dangling index).
+inline Material material_of(const Scene& scene, uint32_t k) {
+  static const Finish kDefault;
+  const Object& o = scene.objects[k];
+  return {o.pigment, o.finish < scene.finishes.size() ? scene.finishes[o.finish] : kDefault};
+}
 
 // `povc --dump-ir`: a stable, readable listing of the IR.
 std::string dump(const Scene& scene);

@@ -84,23 +84,24 @@ std::string dump(const Scene& scene) {
     line(fmt::format("  light {} position {} color {}", k, vec(l.position), vec(l.color)));
   }
 
-  line(fmt::format("materials {}", scene.materials.size()));
-  for (size_t k = 0; k < scene.materials.size(); ++k) {
-    const Material& m = scene.materials[k];
-    line(fmt::format("  material {}", k));
-    line(fmt::format("    color {} filter {} transmit {}", vec(m.color), num(m.filter), num(m.transmit)));
-    line(fmt::format("    ambient {} diffuse {} brilliance {}", vec(m.ambient), num(m.diffuse),
-                     num(m.brilliance)));
-    line(fmt::format("    phong {} phong_size {} specular {} roughness {} metallic {}", num(m.phong),
-                     num(m.phong_size), num(m.specular), num(m.roughness), num(m.metallic)));
-    line(fmt::format("    reflection {} ior {}", vec(m.reflection), num(m.ior)));
+  line(fmt::format("finishes {}", scene.finishes.size()));
+  for (size_t k = 0; k < scene.finishes.size(); ++k) {
+    const Finish& f = scene.finishes[k];
+    line(fmt::format("  finish {}", k));
+    line(fmt::format("    ambient {} diffuse {} brilliance {}", vec(f.ambient), num(f.diffuse),
+                     num(f.brilliance)));
+    line(fmt::format("    phong {} phong_size {} specular {} roughness {} metallic {}", num(f.phong),
+                     num(f.phong_size), num(f.specular), num(f.roughness), num(f.metallic)));
+    line(fmt::format("    reflection {} ior {}", vec(f.reflection), num(f.ior)));
   }
 
   line(fmt::format("objects {}", scene.objects.size()));
   for (size_t k = 0; k < scene.objects.size(); ++k) {
     const Object& o = scene.objects[k];
     line(fmt::format("  object {} {}", k, std::visit(ShapeText{}, o.shape)));
-    line(fmt::format("    material {}{}{}", o.material, o.no_shadow ? " no_shadow" : "",
+    const Pigment& p = o.pigment;
+    line(fmt::format("    color {} filter {} transmit {} finish {}{}{}", vec(p.color), num(p.filter),
+                     num(p.transmit), o.finish, o.no_shadow ? " no_shadow" : "",
                      o.finite ? "" : " infinite"));
     if (!o.transform->identity) line(fmt::format("    to_world {}", matrix(o.transform->to_world)));
     if (o.finite) {

@@ -20,9 +20,9 @@ inline double max3(const Vec3& c) { return std::max({c.x, c.y, c.z}); }
 inline double grey(const Vec3& c) { return 0.297 * c.x + 0.589 * c.y + 0.114 * c.z; }
 
 // att = 1 - f - t: how much of the surface's own colour shows.
-inline double opacity(const ir::Material& m) { return 1.0 - m.filter - m.transmit; }
+inline double opacity(const ir::Pigment& p) { return 1.0 - p.filter - p.transmit; }
 // filCol = P.rgb * f + t: what the surface lets through, per channel.
-inline Vec3 filter_colour(const ir::Material& m) { return m.color * m.filter + Vec3(m.transmit); }
+inline Vec3 filter_colour(const ir::Pigment& p) { return p.color * p.filter + Vec3(p.transmit); }
 
 // R = D - 2 (D . N) N.
 inline Vec3 mirror(const Vec3& d, const Vec3& n) { return d - 2.0 * glm::dot(d, n) * n; }

@@ -103,13 +103,12 @@ struct Builder {
 
 }  // namespace
 
-Primitive make_primitive(const ir::Object& object, uint32_t index, const ir::Material& material,
-                         SmoothNormals* smooth) {
+Primitive make_primitive(const ir::Object& object, uint32_t index, SmoothNormals* smooth) {
   Primitive p;
   p.object = index;
-  p.material = object.material;
   p.casts_shadow = !object.no_shadow;
-  const Vec3 fil = material.color * material.filter + Vec3(material.transmit);
+  const ir::Pigment& pigment = object.pigment;
+  const Vec3 fil = pigment.color * pigment.filter + Vec3(pigment.transmit);
   p.opaque = fil == Vec3(0.0);
   std::visit(Builder{p, object.transform.get(), smooth}, object.shape);
   return p;

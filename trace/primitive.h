@@ -34,7 +34,6 @@ struct Primitive {
   bool finite = true;        // has a bounding box (all but plane and quadric)
   bool degenerate = false;   // can never be hit (zero size)
   uint32_t object = 0;       // index into ir::Scene::objects
-  uint32_t material = 0;
   // A smooth triangle's vertex normals, in a table beside the primitives (World's): kept out
   // of the union, which they would make 104 bytes larger for every primitive.
   uint32_t smooth = 0;
@@ -59,8 +58,7 @@ struct Primitive {
 
 // A smooth triangle's vertex normals go to `smooth` (if given); the caller stores them and sets
 // Primitive::smooth to where.
-Primitive make_primitive(const ir::Object& object, uint32_t index, const ir::Material& material,
-                         SmoothNormals* smooth = nullptr);
+Primitive make_primitive(const ir::Object& object, uint32_t index, SmoothNormals* smooth = nullptr);
 
 // Calls f with the concrete shape: a switch on the kind, no virtual call.
 template <class F>

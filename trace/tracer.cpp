@@ -8,11 +8,6 @@
 namespace povc::trace {
 namespace {
 
-const ir::Material& material_of(const ir::Scene& scene, uint32_t index) {
-  static const ir::Material kDefault;  // only if lower/ left a dangling index
-  return index < scene.materials.size() ? scene.materials[index] : kDefault;
-}
-
 bool is_black(const Vec3& c) {
   return std::abs(c.x) <= kEpsilon && std::abs(c.y) <= kEpsilon && std::abs(c.z) <= kEpsilon;
 }
@@ -41,7 +36,7 @@ Vec3 Tracer::trace(const Ray& ray, const InteriorStack& media, int parent_level,
 }
 
 Vec3 Tracer::shade(const Ray& ray, const Hit& hit, const InteriorStack& media, int level, double weight) {
-  const ir::Material& m = material_of(scene_, hit.material);
+  const ir::Material m = ir::material_of(scene_, hit.object);
   const ir::Settings& s = scene_.settings;
   const Vec3& d = ray.direction;
   const Vec3& p = hit.point;
@@ -126,7 +121,7 @@ Vec3 Tracer::light_arriving(size_t light_index, const Vec3& point, const Vec3& t
     while (world_.nearest_shadow_caster(ray, kShadowTolerance, remaining - kShadowTolerance, found, stats_)) {
       const Primitive& prim = world_.primitives()[found.prim];
       if (prim.opaque) return Vec3(0.0);
-      light *= filter_colour(material_of(scene_, prim.material));
+      light *= filter_colour(scene_.objects[prim.object].pigment);
       ray.origin = ray.at(found.local.t);
       remaining -= found.local.t;
     }
@@ -160,7 +155,7 @@ Vec3 Tracer::light_arriving(size_t light_index, const Vec3& point, const Vec3& t
       if (cand[c].next < kNoCrossing && (nearest < 0 || cand[c].next < cand[nearest].next)) nearest = c;
     if (nearest < 0) break;
     const double at = cand[nearest].next;
-    light *= filter_colour(material_of(scene_, world_.primitives()[candidates.prim[nearest]].material));
+    light *= filter_colour(scene_.objects[world_.primitives()[candidates.prim[nearest]].object].pigment);
     for (int c = 0; c < candidates.count; ++c)
       if (cand[c].next <= at + kShadowTolerance)
         cand[c].next = next_after(cand[c], candidates.prim[c], at + kShadowTolerance);

@@ -8,13 +8,8 @@
 namespace povc::trace {
 
 World::World(const ir::Scene& scene, int threads) {
-  static const ir::Material kDefault;  // only if lower/ left a dangling index
-  auto material = [&](uint32_t k) -> const ir::Material& {
-    const uint32_t m = scene.objects[k].material;
-    return m < scene.materials.size() ? scene.materials[m] : kDefault;
-  };
   auto primitive = [&](uint32_t k, SmoothNormals* smooth = nullptr) {
-    return make_primitive(scene.objects[k], k, material(k), smooth);
+    return make_primitive(scene.objects[k], k, smooth);
   };
   // Both passes share the objects out among the threads; below this many a thread, fewer.
   constexpr uint32_t kPerThread = 8192;
@@ -31,7 +26,7 @@ World::World(const ir::Scene& scene, int threads) {
     parallel_parts(n, threads, kPerThread, [&](uint32_t begin, uint32_t end, int part) {
       for (uint32_t k = begin; k < end; ++k) {
         const Primitive p = primitive(k);
-        iors_[k] = material(k).ior;
+        iors_[k] = ir::material_of(scene, k).ior;
         if (p.degenerate) {
           place[k] = kDegenerate;
           continue;
@@ -134,8 +129,7 @@ bool World::blocked_collecting(const Ray& ray, double tmin, double tmax, uint32_
 
 Hit World::record(const Ray& ray, const SurfaceHit& hit) const {
   const Primitive& p = prims_[hit.prim];
-  return {ray.at(hit.local.t), world_normal(p, ray, hit.local, smooth_.data()), p.object, p.material,
-          hit.local.t};
+  return {ray.at(hit.local.t), world_normal(p, ray, hit.local, smooth_.data()), p.object, hit.local.t};
 }
 
 InteriorStack World::containing(const Vec3& point) const {

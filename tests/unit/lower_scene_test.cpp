@@ -1,5 +1,5 @@
 // lower/: whole scenes, parsed from text and lowered: names, reuse, settings, lights, cameras,
-// materials and world boxes, and every semantic error of a run reported together.
+// pigments, shared finishes and world boxes, and every semantic error of a run reported together.
 #include <doctest/doctest.h>
 
 #include <memory>
@@ -155,8 +155,8 @@ TEST_CASE("lower scene: object { NAME } copies the object, its transforms first,
   REQUIRE(objs.size() == 2);
   check_vec(to_world(objs[0], {0, 0, 0}), 1, 1, 0);
   check_vec(to_world(objs[1], {0, 0, 0}), 1, 0, 0);
-  const ir::Material& m0 = r->scene->materials[objs[0].material];
-  const ir::Material& m1 = r->scene->materials[objs[1].material];
+  const ir::Material m0 = ir::material_of(*r->scene, 0);
+  const ir::Material m1 = ir::material_of(*r->scene, 1);
   check_vec(m0.color, 1, 0, 0);
   CHECK(m0.diffuse == 0.3);
   CHECK(m0.phong == 1);
@@ -170,7 +170,7 @@ TEST_CASE("lower scene: object { OBJECT modifiers } wraps an inline object") {
   REQUIRE(r->scene);
   REQUIRE(r->scene->objects.size() == 1);
   check_vec(to_world(r->scene->objects[0], {1, 0, 0}), 2, 0, 5);
-  check_vec(r->scene->materials[r->scene->objects[0].material].color, 1, 1, 1);
+  check_vec(r->scene->objects[0].pigment.color, 1, 1, 1);
 }
 
 TEST_CASE("lower scene: surface items in written order") {
@@ -184,7 +184,7 @@ TEST_CASE("lower scene: surface items in written order") {
   REQUIRE(r->scene);
   const auto& s = *r->scene;
   REQUIRE(s.objects.size() == 5);
-  auto mat = [&](size_t i) { return s.materials[s.objects[i].material]; };
+  auto mat = [&](uint32_t i) { return ir::material_of(s, i); };
   CHECK(mat(0).phong == 1);
   CHECK(mat(0).diffuse == 0.9);
   check_vec(mat(1).ambient, 0.2, 0.2, 0.2);
@@ -205,65 +205,70 @@ TEST_CASE("lower scene: the POV-Ray 3.1 finish ior becomes the interior ior") {
           "sphere { 0, 1 }\n");
   REQUIRE(r->scene);
   const auto& s = *r->scene;
-  CHECK(s.materials[s.objects[0].material].ior == 1.5);
-  CHECK(s.materials[s.objects[1].material].ior == 1.33);
-  CHECK(s.materials[s.objects[2].material].ior == 1);
+  CHECK(s.finishes[s.objects[0].finish].ior == 1.5);
+  CHECK(s.finishes[s.objects[1].finish].ior == 1.33);
+  CHECK(s.finishes[s.objects[2].finish].ior == 1);
   CHECK(r->warnings() == 1);
 }
 
-TEST_CASE("lower scene: materials are shared by objects with the same surface") {
+TEST_CASE("lower scene: finishes are shared by objects with the same one, whatever their pigments") {
   auto r =
-      run("sphere { 0, 1 pigment { rgb <1,0,0> } }\n"
-          "box { 0, 1 pigment { color red 1 } }\n"
-          "sphere { 0, 1 pigment { rgb <0,1,0> } }\n");
+      run("sphere { 0, 1 pigment { rgb <1,0,0> } finish { phong 0.5 } }\n"
+          "box { 0, 1 pigment { color green 1 } finish { phong 0.5 diffuse 0.6 } }\n"
+          "sphere { 0, 1 pigment { rgb <1,0,0> } finish { phong 0.25 } }\n"
+          "sphere { 0, 1 pigment { rgb <1,0,0> } interior { ior 1.5 } finish { phong 0.5 } }\n");
   REQUIRE(r->scene);
   const auto& s = *r->scene;
-  CHECK(s.materials.size() == 2);
-  CHECK(s.objects[0].material == s.objects[1].material);
-  CHECK(s.objects[0].material != s.objects[2].material);
+  // The interior's ior is part of the finish: the last object's differs from the first's.
+  CHECK(s.finishes.size() == 3);
+  CHECK(s.objects[0].finish == s.objects[1].finish);
+  CHECK(s.objects[0].finish != s.objects[2].finish);
+  CHECK(s.objects[0].finish != s.objects[3].finish);
+  // Each object keeps its own pigment.
+  check_vec(s.objects[0].pigment.color, 1, 0, 0);
+  check_vec(s.objects[1].pigment.color, 0, 1, 0);
 }
 
-TEST_CASE("lower scene: materials stay shared and in first-use order past many distinct ones") {
-  // Enough distinct materials to grow the deduplication table several times, each used twice.
+TEST_CASE("lower scene: finishes stay shared and in first-use order past many distinct ones") {
+  // Enough distinct finishes to grow the deduplication table several times, each used twice.
   std::string text;
   for (int pass = 0; pass < 2; ++pass) {
     for (int i = 0; i < 1000; ++i) {
-      text += "sphere { 0, 1 pigment { rgb <" + std::to_string(i) + ", 0, 0> } }\n";
+      text += "sphere { 0, 1 finish { phong " + std::to_string(i) + " } }\n";
     }
   }
   auto r = run(text);
   REQUIRE(r->scene);
   const auto& s = *r->scene;
   REQUIRE(s.objects.size() == 2000);
-  CHECK(s.materials.size() == 1000);
+  CHECK(s.finishes.size() == 1000);
   bool ok = true;
   for (uint32_t i = 0; i < 1000; ++i) {
-    ok = ok && s.objects[i].material == i && s.objects[i + 1000].material == i && s.materials[i].color.x == i;
+    ok = ok && s.objects[i].finish == i && s.objects[i + 1000].finish == i && s.finishes[i].phong == i;
   }
   CHECK(ok);
 }
 
-TEST_CASE("lower scene: past 4,096 distinct materials, the first ones are still shared, later ones not") {
-  // The deduplication lists the first 4,096 distinct materials only (lower.cpp, MaterialTable):
+TEST_CASE("lower scene: past 4,096 distinct finishes, the first ones are still shared, later ones not") {
+  // The deduplication lists the first 4,096 distinct finishes only (lower.cpp, FinishTable):
   // 4,200 distinct ones, then a repeat of the first (shared) and of the last (a copy).
   std::string text;
-  for (int i = 0; i < 4200; ++i)
-    text += "sphere { 0, 1 pigment { rgb <" + std::to_string(i) + ", 0, 0> } }\n";
-  text += "sphere { 0, 1 pigment { rgb <0, 0, 0> } }\nsphere { 0, 1 pigment { rgb <4199, 0, 0> } }\n";
+  for (int i = 0; i < 4200; ++i) text += "sphere { 0, 1 finish { phong " + std::to_string(i) + " } }\n";
+  text += "sphere { 0, 1 finish { phong 0 } }\nsphere { 0, 1 finish { phong 4199 } }\n";
   auto r = run(text);
   REQUIRE(r->scene);
   const auto& s = *r->scene;
   REQUIRE(s.objects.size() == 4202);
-  CHECK(s.materials.size() == 4201);
-  CHECK(s.objects[4200].material == 0);
-  CHECK(s.objects[4201].material == 4200);
-  CHECK(s.materials[4200].color.x == 4199);
+  CHECK(s.finishes.size() == 4201);
+  CHECK(s.objects[4200].finish == 0);
+  CHECK(s.objects[4201].finish == 4200);
+  CHECK(s.finishes[4200].phong == 4199);
 }
 
-TEST_CASE("lower scene: -0 and 0 make different materials (materials are compared by their bits)") {
-  auto r = run("sphere { 0, 1 pigment { rgb <-0, 0, 0> } }\nsphere { 0, 1 pigment { rgb <0, 0, 0> } }\n");
+TEST_CASE("lower scene: -0 and 0 make different finishes (finishes are compared by their bits)") {
+  auto r = run("sphere { 0, 1 finish { phong -0 } }\nsphere { 0, 1 finish { phong 0 } }\n");
   REQUIRE(r->scene);
-  CHECK(r->scene->materials.size() == 2);
+  CHECK(r->scene->finishes.size() == 2);
 }
 
 TEST_CASE("lower scene: literal vectors with signs, and their general forms, give the same values") {
@@ -456,7 +461,7 @@ TEST_CASE("lower scene: declared values of every kind") {
   const auto& s = *r->scene;
   REQUIRE(s.objects.size() == 1);
   check_vec(std::get<ir::Sphere>(s.objects[0].shape).center, 1, 2, 3);
-  const ir::Material& m = s.materials[s.objects[0].material];
+  const ir::Material m = ir::material_of(s, 0);
   check_vec(m.color, 0.2, 0.4, 0.6);
   CHECK(m.phong == 0.5);
   CHECK(m.ior == 1.2);

@@ -142,7 +142,7 @@ TEST_CASE("slab test in single precision: a ray to any point of a box's surface 
 void check_against_brute_force(int count, int width) {
   Uniform rnd(12345);
   ir::Scene s;
-  s.materials.push_back({});
+  s.finishes.push_back({});
   const double side = 20 * std::cbrt(count / 300.0);  // the density of the 300-object cloud
   for (int k = 0; k < count; ++k) {
     const Vec3 c = side * Vec3(rnd() - 0.5, rnd() - 0.5, rnd() - 0.5);
@@ -196,7 +196,7 @@ TEST_CASE("World: built on 1 thread or on 3, the same primitives in the same ord
   // degenerate), smooth triangles, boxes, and two planes among them.
   Uniform rnd(4242);
   ir::Scene s;
-  s.materials.push_back({});
+  s.finishes.push_back({});
   for (int k = 0; k < 30000; ++k) {
     const Vec3 c = 60.0 * Vec3(rnd() - 0.5, rnd() - 0.5, rnd() - 0.5);
     switch (k % 3) {

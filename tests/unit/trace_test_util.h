@@ -48,7 +48,7 @@ inline std::vector<SmoothNormals>& smooth_normals() {
 
 inline Primitive prim(ir::Shape shape, ir::Transform xf = {}) {
   SmoothNormals normals;
-  Primitive p = make_primitive(object(shape, xf), 0, ir::Material{}, &normals);
+  Primitive p = make_primitive(object(shape, xf), 0, &normals);
   if (p.kind == ShapeKind::SmoothTriangle) {
     p.smooth = static_cast<uint32_t>(smooth_normals().size());
     smooth_normals().push_back(normals);

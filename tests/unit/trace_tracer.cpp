@@ -15,14 +15,13 @@ using namespace povc::trace::test;
 
 namespace {
 
-uint32_t add_material(ir::Scene& s, const ir::Material& m) {
-  s.materials.push_back(m);
-  return static_cast<uint32_t>(s.materials.size() - 1);
-}
-
-void add_object(ir::Scene& s, ir::Shape shape, uint32_t material, bool no_shadow = false) {
+// An object with surface `m`: its pigment, and its finish added to the scene's (one for each
+// object: nothing here needs them shared).
+void add_object(ir::Scene& s, ir::Shape shape, const ir::Material& m, bool no_shadow = false) {
   ir::Object o = object(shape);
-  o.material = material;
+  o.pigment = m;
+  o.finish = static_cast<uint32_t>(s.finishes.size());
+  s.finishes.push_back(m);
   o.no_shadow = no_shadow;
   s.objects.push_back(o);
 }
@@ -53,7 +52,7 @@ TEST_CASE("a lit sphere: ambient + diffuse + phong, summed") {
   ir::Material m;
   m.color = {0.8, 0.6, 0.4};
   m.phong = 0.5;
-  add_object(s, ir::Sphere{{0, 0, 3}, 1}, add_material(s, m));
+  add_object(s, ir::Sphere{{0, 0, 3}, 1}, m);
   // 0.1 rgb + 0.6 rgb light + 0.5 light
   check_vec(centre(s), Vec3(0.08, 0.06, 0.04) + Vec3(0.48, 0.18, 0.12) + Vec3(0.5, 0.25, 0.25));
   // A light behind the surface contributes nothing at all, highlights included.
@@ -67,8 +66,7 @@ TEST_CASE("shadows: opaque blocks, filters tint twice, no_shadow is ignored") {
   ir::Material glass;
   glass.color = {1, 0.5, 0.5};
   glass.filter = 1;
-  const uint32_t g = add_material(s, glass);
-  add_object(s, ir::Sphere{{0, 5, 0}, 1}, g);
+  add_object(s, ir::Sphere{{0, 5, 0}, 1}, glass);
   const World world(s);
   Tracer tracer(s, world);
   // From the origin up to the light at y = 10: through the sphere, in and out: filCol^2.
@@ -79,7 +77,7 @@ TEST_CASE("shadows: opaque blocks, filters tint twice, no_shadow is ignored") {
   check_vec(tracer.light_arriving(0, {0, 0, 0}, {0, 1, 0}, 5), {1, 0.5, 0.5});
 
   ir::Scene t = s;
-  t.materials[0].filter = 0;  // opaque
+  t.objects[0].pigment.filter = 0;  // opaque
   const World opaque_world(t);
   Tracer opaque(t, opaque_world);
   check_vec(opaque.light_arriving(0, {0, 0, 0}, {0, 1, 0}, 10), {0, 0, 0});
@@ -97,11 +95,11 @@ TEST_CASE("shadows: a walk through listed (sphere, box) and searched (cylinder) 
   // then a cylinder (y 12..13). Each filters one channel by half at every crossing.
   ir::Scene s;
   s.lights.push_back({{0, 20, 0}, Vec3(1.0), {}});
-  auto glass = [&](Vec3 colour) {
+  auto glass = [](Vec3 colour) {
     ir::Material m;
     m.color = colour;
     m.filter = 1;
-    return add_material(s, m);
+    return m;
   };
   add_object(s, ir::Sphere{{0, 8, 0}, 3}, glass({0.5, 1, 1}));
   add_object(s, ir::Box{{-1, 7, -1}, {1, 9, 1}}, glass({1, 0.5, 1}));
@@ -120,14 +118,14 @@ TEST_CASE("reflection: what the mirror sees, scaled by the reflection colour") {
   // The ray along +z hits the mirror head-on and comes straight back: it sees the background.
   ir::Scene s;
   s.settings.background = {0.2, 0.4, 0.6};
-  add_object(s, ir::Sphere{{0, 0, 3}, 1}, add_material(s, mirror_material(0.5)));
+  add_object(s, ir::Sphere{{0, 0, 3}, 1}, mirror_material(0.5));
   check_vec(centre(s), {0.1, 0.2, 0.3});
 }
 
 TEST_CASE("max depth 1 shows no reflections; depth 2 shows one") {
   ir::Scene s;
   s.settings.background = {0.2, 0.4, 0.6};
-  add_object(s, ir::Sphere{{0, 0, 3}, 1}, add_material(s, mirror_material(1)));
+  add_object(s, ir::Sphere{{0, 0, 3}, 1}, mirror_material(1));
   s.settings.max_depth = 1;
   check_vec(centre(s), {0, 0, 0});
   s.settings.max_depth = 2;
@@ -137,7 +135,7 @@ TEST_CASE("max depth 1 shows no reflections; depth 2 shows one") {
 TEST_CASE("a reflected ray lighter than the weight threshold is not traced") {
   ir::Scene s;
   s.settings.background = Vec3(1.0);
-  add_object(s, ir::Sphere{{0, 0, 3}, 1}, add_material(s, mirror_material(0.003)));  // 0.003 < 1/255
+  add_object(s, ir::Sphere{{0, 0, 3}, 1}, mirror_material(0.003));  // 0.003 < 1/255
   check_vec(centre(s), {0, 0, 0});
   s.settings.min_weight = 0.001;
   check_vec(centre(s), {0.003, 0.003, 0.003});
@@ -154,14 +152,14 @@ TEST_CASE("transmission: local colour times att plus filCol times what lies behi
   m.filter = 0.5;
   m.ambient = Vec3(1.0);
   m.diffuse = 0;
-  add_object(s, ir::Sphere{{0, 0, 3}, 1}, add_material(s, m));
+  add_object(s, ir::Sphere{{0, 0, 3}, 1}, m);
   check_vec(centre(s), {0.75, 0.75, 1.0});  // exit (0.5, 0.5, 1), entry 0.5 + 0.5 exit
   // Transmit works the same way: filCol = t.
-  s.materials[0].filter = 0;
-  s.materials[0].transmit = 0.5;
+  s.objects[0].pigment.filter = 0;
+  s.objects[0].pigment.transmit = 0.5;
   check_vec(centre(s), {0.75, 0.75, 1.0});
   // filCol's grey 0.003 is below the bailout 1/255: nothing transmitted.
-  s.materials[0].transmit = 0.003;
+  s.objects[0].pigment.transmit = 0.003;
   check_vec(centre(s), {0.997, 0.997, 0.997});
 }
 
@@ -172,7 +170,7 @@ TEST_CASE("a straight-through ray keeps its generation but is cut at the max dep
   ir::Material m;
   m.color = Vec3(1.0);
   m.filter = 1;
-  add_object(s, ir::Sphere{{0, 0, 3}, 1}, add_material(s, m));
+  add_object(s, ir::Sphere{{0, 0, 3}, 1}, m);
   s.settings.max_depth = 2;  // two crossings, neither a new generation: the background shows
   check_vec(centre(s), {0, 0, 1});
   s.settings.max_depth = 1;  // POV-Ray 3.7 traces no continued ray at its max trace level
@@ -189,13 +187,13 @@ TEST_CASE("refraction through a glass slab-sphere: entering and leaving bend bac
   m.filter = 1;
   m.ior = 1.5;
   m.diffuse = 0;
-  add_object(s, ir::Sphere{{0, 0, 3}, 1}, add_material(s, m));
+  add_object(s, ir::Sphere{{0, 0, 3}, 1}, m);
   check_vec(centre(s), {1, 0.25, 1});
 }
 
 TEST_CASE("the camera starts inside every object that contains it, infinite ones first") {
   ir::Scene s;
-  const uint32_t m = add_material(s, ir::Material{});
+  const ir::Material m;
   add_object(s, ir::Sphere{{0, 0, 0}, 5}, m);                            // contains the camera
   add_object(s, ir::Sphere{{0, 0, 20}, 1}, m);                           // does not
   add_object(s, ir::Box{{-1, -1, -1}, {1, 1, 1}}, m);                    // contains it
@@ -220,8 +218,8 @@ static ir::Scene sphere_over_plane() {
   red.color = {0.9, 0.2, 0.2};
   red.phong = 0.8;
   red.reflection = Vec3(0.3);
-  add_object(s, ir::Sphere{{0, 0.5, 4}, 1}, add_material(s, red));
-  add_object(s, ir::Plane{{0, 1, 0}, -0.5}, add_material(s, ir::Material{}));
+  add_object(s, ir::Sphere{{0, 0.5, 4}, 1}, red);
+  add_object(s, ir::Plane{{0, 1, 0}, -0.5}, ir::Material{});
   return s;
 }
 
