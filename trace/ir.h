@@ -190,12 +190,16 @@ struct Scene {
   Settings settings;
 };
 
-// Object `k`'s surface: its pigment with its finish (a default finish if lower/ left a
-// dangling index).
-inline Material material_of(const Scene& scene, uint32_t k) {
+// An object's finish (a default one if lower/ left a dangling index).
+inline const Finish& finish_of(const Scene& scene, const Object& o) {
   static const Finish kDefault;
+  return o.finish < scene.finishes.size() ? scene.finishes[o.finish] : kDefault;
+}
+// Object `k`'s whole surface, its pigment with its finish (a copy: the tracer reads the two
+// where they are).
+inline Material material_of(const Scene& scene, uint32_t k) {
   const Object& o = scene.objects[k];
-  return {o.pigment, o.finish < scene.finishes.size() ? scene.finishes[o.finish] : kDefault};
+  return {o.pigment, finish_of(scene, o)};
 }
 
 // `povc --dump-ir`: a stable, readable listing of the IR.

@@ -28,50 +28,50 @@ inline Vec3 filter_colour(const ir::Pigment& p) { return p.color * p.filter + Ve
 inline Vec3 mirror(const Vec3& d, const Vec3& n) { return d - 2.0 * glm::dot(d, n) * n; }
 
 // ambient * P.rgb * ambient_light * att.
-inline Vec3 ambient_term(const ir::Material& m, const Vec3& ambient_light) {
-  return m.ambient * m.color * ambient_light * opacity(m);
+inline Vec3 ambient_term(const ir::Pigment& p, const ir::Finish& f, const Vec3& ambient_light) {
+  return f.ambient * p.color * ambient_light * opacity(p);
 }
 
 // diffuse * att * (N . L)^brilliance * P.rgb * light.
-inline Vec3 diffuse_term(const ir::Material& m, double n_dot_l, const Vec3& light) {
-  if (m.diffuse <= 0) return Vec3(0.0);
+inline Vec3 diffuse_term(const ir::Pigment& p, const ir::Finish& f, double n_dot_l, const Vec3& light) {
+  if (f.diffuse <= 0) return Vec3(0.0);
   double intensity = std::abs(n_dot_l);
-  if (m.brilliance != 1.0) intensity = std::pow(intensity, m.brilliance);
-  return intensity * m.diffuse * opacity(m) * m.color * light;
+  if (f.brilliance != 1.0) intensity = std::pow(intensity, f.brilliance);
+  return intensity * f.diffuse * opacity(p) * p.color * light;
 }
 
 // The colour M that tints highlights (SEMANTICS.md, "the metallic factor").
-inline Vec3 metallic_factor(const ir::Material& m, ir::Compat compat, double n_dot_l) {
-  if (!(m.metallic > 0)) return Vec3(1.0);
-  if (compat == ir::Compat::Assignment) return m.color;
+inline Vec3 metallic_factor(const ir::Pigment& p, const ir::Finish& f, ir::Compat compat, double n_dot_l) {
+  if (!(f.metallic > 0)) return Vec3(1.0);
+  if (compat == ir::Compat::Assignment) return p.color;
   // POV-Ray's empirical Fresnel curve: F rises from 0 at normal incidence to 1 at grazing.
   const double x = std::abs(std::acos(std::clamp(n_dot_l, -1.0, 1.0))) / (std::numbers::pi / 2);
-  const double f = std::clamp(0.014567225 / ((x - 1.12) * (x - 1.12)) - 0.011612903, 0.0, 1.0);
-  return Vec3(1.0) + m.metallic * (1.0 - f) * (m.color - Vec3(1.0));
+  const double fresnel = std::clamp(0.014567225 / ((x - 1.12) * (x - 1.12)) - 0.011612903, 0.0, 1.0);
+  return Vec3(1.0) + f.metallic * (1.0 - fresnel) * (p.color - Vec3(1.0));
 }
 
 // phong * (R . L)^phong_size * M * light, where R . L > 0.
-inline Vec3 phong_term(const ir::Material& m, ir::Compat compat, const Vec3& d, const Vec3& n, const Vec3& l,
-                       const Vec3& light) {
-  if (!(m.phong > 0)) return Vec3(0.0);
+inline Vec3 phong_term(const ir::Pigment& p, const ir::Finish& f, ir::Compat compat, const Vec3& d,
+                       const Vec3& n, const Vec3& l, const Vec3& light) {
+  if (!(f.phong > 0)) return Vec3(0.0);
   const double r_dot_l = glm::dot(mirror(d, n), l);
   if (!(r_dot_l > 0)) return Vec3(0.0);
   // POV-Ray drops the tiny tail of a sharp highlight ("rgs").
   const double intensity =
-      (m.phong_size < 60 || r_dot_l > 0.0008) ? m.phong * std::pow(r_dot_l, m.phong_size) : 0.0;
-  return intensity * metallic_factor(m, compat, glm::dot(n, l)) * light;
+      (f.phong_size < 60 || r_dot_l > 0.0008) ? f.phong * std::pow(r_dot_l, f.phong_size) : 0.0;
+  return intensity * metallic_factor(p, f, compat, glm::dot(n, l)) * light;
 }
 
 // specular * (N . H)^(1 / roughness) * M * light, H = normalize(L - D), where N . H > 0.
-inline Vec3 specular_term(const ir::Material& m, ir::Compat compat, const Vec3& d, const Vec3& n,
-                          const Vec3& l, const Vec3& light) {
-  if (!(m.specular > 0)) return Vec3(0.0);
+inline Vec3 specular_term(const ir::Pigment& p, const ir::Finish& f, ir::Compat compat, const Vec3& d,
+                          const Vec3& n, const Vec3& l, const Vec3& light) {
+  if (!(f.specular > 0)) return Vec3(0.0);
   const Vec3 halfway = 0.5 * (l - d);
   const double len = glm::length(halfway);
   if (!(len > 0)) return Vec3(0.0);
   const double n_dot_h = glm::dot(halfway, n) / len;
   if (!(n_dot_h > 0)) return Vec3(0.0);
-  return m.specular * std::pow(n_dot_h, 1.0 / m.roughness) * metallic_factor(m, compat, glm::dot(n, l)) *
+  return f.specular * std::pow(n_dot_h, 1.0 / f.roughness) * metallic_factor(p, f, compat, glm::dot(n, l)) *
          light;
 }
 

@@ -36,16 +36,18 @@ Vec3 Tracer::trace(const Ray& ray, const InteriorStack& media, int parent_level,
 }
 
 Vec3 Tracer::shade(const Ray& ray, const Hit& hit, const InteriorStack& media, int level, double weight) {
-  const ir::Material m = ir::material_of(scene_, hit.object);
+  const ir::Object& object = scene_.objects[hit.object];
+  const ir::Pigment& pigment = object.pigment;
+  const ir::Finish& finish = ir::finish_of(scene_, object);
   const ir::Settings& s = scene_.settings;
   const Vec3& d = ray.direction;
   const Vec3& p = hit.point;
   const Vec3 n = glm::dot(hit.normal, d) > 0 ? -hit.normal : hit.normal;
 
-  Vec3 colour = ambient_term(m, s.ambient_light);
+  Vec3 colour = ambient_term(pigment, finish, s.ambient_light);
 
   // Lights. POV-Ray skips them (and their shadow rays) when no term could use them.
-  if (m.diffuse != 0 || m.phong != 0 || m.specular != 0) {
+  if (finish.diffuse != 0 || finish.phong != 0 || finish.specular != 0) {
     for (size_t k = 0; k < scene_.lights.size(); ++k) {
       const ir::Light& light = scene_.lights[k];
       if (is_black(light.color)) continue;
@@ -56,13 +58,14 @@ Vec3 Tracer::shade(const Ray& ray, const Hit& hit, const InteriorStack& media, i
       if (n_dot_l < kEpsilon) continue;  // behind the surface: nothing at all, highlights included
       const Vec3 lc = light_arriving(k, p, l, distance);
       if (is_black(lc)) continue;
-      colour += diffuse_term(m, n_dot_l, lc) + phong_term(m, s.compat, d, n, l, lc) +
-                specular_term(m, s.compat, d, n, l, lc);
+      colour += diffuse_term(pigment, finish, n_dot_l, lc) +
+                phong_term(pigment, finish, s.compat, d, n, l, lc) +
+                specular_term(pigment, finish, s.compat, d, n, l, lc);
     }
   }
 
   // Transmission: straight on, refracted, or totally reflected.
-  const Vec3 fil = filter_colour(m);
+  const Vec3 fil = filter_colour(pigment);
   bool total_internal_reflection = false;
   if (std::min(1.0, std::abs(grey(fil))) > s.min_weight) {
     const double w = weight * max3(glm::abs(fil));
@@ -83,9 +86,9 @@ Vec3 Tracer::shade(const Ray& ray, const Hit& hit, const InteriorStack& media, i
   }
 
   // Reflection, unless total internal reflection already traced the mirror ray.
-  if (!total_internal_reflection && m.reflection != Vec3(0.0)) {
-    colour += m.reflection * trace({p, glm::normalize(mirror(d, n))}, media, level, false,
-                                   weight * max3(m.reflection), RayKind::Reflected);
+  if (!total_internal_reflection && finish.reflection != Vec3(0.0)) {
+    colour += finish.reflection * trace({p, glm::normalize(mirror(d, n))}, media, level, false,
+                                        weight * max3(finish.reflection), RayKind::Reflected);
   }
   return colour;
 }

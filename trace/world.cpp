@@ -26,7 +26,7 @@ World::World(const ir::Scene& scene, int threads) {
     parallel_parts(n, threads, kPerThread, [&](uint32_t begin, uint32_t end, int part) {
       for (uint32_t k = begin; k < end; ++k) {
         const Primitive p = primitive(k);
-        iors_[k] = ir::material_of(scene, k).ior;
+        iors_[k] = ir::finish_of(scene, scene.objects[k]).ior;
         if (p.degenerate) {
           place[k] = kDegenerate;
           continue;

@@ -37,39 +37,39 @@ TEST_CASE("opacity and filter colour") {
 
 TEST_CASE("ambient: ambient * P.rgb * ambient_light * att") {
   ir::Material m = pigment({0.8, 0.6, 0.4});
-  check_vec(ambient_term(m, Vec3(1.0)), {0.08, 0.06, 0.04});
-  check_vec(ambient_term(m, Vec3(0.0)), {0, 0, 0});  // the assignment's default: no ambient light
+  check_vec(ambient_term(m, m, Vec3(1.0)), {0.08, 0.06, 0.04});
+  check_vec(ambient_term(m, m, Vec3(0.0)), {0, 0, 0});  // the assignment's default: no ambient light
   m.ambient = {0.2, 0.1, 0.5};
-  check_vec(ambient_term(m, {1, 0.5, 1}), {0.16, 0.03, 0.2});
+  check_vec(ambient_term(m, m, {1, 0.5, 1}), {0.16, 0.03, 0.2});
   m = pigment({0.8, 0.6, 0.4}, 0.25, 0.25);  // att = 0.5
-  check_vec(ambient_term(m, Vec3(1.0)), {0.04, 0.03, 0.02});
+  check_vec(ambient_term(m, m, Vec3(1.0)), {0.04, 0.03, 0.02});
 }
 
 TEST_CASE("diffuse: diffuse * att * (N.L)^brilliance * P.rgb * light") {
   ir::Material m = pigment({0.8, 0.6, 0.4});
-  check_vec(diffuse_term(m, 0.5, Vec3(1.0)), {0.24, 0.18, 0.12});  // 0.5 * 0.6 * rgb
-  check_vec(diffuse_term(m, 0.5, kLight), {0.24, 0.09, 0.03});
+  check_vec(diffuse_term(m, m, 0.5, Vec3(1.0)), {0.24, 0.18, 0.12});  // 0.5 * 0.6 * rgb
+  check_vec(diffuse_term(m, m, 0.5, kLight), {0.24, 0.09, 0.03});
   m.brilliance = 2;  // 0.25 * 0.6 * rgb
-  check_vec(diffuse_term(m, 0.5, Vec3(1.0)), {0.12, 0.09, 0.06});
+  check_vec(diffuse_term(m, m, 0.5, Vec3(1.0)), {0.12, 0.09, 0.06});
   m = pigment({0.8, 0.6, 0.4}, 0.3, 0.2);  // att = 0.5
-  check_vec(diffuse_term(m, 0.5, Vec3(1.0)), {0.12, 0.09, 0.06});
+  check_vec(diffuse_term(m, m, 0.5, Vec3(1.0)), {0.12, 0.09, 0.06});
   m.diffuse = 0;
-  check_vec(diffuse_term(m, 0.5, Vec3(1.0)), {0, 0, 0});
+  check_vec(diffuse_term(m, m, 0.5, Vec3(1.0)), {0, 0, 0});
 }
 
 TEST_CASE("phong: phong * (R.L)^phong_size * light, not attenuated by filter or transmit") {
   ir::Material m = pigment({0.8, 0.6, 0.4});
-  check_vec(phong_term(m, ir::Compat::Povray37, kD, kN, kL, kLight), {0, 0, 0});  // phong 0: none
+  check_vec(phong_term(m, m, ir::Compat::Povray37, kD, kN, kL, kLight), {0, 0, 0});  // phong 0: none
   m.phong = 0.8;
   m.phong_size = 2;  // 0.8 * 0.5^2 = 0.2
-  check_vec(phong_term(m, ir::Compat::Povray37, kD, kN, kL, kLight), {0.2, 0.1, 0.05});
-  check_vec(phong_term(m, ir::Compat::Assignment, kD, kN, kL, kLight), {0.2, 0.1, 0.05});
+  check_vec(phong_term(m, m, ir::Compat::Povray37, kD, kN, kL, kLight), {0.2, 0.1, 0.05});
+  check_vec(phong_term(m, m, ir::Compat::Assignment, kD, kN, kL, kLight), {0.2, 0.1, 0.05});
   m.filter = 0.5;
   m.transmit = 0.3;
-  check_vec(phong_term(m, ir::Compat::Povray37, kD, kN, kL, kLight), {0.2, 0.1, 0.05});
+  check_vec(phong_term(m, m, ir::Compat::Povray37, kD, kN, kL, kLight), {0.2, 0.1, 0.05});
   // The mirror ray pointing away from the light (R . L < 0): no highlight.
   const Vec3 away(0, 0, 1);
-  check_vec(phong_term(m, ir::Compat::Povray37, kD, kN, away, kLight), {0, 0, 0});
+  check_vec(phong_term(m, m, ir::Compat::Povray37, kD, kN, away, kLight), {0, 0, 0});
 }
 
 TEST_CASE("specular: specular * (N.H)^(1/roughness) * light, H = normalize(L - D)") {
@@ -77,34 +77,34 @@ TEST_CASE("specular: specular * (N.H)^(1/roughness) * light, H = normalize(L - D
   m.specular = 0.4;
   m.roughness = 0.5;
   // L - D = (sin 60, 0, -1.5), |L - D| = sqrt 3, N . H = 1.5 / sqrt 3 = cos 30; cos^2 30 = 0.75.
-  check_vec(specular_term(m, ir::Compat::Povray37, kD, kN, kL, kLight), {0.3, 0.15, 0.075});
+  check_vec(specular_term(m, m, ir::Compat::Povray37, kD, kN, kL, kLight), {0.3, 0.15, 0.075});
   m.filter = 0.9;  // not attenuated either
-  check_vec(specular_term(m, ir::Compat::Assignment, kD, kN, kL, kLight), {0.3, 0.15, 0.075});
+  check_vec(specular_term(m, m, ir::Compat::Assignment, kD, kN, kL, kLight), {0.3, 0.15, 0.075});
 }
 
 TEST_CASE("metallic: the assignment's pigment colour versus POV-Ray's Fresnel blend") {
   ir::Material m = pigment({0.8, 0.6, 0.4});
-  check_vec(metallic_factor(m, ir::Compat::Assignment, 0.5), {1, 1, 1});  // not metallic
-  check_vec(metallic_factor(m, ir::Compat::Povray37, 0.5), {1, 1, 1});
+  check_vec(metallic_factor(m, m, ir::Compat::Assignment, 0.5), {1, 1, 1});  // not metallic
+  check_vec(metallic_factor(m, m, ir::Compat::Povray37, 0.5), {1, 1, 1});
   m.metallic = 1;
-  check_vec(metallic_factor(m, ir::Compat::Assignment, 0.5), {0.8, 0.6, 0.4});
+  check_vec(metallic_factor(m, m, ir::Compat::Assignment, 0.5), {0.8, 0.6, 0.4});
   // N . L = 0.5: x = acos(0.5) / (pi/2) = 2/3, F = 0.014567225 / (2/3 - 1.12)^2 - 0.011612903.
   const double f = 0.014567225 / ((2.0 / 3 - 1.12) * (2.0 / 3 - 1.12)) - 0.011612903;
   CHECK(f == doctest::Approx(0.0592703).epsilon(1e-5));
-  check_vec(metallic_factor(m, ir::Compat::Povray37, 0.5),
+  check_vec(metallic_factor(m, m, ir::Compat::Povray37, 0.5),
             Vec3(1) + (1 - f) * (Vec3(0.8, 0.6, 0.4) - Vec3(1)));
   m.metallic = 0.5;  // half way to the pigment colour
-  check_vec(metallic_factor(m, ir::Compat::Povray37, 0.5),
+  check_vec(metallic_factor(m, m, ir::Compat::Povray37, 0.5),
             Vec3(1) + 0.5 * (1 - f) * (Vec3(0.8, 0.6, 0.4) - Vec3(1)));
   // Head-on (N . L = 1): x = 0, F = 0.014567225 / 1.2544 - 0.011612903 = 0 (clamped), M = rgb.
   m.metallic = 1;
-  check_vec(metallic_factor(m, ir::Compat::Povray37, 1.0), {0.8, 0.6, 0.4}, 1e-6);
+  check_vec(metallic_factor(m, m, ir::Compat::Povray37, 1.0), {0.8, 0.6, 0.4}, 1e-6);
   // Highlights take M: phong 0.8 at R . L = 0.5, size 2 -> 0.2 * M * light.
   m.phong = 0.8;
   m.phong_size = 2;
-  check_vec(phong_term(m, ir::Compat::Assignment, kD, kN, kL, kLight),
+  check_vec(phong_term(m, m, ir::Compat::Assignment, kD, kN, kL, kLight),
             Vec3(0.2) * Vec3(0.8, 0.6, 0.4) * kLight);
-  check_vec(phong_term(m, ir::Compat::Povray37, kD, kN, kL, kLight),
+  check_vec(phong_term(m, m, ir::Compat::Povray37, kD, kN, kL, kLight),
             Vec3(0.2) * (Vec3(1) + (1 - f) * (Vec3(0.8, 0.6, 0.4) - Vec3(1))) * kLight);
 }
 
