@@ -35,13 +35,13 @@ namespace {
 
 constexpr size_t kMaxErrors = 1000;
 
-// Faults the pages of a large IR array (the objects') in ahead of its filling, on another
-// thread: on a virtual machine a first touch of fresh memory can cost more than everything
-// lower/ computes for it (200,000 objects: 32 MB). The kernel fills
-// the page tables and leaves the (zero) contents alone, so this races with nothing. It keeps at
-// most kAhead bytes ahead of the filling, so that a run that stops early (errors) does not hold
-// memory it never used, and when it stops it gives back what it faulted in past the filling
-// (the array's size may be an estimate, made before a streamed scene is all parsed).
+// Faults the pages of the objects' array in ahead of its filling, on another thread: on a
+// virtual machine a first touch of fresh memory can cost more than everything lower/ computes
+// for it (200,000 objects: 32 MB). The kernel fills the page tables and leaves the (zero)
+// contents alone, so this races with nothing. It keeps at most kAhead bytes ahead of the
+// filling, so that a run that stops early (errors) does not hold memory it never used, and when
+// it stops it gives back what it faulted in past the filling (the array's size may be an
+// estimate, made before a streamed scene is all parsed).
 class Prefaulter {
  public:
   Prefaulter() = default;

@@ -31,7 +31,8 @@ namespace {
 
 constexpr std::size_t kHugePage = std::size_t{2} << 20;
 // Blocks from this size up are large. Lower saves more faults but costs memory: a block takes
-// whole large pages (256 KiB would add 3-5 MB to every bench scene's peak).
+// whole large pages (256 KiB measured 1-2% faster on the bench scenes, for up to 8 MB more at
+// their peaks).
 constexpr std::size_t kLargeBlock = std::size_t{1} << 20;
 
 // A medium block's whole pages are faulted in by one call as it is handed out: on this virtual

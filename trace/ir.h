@@ -195,12 +195,6 @@ inline const Finish& finish_of(const Scene& scene, const Object& o) {
   static const Finish kDefault;
   return o.finish < scene.finishes.size() ? scene.finishes[o.finish] : kDefault;
 }
-// Object `k`'s whole surface, its pigment with its finish (a copy: the tracer reads the two
-// where they are).
-inline Material material_of(const Scene& scene, uint32_t k) {
-  const Object& o = scene.objects[k];
-  return {o.pigment, finish_of(scene, o)};
-}
 
 // `povc --dump-ir`: a stable, readable listing of the IR.
 std::string dump(const Scene& scene);

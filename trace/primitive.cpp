@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "trace/lighting.h"
+
 namespace povc::trace {
 namespace {
 
@@ -107,9 +109,7 @@ Primitive make_primitive(const ir::Object& object, uint32_t index, SmoothNormals
   Primitive p;
   p.object = index;
   p.casts_shadow = !object.no_shadow;
-  const ir::Pigment& pigment = object.pigment;
-  const Vec3 fil = pigment.color * pigment.filter + Vec3(pigment.transmit);
-  p.opaque = fil == Vec3(0.0);
+  p.opaque = filter_colour(object.pigment) == Vec3(0.0);
   std::visit(Builder{p, object.transform.get(), smooth}, object.shape);
   return p;
 }

@@ -22,7 +22,7 @@ enum class ShapeKind : uint8_t { Sphere, Box, Cylinder, Cone, Plane, Quadric, Tr
 
 // Laid out for the intersection loop: the flags, then the map and the shape's data, so a test
 // touches few cache lines. Planes and triangles live in world space and need no map: their data
-// shares its bytes (200 bytes a primitive, not 240). Exactly one shape is live, the one named
+// shares its bytes (192 bytes a primitive, not 240). Exactly one shape is live, the one named
 // by `kind`; `local.to_shape` only where `transformed`.
 struct Primitive {
   Primitive() : local() {}

@@ -57,6 +57,12 @@ ir::Vec3 to_world(const ir::Object& o, ir::Vec3 p) {
   return ir::Vec3(o.transform->to_world * glm::dvec4(p, 1.0));
 }
 
+// Object k's whole surface: its own pigment with its shared finish.
+ir::Material material_of(const ir::Scene& s, uint32_t k) {
+  const ir::Object& o = s.objects[k];
+  return {o.pigment, ir::finish_of(s, o)};
+}
+
 }  // namespace
 
 TEST_CASE("lower scene: every name error of a run is reported, at its position") {
@@ -155,8 +161,8 @@ TEST_CASE("lower scene: object { NAME } copies the object, its transforms first,
   REQUIRE(objs.size() == 2);
   check_vec(to_world(objs[0], {0, 0, 0}), 1, 1, 0);
   check_vec(to_world(objs[1], {0, 0, 0}), 1, 0, 0);
-  const ir::Material m0 = ir::material_of(*r->scene, 0);
-  const ir::Material m1 = ir::material_of(*r->scene, 1);
+  const ir::Material m0 = material_of(*r->scene, 0);
+  const ir::Material m1 = material_of(*r->scene, 1);
   check_vec(m0.color, 1, 0, 0);
   CHECK(m0.diffuse == 0.3);
   CHECK(m0.phong == 1);
@@ -184,7 +190,7 @@ TEST_CASE("lower scene: surface items in written order") {
   REQUIRE(r->scene);
   const auto& s = *r->scene;
   REQUIRE(s.objects.size() == 5);
-  auto mat = [&](uint32_t i) { return ir::material_of(s, i); };
+  auto mat = [&](uint32_t i) { return material_of(s, i); };
   CHECK(mat(0).phong == 1);
   CHECK(mat(0).diffuse == 0.9);
   check_vec(mat(1).ambient, 0.2, 0.2, 0.2);
@@ -461,7 +467,7 @@ TEST_CASE("lower scene: declared values of every kind") {
   const auto& s = *r->scene;
   REQUIRE(s.objects.size() == 1);
   check_vec(std::get<ir::Sphere>(s.objects[0].shape).center, 1, 2, 3);
-  const ir::Material m = ir::material_of(s, 0);
+  const ir::Material m = material_of(s, 0);
   check_vec(m.color, 0.2, 0.4, 0.6);
   CHECK(m.phong == 0.5);
   CHECK(m.ior == 1.2);
