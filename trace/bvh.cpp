@@ -22,7 +22,7 @@ namespace {
 // move at every partition, and one instruction grows a box.
 constexpr int kBins = 16;
 constexpr uint32_t kMaxLeafItems = 4;
-constexpr int kMaxDepth = 60;  // binary depth; a 4-wide tree is about half as deep, an 8-wide a third
+constexpr int kMaxDepth = Bvh::kMaxDepth;
 
 struct Box {
   __m128 lo, hi;  // lanes x, y, z; lane 3 is not part of the box

@@ -27,6 +27,10 @@ class Bvh {
  public:
   // From this many items the tree is 8-wide, below it 4-wide (see BvhNode4).
   static constexpr size_t kWideFrom = 4096;
+  // The deepest a leaf lies in the binary tree (the root at 0). A wide node's children lie at
+  // least one binary level below it, so the wide tree is no deeper, and a walk's stack holds at
+  // most W - 1 waiting children a level (a typical 8-wide tree is a third as deep).
+  static constexpr int kMaxDepth = 60;
 
   // Item k is bounded by box_of(ids[k]), asked once for each, from up to `threads` threads at
   // once (0: one per core); afterwards item positions p refer to item order()[p].
@@ -65,7 +69,7 @@ void Bvh::walk(const std::vector<Node>& nodes, const Ray& ray, double tmin, doub
   struct Pending {
     uint32_t index, count;  // as a node's child and count
     double enter;
-  } stack[256];  // at most 7 a level
+  } stack[(W - 1) * (kMaxDepth + 1)];
   int top = 0;
   Pending current{0, 0, tmin};
   uint64_t nodes_tested = 0;  // counted here, not through box_tests, which visit() may alias
