@@ -3,6 +3,7 @@
 #include <limits>
 
 #include "trace/ir.h"
+#include "trace/ray.h"
 
 namespace povc::ir {
 namespace {
@@ -35,7 +36,11 @@ Aabb between_discs(const Vec3& p0, double r0, const Vec3& p1, double r1) {
 
 struct LocalBounds {
   Aabb operator()(const Sphere& s) const { return {s.center - Vec3(s.radius), s.center + Vec3(s.radius)}; }
-  Aabb operator()(const Box& b) const { return {glm::min(b.lo, b.hi), glm::max(b.lo, b.hi)}; }
+  // A box's inside test takes points within kEpsilon of its faces (POV-Ray's Inside_Box): its
+  // bounds reach as far, so that every point inside an object lies in the object's bounds.
+  Aabb operator()(const Box& b) const {
+    return {glm::min(b.lo, b.hi) - trace::kEpsilon, glm::max(b.lo, b.hi) + trace::kEpsilon};
+  }
   Aabb operator()(const Cylinder& c) const { return between_discs(c.base, c.radius, c.cap, c.radius); }
   Aabb operator()(const Cone& c) const { return between_discs(c.base, c.base_radius, c.cap, c.cap_radius); }
   Aabb operator()(const Plane&) const { return {Vec3(-kInf), Vec3(kInf)}; }

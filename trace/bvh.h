@@ -51,10 +51,23 @@ class Bvh {
       walk<kOrdered>(narrow_, ray, tmin, tmax, box_tests, visit);
   }
 
+  // Calls visit(position) for every item in a leaf whose box (as the tree holds it, around the
+  // item's own) contains p: where a point query need not test every object.
+  template <class Visit>
+  void items_around(const Vec3& p, Visit&& visit) const {
+    if (!wide_.empty())
+      gather(wide_, p, visit);
+    else if (!narrow_.empty())
+      gather(narrow_, p, visit);
+  }
+
  private:
   template <bool kOrdered, class Node, class Visit>
   static void walk(const std::vector<Node>& nodes, const Ray& ray, double tmin, double& tmax,
                    uint64_t& box_tests, Visit& visit);
+
+  template <class Node, class Visit>
+  static void gather(const std::vector<Node>& nodes, const Vec3& p, Visit& visit);
 
   std::vector<BvhNode4> narrow_;  // one of the two holds the tree
   std::vector<BvhNode8> wide_;
@@ -140,6 +153,24 @@ void Bvh::walk(const std::vector<Node>& nodes, const Ray& ray, double tmin, doub
       }
       current = stack[--top];
       if (current.enter <= tmax) break;
+    }
+  }
+}
+
+template <class Node, class Visit>
+void Bvh::gather(const std::vector<Node>& nodes, const Vec3& p, Visit& visit) {
+  std::vector<uint32_t> pending{0};
+  while (!pending.empty()) {
+    const Node& n = nodes[pending.back()];
+    pending.pop_back();
+    for (int c = 0; c < Node::kWidth; ++c) {
+      bool in = true;  // an empty slot's box is inverted: no point is in it
+      for (int a = 0; a < 3; ++a) in = in && n.bounds[a][c] <= p[a] && p[a] <= n.bounds[a + 3][c];
+      if (!in) continue;
+      if (n.count[c] == 0)
+        pending.push_back(n.child[c]);
+      else
+        for (uint32_t k = n.child[c]; k < n.child[c] + n.count[c]; ++k) visit(k);
     }
   }
 }

@@ -60,7 +60,6 @@ World::World(const ir::Scene& scene, int threads) {
   // Only now, with the hierarchy's build arrays freed: the process's allocator hands their pages
   // (and the scene text's) on to this one, so the primitives take little fresh memory.
   prims_.resize(n);
-  scene_order_.resize(n);
   // Smooth triangles' normals, per part, with the primitive each belongs to.
   std::vector<std::vector<std::pair<uint32_t, SmoothNormals>>> normals(
       static_cast<size_t>(thread_count(threads)));
@@ -68,7 +67,6 @@ World::World(const ir::Scene& scene, int threads) {
     for (uint32_t i = begin; i < end; ++i) {
       SmoothNormals sn;
       prims_[i] = primitive(object_at[i], &sn);
-      scene_order_[object_at[i]] = i;
       if (prims_[i].kind == ShapeKind::SmoothTriangle) normals[part].emplace_back(i, sn);
     }
   });
@@ -133,11 +131,17 @@ Hit World::record(const Ray& ray, const SurfaceHit& hit) const {
 }
 
 InteriorStack World::containing(const Vec3& point) const {
+  // Only the objects tested on every ray and those whose box in the hierarchy holds the point can
+  // contain it (the box, with the tree's padding, covers every point the inside test accepts).
+  std::vector<uint32_t> near(unbounded_);
+  bvh_.items_around(point, [&](uint32_t k) { near.push_back(k); });
   // POV-Ray lists the infinite objects first, then the finite ones, each in scene order; the
   // order decides which object a ray leaves "into" when it crosses a surface.
+  std::sort(near.begin(), near.end(),
+            [&](uint32_t a, uint32_t b) { return prims_[a].object < prims_[b].object; });
   InteriorStack stack;
   for (bool infinite : {true, false})
-    for (uint32_t k : scene_order_) {
+    for (uint32_t k : near) {
       const Primitive& p = prims_[k];
       if (p.finite != infinite && inside(p, point)) stack.push(p.object);
     }

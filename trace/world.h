@@ -100,7 +100,6 @@ class World {
   std::vector<SmoothNormals> smooth_;  // smooth triangles' normals (Primitive::smooth)
   std::vector<double> iors_;           // per object, for the interior stack
   std::vector<uint32_t> unbounded_;    // infinite primitives
-  std::vector<uint32_t> scene_order_;  // prims_ indices in scene order
   Bvh bvh_;
   bool transparent_casters_ = false;
 };

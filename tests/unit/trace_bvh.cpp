@@ -244,3 +244,72 @@ TEST_CASE("World: built on 1 thread or on 3, the same primitives in the same ord
   }
   CHECK(hits > 100);
 }
+
+// The objects containing p as the definition has it: every object tested, the infinite ones
+// first, then the finite ones, each in scene order.
+std::vector<uint32_t> containing_by_testing_all(const World& world, const Vec3& p) {
+  std::vector<const Primitive*> by_object(world.primitives().size());
+  for (const Primitive& prim : world.primitives()) by_object[prim.object] = &prim;
+  std::vector<uint32_t> out;
+  for (bool infinite : {true, false})
+    for (const Primitive* prim : by_object)
+      if (prim->finite != infinite && inside(*prim, p)) out.push_back(prim->object);
+  return out;
+}
+
+void check_containing(int count, int width) {
+  Uniform rnd(99);
+  ir::Scene s;
+  s.finishes.push_back({});
+  const double side = 6 * std::cbrt(count / 300.0);
+  auto at = [&] { return side * Vec3(rnd() - 0.5, rnd() - 0.5, rnd() - 0.5); };
+  // Small boxes blown up 1000 times: their inside test's kEpsilon in object space is 1e-7 in the
+  // world, more than the tree's padding of the box; the bounds must cover it themselves.
+  std::vector<std::pair<Vec3, double>> scaled_boxes;  // world centre, world half size
+  s.objects.push_back(object(ir::Plane{{0, 1, 0}, 0.3 * side}));
+  for (int k = 0; k < count; ++k) {
+    const Vec3 c = at();
+    switch (k % 5) {
+      case 0: s.objects.push_back(object(ir::Sphere{c, 0.3 + rnd()})); break;
+      case 1:
+        s.objects.push_back(
+            object(ir::Box{c, c + Vec3(rnd(), rnd(), rnd())}, transform(rotation(k % 3, 30))));
+        break;
+      case 2: s.objects.push_back(object(ir::Cylinder{c, c + Vec3(rnd(), 1, 0), 0.4, k % 2 == 0})); break;
+      case 3: s.objects.push_back(object(ir::Cone{c, 0.6, c + Vec3(0, 1, rnd()), 0.1, k % 2 == 0})); break;
+      default: {
+        const double h = 1e-3 * (0.2 + rnd());
+        s.objects.push_back(
+            object(ir::Box{Vec3(-h), Vec3(h)},
+                   transform(glm::translate(ir::Mat4(1.0), c) * glm::scale(ir::Mat4(1.0), Vec3(1e3)))));
+        scaled_boxes.emplace_back(c, 1e3 * h);
+        break;
+      }
+    }
+    if (k == count / 2) s.objects.push_back(object(ir::Quadric{1, 1, 1, 0, 0, 0, 0, 0, 0, -side * side / 9}));
+  }
+  const World world(s);
+  REQUIRE(world.bvh().width() == width);
+  std::vector<Vec3> points;
+  for (int k = 0; k < 3000; ++k) points.push_back(at());
+  // Just outside a scaled box's face, within its inside test's tolerance.
+  for (const auto& [c, h] : scaled_boxes) points.push_back(c + Vec3(h + 5e-8, 0, 0));
+  int inside_some = 0, deep = 0;
+  for (const Vec3& p : points) {
+    const InteriorStack got = world.containing(p);
+    const std::vector<uint32_t> want = containing_by_testing_all(world, p);
+    CAPTURE(p);
+    REQUIRE(got.size() == static_cast<int>(std::min<size_t>(want.size(), InteriorStack::kCapacity)));
+    for (int k = 0; k < got.size(); ++k) CHECK(got[k] == want[k]);
+    inside_some += !want.empty();
+    deep += want.size() >= 3;
+  }
+  CHECK(inside_some > 1000);
+  CHECK(deep > 50);
+}
+
+TEST_CASE(
+    "World::containing: the objects around a point, in POV-Ray's order, as testing every object finds") {
+  check_containing(300, 4);
+  check_containing(static_cast<int>(Bvh::kWideFrom) + 1000, 8);
+}
