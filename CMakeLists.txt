@@ -10,10 +10,11 @@ endif()
 add_compile_options(-Wall -Wextra)
 
 # The BVH's slab tests take a node's boxes in one AVX register where the CPU has AVX2 (the same
-# arithmetic as the SSE path, so the same pictures; 8% off field_20000's render at 4-wide). povc is
-# built where it runs, so the build host decides; POVC_AVX2=OFF builds for any x86-64. The whole
-# program gets the flag, so that inline code is the same in every file. FMA stays off: a fused
-# multiply-add rounds differently from POV-Ray's separate ones.
+# arithmetic as the SSE path, so the same pictures; 8% off field_20000's render, measured when
+# its tree was 4-wide in double). povc is built where it runs, so the build host decides;
+# POVC_AVX2=OFF builds for any x86-64. The whole program gets the flag, so that inline code is
+# the same in every file. FMA stays off: a fused multiply-add rounds differently from POV-Ray's
+# separate ones.
 include(CheckCXXSourceRuns)
 check_cxx_source_runs("int main() { return __builtin_cpu_supports(\"avx2\") ? 0 : 1; }" POVC_HOST_HAS_AVX2)
 option(POVC_AVX2 "Use AVX2 (if the build host has it)" ${POVC_HOST_HAS_AVX2})

@@ -18,7 +18,7 @@ namespace {
 
 // The build works in single precision, three lanes of an SSE register per box corner: it only
 // chooses the tree's shape and its boxes, and the boxes are rounded outwards, so they still
-// contain every object (the nodes keep these boxes, in double or float). Half the bytes to
+// contain every object (the nodes keep these boxes). Half the bytes to
 // move at every partition, and one instruction grows a box.
 constexpr int kBins = 16;
 constexpr uint32_t kMaxLeafItems = 4;
@@ -247,11 +247,10 @@ uint32_t BinaryBuilder::build(uint32_t begin, uint32_t end, const Bounds& bounds
   return index;
 }
 
-// Collapses binary node `b` (inner) and the levels below it into W-wide nodes appended to `out`:
+// Collapses binary node `b` (inner) and the levels below it into 8-wide nodes appended to `out`:
 // the child with the largest surface is opened until there are W (or only leaves are left).
-template <class Node>
-uint32_t collapse(const BinaryNodes& bin, uint32_t b, std::vector<Node>& out) {
-  constexpr int W = Node::kWidth;
+uint32_t collapse(const BinaryNodes& bin, uint32_t b, std::vector<BvhNode>& out) {
+  constexpr int W = BvhNode::kWidth;
   const uint32_t index = static_cast<uint32_t>(out.size());
   out.emplace_back();
   std::array<uint32_t, W> kids{};
@@ -307,8 +306,7 @@ uint32_t collapse(const BinaryNodes& bin, uint32_t b, std::vector<Node>& out) {
 }  // namespace
 
 void Bvh::build(const std::function<ir::Aabb(uint32_t)>& box_of, std::span<const uint32_t> ids, int threads) {
-  narrow_.clear();
-  wide_.clear();
+  nodes_.clear();
   order_.clear();
   if (ids.empty()) return;
   Items items(ids.size());  // each written once, by the part that makes it
@@ -334,13 +332,8 @@ void Bvh::build(const std::function<ir::Aabb(uint32_t)>& box_of, std::span<const
   builder.build(0, static_cast<uint32_t>(items.size()),
                 measure(items, 0, static_cast<uint32_t>(items.size())), 0);
   // Room for what the collapsed tree will likely need (more than it, untouched, costs nothing).
-  if (items.size() >= kWideFrom) {
-    wide_.reserve(items.size() / 4 + 1);
-    collapse(nodes, 0, wide_);
-  } else {
-    narrow_.reserve(items.size() / 2 + 1);
-    collapse(nodes, 0, narrow_);
-  }
+  nodes_.reserve(items.size() / 4 + 1);
+  collapse(nodes, 0, nodes_);
   order_.reserve(items.size());
   for (const Item& it : items) order_.push_back(it.id());
 }

@@ -1,12 +1,12 @@
 // A bounding volume hierarchy over the finite objects' world boxes. Built as a binary tree with
-// the binned surface area heuristic, then collapsed into a 4- or 8-wide tree: each node holds
-// the boxes of its children side by side, so one ray meets them all with a handful of vector
+// the binned surface area heuristic, then collapsed into an 8-wide tree: each node holds the
+// boxes of its children side by side, so one ray meets them all with a handful of vector
 // operations. Traversal enters the children nearest first; the others wait on a stack with their
 // entry distance, and are dropped once a hit has come closer.
 //
-// The 8-wide tree is in single precision, which only ever says "maybe": its boxes are rounded
-// outwards and its slab test is conservative (RaySlabs8), so a ray that meets an object always
-// enters every box around it. The object tests decide, in double; the pictures are the same.
+// The tree is in single precision, which only ever says "maybe": its boxes are rounded outwards
+// and its slab test is conservative (RaySlabs), so a ray that meets an object always enters
+// every box around it. The object tests decide, in double; the pictures are the same.
 //
 // Items are numbered by their position in order(): a leaf covers a run of consecutive positions,
 // so the caller lays its objects out in that order and a leaf's objects sit together in memory.
@@ -25,19 +25,16 @@ namespace povc::trace {
 
 class Bvh {
  public:
-  // From this many items the tree is 8-wide, below it 4-wide (see BvhNode4).
-  static constexpr size_t kWideFrom = 4096;
   // The deepest a leaf lies in the binary tree (the root at 0). A wide node's children lie at
   // least one binary level below it, so the wide tree is no deeper, and a walk's stack holds at
-  // most W - 1 waiting children a level (a typical 8-wide tree is a third as deep).
+  // most W - 1 waiting children a level (a typical tree is a third as deep).
   static constexpr int kMaxDepth = 60;
 
   // Item k is bounded by box_of(ids[k]), asked once for each, from up to `threads` threads at
   // once (0: one per core); afterwards item positions p refer to item order()[p].
   void build(const std::function<ir::Aabb(uint32_t)>& box_of, std::span<const uint32_t> ids, int threads = 0);
 
-  int width() const { return wide_.empty() ? 4 : 8; }
-  size_t node_count() const { return wide_.empty() ? narrow_.size() : wide_.size(); }
+  size_t node_count() const { return nodes_.size(); }
   const std::vector<uint32_t>& order() const { return order_; }
 
   // Calls visit(position, tmax) for every item in a leaf whose box the ray enters within
@@ -45,40 +42,33 @@ class Bvh {
   // kOrdered: visit nearer boxes first (what a closest-hit search wants).
   template <bool kOrdered = true, class Visit>
   void traverse(const Ray& ray, double tmin, double& tmax, uint64_t& box_tests, Visit&& visit) const {
-    if (!wide_.empty())
-      walk<kOrdered>(wide_, ray, tmin, tmax, box_tests, visit);
-    else if (!narrow_.empty())
-      walk<kOrdered>(narrow_, ray, tmin, tmax, box_tests, visit);
+    if (!nodes_.empty()) walk<kOrdered>(nodes_, ray, tmin, tmax, box_tests, visit);
   }
 
   // Calls visit(position) for every item in a leaf whose box (as the tree holds it, around the
   // item's own) contains p: where a point query need not test every object.
   template <class Visit>
   void items_around(const Vec3& p, Visit&& visit) const {
-    if (!wide_.empty())
-      gather(wide_, p, visit);
-    else if (!narrow_.empty())
-      gather(narrow_, p, visit);
+    if (!nodes_.empty()) gather(nodes_, p, visit);
   }
 
  private:
-  template <bool kOrdered, class Node, class Visit>
-  static void walk(const std::vector<Node>& nodes, const Ray& ray, double tmin, double& tmax,
+  template <bool kOrdered, class Visit>
+  static void walk(const std::vector<BvhNode>& nodes, const Ray& ray, double tmin, double& tmax,
                    uint64_t& box_tests, Visit& visit);
 
-  template <class Node, class Visit>
-  static void gather(const std::vector<Node>& nodes, const Vec3& p, Visit& visit);
+  template <class Visit>
+  static void gather(const std::vector<BvhNode>& nodes, const Vec3& p, Visit& visit);
 
-  std::vector<BvhNode4> narrow_;  // one of the two holds the tree
-  std::vector<BvhNode8> wide_;
+  std::vector<BvhNode> nodes_;
   std::vector<uint32_t> order_;
 };
 
-template <bool kOrdered, class Node, class Visit>
-void Bvh::walk(const std::vector<Node>& nodes, const Ray& ray, double tmin, double& tmax, uint64_t& box_tests,
-               Visit& visit) {
-  constexpr int W = Node::kWidth;
-  const typename Node::Slabs r(ray);
+template <bool kOrdered, class Visit>
+void Bvh::walk(const std::vector<BvhNode>& nodes, const Ray& ray, double tmin, double& tmax,
+               uint64_t& box_tests, Visit& visit) {
+  constexpr int W = BvhNode::kWidth;
+  const RaySlabs r(ray);
   struct Pending {
     uint32_t index, count;  // as a node's child and count
     double enter;
@@ -94,10 +84,10 @@ void Bvh::walk(const std::vector<Node>& nodes, const Ray& ray, double tmin, doub
           return;
         }
     } else {
-      const Node& n = nodes[current.index];
+      const BvhNode& n = nodes[current.index];
       ++nodes_tested;
       // The children's entry distances, and which of them the ray may enter.
-      typename Node::Scalar enter[W];
+      float enter[W];
       const unsigned hit = slab_test(n, r, tmin, tmax, enter);
       if (hit != 0) {
         auto child = [&](int c) { return Pending{n.child[c], n.count[c], enter[c]}; };
@@ -108,16 +98,12 @@ void Bvh::walk(const std::vector<Node>& nodes, const Ray& ray, double tmin, doub
           continue;
         }
         if (!kOrdered) {
-          // An any-hit search takes the children as they come. In an 8-wide node every slot is
-          // written and only the entered ones kept: a loop as long as the number entered
+          // An any-hit search takes the children as they come. Every slot is written and only
+          // the entered ones kept: a loop as long as the number entered
           // mispredicts its end (measured: 10% of the any-hit search's mispredictions).
-          if constexpr (W == 8) {
-            for (int c = 0; c < W; ++c) {
-              stack[top] = child(c);
-              top += (rest >> c) & 1;
-            }
-          } else {
-            for (; rest != 0; rest &= rest - 1) stack[top++] = child(__builtin_ctz(rest));
+          for (int c = 0; c < W; ++c) {
+            stack[top] = child(c);
+            top += (rest >> c) & 1;
           }
           current = child(first);
           continue;
@@ -157,13 +143,13 @@ void Bvh::walk(const std::vector<Node>& nodes, const Ray& ray, double tmin, doub
   }
 }
 
-template <class Node, class Visit>
-void Bvh::gather(const std::vector<Node>& nodes, const Vec3& p, Visit& visit) {
+template <class Visit>
+void Bvh::gather(const std::vector<BvhNode>& nodes, const Vec3& p, Visit& visit) {
   std::vector<uint32_t> pending{0};
   while (!pending.empty()) {
-    const Node& n = nodes[pending.back()];
+    const BvhNode& n = nodes[pending.back()];
     pending.pop_back();
-    for (int c = 0; c < Node::kWidth; ++c) {
+    for (int c = 0; c < BvhNode::kWidth; ++c) {
       bool in = true;  // an empty slot's box is inverted: no point is in it
       for (int a = 0; a < 3; ++a) in = in && n.bounds[a][c] <= p[a] && p[a] <= n.bounds[a + 3][c];
       if (!in) continue;

@@ -1,12 +1,11 @@
-// The BVH's nodes and the slab tests that meet a ray with all of a node's children at once.
+// The BVH's node and the slab test that meets a ray with all of its children at once.
 //
-// Two node forms. Where the tree is shallow (small scenes), 4 children a node in double: the
-// exact test. Where it is deep, 8 children a node in single precision, conservative (it never
-// rejects a box the exact test enters): fewer levels for a ray to descend, in the same few
-// vector operations a node (8-wide measured 5-9% faster on the 20,000- and 200,000-object
-// fields, 4-5% slower on the 500-object glass scene, where more of a node's children are entered
-// and the branches that sort and push them mispredict more). Bvh (bvh.h) picks one by the
-// tree's size. Each node type names its ray form (Slabs), made once per ray.
+// 8 children a node in single precision, conservative (it never rejects a box the exact test in
+// double enters): fewer levels for a ray to descend than with 4 children in double, in the same
+// few vector operations a node. Against such a 4-wide tree it measured 5-9% faster on the
+// 20,000- and 200,000-object fields; small scenes kept the 4-wide form until it measured slower
+// there too (2026-12-14: the 2,000-object field's render 12% faster 8-wide, the 500-object glass
+// scene's 8-10%; every picture the same).
 #pragma once
 
 #include <immintrin.h>  // SSE2 (part of every x86-64), AVX where the build targets it
@@ -18,27 +17,13 @@
 
 namespace povc::trace {
 
-struct RaySlabs;
-struct RaySlabs8;
-
-struct alignas(32) BvhNode4 {
-  static constexpr int kWidth = 4;
-  using Scalar = double;
-  using Slabs = RaySlabs;
-  // bounds[0..2]: lo.x, lo.y, lo.z; bounds[3..5]: hi.x, hi.y, hi.z; lane k is child k. An empty
-  // slot has an inverted box (lo > hi) that no ray enters.
-  double bounds[6][4];
-  uint32_t child[4];  // inner child: its node index; leaf child: its first item position
-  uint32_t count[4];  // leaf child: number of items (> 0); inner child: 0
-};
-
-struct alignas(32) BvhNode8 {
+struct alignas(32) BvhNode {
   static constexpr int kWidth = 8;
-  using Scalar = float;
-  using Slabs = RaySlabs8;
-  float bounds[6][8];  // as BvhNode4's, rounded outwards to float
-  uint32_t child[8];
-  uint32_t count[8];
+  // bounds[0..2]: lo.x, lo.y, lo.z; bounds[3..5]: hi.x, hi.y, hi.z, rounded outwards to float;
+  // lane k is child k. An empty slot has an inverted box (lo > hi) that no ray enters.
+  float bounds[6][8];
+  uint32_t child[8];  // inner child: its node index; leaf child: its first item position
+  uint32_t count[8];  // leaf child: number of items (> 0); inner child: 0
 };
 
 // The nearest float at or below / at or above x. Bit steps rather than std::nextafter (a library
@@ -62,33 +47,20 @@ inline float float_above(double x) {
   return std::bit_cast<float>(b + (up & under));
 }
 
-// What the double slab test needs of a ray, computed once per ray: for each axis the offset into
-// the bounds of the plane the ray meets first, so the test has no branches.
-struct RaySlabs {
-  Vec3 origin, inv_dir;
-  int near[3], far[3];
-
-  explicit RaySlabs(const Ray& ray) : origin(ray.origin), inv_dir(Vec3(1.0) / ray.direction) {
-    for (int a = 0; a < 3; ++a) {
-      near[a] = inv_dir[a] < 0 ? a + 3 : a;
-      far[a] = inv_dir[a] < 0 ? a : a + 3;
-    }
-  }
-};
-
-// The same for the single-precision test, which must never say "no" where the exact test says
-// "yes": the origin is rounded to float in the direction that can only bring each plane's t
-// earlier (near planes) or later (far planes). The rest of the error (one subtraction, one
+// What the slab test needs of a ray, computed once per ray: for each axis which of a box's
+// bounds the ray meets first, so the test has no branches. The test must never say "no" where
+// the exact test in double says "yes": the origin is rounded to float in the direction that can only bring
+// each plane's t earlier (near planes) or later (far planes). The rest of the error (one subtraction, one
 // product and the direction's inverse in float, tmin and tmax in float) is a few parts in 2^24
 // of each t: kEarlier and kLater widen the interval by 2^-20 of itself.
-struct RaySlabs8 {
+struct RaySlabs {
   float origin_near[3], origin_far[3], inv_dir[3];
   int near[3], far[3];
-  int near_at[3], far_at[3];  // the same rows as offsets into a BvhNode8's bounds, in floats
+  int near_at[3], far_at[3];  // the same rows as offsets into a BvhNode's bounds, in floats
 
   static constexpr float kEarlier = 1.0f - 0x1p-20f, kLater = 1.0f + 0x1p-20f;
 
-  explicit RaySlabs8(const Ray& ray) {
+  explicit RaySlabs(const Ray& ray) {
     for (int a = 0; a < 3; ++a) {
       const double inv = 1.0 / ray.direction[a];
       const bool negative = inv < 0;
@@ -104,23 +76,11 @@ struct RaySlabs8 {
   }
 };
 
-// The slab test on one box (lo.xyz, hi.xyz): whether the ray meets it within (tmin, tmax), and
-// where it enters. Written so that a NaN (0 * inf, a ray lying in a slab's plane) leaves the
-// interval as it was. The node tests do the same arithmetic several lanes at a time.
-inline bool ray_enters_box(const double* b, const RaySlabs& r, double tmin, double tmax, double& enter) {
-  for (int a = 0; a < 3; ++a) {
-    const double t0 = (b[r.near[a]] - r.origin[a]) * r.inv_dir[a];
-    const double t1 = (b[r.far[a]] - r.origin[a]) * r.inv_dir[a];
-    tmin = t0 > tmin ? t0 : tmin;
-    tmax = t1 < tmax ? t1 : tmax;
-  }
-  enter = tmin;
-  return tmin <= tmax;
-}
-
-// In single precision, on a box rounded outwards: whether the ray may meet it within (tmin,
-// tmax), where tmin > 0, and a t no later than where it enters.
-inline bool ray_enters_box(const float* b, const RaySlabs8& r, double tmin, double tmax, float& enter) {
+// The slab test on one box (lo.xyz, hi.xyz), rounded outwards: whether the ray may meet it
+// within (tmin, tmax), where tmin > 0, and a t no later than where it enters. Written so that a
+// NaN (0 * inf, a ray lying in a slab's plane) leaves the interval as it was. The node test does
+// the same arithmetic eight lanes at a time.
+inline bool ray_enters_box(const float* b, const RaySlabs& r, double tmin, double tmax, float& enter) {
   float lo = static_cast<float>(tmin), hi = static_cast<float>(tmax);
   for (int a = 0; a < 3; ++a) {
     const float t0 = (b[r.near[a]] - r.origin_near[a]) * r.inv_dir[a];
@@ -128,8 +88,8 @@ inline bool ray_enters_box(const float* b, const RaySlabs8& r, double tmin, doub
     lo = t0 > lo ? t0 : lo;
     hi = t1 < hi ? t1 : hi;
   }
-  lo *= RaySlabs8::kEarlier;
-  hi *= RaySlabs8::kLater;
+  lo *= RaySlabs::kEarlier;
+  hi *= RaySlabs::kLater;
   enter = lo;
   return lo <= hi;
 }
@@ -138,37 +98,7 @@ inline bool ray_enters_box(const float* b, const RaySlabs8& r, double tmin, doub
 // enter) child c within (tmin, tmax), at enter[c]. max/min take their second operand when either
 // is a NaN, which leaves the interval as it was, like the scalar tests. One AVX register a node
 // where the build targets AVX, else SSE halves or quarters: the same arithmetic either way.
-inline unsigned slab_test(const BvhNode4& n, const RaySlabs& r, double tmin, double tmax, double enter[4]) {
-#ifdef __AVX__
-  __m256d lo = _mm256_set1_pd(tmin), hi = _mm256_set1_pd(tmax);
-  for (int a = 0; a < 3; ++a) {
-    const __m256d o = _mm256_set1_pd(r.origin[a]), inv = _mm256_set1_pd(r.inv_dir[a]);
-    const __m256d tn = _mm256_mul_pd(_mm256_sub_pd(_mm256_load_pd(n.bounds[r.near[a]]), o), inv);
-    const __m256d tf = _mm256_mul_pd(_mm256_sub_pd(_mm256_load_pd(n.bounds[r.far[a]]), o), inv);
-    lo = _mm256_max_pd(tn, lo);
-    hi = _mm256_min_pd(tf, hi);
-  }
-  _mm256_storeu_pd(enter, lo);
-  return static_cast<unsigned>(_mm256_movemask_pd(_mm256_cmp_pd(lo, hi, _CMP_LE_OQ)));
-#else
-  unsigned bits = 0;
-  for (int half = 0; half < 4; half += 2) {
-    __m128d lo = _mm_set1_pd(tmin), hi = _mm_set1_pd(tmax);
-    for (int a = 0; a < 3; ++a) {
-      const __m128d o = _mm_set1_pd(r.origin[a]), inv = _mm_set1_pd(r.inv_dir[a]);
-      const __m128d tn = _mm_mul_pd(_mm_sub_pd(_mm_load_pd(&n.bounds[r.near[a]][half]), o), inv);
-      const __m128d tf = _mm_mul_pd(_mm_sub_pd(_mm_load_pd(&n.bounds[r.far[a]][half]), o), inv);
-      lo = _mm_max_pd(tn, lo);
-      hi = _mm_min_pd(tf, hi);
-    }
-    _mm_storeu_pd(enter + half, lo);
-    bits |= static_cast<unsigned>(_mm_movemask_pd(_mm_cmple_pd(lo, hi))) << half;
-  }
-  return bits;
-#endif
-}
-
-inline unsigned slab_test(const BvhNode8& n, const RaySlabs8& r, double tmin, double tmax, float enter[8]) {
+inline unsigned slab_test(const BvhNode& n, const RaySlabs& r, double tmin, double tmax, float enter[8]) {
   const float tmin_f = static_cast<float>(tmin), tmax_f = static_cast<float>(tmax);
 #ifdef __AVX__
   __m256 lo = _mm256_set1_ps(tmin_f), hi = _mm256_set1_ps(tmax_f);
@@ -181,8 +111,8 @@ inline unsigned slab_test(const BvhNode8& n, const RaySlabs8& r, double tmin, do
     lo = _mm256_max_ps(tn, lo);
     hi = _mm256_min_ps(tf, hi);
   }
-  lo = _mm256_mul_ps(lo, _mm256_set1_ps(RaySlabs8::kEarlier));
-  hi = _mm256_mul_ps(hi, _mm256_set1_ps(RaySlabs8::kLater));
+  lo = _mm256_mul_ps(lo, _mm256_set1_ps(RaySlabs::kEarlier));
+  hi = _mm256_mul_ps(hi, _mm256_set1_ps(RaySlabs::kLater));
   _mm256_storeu_ps(enter, lo);
   return static_cast<unsigned>(_mm256_movemask_ps(_mm256_cmp_ps(lo, hi, _CMP_LE_OQ)));
 #else
@@ -198,8 +128,8 @@ inline unsigned slab_test(const BvhNode8& n, const RaySlabs8& r, double tmin, do
       lo = _mm_max_ps(tn, lo);
       hi = _mm_min_ps(tf, hi);
     }
-    lo = _mm_mul_ps(lo, _mm_set1_ps(RaySlabs8::kEarlier));
-    hi = _mm_mul_ps(hi, _mm_set1_ps(RaySlabs8::kLater));
+    lo = _mm_mul_ps(lo, _mm_set1_ps(RaySlabs::kEarlier));
+    hi = _mm_mul_ps(hi, _mm_set1_ps(RaySlabs::kLater));
     _mm_storeu_ps(enter + half, lo);
     bits |= static_cast<unsigned>(_mm_movemask_ps(_mm_cmple_ps(lo, hi))) << half;
   }

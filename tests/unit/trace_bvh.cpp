@@ -39,6 +39,21 @@ float above_reference(double x) {
 }
 bool same_bits(float a, float b) { return std::bit_cast<uint32_t>(a) == std::bit_cast<uint32_t>(b); }
 
+// The exact slab test, in double, that the tree's float test must never contradict by a "no":
+// box (lo.xyz, hi.xyz), the ray met within (tmin, tmax), entered at `enter`. A NaN (0 * inf: a
+// ray lying in a slab's plane) leaves the interval as it was.
+bool exact_enters_box(const double* b, const Ray& ray, double tmin, double tmax, double& enter) {
+  for (int a = 0; a < 3; ++a) {
+    const double inv = 1.0 / ray.direction[a];
+    const double near = inv < 0 ? b[a + 3] : b[a], far = inv < 0 ? b[a] : b[a + 3];
+    const double t0 = (near - ray.origin[a]) * inv, t1 = (far - ray.origin[a]) * inv;
+    tmin = t0 > tmin ? t0 : tmin;
+    tmax = t1 < tmax ? t1 : tmax;
+  }
+  enter = tmin;
+  return tmin <= tmax;
+}
+
 }  // namespace
 
 TEST_CASE("float_below / float_above: the nearest float on that side, bit for bit as std::nextafter") {
@@ -79,9 +94,9 @@ TEST_CASE("slab test: through, beside, behind, and a ray lying in a face's plane
   auto enters = [&](Vec3 o, Vec3 d, double tmax = 1e30) {
     double enter;
     float enter_f;
-    const bool exact = ray_enters_box(box, RaySlabs(Ray{o, d}), 0, tmax, enter);
+    const bool exact = exact_enters_box(box, Ray{o, d}, 0, tmax, enter);
     // The float test may only say more; on these rays it says the same.
-    CHECK(ray_enters_box(box_f, RaySlabs8(Ray{o, d}), 1e-9, tmax, enter_f) == exact);
+    CHECK(ray_enters_box(box_f, RaySlabs(Ray{o, d}), 1e-9, tmax, enter_f) == exact);
     return exact;
   };
   CHECK(enters({-1, 0.5, 0.5}, {1, 0, 0}));
@@ -97,15 +112,15 @@ TEST_CASE("slab test: the entry distance, in float never later than the true one
   const double box[6] = {1, -1, -1, 3, 1, 1};
   const float box_f[6] = {1, -1, -1, 3, 1, 1};
   double enter = -1;
-  REQUIRE(ray_enters_box(box, RaySlabs(Ray{{0, 0, 0}, {1, 0, 0}}), 0, 1e30, enter));
+  REQUIRE(exact_enters_box(box, Ray{{0, 0, 0}, {1, 0, 0}}, 0, 1e30, enter));
   CHECK(enter == doctest::Approx(1));
-  REQUIRE(ray_enters_box(box, RaySlabs(Ray{{2, 0, 0}, {1, 0, 0}}), 0, 1e30, enter));
+  REQUIRE(exact_enters_box(box, Ray{{2, 0, 0}, {1, 0, 0}}, 0, 1e30, enter));
   CHECK(enter == 0);  // starting inside: the interval's own start
   float enter_f = -1;
-  REQUIRE(ray_enters_box(box_f, RaySlabs8(Ray{{0, 0, 0}, {1, 0, 0}}), 1e-4, 1e30, enter_f));
+  REQUIRE(ray_enters_box(box_f, RaySlabs(Ray{{0, 0, 0}, {1, 0, 0}}), 1e-4, 1e30, enter_f));
   CHECK(enter_f == doctest::Approx(1).epsilon(1e-5));
   CHECK(enter_f <= 1.0f);
-  REQUIRE(ray_enters_box(box_f, RaySlabs8(Ray{{2, 0, 0}, {1, 0, 0}}), 1e-4, 1e30, enter_f));
+  REQUIRE(ray_enters_box(box_f, RaySlabs(Ray{{2, 0, 0}, {1, 0, 0}}), 1e-4, 1e30, enter_f));
   CHECK(enter_f <= 1e-4f);
 }
 
@@ -133,13 +148,13 @@ TEST_CASE("slab test in single precision: a ray to any point of a box's surface 
     const Vec3 d = glm::normalize(target - origin);
     const double t = glm::length(target - origin);
     float enter;
-    CHECK(ray_enters_box(box, RaySlabs8(Ray{origin, d}), 1e-4, t, enter));
+    CHECK(ray_enters_box(box, RaySlabs(Ray{origin, d}), 1e-4, t, enter));
     CHECK(enter <= t);
   }
 }
 
 // A fixed pseudo-random cloud of `count` spheres, boxes and triangles, and a plane; 2,000 rays.
-void check_against_brute_force(int count, int width) {
+void check_against_brute_force(int count) {
   Uniform rnd(12345);
   ir::Scene s;
   s.finishes.push_back({});
@@ -156,7 +171,6 @@ void check_against_brute_force(int count, int width) {
   }
   s.objects.push_back(object(ir::Plane{{0, 1, 0}, -0.6 * side}));
   const World world(s);
-  REQUIRE(world.bvh().width() == width);
   CHECK(world.bvh().node_count() > 1);
   RenderStats stats;
   int hits = 0;
@@ -186,9 +200,9 @@ void check_against_brute_force(int count, int width) {
   CHECK(stats.object_tests < 2000u * static_cast<uint64_t>(count + 1) / 4);
 }
 
-TEST_CASE("BVH nearest hits equal brute force over many objects, 4-wide and 8-wide") {
-  check_against_brute_force(300, 4);
-  check_against_brute_force(static_cast<int>(Bvh::kWideFrom) + 1000, 8);
+TEST_CASE("BVH nearest hits equal brute force, over few objects and over many") {
+  check_against_brute_force(300);
+  check_against_brute_force(5096);
 }
 
 TEST_CASE("World: built on 1 thread or on 3, the same primitives in the same order, the same hits") {
@@ -257,7 +271,7 @@ std::vector<uint32_t> containing_by_testing_all(const World& world, const Vec3& 
   return out;
 }
 
-void check_containing(int count, int width) {
+void check_containing(int count) {
   Uniform rnd(99);
   ir::Scene s;
   s.finishes.push_back({});
@@ -289,7 +303,6 @@ void check_containing(int count, int width) {
     if (k == count / 2) s.objects.push_back(object(ir::Quadric{1, 1, 1, 0, 0, 0, 0, 0, 0, -side * side / 9}));
   }
   const World world(s);
-  REQUIRE(world.bvh().width() == width);
   std::vector<Vec3> points;
   for (int k = 0; k < 3000; ++k) points.push_back(at());
   // Just outside a scaled box's face, within its inside test's tolerance.
@@ -310,6 +323,6 @@ void check_containing(int count, int width) {
 
 TEST_CASE(
     "World::containing: the objects around a point, in POV-Ray's order, as testing every object finds") {
-  check_containing(300, 4);
-  check_containing(static_cast<int>(Bvh::kWideFrom) + 1000, 8);
+  check_containing(300);
+  check_containing(5096);
 }
