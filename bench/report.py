@@ -172,33 +172,42 @@ def main(argv):
                "object tests/ray"], rows))
     say("")
 
-    # 3. Time per ray against the number of objects.
+    # 3. Time per ray against the number of objects, from the fields' own runs (taken in turn).
     rows = []
-    per_ray = {}
+    per_ray = {1: {}, 2: {}}
     box_tests = {}
     for name in FIELD_SCENES:
-        render, rays = med("render", name, "povc", 2, "render"), med("render", name, "povc", 2, "rays")
-        if render is None or not rays:
-            continue
         n = int(name.split("_")[1])
-        per_ray[n] = render * 2 / rays * 1e9  # thread-nanoseconds per ray
-        box_tests[n] = med("render", name, "povc", 2, "box_tests")
-        rows.append([f"{n:,}", f(render, "{:.3f}"), f"{rays / 1e6:.2f}", f(per_ray[n], "{:.0f}"),
-                     f(med("render", name, "povc", 2, "box_tests"), "{:.1f}"),
-                     f(med("render", name, "povc", 2, "object_tests"), "{:.2f}")])
+        for threads in (2, 1):
+            render = med("growth", name, "povc", threads, "render")
+            rays = med("growth", name, "povc", threads, "rays")
+            if render is not None and rays:
+                per_ray[threads][n] = render * threads / rays * 1e9  # thread-nanoseconds per ray
+        if n not in per_ray[2]:
+            continue
+        box_tests[n] = med("growth", name, "povc", 2, "box_tests")
+        rows.append([f"{n:,}", f(med("growth", name, "povc", 2, "render"), "{:.3f}"),
+                     f"{med('growth', name, 'povc', 2, 'rays') / 1e6:.2f}", f(per_ray[2][n], "{:.0f}"),
+                     f(per_ray[1].get(n), "{:.0f}"), f(box_tests[n], "{:.1f}"),
+                     f(med("growth", name, "povc", 2, "object_tests"), "{:.2f}")])
     log_ok = True
     growth = []
-    ns = sorted(per_ray)
+    ns = sorted(per_ray[2])
     for a, b in zip(ns, ns[1:]):
-        ratio, bound = per_ray[b] / per_ray[a], math.log(b) / math.log(a)
+        ratio, bound = per_ray[2][b] / per_ray[2][a], math.log(b) / math.log(a)
         log_ok &= ratio <= bound
+        one = per_ray[1]
+        alone = f"; with 1 thread x{one[b] / one[a]:.2f}" if a in one and b in one else ""
         growth.append(f"{a:,} → {b:,} objects: time per ray x{ratio:.2f} (logarithmic growth allows "
-                      f"at most x{bound:.2f}, the ratio of ln N); box tests per ray "
+                      f"at most x{bound:.2f}, the ratio of ln N){alone}; box tests per ray "
                       f"x{box_tests[b] / box_tests[a]:.2f}")
-    say("## povc's time per ray against object count (field scenes, 2 threads)\n")
-    say("Time per ray = render stage seconds x 2 threads / rays. The field's side grows with sqrt(N) "
+    say("## povc's time per ray against object count (field scenes)\n")
+    say("Runs of their own: the three fields in turn, each with 2 threads and with 1, so that the "
+        "host's drift over the minutes of the bench falls on each alike. Time per ray = render stage "
+        "seconds x threads / rays; the verdict is on 2 threads. The field's side grows with sqrt(N) "
         "and the camera with it, so every size looks alike.\n")
-    say(table(["objects", "render s", "M rays", "ns per ray", "box tests/ray", "object tests/ray"], rows))
+    say(table(["objects", "render s, 2 threads", "M rays", "ns per ray, 2 threads", "ns per ray, 1 thread",
+               "box tests/ray", "object tests/ray"], rows))
     say("")
     for line in growth:
         say(f"- {line}")

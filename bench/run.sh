@@ -12,8 +12,9 @@
 #  3. renders every scene with povc and with POV-Ray, alternately, REPS times each, both with
 #     2 threads, each run under GNU time (wall, CPU, peak memory), povc with --stats;
 #  4. checks povc's image against POV-Ray's with imgcompare (the conformance bounds);
-#  5. povc with 1 thread against 2; povc --check (parse + lower) against POV-Ray's own Parse Time
-#     on the 200,000-object scene;
+#  5. povc with 1 thread against 2; the three fields' time per ray, in runs of their own taken
+#     in turn; povc --check (parse + lower) against POV-Ray's own Parse Time on the
+#     200,000-object scene;
 #  6. prints the tables (bench/report.py) and writes them to bench/results.md.
 #
 # Environment: REPS (repetitions, default 7, --quick 1), BUILD_DIR, POVC, IMGCOMPARE,
@@ -107,6 +108,7 @@ scenes=(
   "glass_500|glass 500|1024|768"
 )
 thread_scenes=(sphereflake field_20000 glass_500)   # povc with 1 thread against 2
+field_scenes=(field_2000 field_20000 field_200000)  # time per ray against object count
 parse_scene=field_200000                            # povc --check against POV-Ray's Parse Time
 
 echo -e "scene\tobjects\tbytes\twidth\theight" > "$work/scenes.tsv"
@@ -185,7 +187,20 @@ for name in "${thread_scenes[@]}"; do
   done_line "$name: $thread_reps runs with 1 thread and with 2"
 done
 
-# --- 3. parsing: povc --check, and POV-Ray's Parse Time on a 1x1 render ----------------------
+# --- 3. time per ray: the three fields in turn, 2 threads and 1 -------------------------------
+# Their own runs, round robin: run one after another on a shared host, the scenes' times would
+# also carry its drift over the minutes between them (field_2000's render measured 0.24 to 0.31 s
+# in three full runs of the same build).
+for ((r = 1; r <= reps; r++)); do
+  for name in "${field_scenes[@]}"; do
+    progress "time per ray: run $r of $reps, $name"
+    povc_render "$name" 2 "$r" growth
+    povc_render "$name" 1 "$r" growth
+  done
+done
+done_line "time per ray: $reps runs of each field, 2 threads and 1"
+
+# --- 4. parsing: povc --check, and POV-Ray's Parse Time on a 1x1 render ----------------------
 for ((r = 1; r <= reps; r++)); do
   progress "$parse_scene: parse, run $r of $reps"
   run check "$parse_scene" povc 2 "$r" "$POVC" --check --stats --quiet "$parse_scene.pov"
@@ -196,6 +211,6 @@ done_line "$parse_scene: $reps parses each"
 
 echo -e "load_end\t$(cut -d' ' -f1-3 /proc/loadavg)" >> "$work/machine.tsv"
 
-# --- 4. the report ---------------------------------------------------------------------------
+# --- 5. the report ---------------------------------------------------------------------------
 python3 "$bench/report.py" "$work" --out "$out"
 echo "bench: report written to $out" >&2
