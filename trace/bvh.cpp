@@ -18,8 +18,8 @@ namespace {
 
 // The build works in single precision, three lanes of an SSE register per box corner: it only
 // chooses the tree's shape and its boxes, and the boxes are rounded outwards, so they still
-// contain every object (the nodes keep these boxes). Half the bytes to
-// move at every partition, and one instruction grows a box.
+// contain every object (the nodes keep these boxes). Half the bytes to move at every partition,
+// and one instruction grows a box.
 constexpr int kBins = 16;
 constexpr uint32_t kMaxLeafItems = 4;
 constexpr int kMaxDepth = Bvh::kMaxDepth;

@@ -27,7 +27,7 @@ class Bvh {
  public:
   // The deepest a leaf lies in the binary tree (the root at 0). A wide node's children lie at
   // least one binary level below it, so the wide tree is no deeper, and a walk's stack holds at
-  // most W - 1 waiting children a level (a typical tree is a third as deep).
+  // most W - 1 waiting children a level (a typical wide tree is a third as deep).
   static constexpr int kMaxDepth = 60;
 
   // Item k is bounded by box_of(ids[k]), asked once for each, from up to `threads` threads at
@@ -99,8 +99,8 @@ void Bvh::walk(const std::vector<BvhNode>& nodes, const Ray& ray, double tmin, d
         }
         if (!kOrdered) {
           // An any-hit search takes the children as they come. Every slot is written and only
-          // the entered ones kept: a loop as long as the number entered
-          // mispredicts its end (measured: 10% of the any-hit search's mispredictions).
+          // the entered ones kept: a loop as long as the number entered mispredicts its end
+          // (measured: 10% of the any-hit search's mispredictions).
           for (int c = 0; c < W; ++c) {
             stack[top] = child(c);
             top += (rest >> c) & 1;

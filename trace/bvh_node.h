@@ -49,10 +49,10 @@ inline float float_above(double x) {
 
 // What the slab test needs of a ray, computed once per ray: for each axis which of a box's
 // bounds the ray meets first, so the test has no branches. The test must never say "no" where
-// the exact test in double says "yes": the origin is rounded to float in the direction that can only bring
-// each plane's t earlier (near planes) or later (far planes). The rest of the error (one subtraction, one
-// product and the direction's inverse in float, tmin and tmax in float) is a few parts in 2^24
-// of each t: kEarlier and kLater widen the interval by 2^-20 of itself.
+// the exact test in double says "yes": the origin is rounded to float in the direction that can
+// only bring each plane's t earlier (near planes) or later (far planes). The rest of the error
+// (one subtraction, one product and the direction's inverse in float, tmin and tmax in float)
+// is a few parts in 2^24 of each t: kEarlier and kLater widen the interval by 2^-20 of itself.
 struct RaySlabs {
   float origin_near[3], origin_far[3], inv_dir[3];
   int near[3], far[3];
@@ -96,8 +96,8 @@ inline bool ray_enters_box(const float* b, const RaySlabs& r, double tmin, doubl
 
 // The slab test on a node's children at once: bit c of the result is set if the ray enters (may
 // enter) child c within (tmin, tmax), at enter[c]. max/min take their second operand when either
-// is a NaN, which leaves the interval as it was, like the scalar tests. One AVX register a node
-// where the build targets AVX, else SSE halves or quarters: the same arithmetic either way.
+// is a NaN, which leaves the interval as it was, like the scalar test. One AVX register a node
+// where the build targets AVX, else two SSE halves: the same arithmetic either way.
 inline unsigned slab_test(const BvhNode& n, const RaySlabs& r, double tmin, double tmax, float enter[8]) {
   const float tmin_f = static_cast<float>(tmin), tmax_f = static_cast<float>(tmax);
 #ifdef __AVX__
