@@ -22,7 +22,6 @@ namespace {
 // and one instruction grows a box.
 constexpr int kBins = 16;
 constexpr uint32_t kMaxLeafItems = 4;
-constexpr int kMaxDepth = Bvh::kMaxDepth;
 
 struct Box {
   __m128 lo, hi;  // lanes x, y, z; lane 3 is not part of the box
@@ -223,7 +222,7 @@ uint32_t BinaryBuilder::build(uint32_t begin, uint32_t end, const Bounds& bounds
     left = measure(items, begin, mid);
     right = measure(items, mid, end);
   }
-  if (depth >= kMaxDepth) return make_leaf();
+  if (depth >= Bvh::kMaxDepth) return make_leaf();
   uint32_t second;
   if (depth == 0 && n >= kParallelItems && threads_ > 1) {
     // The halves own disjoint item ranges and node ranges: the first follows this node (the

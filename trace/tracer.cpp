@@ -93,6 +93,10 @@ Vec3 Tracer::shade(const Ray& ray, const Hit& hit, const InteriorStack& media, i
   return colour;
 }
 
+Vec3 Tracer::filter_of(uint32_t prim) const {
+  return filter_colour(scene_.objects[world_.primitives()[prim].object].pigment);
+}
+
 Vec3 Tracer::light_arriving(size_t light_index, const Vec3& point, const Vec3& to_light, double distance) {
   ++stats_.shadow_rays;
   Ray ray{point, to_light};
@@ -122,9 +126,8 @@ Vec3 Tracer::light_arriving(size_t light_index, const Vec3& point, const Vec3& t
     double remaining = distance;
     SurfaceHit found;
     while (world_.nearest_shadow_caster(ray, kShadowTolerance, remaining - kShadowTolerance, found, stats_)) {
-      const Primitive& prim = world_.primitives()[found.prim];
-      if (prim.opaque) return Vec3(0.0);
-      light *= filter_colour(scene_.objects[prim.object].pigment);
+      if (world_.primitives()[found.prim].opaque) return Vec3(0.0);
+      light *= filter_of(found.prim);
       ray.origin = ray.at(found.local.t);
       remaining -= found.local.t;
     }
@@ -158,7 +161,7 @@ Vec3 Tracer::light_arriving(size_t light_index, const Vec3& point, const Vec3& t
       if (cand[c].next < kNoCrossing && (nearest < 0 || cand[c].next < cand[nearest].next)) nearest = c;
     if (nearest < 0) break;
     const double at = cand[nearest].next;
-    light *= filter_colour(scene_.objects[world_.primitives()[candidates.prim[nearest]].object].pigment);
+    light *= filter_of(candidates.prim[nearest]);
     for (int c = 0; c < candidates.count; ++c)
       if (cand[c].next <= at + kShadowTolerance)
         cand[c].next = next_after(cand[c], candidates.prim[c], at + kShadowTolerance);

@@ -41,6 +41,9 @@ class Tracer {
   RenderStats& stats() { return stats_; }
 
  private:
+  // What a primitive's surface lets through (its object's pigment's filter colour).
+  Vec3 filter_of(uint32_t prim) const;
+
   const ir::Scene& scene_;
   const World& world_;
   InteriorStack camera_media_;
