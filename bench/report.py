@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Reads the runs that bench/run.sh recorded in WORK (manifest.tsv, the GNU time files, povc's
+"""Reads the runs that bench/run.sh recorded in WORK (manifest.tsv, measure's time files, povc's
 --stats and POV-Ray's statistics) and prints the benchmark's tables as Markdown; with --out
 FILE it also writes them there.   Usage: report.py WORK [--out FILE]
 Python 3 standard library only."""
@@ -24,7 +24,8 @@ def read_tsv(path):
 
 
 def read_time(path):
-    """GNU time's '%e %U %S %M' line: wall s, CPU s (user + system), peak RSS in MB."""
+    """bench/measure.cpp's line (GNU time's '%e %U %S %M', to the microsecond): wall s, CPU s (user +
+    system), peak RSS in MB."""
     last = Path(path).read_text().strip().splitlines()[-1].split()
     wall, user, sys_, rss_kb = float(last[0]), float(last[1]), float(last[2]), int(last[3])
     return {"wall": wall, "cpu": user + sys_, "rss": rss_kb / 1024}
@@ -111,7 +112,7 @@ def main(argv):
            if machine.get("niceness", "0") != "0" or machine.get("autogroup_nice", "0") not in ("0", "") else "")
         + ".\n")
     say("Both renderers use 2 threads (`--threads 2`, `+WT2`). Wall and CPU (user + system) times "
-        "are of the whole process, from GNU time; peak memory is its maximal resident set. "
+        "are of the whole process, to the microsecond (bench/measure.cpp); peak memory is its maximal resident set. "
         "POV-Ray runs as `povray +I<scene> +O<out.png> +W<w> +H<h> -D -A -GA File_Gamma=1.0 +WT2`, "
         "povc as `povc --render <scene> -o <out.png> -W <w> -H <h> --threads 2 --compat povray37 "
         "--quiet --stats`.\n")
@@ -139,7 +140,7 @@ def main(argv):
         check = (f"{'ok' if ok else 'FAIL'} ({m.group(1)} bad, mean {m.group(2)}, max {m.group(3)})"
                  if m else ("ok" if ok else "FAIL: " + line))
         rows.append([name, s["objects"], f"{int(s['bytes']) / 1e6:.1f} MB", f"{s['width']}x{s['height']}",
-                     f(pw), f(rw), f(speedups[name], "{:.2f}x"), f(pc), f(rc),
+                     f(pw, "{:.3f}"), f(rw, "{:.3f}"), f(speedups[name], "{:.2f}x"), f(pc), f(rc),
                      f(rc / pc if pc and rc else None, "{:.2f}x"), f(pm, "{:.0f}"), f(rm, "{:.0f}"),
                      check])
     say("## povc against POV-Ray 3.7\n")
@@ -224,7 +225,7 @@ def main(argv):
         r1, r2 = med("threads", name, "povc", 1, "render"), med("threads", name, "povc", 2, "render")
         thread_speedups[name] = w1 / w2
         used = med("threads", name, "povc", 2, "cpu") / w2
-        rows.append([name, f(w1), f(w2), f(w1 / w2, "{:.2f}x"), f(r1, "{:.3f}"), f(r2, "{:.3f}"),
+        rows.append([name, f(w1, "{:.3f}"), f(w2, "{:.3f}"), f(w1 / w2, "{:.2f}x"), f(r1, "{:.3f}"), f(r2, "{:.3f}"),
                      f(r1 / r2, "{:.2f}x"), f(used)])
     say("## povc with 1 thread against 2\n")
     say("Separate runs from the comparison above, 1 thread and 2 alternately. *Cores used* is the "
@@ -253,7 +254,7 @@ def main(argv):
             "as it reads, so its parse time covers povc's parse and lower).\n")
         say(table(["", "parse s", "lower / bounding s", "parse CPU s", "process wall s", "process CPU s",
                    "peak MB"], [
-            ["povc --check", f(parse_s, "{:.3f}"), f(lower_s, "{:.3f}"), "–", f(check_wall),
+            ["povc --check", f(parse_s, "{:.3f}"), f(lower_s, "{:.3f}"), "–", f(check_wall, "{:.3f}"),
              f(med("check", parse_scene, "povc", 2, "cpu")), f(check_rss, "{:.0f}")],
             ["POV-Ray 1x1 render", f(pr("parse"), "{:.3f}"), f(pr("bounding"), "{:.3f}"), f(pr("parse_cpu"), "{:.3f}"),
              f(pr("wall")), f(pr("cpu")), f(pr("rss"), "{:.0f}")],

@@ -10,7 +10,8 @@
 #  2. writes the scenes with bench/gen_scenes.py into a scratch folder under /tmp (nothing is
 #     written into the repository except bench/results.md);
 #  3. renders every scene with povc and with POV-Ray, alternately, REPS times each, both with
-#     2 threads, each run under GNU time (wall, CPU, peak memory), povc with --stats;
+#     2 threads, each run timed by bench/measure.cpp (wall, CPU, peak memory, to the
+#     microsecond), povc with --stats;
 #  4. checks povc's image against POV-Ray's with imgcompare (the conformance bounds);
 #  5. povc with 1 thread against 2; the three fields' time per ray, in runs of their own taken
 #     in turn; povc --check (parse + lower) against POV-Ray's own Parse Time on the
@@ -49,10 +50,6 @@ thread_reps=$reps   # as many runs of each for the thread comparison as for the 
 need() { command -v "$1" > /dev/null || { echo "bench: $1 is not installed ($2)" >&2; exit 2; }; }
 need povray "apt-get install povray"
 need python3 "apt-get install python3"
-if ! /usr/bin/time -f %M true > /dev/null 2>&1; then
-  echo "bench: GNU time (/usr/bin/time) is missing: apt-get install time" >&2
-  exit 2
-fi
 
 if [ -z "${POVC:-}" ] || [ -z "${IMGCOMPARE:-}" ]; then
   build=${BUILD_DIR:-$root/build}
@@ -82,6 +79,9 @@ else
 fi
 mkdir -p "$work/runs" "$work/img"
 cd "$work"
+# The timer every run goes through (bench/measure.cpp: GNU time's figures, to the microsecond).
+need g++ "apt-get install g++"
+g++ -O2 -o "$work/measure" "$bench/measure.cpp"
 manifest=$work/manifest.tsv
 : > "$manifest"
 
@@ -129,7 +129,7 @@ run() {
   local kind=$1 scene=$2 tool=$3 threads=$4 rep=$5
   shift 5
   local base=runs/$kind.$scene.$tool.t$threads.$rep
-  if ! /usr/bin/time -f '%e %U %S %M' -o "$base.time" "$@" > "$base.out" 2> "$base.log"; then
+  if ! "$work/measure" "$base.time" "$@" > "$base.out" 2> "$base.log"; then
     echo "bench: FAILED: $*" >&2
     tail -n 20 "$base.log" >&2
     exit 1
