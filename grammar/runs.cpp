@@ -13,19 +13,28 @@ namespace povc::grammar {
 
 namespace {
 
+// Whether the error table has an entry for Rule. Asked of the entry's presence, not of its
+// address: GCC does not take `&info != nullptr` as a constant under -fsanitize=undefined.
+template <typename Rule>
+constexpr bool has_error_entry = requires {
+  error_for<Rule>::info;
+};
+
 // must_if's idea with our own exception: a rule with a table entry raises when it fails.
 template <typename Rule>
 struct control : pegtl::normal<Rule> {
   template <typename ParseInput, typename... States>
   static void failure(const ParseInput& in, States&&... st) {
-    if constexpr (error_for<Rule>::value != nullptr) raise(in, st...);
+    if constexpr (has_error_entry<Rule>) raise(in, st...);
   }
 
   template <typename ParseInput, typename... States>
   [[noreturn]] static void raise(const ParseInput& in, States&&...) {
     static constexpr ErrorInfo generic{"unexpected text here"};
-    const ErrorInfo* info = error_for<Rule>::value != nullptr ? error_for<Rule>::value : &generic;
-    throw SyntaxError{in.current(), info};
+    if constexpr (has_error_entry<Rule>)
+      throw SyntaxError{in.current(), error_for<Rule>::value};
+    else
+      throw SyntaxError{in.current(), &generic};
   }
 };
 
