@@ -54,8 +54,10 @@ int main(int argc, char** argv) {
   }
   const double wall = now() - start;
   std::FILE* out = std::fopen(argv[1], "w");
-  if (!out || std::fprintf(out, "%.6f %.6f %.6f %ld\n", wall, seconds(usage.ru_utime), seconds(usage.ru_stime),
-                           usage.ru_maxrss) < 0 || std::fclose(out) != 0) {
+  if (!out ||
+      std::fprintf(out, "%.6f %.6f %.6f %ld\n", wall, seconds(usage.ru_utime), seconds(usage.ru_stime),
+                   usage.ru_maxrss) < 0 ||
+      std::fclose(out) != 0) {
     std::fprintf(stderr, "measure: cannot write %s\n", argv[1]);
     return 2;
   }
