@@ -225,13 +225,20 @@ def main(argv):
         r1, r2 = med("threads", name, "povc", 1, "render"), med("threads", name, "povc", 2, "render")
         thread_speedups[name] = w1 / w2
         used = med("threads", name, "povc", 2, "cpu") / w2
-        rows.append([name, f(w1, "{:.3f}"), f(w2, "{:.3f}"), f(w1 / w2, "{:.2f}x"), f(r1, "{:.3f}"), f(r2, "{:.3f}"),
+        # Each round's 1-thread run over the 2-thread run that followed it: how far one pair
+        # strays shows how much of the machine's drift a median of them still carries.
+        pairs = [a["wall"] / b["wall"] for a, b in zip(runs[("threads", name, "povc", 1)],
+                                                       runs[("threads", name, "povc", 2)])]
+        rows.append([name, f(w1, "{:.3f}"), f(w2, "{:.3f}"), f(w1 / w2, "{:.2f}x"),
+                     f"{min(pairs):.2f}-{max(pairs):.2f}x", f(r1, "{:.3f}"), f(r2, "{:.3f}"),
                      f(r1 / r2, "{:.2f}x"), f(used)])
     say("## povc with 1 thread against 2\n")
     say("Separate runs from the comparison above, 1 thread and 2 alternately. *Cores used* is the "
         "2-thread run's CPU time over its wall time: well under 2 means that the machine did not give "
-        "povc two cores (other load), and the speed-up then says little.\n")
-    say(table(["scene", "wall s, 1 thread", "wall s, 2 threads", "speed-up", "render s, 1 thread",
+        "povc two cores (other load), and the speed-up then says little. *Speed-up per round* is the "
+        "lowest and highest of the rounds' own ratios (each 1-thread run over the 2-thread run right "
+        "after it).\n")
+    say(table(["scene", "wall s, 1 thread", "wall s, 2 threads", "speed-up", "speed-up per round", "render s, 1 thread",
                "render s, 2 threads", "render speed-up", "cores used, 2 threads"], rows))
     say("")
 
