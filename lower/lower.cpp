@@ -119,14 +119,34 @@ class FinishTable {
  public:
   static constexpr size_t kMaxListed = 4096;  // 8,192 slots of 8 bytes
 
-  // The index of `f` in `finishes`: that of a listed finish with the same bits, else `f`
-  // appended (and listed, while there is room).
-  uint32_t intern(const ir::Finish& f, std::vector<ir::Finish>& finishes) {
+  // What intern() looks `f` up by: its hash.
+  static uint32_t tag_of(const ir::Finish& f) {
+    Key key;
+    key_of(f, key);
+    return hash(key);
+  }
+
+  // Hints that the slot where `tag` starts its probe, then the finish listed there, are read
+  // soon. Only hints: a table that grows in between moves the slots.
+  void prefetch_slot(uint32_t tag) const {
+    if (!slots_.empty()) __builtin_prefetch(&slots_[home(tag)]);
+  }
+  void prefetch_listed(uint32_t tag, const std::vector<ir::Finish>& finishes) const {
+    if (slots_.empty()) return;
+    const uint32_t index = slots_[home(tag)].index;
+    if (index == kEmpty || index >= finishes.size()) return;
+    const char* f = reinterpret_cast<const char*>(&finishes[index]);
+    __builtin_prefetch(f);
+    __builtin_prefetch(f + sizeof(ir::Finish) - 1);  // 112 bytes: two or three lines
+  }
+
+  // The index of `f` (whose tag_of() is `tag`) in `finishes`: that of a listed finish with the
+  // same bits, else `f` appended (and listed, while there is room).
+  uint32_t intern(const ir::Finish& f, uint32_t tag, std::vector<ir::Finish>& finishes) {
     const bool listing = listed_ < kMaxListed;
     if (listing && 2 * (listed_ + 1) > slots_.size()) grow();
     Key key;
     key_of(f, key);
-    const uint32_t tag = hash(key);
     const size_t mask = slots_.size() - 1;
     for (size_t i = home(tag);; i = (i + 1) & mask) {
       Slot& s = slots_[i];
@@ -217,6 +237,7 @@ class Lowerer::Impl {
       if (const auto* d = std::get_if<ast::Declare>(&st))
         symbols_.note_declaration(diags_, d->name.name, d->name.range);
     }
+    intern_pending();
   }
 
   std::optional<ir::Scene> finish() {
@@ -415,11 +436,37 @@ class Lowerer::Impl {
     out.transform = to_ir(v.transform);
     const ir::Material m = make_material(v.texture, v.interior);
     out.pigment = m;
-    out.finish = finishes_.intern(m, out_.finishes);
+    pending_.push_back(m);  // out.finish is set by intern_pending()
+    if (pending_.size() == kPendingBatch) intern_pending();
     out.no_shadow = v.no_shadow;
     out.finite = is_finite(out.shape);
     out.origin = v.origin;
     prefault_.filled(&out + 1);
+  }
+
+  // The pending objects' finishes, shared: each is looked up in the table by its hash, and in
+  // a large scene both the slot and the finish it lists are cache misses when the parsing runs
+  // on the same core (they are revisited only after the AST of hundreds of objects has
+  // streamed through its cache). Looked up in a batch, with each slot's and finish's lines
+  // asked for some lookups ahead, the misses overlap: field_200000 --check with 1 thread,
+  // lowering 0.072 -> 0.046 s (30 alternating runs; the two misses had been 10% of its
+  // samples). With 2 threads the parsing fills the other core's cache and lowering took
+  // 0.060 s either way. The batch's objects are still in cache when their indices are
+  // written; the finishes are listed in object order, as one at a time would list them.
+  void intern_pending() {
+    const size_t n = pending_.size();
+    tags_.resize(n);
+    for (size_t i = 0; i < n; ++i) {
+      tags_[i] = FinishTable::tag_of(pending_[i]);
+      finishes_.prefetch_slot(tags_[i]);
+    }
+    constexpr size_t kAhead = 8;
+    ir::Object* objects = out_.objects.data() + (out_.objects.size() - n);
+    for (size_t i = 0; i < n; ++i) {
+      if (i + kAhead < n) finishes_.prefetch_listed(tags_[i + kAhead], out_.finishes);
+      objects[i].finish = finishes_.intern(pending_[i], tags_[i], out_.finishes);
+    }
+    pending_.clear();
   }
 
   void finish_settings() {
@@ -446,6 +493,11 @@ class Lowerer::Impl {
   Evaluator ev_;
   ir::Scene out_;
   FinishTable finishes_;
+  // The finishes of the last objects made, whose indices are not set yet (they are the last
+  // pending_.size() objects): interned in batches by intern_pending().
+  static constexpr size_t kPendingBatch = 1024;
+  std::vector<ir::Finish> pending_;
+  std::vector<uint32_t> tags_;
   std::optional<SourceRange> camera_range_;
   std::optional<Vec3> ambient_light_;
   std::optional<int> max_trace_level_;
