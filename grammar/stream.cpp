@@ -1,5 +1,7 @@
 // parse_streamed(): the text cut into runs of about run_bytes as it is parsed, each run parsed
 // in its own arena by one of the parsing threads, and the runs handed on in file order and freed.
+#include <unistd.h>
+
 #include <algorithm>
 #include <condition_variable>
 #include <exception>
@@ -95,6 +97,17 @@ class RunStream {
  private:
   // A parsing thread: it takes the next run while fewer than threads + 1 are held.
   void work() {
+    // The consumer, lowering the runs in file order, is the stream's critical path: with a
+    // parsing thread on every core it shares one with a parser, and the scheduler tended to
+    // leave them both there while the other core idled, its parser stopped for want of room
+    // (perf sched: 7.6 ms idle in a 30 ms stream of field_20000). Parsers a few steps nicer
+    // yield to it. A small gain, the same way in every comparison (2 threads, medians of
+    // alternating runs): field_20000 --check 31.2 -> 30.9 ms (40 runs), its renders' time
+    // outside the render stage 45.7 -> 42.9 ms (11), field_200000 --check 195 -> 190 ms (15).
+    // Only a hint; raising one's own niceness needs no privilege, and the thread ends with
+    // the stream.
+    constexpr int kParserNiceness = 5;
+    (void)!nice(kParserNiceness);
     try {
       for (;;) {
         Run* r = nullptr;
