@@ -7,16 +7,14 @@
 
 namespace povc::grammar {
 
+// A rule with an entry has a static `info`, its message; the primary template has none.
 template <typename Rule>
-struct error_for {
-  static constexpr const ErrorInfo* value = nullptr;
-};
+struct error_for {};
 
-#define POVC_ERROR(rule, ...)                        \
-  template <>                                        \
-  struct error_for<rule> {                           \
-    static constexpr ErrorInfo info{__VA_ARGS__};    \
-    static constexpr const ErrorInfo* value = &info; \
+#define POVC_ERROR(rule, ...)                     \
+  template <>                                     \
+  struct error_for<rule> {                        \
+    static constexpr ErrorInfo info{__VA_ARGS__}; \
   }
 
 // Expressions
@@ -33,12 +31,10 @@ template <typename Kw>
 struct error_for<color_operand<Kw>> {
   static constexpr ErrorInfo info{
       "expected a colour value after '{}' (a vector such as <1, 0, 0>, or a float)", Kw::text};
-  static constexpr const ErrorInfo* value = &info;
 };
 template <typename Kw>
 struct error_for<channel_value<Kw>> {
   static constexpr ErrorInfo info{"expected a value after '{}'", Kw::text};
-  static constexpr const ErrorInfo* value = &info;
 };
 POVC_ERROR(unknown_function, "unknown function", "function", kFunctions);
 POVC_ERROR(malformed_number, "malformed number", "number", {},
@@ -49,29 +45,24 @@ template <char Op, typename Operand>
 struct error_for<operand_after<Op, Operand>> {
   static constexpr char op[2] = {Op, 0};
   static constexpr ErrorInfo info{"expected an expression after '{}'", op};
-  static constexpr const ErrorInfo* value = &info;
 };
 
 // Blocks
 template <typename Ctx>
 struct error_for<block_open<Ctx>> {
   static constexpr ErrorInfo info{"expected '{{' after '{}'", Ctx::name};
-  static constexpr const ErrorInfo* value = &info;
 };
 template <typename Ctx>
 struct error_for<block_close<Ctx>> {
   static constexpr ErrorInfo info{"expected '}}' to close the {}", Ctx::name, Ctx::allowed, nullptr, true};
-  static constexpr const ErrorInfo* value = &info;
 };
 template <typename Kw>
 struct error_for<value_after<Kw>> {
   static constexpr ErrorInfo info{"expected a value after '{}'", Kw::text};
-  static constexpr const ErrorInfo* value = &info;
 };
 template <typename Kw>
 struct error_for<color_after<Kw>> {
   static constexpr ErrorInfo info{"expected a colour or a float after '{}'", Kw::text};
-  static constexpr const ErrorInfo* value = &info;
 };
 
 // Shapes
@@ -202,7 +193,6 @@ template <int Index>
 struct error_for<shape_separator<ast::SmoothTriangle, Index>> {
   static constexpr ErrorInfo info{
       "expected ',' between the corners and normals of a smooth_triangle", nullptr, {}, kSmoothHelp};
-  static constexpr const ErrorInfo* value = &info;
 };
 
 POVC_ERROR(object_body, "expected an object or the name of a declared object after 'object {{'", "object",

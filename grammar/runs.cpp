@@ -14,7 +14,7 @@ namespace povc::grammar {
 namespace {
 
 // Whether the error table has an entry for Rule. Asked of the entry's presence, not of its
-// address: GCC does not take `&info != nullptr` as a constant under -fsanitize=undefined.
+// address compared with null: GCC does not take that as a constant under -fsanitize=undefined.
 template <typename Rule>
 constexpr bool has_error_entry = requires {
   error_for<Rule>::info;
@@ -32,7 +32,7 @@ struct control : pegtl::normal<Rule> {
   [[noreturn]] static void raise(const ParseInput& in, States&&...) {
     static constexpr ErrorInfo generic{"unexpected text here"};
     if constexpr (has_error_entry<Rule>)
-      throw SyntaxError{in.current(), error_for<Rule>::value};
+      throw SyntaxError{in.current(), &error_for<Rule>::info};
     else
       throw SyntaxError{in.current(), &generic};
   }
