@@ -134,7 +134,7 @@ class FinishTable {
   void prefetch_listed(uint32_t tag, const std::vector<ir::Finish>& finishes) const {
     if (slots_.empty()) return;
     const uint32_t index = slots_[home(tag)].index;
-    if (index == kEmpty || index >= finishes.size()) return;
+    if (index == kEmpty) return;
     const char* f = reinterpret_cast<const char*>(&finishes[index]);
     __builtin_prefetch(f);
     __builtin_prefetch(f + sizeof(ir::Finish) - 1);  // 112 bytes: two or three lines
