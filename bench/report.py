@@ -179,16 +179,16 @@ def main(argv):
     box_tests = {}
     for name in FIELD_SCENES:
         n = int(name.split("_")[1])
+        render, rays = {}, {}
         for threads in (2, 1):
-            render = med("growth", name, "povc", threads, "render")
-            rays = med("growth", name, "povc", threads, "rays")
-            if render is not None and rays:
-                per_ray[threads][n] = render * threads / rays * 1e9  # thread-nanoseconds per ray
+            render[threads] = med("growth", name, "povc", threads, "render")
+            rays[threads] = med("growth", name, "povc", threads, "rays")
+            if render[threads] is not None and rays[threads]:
+                per_ray[threads][n] = render[threads] * threads / rays[threads] * 1e9  # thread-ns per ray
         if n not in per_ray[2]:
             continue
         box_tests[n] = med("growth", name, "povc", 2, "box_tests")
-        rows.append([f"{n:,}", f(med("growth", name, "povc", 2, "render"), "{:.3f}"),
-                     f"{med('growth', name, 'povc', 2, 'rays') / 1e6:.2f}", f(per_ray[2][n], "{:.0f}"),
+        rows.append([f"{n:,}", f(render[2], "{:.3f}"), f"{rays[2] / 1e6:.2f}", f(per_ray[2][n], "{:.0f}"),
                      f(per_ray[1].get(n), "{:.0f}"), f(box_tests[n], "{:.1f}"),
                      f(med("growth", name, "povc", 2, "object_tests"), "{:.2f}")])
     log_ok = True

@@ -50,6 +50,7 @@ thread_reps=$reps   # as many runs of each for the thread comparison as for the 
 need() { command -v "$1" > /dev/null || { echo "bench: $1 is not installed ($2)" >&2; exit 2; }; }
 need povray "apt-get install povray"
 need python3 "apt-get install python3"
+need g++ "apt-get install g++"
 
 if [ -z "${POVC:-}" ] || [ -z "${IMGCOMPARE:-}" ]; then
   build=${BUILD_DIR:-$root/build}
@@ -80,7 +81,6 @@ fi
 mkdir -p "$work/runs" "$work/img"
 cd "$work"
 # The timer every run goes through (bench/measure.cpp: GNU time's figures, to the microsecond).
-need g++ "apt-get install g++"
 g++ -O2 -o "$work/measure" "$bench/measure.cpp"
 manifest=$work/manifest.tsv
 : > "$manifest"
