@@ -1,6 +1,6 @@
-// render_rows(): the image is cut into tiles that worker threads take in turn from an atomic
-// counter; the calling thread hands finished bands of rows to the caller (an image file being
-// written).
+// render_rows(): the image is cut into tiles that worker threads take from a TileQueue (each its
+// own strip of columns, band by band); the calling thread hands finished bands of rows to the
+// caller (an image file being written).
 // Pixels depend only on the scene, so the image is the same for any number of threads; each
 // thread keeps its own statistics, summed at the end.
 #include "trace/render.h"
@@ -20,6 +20,7 @@
 #include "trace/camera.h"
 #include "trace/parallel.h"
 #include "trace/progress.h"
+#include "trace/tile_queue.h"
 #include "trace/tracer.h"
 #include "trace/world.h"
 
@@ -93,7 +94,7 @@ void render_rows(const ir::Scene& scene, const RenderOptions& options,
   const int threads = std::clamp(thread_count(options.threads), 1, std::max(1, tile_count));
 
   BandBuffers buffers(tiles_y, static_cast<size_t>(width) * kTileSize);
-  std::atomic<int> next_tile{0};
+  TileQueue queue(tiles_x, tiles_y, threads);
   std::atomic<uint64_t> pixels_done{0};
   // Per band of tile rows, how many of its tiles are finished; a worker that finishes one wakes
   // the calling thread, which hands out complete bands in order and redraws the progress line
@@ -136,8 +137,7 @@ void render_rows(const ir::Scene& scene, const RenderOptions& options,
   auto work = [&](int id) {
     try {
       Tracer tracer(scene, world);
-      for (int tile; !failed.load(std::memory_order_relaxed) &&
-                     (tile = next_tile.fetch_add(1, std::memory_order_relaxed)) < tile_count;) {
+      for (int tile; !failed.load(std::memory_order_relaxed) && (tile = queue.next(id)) >= 0;) {
         if (render_tile(tracer, tile) || options.progress) {
           std::lock_guard<std::mutex> lock(wake_mutex);
           wake.notify_one();
