@@ -4,6 +4,7 @@ add_library(povc_trace
   image_file.cpp
   ir_dump.cpp
   primitive.cpp
+  parallel.cpp
   progress.cpp
   render.cpp
   tracer.cpp

@@ -7,8 +7,6 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
-#include <system_error>
-#include <thread>
 
 #include "trace/parallel.h"
 #include "trace/uninitialised.h"
@@ -107,9 +105,6 @@ Bounds measure(const Items& items, uint32_t begin, uint32_t end) {
   return b;
 }
 
-// Above this many items the root's two halves are built on two threads (if there are two).
-constexpr uint32_t kParallelItems = 4096;
-
 // The binary tree over items [begin, end) has at most 2 (end - begin) - 1 nodes (a leaf holds
 // at least one item), so each subtree's nodes go into a range of that size reserved for it in
 // one array: the two halves of the root fill theirs at once, on two threads, and no subtree is
@@ -118,8 +113,8 @@ using BinaryNodes = std::vector<BinaryNode, UninitialisedAllocator<BinaryNode>>;
 
 class BinaryBuilder {
  public:
-  BinaryBuilder(Items& items, BinaryNodes& nodes, uint32_t first, int threads)
-      : items_(items), nodes_(nodes), next_(first), threads_(threads) {}
+  BinaryBuilder(Items& items, BinaryNodes& nodes, uint32_t first, Workers* workers)
+      : items_(items), nodes_(nodes), next_(first), workers_(workers) {}
 
   // The subtree over items [begin, end), whose bounds are known (the parent's bins give them).
   uint32_t build(uint32_t begin, uint32_t end, const Bounds& bounds, int depth);
@@ -127,8 +122,8 @@ class BinaryBuilder {
  private:
   Items& items_;
   BinaryNodes& nodes_;
-  uint32_t next_;  // the next free slot of this builder's range
-  int threads_;
+  uint32_t next_;     // the next free slot of this builder's range
+  Workers* workers_;  // for the root's halves; none below it
 };
 
 uint32_t BinaryBuilder::build(uint32_t begin, uint32_t end, const Bounds& bounds, int depth) {
@@ -224,19 +219,18 @@ uint32_t BinaryBuilder::build(uint32_t begin, uint32_t end, const Bounds& bounds
   }
   if (depth >= Bvh::kMaxDepth) return make_leaf();
   uint32_t second;
-  if (depth == 0 && n >= kParallelItems && threads_ > 1) {
+  if (depth == 0 && n >= Bvh::kParallelItems && workers_ && workers_->size() > 1) {
     // The halves own disjoint item ranges and node ranges: the first follows this node (the
     // tree stays depth-first), the second starts past the most the first can take.
     second = next_ + 2 * (mid - begin) - 1;
-    BinaryBuilder first_half(items, nodes, next_, 1), second_half(items, nodes, second, 1);
-    std::thread worker;
-    try {
-      worker = std::thread([&] { first_half.build(begin, mid, left, depth + 1); });
-    } catch (const std::system_error&) {
-      first_half.build(begin, mid, left, depth + 1);  // no thread to be had: both halves here
-    }
-    second_half.build(mid, end, right, depth + 1);
-    if (worker.joinable()) worker.join();
+    BinaryBuilder first_half(items, nodes, next_, nullptr), second_half(items, nodes, second, nullptr);
+    workers_->run(2, [&](int k) {
+      if (k == 0) {
+        second_half.build(mid, end, right, depth + 1);
+      } else {
+        first_half.build(begin, mid, left, depth + 1);
+      }
+    });
   } else {
     build(begin, mid, left, depth + 1);
     second = build(mid, end, right, depth + 1);
@@ -305,6 +299,12 @@ uint32_t collapse(const BinaryNodes& bin, uint32_t b, std::vector<BvhNode>& out)
 }  // namespace
 
 void Bvh::build(const std::function<ir::Aabb(uint32_t)>& box_of, std::span<const uint32_t> ids, int threads) {
+  Workers workers(threads);
+  build(box_of, ids, workers);
+}
+
+void Bvh::build(const std::function<ir::Aabb(uint32_t)>& box_of, std::span<const uint32_t> ids,
+                Workers& workers) {
   nodes_.clear();
   order_.clear();
   if (ids.empty()) return;
@@ -322,12 +322,12 @@ void Bvh::build(const std::function<ir::Aabb(uint32_t)>& box_of, std::span<const
     std::memcpy(&it.lo[3], &k, sizeof k);
     it.hi[3] = 0;
   };
-  parallel_parts(static_cast<uint32_t>(ids.size()), threads, kParallelItems,
+  parallel_parts(workers, static_cast<uint32_t>(ids.size()), Bvh::kParallelItems,
                  [&](uint32_t begin, uint32_t end, int) {
                    for (uint32_t k = begin; k < end; ++k) make_item(k);
                  });
   BinaryNodes nodes(2 * items.size() - 1);
-  BinaryBuilder builder(items, nodes, 0, thread_count(threads));
+  BinaryBuilder builder(items, nodes, 0, &workers);
   builder.build(0, static_cast<uint32_t>(items.size()),
                 measure(items, 0, static_cast<uint32_t>(items.size())), 0);
   // Room for what the collapsed tree will likely need (more than it, untouched, costs nothing).

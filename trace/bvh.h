@@ -19,6 +19,7 @@
 
 #include "trace/bvh_node.h"
 #include "trace/ir.h"
+#include "trace/parallel.h"
 #include "trace/ray.h"
 
 namespace povc::trace {
@@ -29,9 +30,15 @@ class Bvh {
   // least one binary level below it, so the wide tree is no deeper, and a walk's stack holds at
   // most W - 1 waiting children a level (a typical wide tree is a third as deep).
   static constexpr int kMaxDepth = 60;
+  // From this many items up, the build shares its work out (its items' boxes, and the root's
+  // two halves) among the threads it is given.
+  static constexpr uint32_t kParallelItems = 4096;
 
-  // Item k is bounded by box_of(ids[k]), asked once for each, from up to `threads` threads at
-  // once (0: one per core); afterwards item positions p refer to item order()[p].
+  // Item k is bounded by box_of(ids[k]), asked once for each, from the threads of `workers` at
+  // once; afterwards item positions p refer to item order()[p].
+  void build(const std::function<ir::Aabb(uint32_t)>& box_of, std::span<const uint32_t> ids,
+             Workers& workers);
+  // The same on threads of its own (0: one per core).
   void build(const std::function<ir::Aabb(uint32_t)>& box_of, std::span<const uint32_t> ids, int threads = 0);
 
   size_t node_count() const { return nodes_.size(); }

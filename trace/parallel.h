@@ -1,12 +1,19 @@
-// Runs a loop over [0, n) on up to `threads` threads, one contiguous part each: the calling
-// thread takes the first part. Below `min_per_thread` items a part, fewer threads are used (a
-// thread costs tens of microseconds to start).
+// Workers: threads kept for a stage's parallel loops, and parallel_parts(), a loop over [0, n)
+// cut into one contiguous part per thread (the calling thread takes the first).
+//
+// The threads are started once and reused, loop after loop. Started afresh for each loop, a new
+// thread was nearly always placed on its parent's busy core, and waited there for up to a 4 ms
+// scheduler tick before the other core took it: the scene's build runs four loops of a few ms
+// each (200,000 objects: the second part of the BVH's items started 0-4 ms after the first,
+// in six runs).
 #pragma once
 
 #include <algorithm>
+#include <condition_variable>
 #include <cstdint>
 #include <exception>
-#include <system_error>
+#include <functional>
+#include <mutex>
 #include <thread>
 #include <vector>
 
@@ -17,34 +24,47 @@ inline int thread_count(int threads) {
   return threads > 0 ? threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
 }
 
-// Calls part(begin, end, index) for each part; returns how many parts there were (at least 1).
+class Workers {
+ public:
+  // thread_count(threads) threads in all: the caller, and the others kept here (fewer if the
+  // system has no more to give).
+  explicit Workers(int threads);
+  ~Workers();
+  Workers(const Workers&) = delete;
+  Workers& operator=(const Workers&) = delete;
+
+  // The threads a loop can use, the caller's included.
+  int size() const { return static_cast<int>(threads_.size()) + 1; }
+
+  // Calls task(k) for each k in [0, parts): 0 on the calling thread, 1 to size() - 1 on the kept
+  // threads, any more on the calling thread after its own. Returns once every part is done,
+  // then rethrows the first part's exception (out of memory). A task must not call run().
+  void run(int parts, const std::function<void(int)>& task);
+
+ private:
+  void work(int id);
+
+  std::mutex mutex_;
+  std::condition_variable start_;  // a round of parts begins, or the workers stop
+  std::condition_variable done_;   // the last kept thread's part of a round ended
+  const std::function<void(int)>* task_ = nullptr;
+  int parts_ = 0;
+  uint64_t round_ = 0;
+  int pending_ = 0;  // kept threads still in the round
+  bool stop_ = false;
+  std::vector<std::exception_ptr> failed_;  // per part
+  std::vector<std::thread> threads_;
+};
+
+// Calls part(begin, end, index) for each part of [0, n), one per thread, on `workers`; returns
+// how many parts there were (at least 1). Below `min_per_thread` items a part, fewer parts (a
+// loop that small is over before a thread could help).
 template <class Part>
-int parallel_parts(uint32_t n, int threads, uint32_t min_per_thread, Part&& part) {
+int parallel_parts(Workers& workers, uint32_t n, uint32_t min_per_thread, Part&& part) {
   const uint32_t most = std::max<uint32_t>(1, n / std::max<uint32_t>(min_per_thread, 1));
-  const int parts = static_cast<int>(std::min<uint32_t>(static_cast<uint32_t>(thread_count(threads)), most));
+  const int parts = static_cast<int>(std::min<uint32_t>(static_cast<uint32_t>(workers.size()), most));
   auto range = [&](int k) { return static_cast<uint32_t>(static_cast<uint64_t>(n) * k / parts); };
-  // A part that throws (out of memory) is rethrown here once every thread has stopped.
-  std::vector<std::exception_ptr> failed(parts);
-  auto run = [&](int k) {
-    try {
-      part(range(k), range(k + 1), k);
-    } catch (...) {
-      failed[k] = std::current_exception();
-    }
-  };
-  std::vector<std::thread> others;
-  others.reserve(parts - 1);
-  for (int k = 1; k < parts; ++k) {
-    try {
-      others.emplace_back(run, k);
-    } catch (const std::system_error&) {
-      run(k);  // no thread to be had: this one does the part
-    }
-  }
-  run(0);
-  for (std::thread& t : others) t.join();
-  for (const std::exception_ptr& e : failed)
-    if (e) std::rethrow_exception(e);
+  workers.run(parts, [&](int k) { part(range(k), range(k + 1), k); });
   return parts;
 }
 

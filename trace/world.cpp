@@ -14,6 +14,8 @@ World::World(const ir::Scene& scene, int threads) {
   // Both passes share the objects out among the threads; below this many a thread, fewer.
   constexpr uint32_t kPerThread = 8192;
   const auto n = static_cast<uint32_t>(scene.objects.size());
+  // For every loop below, and only if one of them can share its work out.
+  Workers workers(n >= std::min(kPerThread, Bvh::kParallelItems) ? threads : 1);
   // First pass: where each object goes (the hierarchy, the infinite list, or nowhere). The
   // primitives are made again afterwards, straight into their final order, so no second copy
   // of them is ever held; the hierarchy's build asks for each object's box as it needs it.
@@ -22,8 +24,8 @@ World::World(const ir::Scene& scene, int threads) {
   iors_.resize(n);
   std::vector<uint32_t> finite, infinite, degenerate;
   {
-    std::vector<uint8_t> transparent(static_cast<size_t>(thread_count(threads)), 0);
-    parallel_parts(n, threads, kPerThread, [&](uint32_t begin, uint32_t end, int part) {
+    std::vector<uint8_t> transparent(static_cast<size_t>(workers.size()), 0);
+    parallel_parts(workers, n, kPerThread, [&](uint32_t begin, uint32_t end, int part) {
       for (uint32_t k = begin; k < end; ++k) {
         const Primitive p = primitive(k);
         iors_[k] = ir::finish_of(scene, scene.objects[k]).ior;
@@ -43,7 +45,7 @@ World::World(const ir::Scene& scene, int threads) {
     for (uint32_t k = 0; k < n; ++k)
       (place[k] == kInHierarchy ? finite : place[k] == kInfinite ? infinite : degenerate).push_back(k);
     // The box is ours, not lower/'s copy, so the hierarchy always matches the intersection code.
-    bvh_.build([&](uint32_t k) { return ir::world_bounds(scene.objects[k]); }, finite, threads);
+    bvh_.build([&](uint32_t k) { return ir::world_bounds(scene.objects[k]); }, finite, workers);
   }
 
   // Second pass: the primitives in their final order, the finite ones in the hierarchy's item
@@ -61,9 +63,8 @@ World::World(const ir::Scene& scene, int threads) {
   // (and the scene text's) on to this one, so the primitives take little fresh memory.
   prims_.resize(n);
   // Smooth triangles' normals, per part, with the primitive each belongs to.
-  std::vector<std::vector<std::pair<uint32_t, SmoothNormals>>> normals(
-      static_cast<size_t>(thread_count(threads)));
-  parallel_parts(n, threads, kPerThread, [&](uint32_t begin, uint32_t end, int part) {
+  std::vector<std::vector<std::pair<uint32_t, SmoothNormals>>> normals(static_cast<size_t>(workers.size()));
+  parallel_parts(workers, n, kPerThread, [&](uint32_t begin, uint32_t end, int part) {
     for (uint32_t i = begin; i < end; ++i) {
       SmoothNormals sn;
       prims_[i] = primitive(object_at[i], &sn);
