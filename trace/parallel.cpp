@@ -1,19 +1,64 @@
 #include "trace/parallel.h"
 
+#include <pthread.h>
+#include <sched.h>
+
 #include <system_error>
 
 namespace povc::trace {
 
+namespace {
+
+#ifdef __linux__
+void bind(pthread_t thread, int core) {
+  cpu_set_t one;
+  CPU_ZERO(&one);
+  CPU_SET(core, &one);
+  pthread_setaffinity_np(thread, sizeof one, &one);  // a hint: nothing fails without it
+}
+#endif
+
+}  // namespace
+
+// While there are kept threads, the caller stays on the core it is on and each kept thread has
+// another core of its own (while they last). Left to the scheduler on the virtual machine
+// measured, a new or woken thread nearly always joined its waker's busy core while the other
+// idled, 4-16 ms at a time (perf sched): a loop of a few ms gained nothing from a second thread,
+// and a render could start with both its threads on one core.
 Workers::Workers(int threads) {
   const int others = thread_count(threads) - 1;
+  if (others <= 0) return;
   threads_.reserve(static_cast<size_t>(others));
+  std::vector<int> cores;  // those the process may run on, the caller's first
+#ifdef __linux__
+  cpu_set_t allowed;
+  CPU_ZERO(&allowed);
+  const int mine = sched_getcpu();
+  if (mine >= 0 && sched_getaffinity(0, sizeof allowed, &allowed) == 0 && CPU_ISSET(mine, &allowed)) {
+    cores.push_back(mine);
+    for (int c = 0; c < CPU_SETSIZE; ++c)
+      if (CPU_ISSET(c, &allowed) && c != mine) cores.push_back(c);
+  }
+#endif
   for (int id = 1; id <= others; ++id) {
     try {
       threads_.emplace_back([this, id] { work(id); });
     } catch (const std::system_error&) {
       break;  // fewer threads: the caller runs the parts no thread is kept for
     }
+#ifdef __linux__
+    if (static_cast<size_t>(id) < cores.size())
+      bind(threads_.back().native_handle(), cores[static_cast<size_t>(id)]);
+#endif
   }
+#ifdef __linux__
+  // The caller last: a thread inherits its starter's cores, and those past the cores' count
+  // are left free.
+  if (cores.size() > 1 && !threads_.empty()) {
+    caller_mask_ = std::make_unique<cpu_set_t>(allowed);
+    bind(pthread_self(), cores[0]);
+  }
+#endif
 }
 
 Workers::~Workers() {
@@ -23,6 +68,9 @@ Workers::~Workers() {
   }
   start_.notify_all();
   for (std::thread& t : threads_) t.join();
+#ifdef __linux__
+  if (caller_mask_) pthread_setaffinity_np(pthread_self(), sizeof(cpu_set_t), caller_mask_.get());
+#endif
 }
 
 void Workers::run(int parts, const std::function<void(int)>& task) {

@@ -8,11 +8,16 @@
 // in six runs).
 #pragma once
 
+#ifdef __linux__
+#include <sched.h>
+#endif
+
 #include <algorithm>
 #include <condition_variable>
 #include <cstdint>
 #include <exception>
 #include <functional>
+#include <memory>
 #include <mutex>
 #include <thread>
 #include <vector>
@@ -27,7 +32,9 @@ inline int thread_count(int threads) {
 class Workers {
  public:
   // thread_count(threads) threads in all: the caller, and the others kept here (fewer if the
-  // system has no more to give).
+  // system has no more to give). While they live, the caller is bound to the core it is on
+  // and each kept thread to another (while there are cores), so a thread the caller starts
+  // meanwhile shares its core.
   explicit Workers(int threads);
   ~Workers();
   Workers(const Workers&) = delete;
@@ -54,6 +61,9 @@ class Workers {
   bool stop_ = false;
   std::vector<std::exception_ptr> failed_;  // per part
   std::vector<std::thread> threads_;
+#ifdef __linux__
+  std::unique_ptr<cpu_set_t> caller_mask_;  // the caller's cores before, given back at the end
+#endif
 };
 
 // Calls part(begin, end, index) for each part of [0, n), one per thread, on `workers`; returns

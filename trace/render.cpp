@@ -1,6 +1,7 @@
-// render_rows(): the image is cut into tiles that worker threads take from a TileQueue (each its
-// own strip of columns, band by band); the calling thread hands finished bands of rows to the
-// caller (an image file being written).
+// render_rows(): the image is cut into tiles that the threads (the caller and the Workers that
+// built the scene) take from a TileQueue, each its own strip of columns band by band; the thread
+// that completes a band hands the finished bands on, in order, to the caller's callback (an
+// image file being written).
 // Pixels depend only on the scene, so the image is the same for any number of threads; each
 // thread keeps its own statistics, summed at the end.
 #include "trace/render.h"
@@ -8,14 +9,11 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
-#include <condition_variable>
 #include <cstddef>
 #include <exception>
 #include <memory>
 #include <mutex>
 #include <optional>
-#include <system_error>
-#include <thread>
 
 #include "trace/camera.h"
 #include "trace/parallel.h"
@@ -83,7 +81,9 @@ void render_rows(const ir::Scene& scene, const RenderOptions& options,
 
   RenderStats total;
   auto start = std::chrono::steady_clock::now();
-  const World world(scene, options.threads);
+  // The same threads build the scene and render it.
+  Workers workers(options.threads);
+  const World world(scene, workers);
   total.build_seconds = seconds_since(start);
 
   start = std::chrono::steady_clock::now();
@@ -91,17 +91,13 @@ void render_rows(const ir::Scene& scene, const RenderOptions& options,
   const int tiles_x = (width + kTileSize - 1) / kTileSize;
   const int tiles_y = (height + kTileSize - 1) / kTileSize;
   const int tile_count = tiles_x * tiles_y;
-  const int threads = std::clamp(thread_count(options.threads), 1, std::max(1, tile_count));
+  const int threads = std::clamp(workers.size(), 1, std::max(1, tile_count));
 
   BandBuffers buffers(tiles_y, static_cast<size_t>(width) * kTileSize);
   TileQueue queue(tiles_x, tiles_y, threads);
   std::atomic<uint64_t> pixels_done{0};
-  // Per band of tile rows, how many of its tiles are finished; a worker that finishes one wakes
-  // the calling thread, which hands out complete bands in order and redraws the progress line
-  // (with one thread, the calling thread renders and does both itself).
+  // Per band of tile rows, how many of its tiles are finished.
   std::vector<std::atomic<int>> band_tiles(tiles_y);
-  std::mutex wake_mutex;
-  std::condition_variable wake;
   std::vector<RenderStats> thread_stats(threads);
   auto render_tile = [&](Tracer& tracer, int tile) {
     const int band = tile / tiles_x;
@@ -131,55 +127,36 @@ void render_rows(const ir::Scene& scene, const RenderOptions& options,
     }
   };
 
-  // A thread that fails (out of memory) stops the rendering: its tile would never finish.
-  std::exception_ptr failure;
-  std::atomic<bool> failed{false};
-  auto work = [&](int id) {
-    try {
-      Tracer tracer(scene, world);
-      for (int tile; !failed.load(std::memory_order_relaxed) && (tile = queue.next(id)) >= 0;) {
-        if (render_tile(tracer, tile) || options.progress) {
-          std::lock_guard<std::mutex> lock(wake_mutex);
-          wake.notify_one();
-        }
-      }
-      thread_stats[id] = tracer.stats();
-    } catch (...) {
-      std::lock_guard<std::mutex> lock(wake_mutex);
-      if (!failure) failure = std::current_exception();
-      failed = true;
-      wake.notify_one();
-    }
-  };
-  std::vector<std::thread> pool;
-  if (threads > 1) {
-    pool.reserve(threads);
-    for (int id = 0; id < threads; ++id) {
-      try {
-        pool.emplace_back(work, id);
-      } catch (const std::system_error&) {
-        break;  // fewer threads than asked for
-      }
-    }
-  }
-  if (pool.empty()) {
-    // One thread (or no other to be had) means one: the calling thread renders, and hands each
-    // band on as it completes (tiles go in order), rather than leaving the encoding to a
-    // second core.
+  if (threads == 1) {
+    // One thread: the calling thread renders, and hands each band on as it completes (tiles go
+    // in order).
     Tracer tracer(scene, world);
     for (int tile = 0; tile < tile_count; ++tile)
       if (render_tile(tracer, tile) || options.progress) deliver();
     thread_stats[0] = tracer.stats();
   } else {
-    while (next_band < tiles_y && !failed) {
-      {
-        std::unique_lock<std::mutex> lock(wake_mutex);
-        wake.wait_for(lock, std::chrono::milliseconds(50), [&] { return failed || band_done(next_band); });
+    // Each thread renders; the one that completes a band hands on what is due, unless another
+    // is already at it (that one then sees the band, or the next completion does). Whatever is
+    // left goes on below, once all are done. A thread that fails (out of memory) stops the
+    // others: its tile would never finish.
+    std::mutex delivering;
+    std::atomic<bool> failed{false};
+    workers.run(threads, [&](int id) {
+      try {
+        Tracer tracer(scene, world);
+        for (int tile; !failed.load(std::memory_order_relaxed) && (tile = queue.next(id)) >= 0;) {
+          if (render_tile(tracer, tile) || options.progress) {
+            std::unique_lock lock(delivering, std::try_to_lock);
+            if (lock) deliver();
+          }
+        }
+        thread_stats[id] = tracer.stats();
+      } catch (...) {
+        failed = true;
+        throw;  // to run(), which rethrows it once every thread has stopped
       }
-      if (!failed) deliver();
-    }
-    for (std::thread& t : pool) t.join();
-    if (failure) std::rethrow_exception(failure);
+    });
+    deliver();
   }
   if (line) line->finish(all);
 

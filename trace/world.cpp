@@ -7,15 +7,24 @@
 
 namespace povc::trace {
 
+namespace {
+// Both passes share the objects out among the threads; below this many a thread, fewer.
+constexpr uint32_t kPerThread = 8192;
+}  // namespace
+
 World::World(const ir::Scene& scene, int threads) {
+  // Threads only if one of the build's loops can share its work out.
+  Workers workers(scene.objects.size() >= std::min(kPerThread, Bvh::kParallelItems) ? threads : 1);
+  build(scene, workers);
+}
+
+World::World(const ir::Scene& scene, Workers& workers) { build(scene, workers); }
+
+void World::build(const ir::Scene& scene, Workers& workers) {
   auto primitive = [&](uint32_t k, SmoothNormals* smooth = nullptr) {
     return make_primitive(scene.objects[k], k, smooth);
   };
-  // Both passes share the objects out among the threads; below this many a thread, fewer.
-  constexpr uint32_t kPerThread = 8192;
   const auto n = static_cast<uint32_t>(scene.objects.size());
-  // For every loop below, and only if one of them can share its work out.
-  Workers workers(n >= std::min(kPerThread, Bvh::kParallelItems) ? threads : 1);
   // First pass: where each object goes (the hierarchy, the infinite list, or nowhere). The
   // primitives are made again afterwards, straight into their final order, so no second copy
   // of them is ever held; the hierarchy's build asks for each object's box as it needs it.

@@ -29,6 +29,8 @@ class World {
  public:
   // Built on up to `threads` threads (0: one per core).
   explicit World(const ir::Scene& scene, int threads = 0);
+  // Built on the threads of `workers`.
+  World(const ir::Scene& scene, Workers& workers);
 
   std::span<const Primitive> primitives() const { return prims_; }
   const std::vector<double>& iors() const { return iors_; }
@@ -86,6 +88,7 @@ class World {
   InteriorStack containing(const Vec3& p) const;
 
  private:
+  void build(const ir::Scene& scene, Workers& workers);
   template <bool kShadow>
   bool nearest_if(const Ray& ray, double tmin, double tmax, SurfaceHit& hit, RenderStats& stats) const;
   // The any-hit search both blocked() forms share: the hint first, then the infinite objects,

@@ -1,5 +1,7 @@
 // Workers and parallel_parts: every part runs once, on the threads promised, failures come back.
 #include <doctest/doctest.h>
+#include <pthread.h>
+#include <sched.h>
 
 #include <atomic>
 #include <mutex>
@@ -89,3 +91,43 @@ TEST_CASE("parallel_parts: contiguous parts that cover all n items, fewer below 
           CHECK(e == 150);
         }) == 1);
 }
+
+#ifdef __linux__
+namespace {
+cpu_set_t cores_of_this_thread() {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  REQUIRE(pthread_getaffinity_np(pthread_self(), sizeof set, &set) == 0);
+  return set;
+}
+int first_core(const cpu_set_t& set) {
+  for (int c = 0; c < CPU_SETSIZE; ++c)
+    if (CPU_ISSET(c, &set)) return c;
+  return -1;
+}
+}  // namespace
+
+TEST_CASE(
+    "workers: the caller keeps one core and the kept thread another while they live, then the caller's cores "
+    "come back") {
+  const cpu_set_t before = cores_of_this_thread();
+  {
+    Workers workers(2);
+    const cpu_set_t during = cores_of_this_thread();
+    cpu_set_t kept;
+    CPU_ZERO(&kept);
+    workers.run(2, [&](int k) {
+      if (k == 1) kept = cores_of_this_thread();
+    });
+    if (CPU_COUNT(&before) >= 2) {
+      CHECK(CPU_COUNT(&during) == 1);
+      CHECK(CPU_COUNT(&kept) == 1);
+      CHECK(first_core(kept) != first_core(during));
+    } else {
+      CHECK(CPU_EQUAL(&during, &before));  // one core: nothing to share out
+    }
+  }
+  const cpu_set_t after = cores_of_this_thread();
+  CHECK(CPU_EQUAL(&after, &before));
+}
+#endif
