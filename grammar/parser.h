@@ -33,16 +33,17 @@ using RunConsumer = std::function<void(std::span<const ast::Statement>)>;
 struct StreamOptions {
   unsigned threads = 0;  // parsing threads, at most 8; 0: one per core
   // About how much text a run holds. A run's AST is some 15 times its text, and up to threads + 1
-  // runs are held. On two cores, 200,000 objects in --check: 512 KB runs peak at 155 MB, 256 KB
-  // at 137 MB, in the same time (0.35 s, alternating runs); the 20,000-object scene's whole run
-  // peaks at 33 MB rather than 49 (less fresh memory: 0.44 s rather than 0.45). Earlier, 128 KB
-  // measured 10% slower than 512 KB; now within the noise of it, and no better than 256 KB.
-  size_t run_bytes = size_t{256} << 10;
+  // runs are held: on a virtual machine, where fresh memory is dear, the less they take the
+  // faster. With the runs consumed by the threads that parse them, --check on two cores (medians
+  // of alternating runs), 256 KB -> 128 KB: 200,000 objects 0.150 -> 0.140 s, peak 84 -> 78 MB
+  // (14 runs); 20,000 objects, peak 26 -> 20 MB. (Earlier, 512 -> 256 KB: 155 -> 137 MB.)
+  size_t run_bytes = size_t{128} << 10;
 };
 
 // Parses a scene as parse() does, but hands its statements to `consume` run by run, in file
-// order, on the calling thread, while threads parse the next few runs (at most threads + 1 are
-// held, parsed or being parsed). Each run lives in its own arena, freed as soon as it has been
+// order and one run at a time, from whichever of the stream's threads (the calling thread is
+// one) finds the next run due, while the others parse the next few runs (at most threads + 1
+// are held, parsed or being parsed). Each run lives in its own arena, freed as soon as it has been
 // consumed, so that memory holds a few runs' AST, never the whole scene's. Diagnostics are
 // parse()'s, whatever the threads and run sizes. Returns false on a syntax error (or a bad
 // number); consume is not called from the first run with an error on, and what it made of the

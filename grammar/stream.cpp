@@ -1,7 +1,6 @@
 // parse_streamed(): the text cut into runs of about run_bytes as it is parsed, each run parsed
-// in its own arena by one of the parsing threads, and the runs handed on in file order and freed.
-#include <unistd.h>
-
+// in its own arena by one of the stream's threads, and the runs handed on in file order (by
+// whichever thread finds the next one due) and freed.
 #include <algorithm>
 #include <condition_variable>
 #include <exception>
@@ -54,9 +53,10 @@ class RunStream {
 
   bool run(const RunConsumer& consume) {
     if (threads_ > 1 && file_.text().size() > run_bytes_) {
-      for (unsigned i = 0; i < threads_; ++i) {
+      // The calling thread is one of the stream's threads.
+      for (unsigned i = 1; i < threads_; ++i) {
         try {
-          workers_.emplace_back([this] { work(); });
+          workers_.emplace_back([this, &consume] { work(consume); });
         } catch (const std::system_error&) {
           break;  // fewer threads than asked for
         }
@@ -71,50 +71,28 @@ class RunStream {
       }
       return ok_;
     }
-    for (size_t i = 0;; ++i) {
-      Run* r = nullptr;
-      {
-        std::unique_lock lock(mutex_);
-        parsed_.wait(lock, [&] {
-          return failure_ || (i < runs_.size() && runs_[i]->parsed) || (all_cut_ && i == runs_.size());
-        });
-        if (failure_) std::rethrow_exception(failure_);
-        if (i == runs_.size()) break;
-        r = runs_[i].get();
-      }
-      const bool go_on = deliver(*r, consume);
-      {
-        std::lock_guard lock(mutex_);
-        ++consumed_;
-        stop_ = stop_ || !go_on;
-      }
-      room_.notify_all();
-      if (!go_on) break;
-    }
+    work(consume);
+    for (auto& w : workers_) w.join();
+    workers_.clear();
+    if (failure_) std::rethrow_exception(failure_);
     return ok_;
   }
 
  private:
-  // A parsing thread: it takes the next run while fewer than threads + 1 are held.
-  void work() {
-    // The consumer, lowering the runs in file order, is the stream's critical path: with a
-    // parsing thread on every core it shares one with a parser, and the scheduler tended to
-    // leave them both there while the other core idled, its parser stopped for want of room
-    // (perf sched: 7.6 ms idle in a 30 ms stream of field_20000). Parsers a few steps nicer
-    // yield to it. A small gain, the same way in every comparison (2 threads, medians of
-    // alternating runs): field_20000 --check 31.2 -> 30.9 ms (40 runs), its renders' time
-    // outside the render stage 45.7 -> 42.9 ms (11), field_200000 --check 195 -> 190 ms (15).
-    // Only a hint; raising one's own niceness needs no privilege, and the thread ends with
-    // the stream.
-    constexpr int kParserNiceness = 5;
-    (void)!nice(kParserNiceness);
+  // One of the stream's threads: it cuts the next run while fewer than threads + 1 are held,
+  // parses it, and then hands on the runs that are due, in file order, unless another thread
+  // is at it. So no thread waits for another to hand a run on, and a run is often consumed on
+  // the core that parsed it (its AST still in that core's cache). With a consuming thread of
+  // its own besides the parsers, there were three threads to two cores, and consuming took 40%
+  // more CPU time than on one thread.
+  void work(const RunConsumer& consume) {
     try {
       for (;;) {
         Run* r = nullptr;
         {
           std::unique_lock lock(mutex_);
           room_.wait(lock, [&] { return stop_ || all_cut_ || runs_.size() < consumed_ + threads_ + 1; });
-          if (stop_ || all_cut_) return;
+          if (stop_ || all_cut_) break;
           r = cut_locked();
         }
         parse(*r);  // a failure inside the parse stays with its run
@@ -122,17 +100,55 @@ class RunStream {
           std::lock_guard lock(mutex_);
           r->parsed = true;
         }
-        parsed_.notify_all();
+        hand_on(consume);
       }
     } catch (...) {
-      // Cutting a run failed (out of memory): the stream stops, and the consumer rethrows.
+      fail();  // cutting a run failed (out of memory)
+      return;
+    }
+    hand_on(consume);
+  }
+
+  // Hands on the parsed runs due next, in order, unless another thread is doing so (that one
+  // then sees the runs parsed before it stops, or the thread that parses the one it stopped at
+  // comes here after).
+  void hand_on(const RunConsumer& consume) {
+    Run* r = nullptr;
+    {
+      std::lock_guard lock(mutex_);
+      if (handing_on_ || stop_ || consumed_ == runs_.size() || !runs_[consumed_]->parsed) return;
+      handing_on_ = true;
+      r = runs_[consumed_].get();
+    }
+    for (;;) {
+      bool go_on = false;
+      try {
+        go_on = deliver(*r, consume);
+      } catch (...) {
+        fail();  // the parse's own failure, or the consumer's
+        return;
+      }
       {
         std::lock_guard lock(mutex_);
-        if (!failure_) failure_ = std::current_exception();
-        stop_ = true;
+        ++consumed_;
+        stop_ = stop_ || !go_on;
+        r = !stop_ && consumed_ < runs_.size() && runs_[consumed_]->parsed ? runs_[consumed_].get() : nullptr;
+        if (!r) handing_on_ = false;
       }
-      parsed_.notify_all();
+      room_.notify_all();
+      if (!r) return;
     }
+  }
+
+  // Stops the stream with the current exception, the first one kept.
+  void fail() {
+    {
+      std::lock_guard lock(mutex_);
+      if (!failure_) failure_ = std::current_exception();
+      stop_ = true;
+      handing_on_ = false;
+    }
+    room_.notify_all();
   }
 
   Run* cut_next() {
@@ -189,17 +205,17 @@ class RunStream {
   Diagnostics& diags_;
   const size_t run_bytes_;
   const unsigned threads_;
-  bool ok_ = true;  // only the consuming thread reads and writes it
+  bool ok_ = true;  // read and written only while handing runs on (one thread at a time)
 
   std::mutex mutex_;
-  std::condition_variable parsed_;  // a run was parsed
-  std::condition_variable room_;    // a run was consumed, or the stream stops
+  std::condition_variable room_;  // a run was consumed, or the stream stops
   std::vector<std::unique_ptr<Run>> runs_;
   const char* rest_;  // where the next run starts
   bool all_cut_ = false;
   size_t consumed_ = 0;
+  bool handing_on_ = false;  // a thread is handing runs on
   bool stop_ = false;
-  std::exception_ptr failure_;  // a parsing thread's own failure (not a run's)
+  std::exception_ptr failure_;  // the first failure: a thread's own, a run's, or the consumer's
   std::vector<std::thread> workers_;
 };
 
@@ -208,14 +224,13 @@ class RunStream {
 bool parse_streamed(std::shared_ptr<const SourceFile> file, Diagnostics& diags, const RunConsumer& consume,
                     const StreamOptions& options) {
   const uint32_t id = diags.add_file(file);
-  bool ok = false;
-  {
-    RunStream stream(*file, id, diags, options);
-    ok = stream.run(consume);
-  }
-  // No more AST is coming: the memory the runs' arenas kept for each other goes back.
-  ast::release_recycled_chunks();
-  return ok;
+  // Once the stream is gone (its runs freed), however it ended: no more AST is coming, and the
+  // memory the runs' arenas kept for each other goes back.
+  struct ReleaseChunks {
+    ~ReleaseChunks() { ast::release_recycled_chunks(); }
+  } release;
+  RunStream stream(*file, id, diags, options);
+  return stream.run(consume);
 }
 
 }  // namespace povc::grammar

@@ -5,6 +5,7 @@
 #include <doctest/doctest.h>
 
 #include <memory>
+#include <new>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -241,4 +242,22 @@ TEST_CASE("streamed lowering: the default run size on all cores, and the memory 
   CHECK(s.diagnostics == reference.diagnostics);
   // Every run's arena was released and its chunks returned once the stream ended.
   CHECK(ast::recycled_chunk_count() == 0);
+}
+
+TEST_CASE("streamed lowering: a consumer that throws stops the stream, and the exception comes out") {
+  const std::string text = scene(400);
+  for (unsigned threads : {1u, 2u, 4u}) {
+    CAPTURE(threads);
+    Diagnostics diags;
+    auto file = std::make_shared<const SourceFile>("scene.pov", text);
+    size_t runs = 0;
+    CHECK_THROWS_AS(grammar::parse_streamed(file, diags,
+                                            [&](std::span<const ast::Statement>) {
+                                              if (++runs == 3) throw std::bad_alloc();
+                                            },
+                                            {threads, kSmallRuns}),
+                    std::bad_alloc);
+    CHECK(runs == 3);  // nothing handed on after the failure
+    CHECK(ast::recycled_chunk_count() == 0);
+  }
 }
