@@ -1,9 +1,17 @@
 // The povc process's allocation policy. Every large block (1 MiB and up) is whole 2 MiB pages of
-// its own mapping, backed by them where the kernel offers them (transparent huge pages in
-// "madvise" mode, as on Debian): filling a big array then costs one page fault per 2 MiB, not
-// 512. On a virtual machine a page fault can cost more than the work that fills the page: on
-// the one measured, 16 us per 4 KiB fault against 0.2 ms per 2 MiB one; the 200,000-object
-// scene's BVH build went from 0.66 s to 0.22 s, and its 9,900 faults in all down to 1,300.
+// its own mapping. Where 4 KiB page faults are dear, those are asked to be backed by 2 MiB pages
+// (transparent huge pages in "madvise" mode, as on Debian): filling a big array then costs one
+// page fault per 2 MiB, not 512. Which page size pays depends on the host, so the first large
+// block decides, by timing its first 64 faults of 4 KiB (about 0.25 ms of its own filling):
+//  - on one virtual machine (AMD EPYC) a 4 KiB fault cost 16 us against 0.2 ms for a 2 MiB
+//    page; the 200,000-object scene's BVH build went from 0.66 s to 0.22 s with 2 MiB pages,
+//    and its 9,900 faults in all down to 1,300;
+//  - on another (Intel Xeon) a 4 KiB fault costs 1.2-1.6 us, and a 2 MiB page 5 ms whenever the
+//    host must supply its memory again (it takes back what the guest has left free for a
+//    second or two, as in the bench, where povc follows POV-Ray): 2.6 ms per MB filled against
+//    0.6 with 4 KiB pages.
+//    field_200000 took 0.739 s with 2 MiB pages and 0.585 s without (5 runs each, each after
+//    a POV-Ray run), field_20000 0.384 s and 0.341 s.
 //
 // A freed large block is not given back to the system: its pages stay mapped in a pool, and
 // the next large blocks take them before any fresh memory (mremap moves pages by their page
@@ -21,6 +29,7 @@
 #include <sys/mman.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
@@ -48,6 +57,19 @@ void populate([[maybe_unused]] void* p, [[maybe_unused]] std::size_t size) noexc
   const std::uintptr_t begin = (at + kPage - 1) & ~(kPage - 1), end = (at + size) & ~(kPage - 1);
   if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_POPULATE_WRITE);  // a hint
 #endif
+}
+
+// Faults in the first pages of the fresh mapping at `begin` (at least 1 MiB) one by one, and
+// tells whether that took long enough for 2 MiB pages to pay.
+bool huge_pages_pay(std::uintptr_t begin) noexcept {
+  constexpr int kPages = 64;
+  constexpr double kDearFaultUs = 6;  // between the 2.4 and 16 us measured
+  auto* p = reinterpret_cast<volatile char*>(begin);
+  const auto start = std::chrono::steady_clock::now();
+  for (int k = 0; k < kPages; ++k) p[static_cast<std::size_t>(k) * 4096] = 0;
+  const double us =
+      std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
+  return us / kPages > kDearFaultUs;
 }
 
 struct Range {
@@ -87,6 +109,12 @@ class LargeBlocks {
     return reinterpret_cast<void*>(begin);
   }
 
+  // Whether large blocks are asked to be 2 MiB pages.
+  bool huge() noexcept {
+    std::lock_guard lock(mutex_);
+    return huge_ == Huge::Yes;
+  }
+
   // Takes back a block from allocate(); false if `p` is not one.
   bool release(void* p) noexcept {
     const auto at = reinterpret_cast<std::uintptr_t>(p);
@@ -109,7 +137,7 @@ class LargeBlocks {
  private:
   // Fresh address space for `bytes`, aligned to kHugePage (mmap only promises 4 KiB): a larger
   // mapping with its unaligned ends cut off. 0 if there is none.
-  static std::uintptr_t reserve(std::size_t bytes) noexcept {
+  std::uintptr_t reserve(std::size_t bytes) noexcept {
     void* p = mmap(nullptr, bytes + kHugePage, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
     if (p == MAP_FAILED) return 0;
     const auto base = reinterpret_cast<std::uintptr_t>(p);
@@ -117,11 +145,15 @@ class LargeBlocks {
     if (begin > base) munmap(p, begin - base);
     const std::uintptr_t end = base + bytes + kHugePage;
     if (end > begin + bytes) munmap(reinterpret_cast<void*>(begin + bytes), end - (begin + bytes));
+    if (huge_ == Huge::Undecided) huge_ = huge_pages_pay(begin) ? Huge::Yes : Huge::No;
 #ifdef MADV_HUGEPAGE
-    madvise(reinterpret_cast<void*>(begin), bytes, MADV_HUGEPAGE);  // only a hint
+    if (huge_ == Huge::Yes) madvise(reinterpret_cast<void*>(begin), bytes, MADV_HUGEPAGE);  // only a hint
 #endif
     return begin;
   }
+
+  enum class Huge : unsigned char { Undecided, Yes, No };
+  Huge huge_ = Huge::Undecided;  // decided by the first block's faults
 
   static constexpr int kMaxLive = 4096;
   static constexpr int kMaxPooled = 4096;
@@ -152,7 +184,7 @@ void* allocate(std::size_t size, std::size_t alignment = alignof(std::max_align_
   // A larger alignment than a large page (never asked for), or the table is full.
   void* p = std::aligned_alloc(align, rounded);
 #ifdef MADV_HUGEPAGE
-  if (p) madvise(p, rounded, MADV_HUGEPAGE);  // the tail too: it is ours. Only a hint.
+  if (p && large_blocks.huge()) madvise(p, rounded, MADV_HUGEPAGE);  // the tail too: it is ours. Only a hint.
 #endif
   return p;
 }
