@@ -51,9 +51,10 @@ struct RenderStats {
   uint64_t object_tests = 0;
 };
 
-// Renders the image band by band and hands each band of finished rows to on_rows, on the
-// calling thread, top to bottom, while the rest is still being rendered (every row once, all
-// of them before render_rows() returns). Only the bands in flight are held: an image file is
+// Renders the image band by band and hands each band of finished rows to on_rows, top to
+// bottom, one call at a time (from whichever render thread finished the band: the calling
+// thread is one), while the rest is still being rendered (every row once, all of them before
+// render_rows() returns). Only the bands in flight are held: an image file is
 // written as it is made, and the whole image never takes memory.
 void render_rows(const ir::Scene& scene, const RenderOptions& options,
                  const std::function<void(const Rows&)>& on_rows, RenderStats* stats = nullptr);
