@@ -298,11 +298,6 @@ uint32_t collapse(const BinaryNodes& bin, uint32_t b, std::vector<BvhNode>& out)
 
 }  // namespace
 
-void Bvh::build(const std::function<ir::Aabb(uint32_t)>& box_of, std::span<const uint32_t> ids, int threads) {
-  Workers workers(threads);
-  build(box_of, ids, workers);
-}
-
 void Bvh::build(const std::function<ir::Aabb(uint32_t)>& box_of, std::span<const uint32_t> ids,
                 Workers& workers) {
   nodes_.clear();
@@ -322,7 +317,7 @@ void Bvh::build(const std::function<ir::Aabb(uint32_t)>& box_of, std::span<const
     std::memcpy(&it.lo[3], &k, sizeof k);
     it.hi[3] = 0;
   };
-  parallel_parts(workers, static_cast<uint32_t>(ids.size()), Bvh::kParallelItems,
+  parallel_parts(workers, static_cast<uint32_t>(ids.size()), kParallelItems,
                  [&](uint32_t begin, uint32_t end, int) {
                    for (uint32_t k = begin; k < end; ++k) make_item(k);
                  });

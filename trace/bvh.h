@@ -38,8 +38,6 @@ class Bvh {
   // once; afterwards item positions p refer to item order()[p].
   void build(const std::function<ir::Aabb(uint32_t)>& box_of, std::span<const uint32_t> ids,
              Workers& workers);
-  // The same on threads of its own (0: one per core).
-  void build(const std::function<ir::Aabb(uint32_t)>& box_of, std::span<const uint32_t> ids, int threads = 0);
 
   size_t node_count() const { return nodes_.size(); }
   const std::vector<uint32_t>& order() const { return order_; }
