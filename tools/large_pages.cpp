@@ -2,16 +2,16 @@
 // its own mapping. Where 4 KiB page faults are dear, those are asked to be backed by 2 MiB pages
 // (transparent huge pages in "madvise" mode, as on Debian): filling a big array then costs one
 // page fault per 2 MiB, not 512. Which page size pays depends on the host, so the first large
-// block decides, by timing its first 64 faults of 4 KiB (about 0.25 ms of its own filling):
+// block decides, by timing its first 64 faults of 4 KiB (part of its own filling: about 0.1 ms
+// on the Intel host below, 1 ms on the AMD one):
 //  - on one virtual machine (AMD EPYC) a 4 KiB fault cost 16 us against 0.2 ms for a 2 MiB
 //    page; the 200,000-object scene's BVH build went from 0.66 s to 0.22 s with 2 MiB pages,
 //    and its 9,900 faults in all down to 1,300;
 //  - on another (Intel Xeon) a 4 KiB fault costs 1.2-1.6 us, and a 2 MiB page 5 ms whenever the
 //    host must supply its memory again (it takes back what the guest has left free for a
 //    second or two, as in the bench, where povc follows POV-Ray): 2.6 ms per MB filled against
-//    0.6 with 4 KiB pages.
-//    field_200000 took 0.739 s with 2 MiB pages and 0.585 s without (5 runs each, each after
-//    a POV-Ray run), field_20000 0.384 s and 0.341 s.
+//    0.6 with 4 KiB pages. field_200000 took 0.739 s with 2 MiB pages and 0.585 s without (5
+//    runs each, each after a POV-Ray run), field_20000 0.384 s and 0.341 s.
 //
 // A freed large block is not given back to the system: its pages stay mapped in a pool, and
 // the next large blocks take them before any fresh memory (mremap moves pages by their page
@@ -63,7 +63,7 @@ void populate([[maybe_unused]] void* p, [[maybe_unused]] std::size_t size) noexc
 // tells whether that took long enough for 2 MiB pages to pay.
 bool huge_pages_pay(std::uintptr_t begin) noexcept {
   constexpr int kPages = 64;
-  constexpr double kDearFaultUs = 6;  // between the 2.4 and 16 us measured
+  constexpr double kDearFaultUs = 6;  // between the 1.2-1.6 and 16 us measured
   auto* p = reinterpret_cast<volatile char*>(begin);
   const auto start = std::chrono::steady_clock::now();
   for (int k = 0; k < kPages; ++k) p[static_cast<std::size_t>(k) * 4096] = 0;
