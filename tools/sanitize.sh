@@ -16,9 +16,12 @@ cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS
   -DCMAKE_EXE_LINKER_FLAGS="$flags" > /dev/null
 cmake --build build-sanitize -j"$(nproc)"
 # The flags took: a build without them would pass these tests and prove nothing.
+# ldd's output is read whole first: piped into grep -q, which stops at the first match, ldd
+# could be killed by SIGPIPE, and pipefail would count that as the check failing.
 for binary in build-sanitize/tools/povc build-sanitize/tests/povc_unit; do
-  ldd "$binary" | grep -q 'libasan' || { echo "sanitize: $binary is not built with AddressSanitizer" >&2; exit 1; }
-  ldd "$binary" | grep -q 'libubsan' || { echo "sanitize: $binary is not built with UBSan" >&2; exit 1; }
+  libraries="$(ldd "$binary")"
+  grep -q 'libasan' <<< "$libraries" || { echo "sanitize: $binary is not built with AddressSanitizer" >&2; exit 1; }
+  grep -q 'libubsan' <<< "$libraries" || { echo "sanitize: $binary is not built with UBSan" >&2; exit 1; }
 done
 
 # No leak check: --dump-ast deliberately never frees the AST (tools/povc.cpp says why).
