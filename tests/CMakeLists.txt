@@ -12,3 +12,9 @@ foreach(corpus grammar conformance cli)
     add_subdirectory(${corpus})
   endif()
 endforeach()
+
+# The fuzz target, only where asked for (it needs clang's libFuzzer): tools/fuzz.sh.
+option(POVC_FUZZ "Build the libFuzzer target tests/fuzz (clang only)" OFF)
+if(POVC_FUZZ)
+  add_subdirectory(fuzz)
+endif()
