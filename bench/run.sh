@@ -13,9 +13,9 @@
 #     2 threads, each run timed by bench/measure.cpp (wall, CPU, peak memory, to the
 #     microsecond), povc with --stats;
 #  4. checks povc's image against POV-Ray's with imgcompare (the conformance bounds);
-#  5. povc with 1 thread against 2; the three fields' time per ray, in runs of their own taken
-#     in turn; povc --check (parse + lower) against POV-Ray's own Parse Time on the
-#     200,000-object scene;
+#  5. povc with 1 thread against 2, and two 1-thread runs at once (the host's own scaling); the
+#     three fields' time per ray, in runs of their own taken in turn; povc --check (parse +
+#     lower) against POV-Ray's own Parse Time on the 200,000-object scene;
 #  6. prints the tables (bench/report.py) and writes them to bench/results.md.
 #
 # Environment: REPS (repetitions, default 7, --quick 1), BUILD_DIR, POVC, IMGCOMPARE,
@@ -144,6 +144,21 @@ povc_render() { # SCENE THREADS REP [KIND]
     --threads "$2" --compat povray37 --quiet --stats
 }
 povc_threads() { povc_render "$1" "$2" "$3" threads; }
+# povc_pair SCENE REP: two 1-thread runs at once, as separate processes. What they take over one
+# alone is what the host gives two cores' worth of work that shares nothing: the ceiling of any
+# program's 2-thread speed-up there.
+povc_pair_run() { # SCENE REP WHICH
+  local w h
+  read -r w h < <(size_of "$1")
+  run "pair_$3" "$1" povc 1 "$2" "$POVC" --render "$1.pov" -o "img/$1.povc.pair_$3.png" -W "$w" -H "$h" \
+    --threads 1 --compat povray37 --quiet --stats
+}
+povc_pair() {
+  povc_pair_run "$1" "$2" a &
+  local first=$!
+  povc_pair_run "$1" "$2" b
+  wait "$first"
+}
 povray_render() { # SCENE THREADS REP
   local w h
   read -r w h < <(size_of "$1")
@@ -183,8 +198,10 @@ for name in "${thread_scenes[@]}"; do
     povc_threads "$name" 1 "$r"
     progress "$name: threads, run $r of $thread_reps, 2 threads"
     povc_threads "$name" 2 "$r"
+    progress "$name: threads, run $r of $thread_reps, two 1-thread runs at once"
+    povc_pair "$name" "$r"
   done
-  done_line "$name: $thread_reps runs with 1 thread and with 2"
+  done_line "$name: $thread_reps runs with 1 thread, with 2, and two 1-thread runs at once"
 done
 
 # --- 3. time per ray: the three fields in turn, 2 threads and 1 -------------------------------
