@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # povc's benchmark: povc against POV-Ray 3.7 on generated scenes.
 #
-#   bash bench/run.sh            # the full run (about 5 minutes on 2 free cores)
+#   bash bench/run.sh            # the full run (about 8 minutes on 2 free cores)
 #   bash bench/run.sh --quick    # 1 repetition, quarter-size images (about a minute)
 #
 # What it does, in order:
