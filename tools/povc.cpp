@@ -237,7 +237,9 @@ namespace {
 
 int run(const Args& a) {
   if (a.dump_ast) return dump_ast(a);
-  FrontEnd front;
+  // Deliberately never freed, as --dump-ast's AST: taking the IR apart just before the process
+  // exits reads every object again (200,000 objects: 32 MB, some 3 ms).
+  FrontEnd& front = *new FrontEnd;
   if (const int status = read_scene(a, front); status != kContinue) return status;
   const double parse_s = front.parse_seconds;
   const double lower_s = front.lower_seconds;
