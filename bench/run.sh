@@ -138,25 +138,22 @@ run() {
 }
 
 povc_render() { # SCENE THREADS REP [KIND]
-  local w h
+  local w h kind=${4:-render}
   read -r w h < <(size_of "$1")
-  run "${4:-render}" "$1" povc "$2" "$3" "$POVC" --render "$1.pov" -o "img/$1.povc.t$2.png" -W "$w" -H "$h" \
+  # The comparison reads the plain render's image; the other kinds write their own.
+  local image="img/$1.povc.t$2.png"
+  [ "$kind" = render ] || image="img/$1.povc.$kind.t$2.png"
+  run "$kind" "$1" povc "$2" "$3" "$POVC" --render "$1.pov" -o "$image" -W "$w" -H "$h" \
     --threads "$2" --compat povray37 --quiet --stats
 }
 povc_threads() { povc_render "$1" "$2" "$3" threads; }
 # povc_pair SCENE REP: two 1-thread runs at once, as separate processes. What they take over one
 # alone is what the host gives two cores' worth of work that shares nothing: the ceiling of any
 # program's 2-thread speed-up there.
-povc_pair_run() { # SCENE REP WHICH
-  local w h
-  read -r w h < <(size_of "$1")
-  run "pair_$3" "$1" povc 1 "$2" "$POVC" --render "$1.pov" -o "img/$1.povc.pair_$3.png" -W "$w" -H "$h" \
-    --threads 1 --compat povray37 --quiet --stats
-}
 povc_pair() {
-  povc_pair_run "$1" "$2" a &
+  povc_render "$1" 1 "$2" pair_a &
   local first=$!
-  povc_pair_run "$1" "$2" b
+  povc_render "$1" 1 "$2" pair_b
   wait "$first"
 }
 povray_render() { # SCENE THREADS REP

@@ -24,7 +24,8 @@ for binary in build-sanitize/tools/povc build-sanitize/tests/povc_unit; do
   grep -q 'libubsan' <<< "$libraries" || { echo "sanitize: $binary is not built with UBSan" >&2; exit 1; }
 done
 
-# No leak check: --dump-ast deliberately never frees the AST (tools/povc.cpp says why).
+# No leak check: povc deliberately never frees --dump-ast's AST nor the IR it renders (tools/povc.cpp
+# says why).
 export ASAN_OPTIONS=detect_leaks=0
 export UBSAN_OPTIONS=print_stacktrace=1
 ctest --test-dir build-sanitize --output-on-failure -j2 \
