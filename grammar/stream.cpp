@@ -40,6 +40,7 @@ class RunStream {
         run_bytes_(std::max<size_t>(options.run_bytes, 1)),
         // At most 8, however many are asked for: each may hold a run's AST.
         threads_(std::clamp(options.threads ? options.threads : std::thread::hardware_concurrency(), 1u, 8u)),
+        run_on_threads_(options.run_on_threads),
         rest_(file.text().data()) {}
 
   ~RunStream() {
@@ -52,7 +53,14 @@ class RunStream {
   }
 
   bool run(const RunConsumer& consume) {
-    if (threads_ > 1 && file_.text().size() > run_bytes_) {
+    const bool parallel = threads_ > 1 && file_.text().size() > run_bytes_;
+    if (parallel && run_on_threads_) {
+      // Every thread runs work(), which keeps whatever goes wrong for failure_.
+      run_on_threads_(threads_, [this, &consume](unsigned) { work(consume); });
+      if (failure_) std::rethrow_exception(failure_);
+      return ok_;
+    }
+    if (parallel) {
       // The calling thread is one of the stream's threads.
       for (unsigned i = 1; i < threads_; ++i) {
         try {
@@ -205,6 +213,7 @@ class RunStream {
   Diagnostics& diags_;
   const size_t run_bytes_;
   const unsigned threads_;
+  const std::function<void(unsigned, const std::function<void(unsigned)>&)> run_on_threads_;
   bool ok_ = true;  // read and written only while handing runs on (one thread at a time)
 
   std::mutex mutex_;

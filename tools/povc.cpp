@@ -15,6 +15,7 @@
 #include "grammar/parser.h"
 #include "lower/lower.h"
 #include "trace/image_file.h"
+#include "trace/parallel.h"
 #include "trace/render.h"
 
 namespace {
@@ -105,8 +106,9 @@ int dump_ast(const Args& a) {
 // Reads, parses and lowers the scene and reports its diagnostics; --check and --dump-ir end
 // here. The scene is lowered run by run as it is parsed, each run's AST freed once lowered:
 // memory holds a few runs' AST, never the whole scene's, and lowering overlaps parsing. The
-// source text and the diagnostics go when this returns: the renderer needs neither.
-int read_scene(const Args& a, FrontEnd& front) {
+// source text and the diagnostics go when this returns: the renderer needs neither. `workers`
+// gets the threads that parse here and later build and render, bound one to a core.
+int read_scene(const Args& a, FrontEnd& front, std::optional<povc::trace::Workers>& workers) {
   povc::Diagnostics diags;
   diags.set_werror(a.werror);
   const auto t_parse = std::chrono::steady_clock::now();
@@ -123,9 +125,15 @@ int read_scene(const Args& a, FrontEnd& front) {
   // Sizes the IR's arrays before the objects are counted: an object statement takes more than
   // 64 bytes of text in any scene worth streaming (more objects only cost the arrays a move).
   lowerer.begin(file->text().size() / 64 + 16);
+  // After the threads that begin() and read_source() may start (which keep all the cores): from
+  // here on the calling thread keeps to its core.
+  workers.emplace(a.threads);
   double lower_s = 0;
   povc::grammar::StreamOptions stream_options;
-  stream_options.threads = static_cast<unsigned>(a.threads);
+  stream_options.threads = static_cast<unsigned>(workers->size());
+  stream_options.run_on_threads = [&](unsigned n, const std::function<void(unsigned)>& task) {
+    workers->run(static_cast<int>(n), [&](int k) { task(static_cast<unsigned>(k)); });
+  };
   const bool parsed = povc::grammar::parse_streamed(
       file, diags,
       [&](std::span<const povc::ast::Statement> run) {
@@ -240,7 +248,8 @@ int run(const Args& a) {
   // Deliberately never freed, as --dump-ast's AST: taking the IR apart just before the process
   // exits reads every object again (200,000 objects: 32 MB, some 3 ms).
   FrontEnd& front = *new FrontEnd;
-  if (const int status = read_scene(a, front); status != kContinue) return status;
+  std::optional<povc::trace::Workers> workers;
+  if (const int status = read_scene(a, front, workers); status != kContinue) return status;
   const double parse_s = front.parse_seconds;
   const double lower_s = front.lower_seconds;
   const povc::ir::Scene& ir = *front.ir;
@@ -258,12 +267,11 @@ int run(const Args& a) {
   povc::trace::RenderOptions render_options;
   render_options.width = a.width;
   render_options.height = a.height;
-  render_options.threads = a.threads;
   render_options.progress = !a.quiet && isatty(STDERR_FILENO);
   povc::trace::RenderStats stats;
   // The image goes to the writer band by band; it is never held whole.
   povc::trace::render_rows(
-      ir, render_options,
+      ir, render_options, *workers,
       [&](const povc::trace::Rows& rows) {
         const auto t = std::chrono::steady_clock::now();
         writer->write_rows(rows);  // an error sticks and is reported by finish()

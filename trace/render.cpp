@@ -76,12 +76,17 @@ class BandBuffers {
 
 void render_rows(const ir::Scene& scene, const RenderOptions& options,
                  const std::function<void(const Rows&)>& on_rows, RenderStats* stats) {
+  Workers workers(options.threads);
+  render_rows(scene, options, workers, on_rows, stats);
+}
+
+void render_rows(const ir::Scene& scene, const RenderOptions& options, Workers& workers,
+                 const std::function<void(const Rows&)>& on_rows, RenderStats* stats) {
   const int width = std::max(0, options.width), height = std::max(0, options.height);
 
   RenderStats total;
   auto start = std::chrono::steady_clock::now();
   // The same threads build the scene and render it.
-  Workers workers(options.threads);
   const World world(scene, workers);
   total.build_seconds = seconds_since(start);
 

@@ -13,6 +13,8 @@
 
 namespace povc::trace {
 
+class Workers;
+
 // Linear colours, row-major, top row first. Stored as float: ample for 16-bit output, and half
 // the memory of double (a 1024x1024 image is 12 MB, not 25).
 struct Image {
@@ -57,6 +59,10 @@ struct RenderStats {
 // render_rows() returns). Only the bands in flight are held: an image file is
 // written as it is made, and the whole image never takes memory.
 void render_rows(const ir::Scene& scene, const RenderOptions& options,
+                 const std::function<void(const Rows&)>& on_rows, RenderStats* stats = nullptr);
+// The same on the threads of `workers` (options.threads is not looked at), which build the
+// scene's BVH and render it: a program that keeps its threads from stage to stage (povc).
+void render_rows(const ir::Scene& scene, const RenderOptions& options, Workers& workers,
                  const std::function<void(const Rows&)>& on_rows, RenderStats* stats = nullptr);
 
 // The whole image.

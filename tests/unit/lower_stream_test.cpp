@@ -4,15 +4,19 @@
 // declared in a later run, syntax errors late in the file, the "too many errors" cut-off.
 #include <doctest/doctest.h>
 
+#include <algorithm>
+#include <functional>
 #include <memory>
 #include <new>
 #include <optional>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "ast/chunk_cache.h"
 #include "grammar/parser.h"
 #include "lower/lower.h"
+#include "trace/parallel.h"
 
 using namespace povc;
 
@@ -46,20 +50,42 @@ Outcome whole(const std::string& text, const lower::Options& options, bool werro
   return out;
 }
 
+// The stream's options; with `lent`, its threads are those of `lent` (as povc lends its own),
+// and `lent_calls` counts the rounds they were lent for.
+grammar::StreamOptions stream_options(unsigned threads, size_t run_bytes, trace::Workers* lent = nullptr,
+                                      int* lent_calls = nullptr) {
+  grammar::StreamOptions o;
+  o.threads = threads;
+  o.run_bytes = run_bytes;
+  if (lent) {
+    o.run_on_threads = [lent, lent_calls](unsigned n, const std::function<void(unsigned)>& task) {
+      if (lent_calls) ++*lent_calls;
+      lent->run(static_cast<int>(n), [&](int k) { task(static_cast<unsigned>(k)); });
+    };
+  }
+  return o;
+}
+
 Outcome streamed(const std::string& text, const lower::Options& options, unsigned threads, size_t run_bytes,
-                 bool werror = false) {
+                 bool werror = false, bool lend = false) {
   Diagnostics diags;
   diags.set_werror(werror);
   auto file = std::make_shared<const SourceFile>("scene.pov", text);
   Outcome out;
   lower::Lowerer lowerer(options, diags);
   lowerer.begin(text.size() / 64 + 16);  // an estimate, as povc makes it
-  const bool parsed = grammar::parse_streamed(file, diags,
-                                              [&](std::span<const ast::Statement> run) {
-                                                ++out.runs;
-                                                lowerer.add(run);
-                                              },
-                                              {threads, run_bytes});
+  std::optional<trace::Workers> workers;
+  int lent_calls = 0;
+  if (lend) workers.emplace(static_cast<int>(threads));
+  const bool parsed = grammar::parse_streamed(
+      file, diags,
+      [&](std::span<const ast::Statement> run) {
+        ++out.runs;
+        lowerer.add(run);
+      },
+      stream_options(threads, run_bytes, workers ? &*workers : nullptr, &lent_calls));
+  // Lent threads are used whenever the stream has more than one thread and more than one run.
+  if (lend) CHECK(lent_calls == (threads > 1 && text.size() > run_bytes ? 1 : 0));
   if (parsed) {
     if (auto ir = lowerer.finish()) {
       out.ok = true;
@@ -77,12 +103,15 @@ std::pair<Outcome, size_t> check_same(const std::string& text, const lower::Opti
   const Outcome reference = whole(text, options, werror);
   size_t runs = SIZE_MAX;
   for (unsigned threads : {1u, 2u, 4u}) {
-    CAPTURE(threads);
-    const Outcome s = streamed(text, options, threads, run_bytes, werror);
-    CHECK(s.ok == reference.ok);
-    CHECK(s.ir == reference.ir);
-    CHECK(s.diagnostics == reference.diagnostics);
-    runs = std::min(runs, s.runs);
+    for (bool lend : {false, true}) {
+      CAPTURE(threads);
+      CAPTURE(lend);
+      const Outcome s = streamed(text, options, threads, run_bytes, werror, lend);
+      CHECK(s.ok == reference.ok);
+      CHECK(s.ir == reference.ir);
+      CHECK(s.diagnostics == reference.diagnostics);
+      runs = std::min(runs, s.runs);
+    }
   }
   return {reference, runs};
 }
@@ -236,6 +265,9 @@ TEST_CASE("streamed lowering: the default run size on all cores, and the memory 
   const std::string text = scene(8000, slips);  // about 3 MB: several default runs
   const Outcome reference = whole(text, povray37());
   const Outcome s = streamed(text, povray37(), 0, grammar::StreamOptions{}.run_bytes);
+  const Outcome lent = streamed(text, povray37(), 2, grammar::StreamOptions{}.run_bytes, false, true);
+  CHECK(lent.ir == reference.ir);
+  CHECK(lent.diagnostics == reference.diagnostics);
   CHECK(s.runs >= 4);
   CHECK(s.ok == reference.ok);
   CHECK(s.ir == reference.ir);
@@ -247,17 +279,29 @@ TEST_CASE("streamed lowering: the default run size on all cores, and the memory 
 TEST_CASE("streamed lowering: a consumer that throws stops the stream, and the exception comes out") {
   const std::string text = scene(400);
   for (unsigned threads : {1u, 2u, 4u}) {
-    CAPTURE(threads);
-    Diagnostics diags;
-    auto file = std::make_shared<const SourceFile>("scene.pov", text);
-    size_t runs = 0;
-    CHECK_THROWS_AS(grammar::parse_streamed(file, diags,
-                                            [&](std::span<const ast::Statement>) {
-                                              if (++runs == 3) throw std::bad_alloc();
-                                            },
-                                            {threads, kSmallRuns}),
-                    std::bad_alloc);
-    CHECK(runs == 3);  // nothing handed on after the failure
-    CHECK(ast::recycled_chunk_count() == 0);
+    for (bool lend : {false, true}) {
+      CAPTURE(threads);
+      CAPTURE(lend);
+      Diagnostics diags;
+      auto file = std::make_shared<const SourceFile>("scene.pov", text);
+      size_t runs = 0;
+      std::optional<trace::Workers> workers;
+      if (lend) workers.emplace(static_cast<int>(threads));
+      CHECK_THROWS_AS(grammar::parse_streamed(
+                          file, diags,
+                          [&](std::span<const ast::Statement>) {
+                            if (++runs == 3) throw std::bad_alloc();
+                          },
+                          stream_options(threads, kSmallRuns, workers ? &*workers : nullptr)),
+                      std::bad_alloc);
+      CHECK(runs == 3);  // nothing handed on after the failure
+      CHECK(ast::recycled_chunk_count() == 0);
+      if (workers) {
+        // The lent threads are free again: another round runs on all of them.
+        std::vector<int> ran(static_cast<size_t>(workers->size()), 0);
+        workers->run(workers->size(), [&](int k) { ran[static_cast<size_t>(k)] = 1; });
+        CHECK(std::count(ran.begin(), ran.end(), 1) == workers->size());
+      }
+    }
   }
 }
