@@ -39,14 +39,15 @@ struct StreamOptions {
   // (14 runs); 20,000 objects, peak 26 -> 20 MB. (Earlier, 512 -> 256 KB: 155 -> 137 MB.)
   size_t run_bytes = size_t{128} << 10;
   // Where the stream's threads come from: run_on_threads(n, task) calls task(0) .. task(n - 1)
-  // at once, task(0) on the calling thread, and returns when all have returned. Unset, the
-  // stream starts its threads itself. A program that keeps threads bound one to a core for its
-  // stages (povc: trace::Workers) lends them here: a thread started afresh was placed on its
-  // starter's busy core and often waited there for a scheduler tick or two while the other
-  // core idled. Lent instead, in 2-thread renders (medians of 21 alternating runs), parse +
-  // lower + build took 27 -> 24 ms on field_20000 and 10 -> 9 ms on sphereflake, and the time
-  // outside the render 34.0 -> 31.2 ms and 14.6 -> 13.1 ms; field_200000 226 -> 209 ms (11 runs).
-  std::function<void(unsigned n, const std::function<void(unsigned)>& task)> run_on_threads;
+  // at once, task(0) on the calling thread, and returns when all have returned (as
+  // trace::Workers::run does). Unset, the stream starts its threads itself. A program that keeps
+  // threads bound one to a core for its stages (povc: trace::Workers) lends them here: a thread
+  // started afresh was placed on its starter's busy core and often waited there for a scheduler
+  // tick or two while the other core idled. Lent instead, in 2-thread renders (medians of 21
+  // alternating runs), parse + lower + build took 27 -> 24 ms on field_20000 and 10 -> 9 ms on
+  // sphereflake, and the time outside the render 34.0 -> 31.2 ms and 14.6 -> 13.1 ms;
+  // field_200000 226 -> 209 ms (11 runs).
+  std::function<void(int n, const std::function<void(int)>& task)> run_on_threads;
 };
 
 // Parses a scene as parse() does, but hands its statements to `consume` run by run, in file

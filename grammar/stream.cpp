@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <condition_variable>
 #include <exception>
+#include <functional>
 #include <mutex>
 #include <system_error>
 #include <thread>
@@ -53,40 +54,41 @@ class RunStream {
   }
 
   bool run(const RunConsumer& consume) {
-    const bool parallel = threads_ > 1 && file_.text().size() > run_bytes_;
-    if (parallel && run_on_threads_) {
-      // Every thread runs work(), which keeps whatever goes wrong for failure_.
-      run_on_threads_(threads_, [this, &consume](unsigned) { work(consume); });
-      if (failure_) std::rethrow_exception(failure_);
-      return ok_;
-    }
-    if (parallel) {
-      // The calling thread is one of the stream's threads.
-      for (unsigned i = 1; i < threads_; ++i) {
-        try {
-          workers_.emplace_back([this, &consume] { work(consume); });
-        } catch (const std::system_error&) {
-          break;  // fewer threads than asked for
-        }
-      }
-    }
-    if (workers_.empty()) {
-      // Each run parsed here, just before it is consumed: one thread, a small text, or no
-      // thread to be had.
+    if (threads_ <= 1 || file_.text().size() <= run_bytes_) {
+      // Each run parsed here, just before it is consumed: one thread, or a small text.
       while (Run* r = cut_next()) {
         parse(*r);
         if (!deliver(*r, consume)) break;
       }
       return ok_;
     }
-    work(consume);
-    for (auto& w : workers_) w.join();
-    workers_.clear();
+    // Every thread runs work(), which keeps whatever goes wrong for failure_.
+    const std::function<void(int)> task = [this, &consume](int) { work(consume); };
+    if (run_on_threads_)
+      run_on_threads_(static_cast<int>(threads_), task);
+    else
+      run_on_own_threads(task);
     if (failure_) std::rethrow_exception(failure_);
     return ok_;
   }
 
  private:
+  // run_on_threads' part when none is lent: task(0) here, the others on threads started for
+  // them. Those that cannot be started leave their parts to the threads there are: work() ends
+  // only once every run is consumed, however many run it.
+  void run_on_own_threads(const std::function<void(int)>& task) {
+    for (unsigned i = 1; i < threads_; ++i) {
+      try {
+        workers_.emplace_back([&task, i] { task(static_cast<int>(i)); });
+      } catch (const std::system_error&) {
+        break;  // fewer threads than asked for
+      }
+    }
+    task(0);
+    for (auto& w : workers_) w.join();
+    workers_.clear();
+  }
+
   // One of the stream's threads: it cuts the next run while fewer than threads + 1 are held,
   // parses it, and then hands on the runs that are due, in file order, unless another thread
   // is at it. So no thread waits for another to hand a run on, and a run is often consumed on
@@ -213,7 +215,7 @@ class RunStream {
   Diagnostics& diags_;
   const size_t run_bytes_;
   const unsigned threads_;
-  const std::function<void(unsigned, const std::function<void(unsigned)>&)> run_on_threads_;
+  const std::function<void(int, const std::function<void(int)>&)> run_on_threads_;
   bool ok_ = true;  // read and written only while handing runs on (one thread at a time)
 
   std::mutex mutex_;

@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <optional>
 #include <span>
@@ -131,9 +132,7 @@ int read_scene(const Args& a, FrontEnd& front, std::optional<povc::trace::Worker
   double lower_s = 0;
   povc::grammar::StreamOptions stream_options;
   stream_options.threads = static_cast<unsigned>(workers->size());
-  stream_options.run_on_threads = [&](unsigned n, const std::function<void(unsigned)>& task) {
-    workers->run(static_cast<int>(n), [&](int k) { task(static_cast<unsigned>(k)); });
-  };
+  stream_options.run_on_threads = std::bind_front(&povc::trace::Workers::run, &*workers);
   const bool parsed = povc::grammar::parse_streamed(
       file, diags,
       [&](std::span<const povc::ast::Statement> run) {

@@ -58,9 +58,9 @@ grammar::StreamOptions stream_options(unsigned threads, size_t run_bytes, trace:
   o.threads = threads;
   o.run_bytes = run_bytes;
   if (lent) {
-    o.run_on_threads = [lent, lent_calls](unsigned n, const std::function<void(unsigned)>& task) {
+    o.run_on_threads = [lent, lent_calls](int n, const std::function<void(int)>& task) {
       if (lent_calls) ++*lent_calls;
-      lent->run(static_cast<int>(n), [&](int k) { task(static_cast<unsigned>(k)); });
+      lent->run(n, task);
     };
   }
   return o;
