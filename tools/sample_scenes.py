@@ -34,6 +34,10 @@ MATCH_MEAN = 0.1             # levels
 CLOSE_BAD_FRACTION = 0.05
 CLOSE_MEAN = 1.0
 
+# The summary's lists of the commonest details: (outcome, how many, their name). An error's
+# message often names a feature too, in other words ("unknown keyword 'radiosity'").
+TOP_LISTS = [("missing feature", 25, "missing features"), ("error", 10, "errors")]
+
 TSV_COLUMNS = ["scene", "outcome", "detail", "where", "check_s", "render_s", "povray_s",
                "povray_cached", "bad_percent", "mean_diff", "max_diff"]
 
@@ -373,10 +377,12 @@ def counts(outcomes):
     return {o: sum(1 for x in outcomes if x == o) for o in OUTCOMES}
 
 
-def top_features(results, n=25):
+def top_details(results, outcome, n):
+    """The n commonest details (missing features, error messages) of an outcome, each with its
+    scenes, the commonest first."""
     tally = {}
     for r in results:
-        if r.outcome == "missing feature":
+        if r.outcome == outcome:
             tally.setdefault(r.detail, []).append(r.scene)
     return sorted(tally.items(), key=lambda kv: (-len(kv[1]), kv[0]))[:n]
 
@@ -393,10 +399,10 @@ def cell(text):
 def summary_lines(results, header):
     c = counts([r.outcome for r in results])
     lines = header + ["", "outcomes: " + ", ".join(f"{o} {c[o]}" for o in OUTCOMES)]
-    features = top_features(results)
-    if features:
-        lines += ["", f"top {len(features)} missing features (scenes that stop at each):"]
-        lines += [f"  {len(scenes):4d}  {feature}" for feature, scenes in features]
+    for outcome, n, what in TOP_LISTS:
+        if top := top_details(results, outcome, n):
+            lines += ["", f"top {len(top)} {what} (scenes that stop at each):"]
+            lines += [f"  {len(scenes):4d}  {short(detail, 100)}" for detail, scenes in top]
     return lines
 
 
@@ -407,18 +413,20 @@ def write_markdown(path, results, header):
            "| outcome | scenes |", "|---|---:|"]
     out += [f"| {o} | {c[o]} |" for o in OUTCOMES]
     out += [f"| total | {len(results)} |", ""]
-    features = top_features(results)
-    if features:
-        out += [f"## The top {len(features)} missing features", "",
-                "Each scene counts once, at the first feature it stops at.", "",
-                "| feature | scenes | for example |", "|---|---:|---|"]
-        out += [f"| {cell(feature)} | {len(scenes)} | {', '.join(scenes[:3])} |" for feature, scenes in features]
-        out.append("")
+    for outcome, n, what in TOP_LISTS:
+        if top := top_details(results, outcome, n):
+            out += [f"## The top {len(top)} {what}", "",
+                    "Each scene counts once, at the first one it stops at.", "",
+                    f"| {outcome} | scenes | for example |", "|---|---:|---|"]
+            out += [f"| {cell(short(detail))} | {len(scenes)} | {', '.join(scenes[:3])} |" for detail, scenes in top]
+            out.append("")
     out += ["## Every scene", "",
             "Times are wall seconds; *POV-Ray* is the reference render's own time, also when it came from "
-            "the cache. *bad* is the share of pixels off by more than "
+            "the cache. *bad %* is the share of pixels off by more than "
             f"{MATCH_TOLERANCE} levels in a channel, *mean* and *max* the mean and largest difference in "
-            "levels of 255.", "",
+            f"levels of 255. A *match* is within the conformance bounds (at most {100 * MATCH_BAD_FRACTION:g} % "
+            f"bad, mean at most {MATCH_MEAN:g}); *close* is at most {100 * CLOSE_BAD_FRACTION:g} % bad with a mean "
+            f"of at most {CLOSE_MEAN:g}.", "",
             "| scene | outcome | missing feature or error | where | check s | render s | POV-Ray s | bad % "
             "| mean | max |",
             "|---|---|---|---|---:|---:|---:|---:|---:|---:|"]
@@ -459,7 +467,7 @@ def describe_povc(povc):
                              capture_output=True, text=True, timeout=30)
     except (OSError, subprocess.TimeoutExpired):
         return ""
-    return f" (commit {rev.stdout.strip()})" if rev.returncode == 0 else ""
+    return f" (checkout at {rev.stdout.strip()})" if rev.returncode == 0 else ""
 
 
 def povray_version(povray):

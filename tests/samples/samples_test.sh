@@ -98,6 +98,8 @@ expect "$tsv" objects/sphere.pov bad_percent 0.00
 grep -q '^outcomes: match 1, close 1, differs 1, no reference 1, error 1, missing feature 1, hang 1, crash 1$' \
   "$work/first.out" || fail "summary: $(cat "$work/first.out")"
 grep -qF '| `torus` | 1 | objects/torus.pov |' "$work/out/first.md" || fail "no missing-feature table"
+grep -qF '| `undeclared identifier '"'Undeclared'"'` | 1 | bad/undeclared.pov |' "$work/out/first.md" ||
+  fail "no table of errors"
 [ -s "$work/images/objects/sphere.diff.png" ] || fail "--images kept no difference image"
 calls=$(grep -c +I "$work/povray.log")
 
