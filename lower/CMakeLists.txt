@@ -1,4 +1,5 @@
 add_library(povc_lower
+  builtins.cpp
   camera.cpp
   eval.cpp
   lower.cpp
