@@ -387,6 +387,18 @@ double RandomStream::next() {
   return static_cast<double>(state_) / 4294967295.0;
 }
 
+double RandomStreams::seed(double n) {
+  streams_.emplace_back(n);
+  return static_cast<double>(streams_.size() - 1);
+}
+
+Result<double> RandomStreams::rand(double stream) {
+  const int i = to_int(stream);
+  if (i < 0 || static_cast<size_t>(i) >= streams_.size())
+    return Result<double>::failure(fmt::format("rand({}): no seed() made stream {}", stream, i));
+  return {streams_[static_cast<size_t>(i)].next(), {}, {}};
+}
+
 // ---- strings --------------------------------------------------------------------------------
 
 namespace {

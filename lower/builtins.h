@@ -8,6 +8,8 @@
 // std::string in UTF-8 whose code points are those units (never above U+FFFF, never U+0000; a lone
 // surrogate from chr(0xD800) is kept as its 3-byte form). Lengths, positions and comparisons count
 // code points, as POV-Ray counts units.
+//
+// Most names are also C's (sin, log, strlen, ...): call them qualified, builtins::sin(x).
 #pragma once
 
 #include <array>
@@ -17,6 +19,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace povc::lower::builtins {
 
@@ -110,6 +113,18 @@ class RandomStream {
 
  private:
   std::uint32_t state_;
+};
+
+// The scene's streams, as `seed` and `rand` use them: seed(N) starts a stream and returns its
+// number (0 for the first seed() of the scene, then 1, 2, ...), which is what a scene stores;
+// rand(S) draws from stream to_int(S), an error if there is no such stream.
+class RandomStreams {
+ public:
+  double seed(double n);
+  Result<double> rand(double stream);
+
+ private:
+  std::vector<RandomStream> streams_;
 };
 
 // ---- strings --------------------------------------------------------------------------------

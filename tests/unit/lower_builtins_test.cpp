@@ -92,6 +92,23 @@ TEST_CASE("builtins rand: the state update by hand") {
   CHECK(top.next() == 1.0);
 }
 
+TEST_CASE("builtins rand: seed() numbers the streams, rand() draws from one") {
+  // #declare A = seed(7); #declare B = seed(7); #declare C = seed(-123456789); then
+  // str(A,0,6), str(B,0,6), str(C,0,6) printed 0.000000 1.000000 2.000000. rand(5) with no such
+  // stream: "Illegal random number generator.". Then str(rand(0.9),0,20), rand(-0.9), rand(1),
+  // rand(2) printed the four values below: 0.9 and -0.9 both name stream 0.
+  b::RandomStreams streams;
+  CHECK(streams.seed(7) == 0);
+  CHECK(streams.seed(7) == 1);
+  CHECK(streams.seed(-123456789) == 2);
+  CHECK(digits20(streams.rand(0.9).value) == "0.95393288064606784893");
+  CHECK(digits20(streams.rand(-0.9).value) == "0.61046628039573935798");  // the same stream, next
+  CHECK(digits20(streams.rand(1).value) == "0.95393288064606784893");     // its own state
+  CHECK(digits20(streams.rand(2).value) == "0.50178587075830105579");
+  CHECK_FALSE(streams.rand(3).ok());
+  CHECK_FALSE(streams.rand(-1).ok());
+}
+
 // ---- str and vstr ---------------------------------------------------------------------------
 
 TEST_CASE("builtins str: padding, precision and rounding") {
