@@ -15,6 +15,8 @@
 #include <limits>
 #include <vector>
 
+#include "trace/noise.h"
+
 namespace povc::lower::builtins {
 
 namespace {
@@ -584,6 +586,15 @@ glm::dvec3 vrotate(const glm::dvec3& point, const glm::dvec3& degrees) {
 
 glm::dvec3 vaxis_rotate(const glm::dvec3& point, const glm::dvec3& axis, double degrees) {
   return transform_point(point, axis_rotation_matrix(axis, degrees * kPiOver180));
+}
+
+glm::dvec3 vturbulence(double lambda, double omega, double octaves, const glm::dvec3& point) {
+  const int clamped_octaves = std::clamp(to_int(octaves), 1, 10);  // POV-Ray's bounds, against overflow
+  trace::TurbulenceParams params;
+  params.lambda = static_cast<float>(lambda);
+  params.omega = static_cast<float>(omega);
+  params.octaves = clamped_octaves;
+  return trace::dturbulence(point, params);
 }
 
 }  // namespace povc::lower::builtins

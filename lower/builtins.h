@@ -1,8 +1,9 @@
 // POV-Ray 3.7's built-in functions of the scene language, computed as POV-Ray 3.7.0.10 computes them
 // (same formulas, same order of floating-point operations, same integer conversions), so a scene
 // that prints them gets POV-Ray's text byte for byte. Self-contained: the standard library, fmt and
-// GLM only; no AST, no diagnostics. A call that POV-Ray rejects returns an error and one that
-// POV-Ray warns about returns a warning: the caller turns either into a diagnostic at the call.
+// GLM only (and trace/noise for vturbulence); no AST, no diagnostics. A call that POV-Ray rejects returns an
+// error and one that POV-Ray warns about returns a warning: the caller turns either into a diagnostic at the
+// call.
 //
 // Strings: POV-Ray's strings are NUL-terminated arrays of UCS-2 code units. Here they are
 // std::string in UTF-8 whose code points are those units (never above U+FFFF, never U+0000; a lone
@@ -199,5 +200,9 @@ glm::dvec3 vrotate(const glm::dvec3& point, const glm::dvec3& degrees);
 // vaxis_rotate(A, B, F): A rotated F degrees about the axis B (through the origin). A zero axis
 // gives NaN components, as in POV-Ray.
 glm::dvec3 vaxis_rotate(const glm::dvec3& point, const glm::dvec3& axis, double degrees);
+
+// vturbulence(Lambda, Omega, Octaves, A): the turbulence displacement at A (POV-Ray's
+// DTurbulence, trace/noise.h), with Octaves through to_int and clamped to 1..10.
+glm::dvec3 vturbulence(double lambda, double omega, double octaves, const glm::dvec3& point);
 
 }  // namespace povc::lower::builtins

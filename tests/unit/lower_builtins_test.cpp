@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "lower/builtins.h"
+#include "trace/noise.h"
 
 namespace b = povc::lower::builtins;
 
@@ -569,4 +570,75 @@ TEST_CASE("builtins vrotate, vaxis_rotate: axes, and the zero cases") {
   const auto zero = b::vnormalize({0, 0, 0});
   CHECK(zero.value == glm::dvec3(0.0));
   CHECK_FALSE(zero.warning.empty());
+}
+
+// ---- noise (trace/noise.h) and vturbulence ----------------------------------------------------
+
+namespace {
+
+// The scene's points: #declare S = seed(99); P = <rand(S)*200-100, ... x3>, the first 20 divided
+// by 50 (so they fall in few lattice cells, some negative).
+std::vector<glm::dvec3> noise_points(b::RandomStream& s, int count) {
+  std::vector<glm::dvec3> points;
+  for (int i = 0; i < count; ++i) {
+    glm::dvec3 p;
+    p.x = s.next() * 200 - 100, p.y = s.next() * 200 - 100, p.z = s.next() * 200 - 100;
+    points.push_back(i < 20 ? p / 50.0 : p);
+  }
+  return points;
+}
+
+}  // namespace
+
+TEST_CASE("builtins noise: the three generators agree with POV-Ray's bozo pattern") {
+  // global_settings { noise_generator G }, #declare B = function { pattern { bozo } }, then for
+  // 300 points #write (F, str(B(P.x, P.y, P.z), 0, 20), "\n"). All 900 values agreed (compared
+  // by script); these are points 1, 2, 21 and 22.
+  const char* expected[3][4] = {
+      {"0.27350676012580421581", "0.60586355061141750067", "0.60042483043639172102",
+       "0.67710301747730983202"},
+      {"0.40458503034136905629", "0.56739193847726743236", "0.56472774974617956367",
+       "0.60228900593522194384"},
+      {"0.56755478841214990204", "0.66509604371386299437", "0.21417789517199431470",
+       "0.55711783869442521588"},
+  };
+  for (int generator = 1; generator <= 3; ++generator) {
+    CAPTURE(generator);
+    b::RandomStream s(99);
+    const std::vector<glm::dvec3> points = noise_points(s, 22);
+    const int picked[4] = {0, 1, 20, 21};
+    for (int k = 0; k < 4; ++k)
+      CHECK(digits20(povc::trace::noise(points[picked[k]], generator)) == expected[generator - 1][k]);
+  }
+}
+
+TEST_CASE("builtins vturbulence agrees with POV-Ray") {
+  // After the 300 points above: P = <rand(S)*20-10, ... x3>, L = rand(S)*3, O = rand(S),
+  // N = 1 + rand(S)*12, then #write (F, vstr(3, vturbulence(L, O, N, P), " ", 0, 20), "\n"). All
+  // 100 lines agreed; these are the first two. POV-Ray rounds L and O to single precision: in
+  // double the first line's y is 0.05535795..., off in the seventh digit.
+  b::RandomStream s(99);
+  noise_points(s, 300);
+  const auto next_line = [&] {
+    glm::dvec3 p;
+    p.x = s.next() * 20 - 10, p.y = s.next() * 20 - 10, p.z = s.next() * 20 - 10;
+    const double lambda = s.next() * 3, omega = s.next(), octaves = 1 + s.next() * 12;
+    const glm::dvec3 v = b::vturbulence(lambda, omega, octaves, p);
+    return b::vstr(3, {v.x, v.y, v.z, 0, 0}, 3, " ", 0, 20).value;
+  };
+  CHECK(next_line() == "-0.34592333213277132176 0.05535819870434700862 0.19290491962013264771");
+  CHECK(next_line() == "0.12016905818160886210 -0.12086953298405883617 0.18475389259133684350");
+  // vturbulence(2, 0.5, 6, <0,0,0>) and vturbulence(2, 0.5, 6, <-1e-11,-0.5,1e6>).
+  const auto line = [](const glm::dvec3& v) {
+    return b::vstr(3, {v.x, v.y, v.z, 0, 0}, 3, " ", 0, 20).value;
+  };
+  CHECK(line(b::vturbulence(2, 0.5, 6, {0, 0, 0})) ==
+        "-0.87298214062500001376 0.71072957812499992780 -0.90506587500000001967");
+  CHECK(line(b::vturbulence(2, 0.5, 6, {-1e-11, -0.5, 1e6})) ==
+        "-0.13687642812147435278 -0.10100243436550673803 0.23875284063938678747");
+  // Octaves are clamped to 1..10 (hand computation: 0 and -5 octaves act as 1, 50 as 10).
+  const glm::dvec3 p(0.3, 0.7, 0.2);
+  CHECK(b::vturbulence(2, 0.5, 0, p) == b::vturbulence(2, 0.5, 1, p));
+  CHECK(b::vturbulence(2, 0.5, -5, p) == b::vturbulence(2, 0.5, 1, p));
+  CHECK(b::vturbulence(2, 0.5, 50, p) == b::vturbulence(2, 0.5, 10, p));
 }
