@@ -1,9 +1,9 @@
 // POV-Ray 3.7's built-in functions of the scene language, computed as POV-Ray 3.7.0.10 computes them
 // (same formulas, same order of floating-point operations, same integer conversions), so a scene
-// that prints them gets POV-Ray's text byte for byte. Self-contained: the standard library, fmt and
-// GLM only (and trace/noise for vturbulence); no AST, no diagnostics. A call that POV-Ray rejects returns an
-// error and one that POV-Ray warns about returns a warning: the caller turns either into a diagnostic at the
-// call.
+// that prints them gets POV-Ray's text byte for byte. Self-contained: the standard library, fmt,
+// GLM and trace/noise (for vturbulence); no AST, no diagnostics. A call that POV-Ray rejects
+// returns an error and one that POV-Ray warns about returns a warning: the caller turns either
+// into a diagnostic at the call.
 //
 // Strings: POV-Ray's strings are NUL-terminated arrays of UCS-2 code units. Here they are
 // std::string in UTF-8 whose code points are those units (never above U+FFFF, never U+0000; a lone
@@ -177,7 +177,8 @@ double val(std::string_view s);
 std::string to_c_string(std::string_view s);
 
 // datetime(F [, FMT]): the instant F days after 2000-01-01 00:00 UTC, rounded to the second as
-// POV-Ray rounds it (floor((F + 10957) * 86400 + 0.5) seconds since 1970), formatted by strftime
+// POV-Ray rounds it (floor((F + 10957) * 24 * 60 * 60 + 0.5) seconds since 1970, multiplied
+// in that order), formatted by strftime
 // with FMT (default "%Y-%m-%d %H:%M:%SZ"). Errors: an empty FMT, one over 200 characters, a
 // result that is empty or over 199 characters, a year outside 1400..9999. %Z and %z print
 // nothing. F = inf or NaN gives 1970-01-01 00:00:00, as POV-Ray's overflowing conversion does.
