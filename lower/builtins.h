@@ -177,12 +177,12 @@ double val(std::string_view s);
 std::string to_c_string(std::string_view s);
 
 // datetime(F [, FMT]): the instant F days after 2000-01-01 00:00 UTC, rounded to the second as
-// POV-Ray rounds it (floor((F + 10957) * 24 * 60 * 60 + 0.5) seconds since 1970, multiplied
-// in that order), formatted by strftime
-// with FMT (default "%Y-%m-%d %H:%M:%SZ"). Errors: an empty FMT, one over 200 characters, a
-// result that is empty or over 199 characters, a year outside 1400..9999. %Z and %z print
-// nothing. F = inf or NaN gives 1970-01-01 00:00:00, as POV-Ray's overflowing conversion does.
-// strftime uses the process's LC_TIME locale ("C" unless povc sets one).
+// POV-Ray rounds it (floor((F + 10957) * 24 * 60 * 60 + 0.5) seconds since 1970, multiplied in
+// that order), formatted by strftime with FMT (default "%Y-%m-%d %H:%M:%SZ"). Errors: an empty
+// FMT, one over 200 characters, a result that is empty or over 199 characters, a year outside
+// 1400..9999. %Z and %z print nothing. F = inf or NaN gives 1970-01-01 00:00:00, as POV-Ray's
+// overflowing conversion does. strftime uses the process's LC_TIME locale ("C" unless povc sets
+// one).
 Result<std::string> datetime(double days, std::optional<std::string_view> format = std::nullopt);
 
 // `now`: days since 2000-01-01 00:00 UTC, to the microsecond, from the system clock.
