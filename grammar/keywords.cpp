@@ -1,7 +1,6 @@
 #include "grammar/keywords.h"
 
 #include <algorithm>
-#include <array>
 #include <string>
 #include <vector>
 
@@ -10,26 +9,43 @@ namespace povc::grammar {
 namespace {
 
 using sv = std::string_view;
-using namespace keywords;
 
-std::vector<sv> make_all() {
-  std::vector<sv> v;
-  for (auto list :
-       {std::span<const sv>(kStatement), std::span<const sv>(kDirective), std::span<const sv>(kObject),
-        std::span<const sv>(kCylinderModifier), std::span<const sv>(kFinish), std::span<const sv>(kColor),
-        std::span<const sv>(kCamera), std::span<const sv>(kGlobal), std::span<const sv>(kExpression),
-        std::span<const sv>(kLater)}) {
-    v.insert(v.end(), list.begin(), list.end());
+// An open-addressing table of the reserved words: every word of a scene is looked up here, so
+// a lookup is one hash and, nearly always, one comparison.
+class WordTable {
+ public:
+  template <size_t N>
+  explicit WordTable(const std::array<sv, N>& words) : words_(words.begin(), words.end()) {
+    slots_.assign(kSlots, kEmpty);
+    for (size_t i = 0; i < words_.size(); ++i) {
+      size_t s = hash(words_[i]) & (kSlots - 1);
+      while (slots_[s] != kEmpty) s = (s + 1) & (kSlots - 1);
+      slots_[s] = static_cast<uint16_t>(i);
+    }
   }
-  std::sort(v.begin(), v.end());
-  v.erase(std::unique(v.begin(), v.end()), v.end());
-  return v;
-}
 
-const std::vector<sv>& all_sorted() {
-  static const std::vector<sv> v = make_all();
-  return v;
-}
+  std::optional<uint16_t> find(sv word) const {
+    if (word.size() > kLongest) return std::nullopt;
+    for (size_t s = hash(word) & (kSlots - 1);; s = (s + 1) & (kSlots - 1)) {
+      if (slots_[s] == kEmpty) return std::nullopt;
+      if (words_[slots_[s]] == word) return slots_[s];
+    }
+  }
+
+ private:
+  static constexpr size_t kSlots = 2048;  // a power of two, four times the words
+  static constexpr size_t kLongest = 32;
+  static constexpr uint16_t kEmpty = UINT16_MAX;
+
+  static size_t hash(sv w) {
+    uint32_t h = 2166136261u;  // FNV-1a
+    for (char c : w) h = (h ^ static_cast<unsigned char>(c)) * 16777619u;
+    return h ^ (h >> 15);
+  }
+
+  std::vector<sv> words_;
+  std::vector<uint16_t> slots_;
+};
 
 size_t edit_distance(sv a, sv b) {
   std::vector<size_t> row(b.size() + 1);
@@ -48,9 +64,15 @@ size_t edit_distance(sv a, sv b) {
 
 }  // namespace
 
-bool is_reserved(sv word) {
-  const auto& v = all_sorted();
-  return std::binary_search(v.begin(), v.end(), word);
+std::optional<uint16_t> find_keyword(sv word) {
+  static const WordTable table(detail::kReserved);
+  return table.find(word);
+}
+
+std::optional<uint16_t> find_directive(sv word) {
+  const auto it = std::lower_bound(detail::kDirectives.begin(), detail::kDirectives.end(), word);
+  if (it == detail::kDirectives.end() || *it != word) return std::nullopt;
+  return static_cast<uint16_t>(it - detail::kDirectives.begin());
 }
 
 std::optional<sv> nearest_keyword(sv word, std::span<const sv> candidates) {

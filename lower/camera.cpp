@@ -19,51 +19,6 @@ bool finite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && 
 
 }  // namespace
 
-std::optional<CameraSpec> eval_camera(Evaluator& ev, const ast::Camera& camera) {
-  CameraSpec spec;
-  spec.range = camera.range;
-  bool ok = true;
-  for (const auto& item : camera.items) {
-    if (const auto* t = std::get_if<ast::Transform>(&item)) {
-      auto x = eval_transform(ev, *t);
-      if (x) {
-        spec.transforms.push_back(*x);
-      } else {
-        ok = false;
-      }
-      continue;
-    }
-    const auto& ci = std::get<ast::CameraItem>(item);
-    if (ci.kind == ast::CameraItemKind::Perspective || !ci.value) continue;  // the only projection povc has
-    if (ci.kind == ast::CameraItemKind::Angle) {
-      auto a = ev.scalar(*ci.value);
-      if (a) {
-        spec.angle = Located<double>{*a, ci.range};
-      } else {
-        ok = false;
-      }
-      continue;
-    }
-    auto v = ev.vector(*ci.value);
-    if (!v) {
-      ok = false;
-      continue;
-    }
-    const Located<Vec3> lv{*v, ci.range};
-    switch (ci.kind) {
-      case ast::CameraItemKind::Location: spec.location = lv; break;
-      case ast::CameraItemKind::LookAt: spec.look_at = lv; break;
-      case ast::CameraItemKind::Up: spec.up = lv; break;
-      case ast::CameraItemKind::Right: spec.right = lv; break;
-      case ast::CameraItemKind::Direction: spec.direction = lv; break;
-      case ast::CameraItemKind::Sky: spec.sky = lv; break;
-      default: break;
-    }
-  }
-  if (!ok) return std::nullopt;
-  return spec;
-}
-
 std::optional<ir::Camera> resolve_camera(const CameraSpec& spec, Diagnostics& diags) {
   ir::Camera cam;  // location 0, direction z, up y, right 1.33 x
   Vec3 sky(0, 1, 0);

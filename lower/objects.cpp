@@ -1,34 +1,21 @@
-#include "lower/objects.h"
-
+// Objects: each shape's parameters read and checked (commas between them optional, as in
+// POV-Ray), then the modifiers in written order. `object { NAME ... }` copies the declared object
+// (its own transforms first, then the new ones; new surface items modify a copy of its surface).
 #include <fmt/format.h>
 
-#include <algorithm>
 #include <cmath>
 
-#include "ast/overloaded.h"
-#include "lower/surface.h"
+#include "grammar/keywords.h"
+#include "lower/features.h"
+#include "lower/interp.h"
+#include "lower/scene_builder.h"
 #include "lower/transform.h"
 
 namespace povc::lower {
 
+using grammar::kw;
+
 namespace {
-
-const char* ir_shape_name(const ir::Shape& s) {
-  static constexpr const char* kNames[] = {"sphere", "box",     "cylinder", "cone",
-                                           "plane",  "quadric", "triangle", "smooth_triangle"};
-  return kNames[s.index()];
-}
-
-// Evaluates each expression in `exprs`, all of them even after a failure; false if any failed.
-template <class T, class F>
-bool eval_all(std::initializer_list<std::pair<const ast::ExprPtr*, std::optional<T>*>> items, F&& eval) {
-  bool ok = true;
-  for (auto& [expr, out] : items) {
-    if (*expr) *out = eval(**expr);
-    ok = ok && out->has_value();
-  }
-  return ok;
-}
 
 bool is_degenerate_triangle(const Vec3& a, const Vec3& b, const Vec3& c) {
   const Vec3 e1 = b - a, e2 = c - a;
@@ -36,256 +23,580 @@ bool is_degenerate_triangle(const Vec3& a, const Vec3& b, const Vec3& c) {
   return !(area2 > 1e-12 * glm::length(e1) * glm::length(e2));
 }
 
-// What eval_shape left in its `out`: for a reuse, the whole declared object; else the shape only.
-struct ShapeResult {
-  bool object = false;  // `out` holds the shape (or the reused object)
-  bool ok = true;
-  bool dropped = false;
-};
+const char* shape_name(const ir::Shape& s) {
+  static constexpr const char* kNames[] = {"sphere", "box",     "cylinder", "cone",
+                                           "plane",  "quadric", "triangle", "smooth_triangle"};
+  return kNames[s.index()];
+}
 
-ShapeResult eval_shape(Evaluator& ev, const ast::Object& obj, ObjectValue& target) {
-  Diagnostics& diags = ev.diags();
-  auto vec = [&](const ast::Expr& e) { return ev.vector(e); };
-  auto flt = [&](const ast::Expr& e) { return ev.scalar(e); };
-  auto shape_only = [&](const auto& s) {
-    target.shape.emplace<std::decay_t<decltype(s)>>(s);
-    ShapeResult r;
-    r.object = true;
-    return r;
-  };
-  auto failed = [] {
-    ShapeResult r;
-    r.ok = false;
-    return r;
-  };
-  return std::visit(
-      overloaded{
-          [&](const ast::Sphere& s) -> ShapeResult {
-            std::optional<Vec3> c;
-            std::optional<double> r;
-            bool ok = eval_all<Vec3>({{&s.center, &c}}, vec);
-            ok &= eval_all<double>({{&s.radius, &r}}, flt);
-            if (r && *r <= 0) {
-              diags.error(s.radius->range,
-                          fmt::format("the radius of a sphere must be positive, not {}", *r));
-              ok = false;
-            }
-            if (!ok) return failed();
-            return shape_only(ir::Sphere{*c, *r});
-          },
-          [&](const ast::Box& b) -> ShapeResult {
-            std::optional<Vec3> c1, c2;
-            if (!eval_all<Vec3>({{&b.corner1, &c1}, {&b.corner2, &c2}}, vec)) return failed();
-            return shape_only(ir::Box{glm::min(*c1, *c2), glm::max(*c1, *c2)});
-          },
-          [&](const ast::Cylinder& c) -> ShapeResult {
-            std::optional<Vec3> base, cap;
-            std::optional<double> r;
-            bool ok = eval_all<Vec3>({{&c.base, &base}, {&c.cap, &cap}}, vec);
-            ok &= eval_all<double>({{&c.radius, &r}}, flt);
-            if (r && *r <= 0) {
-              diags.error(c.radius->range,
-                          fmt::format("the radius of a cylinder must be positive, not {}", *r));
-              ok = false;
-            }
-            if (base && cap && *base == *cap) {
-              diags.error(obj.keyword_range, "the base and the cap of this cylinder are the same point")
-                  .with_note(c.cap->range, "the cap is here");
-              ok = false;
-            }
-            if (!ok) return failed();
-            return shape_only(ir::Cylinder{*base, *cap, *r, false});
-          },
-          [&](const ast::Cone& c) -> ShapeResult {
-            std::optional<Vec3> base, cap;
-            std::optional<double> r0, r1;
-            bool ok = eval_all<Vec3>({{&c.base, &base}, {&c.cap, &cap}}, vec);
-            ok &= eval_all<double>({{&c.base_radius, &r0}, {&c.cap_radius, &r1}}, flt);
-            if (r0 && *r0 < 0) {
-              diags.error(c.base_radius->range,
-                          fmt::format("the radius of a cone must not be negative, not {}", *r0));
-              ok = false;
-            }
-            if (r1 && *r1 < 0) {
-              diags.error(c.cap_radius->range,
-                          fmt::format("the radius of a cone must not be negative, not {}", *r1));
-              ok = false;
-            }
-            if (r0 && r1 && *r0 == 0 && *r1 == 0) {
-              diags.error(obj.keyword_range, "both radii of this cone are zero");
-              ok = false;
-            }
-            if (base && cap && *base == *cap) {
-              diags.error(obj.keyword_range, "the base and the cap of this cone are the same point")
-                  .with_note(c.cap->range, "the cap is here");
-              ok = false;
-            }
-            if (!ok) return failed();
-            if (*r0 == *r1) return shape_only(ir::Cylinder{*base, *cap, *r0, false});  // equal radii
-            return shape_only(ir::Cone{*base, *r0, *cap, *r1, false});
-          },
-          [&](const ast::Plane& p) -> ShapeResult {
-            std::optional<Vec3> n;
-            std::optional<double> d;
-            bool ok = eval_all<Vec3>({{&p.normal, &n}}, vec);
-            ok &= eval_all<double>({{&p.distance, &d}}, flt);
-            if (n && *n == Vec3(0.0)) {
-              diags.error(p.normal->range, "the normal of a plane must not be zero");
-              ok = false;
-            }
-            if (!ok) return failed();
-            return shape_only(ir::Plane{glm::normalize(*n), *d});
-          },
-          [&](const ast::Quadric& q) -> ShapeResult {
-            std::optional<Vec3> abc, def, ghi;
-            std::optional<double> j;
-            bool ok = eval_all<Vec3>({{&q.abc, &abc}, {&q.def, &def}, {&q.ghi, &ghi}}, vec);
-            ok &= eval_all<double>({{&q.j, &j}}, flt);
-            if (!ok) return failed();
-            return shape_only(
-                ir::Quadric{abc->x, abc->y, abc->z, def->x, def->y, def->z, ghi->x, ghi->y, ghi->z, *j});
-          },
-          [&](const ast::Triangle& t) -> ShapeResult {
-            std::optional<Vec3> p[3];
-            if (!eval_all<Vec3>({{&t.corners[0], &p[0]}, {&t.corners[1], &p[1]}, {&t.corners[2], &p[2]}},
-                                vec))
-              return failed();
-            if (is_degenerate_triangle(*p[0], *p[1], *p[2])) {
-              diags.warning(obj.keyword_range,
-                            "degenerate triangle: its corners are on one line; it is dropped");
-              ShapeResult r;
-              r.dropped = true;
-              return r;
-            }
-            return shape_only(ir::Triangle{{*p[0], *p[1], *p[2]}});
-          },
-          [&](const ast::SmoothTriangle& t) -> ShapeResult {
-            std::optional<Vec3> p[3], n[3];
-            bool ok = eval_all<Vec3>({{&t.corners[0], &p[0]},
-                                      {&t.normals[0], &n[0]},
-                                      {&t.corners[1], &p[1]},
-                                      {&t.normals[1], &n[1]},
-                                      {&t.corners[2], &p[2]},
-                                      {&t.normals[2], &n[2]}},
-                                     vec);
-            for (int i = 0; i < 3; ++i) {
-              if (n[i] && *n[i] == Vec3(0.0)) {
-                diags.error(t.normals[i]->range, "the normal of a smooth_triangle corner must not be zero");
-                ok = false;
-              }
-            }
-            if (!ok) return failed();
-            if (is_degenerate_triangle(*p[0], *p[1], *p[2])) {
-              diags.warning(obj.keyword_range,
-                            "degenerate triangle: its corners are on one line; it is dropped");
-              ShapeResult r;
-              r.dropped = true;
-              return r;
-            }
-            return shape_only(
-                ir::SmoothTriangle{{*p[0], *p[1], *p[2]},
-                                   {glm::normalize(*n[0]), glm::normalize(*n[1]), glm::normalize(*n[2])}});
-          },
-          [&](const ast::ObjectRef& r) -> ShapeResult {
-            const Symbol* s = ev.symbols().find(r.name.name);
-            if (!s) {
-              ev.symbols().report_undeclared(diags, r.name.name, r.name.range);
-              return failed();
-            }
-            if (s->kind == Kind::Invalid) return failed();
-            if (s->kind != Kind::Object) {
-              ev.symbols().report_wrong_kind(diags, r.name.name, r.name.range, "an object", *s);
-              return failed();
-            }
-            const auto& ptr = std::get<std::shared_ptr<const ObjectValue>>(s->value);
-            ShapeResult out;
-            if (!ptr) {
-              out.dropped = true;  // a declared degenerate triangle
-            } else {
-              target = *ptr;
-              out.object = true;
-            }
-            return out;
-          },
-          [&](const ast::ObjectWrap& w) -> ShapeResult {
-            if (!w.inner) return failed();
-            const ObjectStatus inner = eval_object_into(ev, *w.inner, target);
-            ShapeResult out;
-            out.ok = inner != ObjectStatus::Failed;
-            out.dropped = inner == ObjectStatus::Dropped;
-            out.object = inner == ObjectStatus::Ok;
-            return out;
-          },
-      },
-      obj.shape);
+constexpr const char* kSphereHelp = "a sphere needs a center and a radius: sphere { <x, y, z>, radius }";
+constexpr const char* kBoxHelp = "a box is given by two opposite corners: box { <x1, y1, z1>, <x2, y2, z2> }";
+constexpr const char* kCylinderHelp = "a cylinder needs two end points and a radius: cylinder { <base>, <cap>, radius }";
+constexpr const char* kConeHelp =
+    "a cone needs two end points, each with a radius: cone { <base>, base_radius, <cap>, cap_radius }";
+constexpr const char* kPlaneHelp = "a plane is given by its normal and its distance: plane { <0, 1, 0>, 0 }";
+constexpr const char* kQuadricHelp = "a quadric has four parts: quadric { <A, B, C>, <D, E, F>, <G, H, I>, J }";
+constexpr const char* kTriangleHelp = "a triangle has three corners: triangle { <a>, <b>, <c> }";
+constexpr const char* kSmoothHelp =
+    "a smooth_triangle has three corners, each followed by its normal: smooth_triangle { <a>, <na>, <b>, <nb>, "
+    "<c>, <nc> }";
+
+constexpr std::string_view kModifiers[] = {"pigment", "finish", "texture",  "interior", "translate",
+                                          "rotate",  "scale",  "matrix",   "transform", "no_shadow"};
+constexpr std::string_view kCylinderModifiers[] = {"pigment", "finish",    "texture",   "interior", "translate", "rotate",
+                                                  "scale",   "matrix",    "transform", "no_shadow", "open"};
+
+bool finite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
+bool has_open_modifiers(const Tok& keyword) {
+  return keyword.is_kw(kw("cylinder")) || keyword.is_kw(kw("cone")) || keyword.is_kw(kw("object"));
 }
 
 }  // namespace
 
-ObjectStatus eval_object_into(Evaluator& ev, const ast::Object& obj, ObjectValue& out) {
-  const ShapeResult shape = eval_shape(ev, obj, out);
-  // The modifiers are evaluated even when the shape failed, so that their errors are reported
-  // too, on a fresh object (a failed inner object may have left part of itself in `out`).
-  if (!shape.object) out = ObjectValue{};
-  bool ok = shape.ok;
-  for (const ast::Modifier& m : obj.modifiers) {
-    std::visit(overloaded{
-                   [&](const ast::Pigment& p) { ok &= apply_pigment(ev, p, out.texture.pigment); },
-                   [&](const ast::Finish& f) { ok &= apply_finish(ev, f, out.texture.finish); },
-                   [&](const ast::Texture& t) {
-                     // A texture{} starts from the default texture, not from the object's: POV-Ray
-                     // layers it over the earlier one, which it hides unless it is transparent.
-                     TextureValue tex;
-                     ok &= apply_texture(ev, t, tex);
-                     if (out.has_texture && (tex.pigment.colour.f != 0 || tex.pigment.colour.t != 0)) {
-                       ev.diags().warning(
-                           t.range,
-                           "povc has no layered textures: this transparent texture replaces the "
-                           "earlier one instead of being layered over it");
-                     }
-                     out.texture = tex;
-                     out.has_texture = true;
-                   },
-                   [&](const ast::Interior& i) { ok &= apply_interior(ev, i, out.interior); },
-                   [&](const ast::Transform& t) {
-                     if (auto x = eval_transform(ev, t)) {
-                       out.transform = then(out.transform, *x);
-                     } else {
-                       ok = false;
-                     }
-                   },
-                   [&](const ast::OpenFlag& f) {
-                     if (!shape.object) return;
-                     if (auto* c = std::get_if<ir::Cylinder>(&out.shape)) {
-                       c->open = true;
-                     } else if (auto* k = std::get_if<ir::Cone>(&out.shape)) {
-                       k->open = true;
-                     } else {
-                       ev.diags().warning(
-                           f.range, fmt::format("'open' has no effect on a {}", ir_shape_name(out.shape)));
-                     }
-                   },
-                   [&](const ast::NoShadowFlag&) { out.no_shadow = true; },
-               },
-               m);
+bool Interpreter::starts_object(const Tok& t) const {
+  if (t.kind != ast::TokenKind::Keyword) return false;
+  switch (t.id) {
+    case kw("sphere"): case kw("box"): case kw("cylinder"): case kw("cone"): case kw("plane"):
+    case kw("quadric"): case kw("triangle"): case kw("smooth_triangle"): case kw("object"):
+      return true;
+    default: return find_feature(Context::Statement, t.id) != nullptr && t.id != kw("sky_sphere") &&
+                    t.id != kw("fog") && t.id != kw("rainbow") && t.id != kw("media");
   }
-  if (!ok) return ObjectStatus::Failed;
-  if (shape.dropped) return ObjectStatus::Dropped;
-  out.origin = obj.range;
-  return ObjectStatus::Ok;
 }
 
-ObjectResult eval_object(Evaluator& ev, const ast::Object& obj) {
-  ObjectResult result;
-  ObjectValue& out = result.object.emplace();
-  const ObjectStatus status = eval_object_into(ev, obj, out);
-  if (status != ObjectStatus::Ok) result.object.reset();
-  result.dropped = status == ObjectStatus::Dropped;
-  return result;
+// A shape's parameter: an expression, then an optional comma.
+namespace {
+struct ParamReader {
+  Interpreter& in;
+  const char* help;
+  Vec3 vec(std::string_view what) {
+    const Vec3 v = check(in.read_vector(what, help), what);
+    in.accept_punct(',');
+    return v;
+  }
+  double flt(std::string_view what) {
+    const double v = in.read_float(what, help);
+    if (!std::isfinite(v)) in.fail(in.last_range(), fmt::format("{} is not a finite number", what));
+    in.accept_punct(',');
+    return v;
+  }
+  Vec3 check(const Vec3& v, std::string_view what) {
+    if (!finite(v)) in.fail(in.last_range(), fmt::format("{} is not finite", what));
+    return v;
+  }
+};
+}  // namespace
+
+std::optional<ObjectValue> Interpreter::read_object(std::optional<Unsupported>& unsupported) {
+  const Tok k = next();
+  if (!starts_object(k)) fail(k.range, fmt::format("expected an object but found {}", describe(k)));
+  const std::string word(k.text);
+  if (k.id != kw("object") && find_feature(Context::Statement, k.id)) {
+    if (!unsupported) unsupported = Unsupported{fmt::format("'{}'", word), k.range, {}};
+    if (at_punct('{')) skip_balanced();
+    return std::nullopt;
+  }
+  const Tok open = expect_punct('{', fmt::format("expected '{{' after '{}'", word));
+  ObjectValue o;
+  bool dropped = false;  // a degenerate triangle, dropped with a warning as POV-Ray does
+  bool ok = true;
+  auto with_help = [&](const char* help) { return ParamReader{*this, help}; };
+  // Reads a parameter; its message names what it is and the shape's form.
+  auto vec = [&](ParamReader& p, std::string_view what) {
+    if (at_punct('}')) fail_expected(fmt::format("expected {}", what), p.help);
+    return p.vec(what);
+  };
+  auto flt = [&](ParamReader& p, std::string_view what) {
+    if (at_punct('}')) fail_expected(fmt::format("expected {}", what), p.help);
+    return p.flt(what);
+  };
+  bool failed = false;
+  item(failed, has_open_modifiers(k) ? std::span<const std::string_view>(kCylinderModifiers) : std::span<const std::string_view>(kModifiers), [&] {
+    switch (k.id) {
+      case kw("sphere"): {
+        ParamReader p = with_help(kSphereHelp);
+        const Vec3 c = vec(p, "the center of the sphere (a vector such as <0, 1, 0>)");
+        const Tok r_tok = peek();
+        const double r = flt(p, "the radius of the sphere (a float)");
+        if (r <= 0) {
+          error(r_tok.range, fmt::format("the radius of a sphere must be positive, not {}", r));
+          ok = false;
+        }
+        o.shape = ir::Sphere{c, r};
+        break;
+      }
+      case kw("box"): {
+        ParamReader p = with_help(kBoxHelp);
+        const Vec3 a = vec(p, "the first corner of the box (a vector)");
+        const Vec3 b = vec(p, "the second corner of the box (a vector)");
+        o.shape = ir::Box{glm::min(a, b), glm::max(a, b)};
+        break;
+      }
+      case kw("cylinder"): {
+        ParamReader p = with_help(kCylinderHelp);
+        const Vec3 base = vec(p, "the base point of the cylinder (a vector)");
+        const Tok cap_tok = peek();
+        const Vec3 cap = vec(p, "the cap point of the cylinder (a vector)");
+        const Tok r_tok = peek();
+        const double r = flt(p, "the radius of the cylinder (a float)");
+        if (r <= 0) {
+          error(r_tok.range, fmt::format("the radius of a cylinder must be positive, not {}", r));
+          ok = false;
+        }
+        if (base == cap) {
+          error(k.range, "the base and the cap of this cylinder are the same point").with_note(cap_tok.range, "the cap is here");
+          ok = false;
+        }
+        o.shape = ir::Cylinder{base, cap, r, false};
+        break;
+      }
+      case kw("cone"): {
+        ParamReader p = with_help(kConeHelp);
+        const Vec3 base = vec(p, "the base point of the cone (a vector)");
+        const Tok r0_tok = peek();
+        const double r0 = flt(p, "the base radius of the cone (a float)");
+        const Tok cap_tok = peek();
+        const Vec3 cap = vec(p, "the cap point of the cone (a vector)");
+        const Tok r1_tok = peek();
+        const double r1 = flt(p, "the cap radius of the cone (a float)");
+        for (const auto& [r, t] : {std::pair{r0, r0_tok}, std::pair{r1, r1_tok}}) {
+          if (r < 0) {
+            error(t.range, fmt::format("the radius of a cone must not be negative, not {}", r));
+            ok = false;
+          }
+        }
+        if (r0 == 0 && r1 == 0) {
+          error(k.range, "both radii of this cone are zero");
+          ok = false;
+        }
+        if (base == cap) {
+          error(k.range, "the base and the cap of this cone are the same point").with_note(cap_tok.range, "the cap is here");
+          ok = false;
+        }
+        if (r0 == r1) {
+          o.shape = ir::Cylinder{base, cap, r0, false};  // equal radii: a cylinder
+        } else {
+          o.shape = ir::Cone{base, r0, cap, r1, false};
+        }
+        break;
+      }
+      case kw("plane"): {
+        ParamReader p = with_help(kPlaneHelp);
+        const Tok n_tok = peek();
+        const Vec3 n = vec(p, "the normal of the plane (a vector)");
+        const double d = flt(p, "the distance of the plane (a float)");
+        if (n == Vec3(0.0)) {
+          error(n_tok.range, "the normal of a plane must not be zero");
+          ok = false;
+        }
+        o.shape = ir::Plane{ok ? glm::normalize(n) : Vec3(0, 1, 0), d};
+        break;
+      }
+      case kw("quadric"): {
+        ParamReader p = with_help(kQuadricHelp);
+        const Vec3 abc = vec(p, "the squared-term coefficients <A, B, C> of the quadric");
+        const Vec3 def = vec(p, "the mixed-term coefficients <D, E, F> of the quadric");
+        const Vec3 ghi = vec(p, "the linear-term coefficients <G, H, I> of the quadric");
+        const double j = flt(p, "the constant term J of the quadric (a float)");
+        o.shape = ir::Quadric{abc.x, abc.y, abc.z, def.x, def.y, def.z, ghi.x, ghi.y, ghi.z, j};
+        break;
+      }
+      case kw("triangle"): {
+        ParamReader p = with_help(kTriangleHelp);
+        const Vec3 a = vec(p, "the first corner of the triangle (a vector)");
+        const Vec3 b = vec(p, "the second corner of the triangle (a vector)");
+        const Vec3 c = vec(p, "the third corner of the triangle (a vector)");
+        if (is_degenerate_triangle(a, b, c)) {
+          warning(k.range, "degenerate triangle: its corners are on one line; it is dropped");
+          dropped = true;
+        }
+        o.shape = ir::Triangle{{a, b, c}};
+        break;
+      }
+      case kw("smooth_triangle"): {
+        ParamReader p = with_help(kSmoothHelp);
+        Vec3 pts[3], normals[3];
+        static constexpr const char* kOrdinal[] = {"first", "second", "third"};
+        for (int i = 0; i < 3; ++i) {
+          pts[i] = vec(p, fmt::format("the {} corner of the smooth_triangle (a vector)", kOrdinal[i]));
+          const Tok n_tok = peek();
+          normals[i] = vec(p, fmt::format("the normal at the {} corner of the smooth_triangle (a vector)", kOrdinal[i]));
+          if (normals[i] == Vec3(0.0)) {
+            error(n_tok.range, "the normal of a smooth_triangle corner must not be zero");
+            ok = false;
+          }
+        }
+        if (ok && is_degenerate_triangle(pts[0], pts[1], pts[2])) {
+          warning(k.range, "degenerate triangle: its corners are on one line; it is dropped");
+          dropped = true;
+        }
+        if (ok) {
+          o.shape = ir::SmoothTriangle{{pts[0], pts[1], pts[2]},
+                                       {glm::normalize(normals[0]), glm::normalize(normals[1]), glm::normalize(normals[2])}};
+        }
+        break;
+      }
+      case kw("object"): {
+        const Tok inner = peek();
+        if (inner.is(ast::TokenKind::Identifier)) {
+          Symbol* s = symbols_.find(inner.text);
+          if (s && s->kind == Kind::Macro) {
+            skip();
+            call_macro(inner, *std::get<std::shared_ptr<const MacroDef>>(s->value));
+            if (!starts_object(peek()) && !peek().is(ast::TokenKind::Identifier))
+              fail_expected(fmt::format("expected an object from the macro '{}'", inner.text));
+            // The macro's object is read as if written here.
+            auto sub = read_object_reference_or_inline(unsupported);
+            if (!sub) {
+              dropped = true;
+            } else {
+              o = std::move(*sub);
+            }
+            break;
+          }
+          auto sub = read_object_reference_or_inline(unsupported);
+          if (!sub) {
+            dropped = true;
+          } else {
+            o = std::move(*sub);
+          }
+        } else if (starts_object(inner)) {
+          auto sub = read_object(unsupported);
+          if (!sub) {
+            dropped = true;
+          } else {
+            o = std::move(*sub);
+          }
+        } else if (inner.is_kw(kw("light_source"))) {
+          fail(inner.range, "povc places a light_source written in object { } as a light only at top level");
+        } else {
+          std::vector<std::string_view> shapes{"sphere", "box", "cylinder", "cone", "plane", "quadric", "triangle",
+                                               "smooth_triangle", "object"};
+          std::string help = "write object { sphere { ... } } or object { Declared_Name }";
+          if (inner.is(ast::TokenKind::Keyword)) {
+            if (auto near = grammar::nearest_keyword(inner.text, shapes)) help = fmt::format("did you mean '{}'?", *near);
+          }
+          fail(inner.range, fmt::format("expected an object or the name of a declared object after 'object {{' but found {}",
+                                        describe(inner)),
+               help);
+        }
+        break;
+      }
+      default: break;
+    }
+  });
+  failed |= !read_object_modifiers(o, k, open, unsupported);
+  if (failed) throw StatementFailed{};  // every error of it is reported
+  if (!ok || dropped || unsupported) return std::nullopt;
+  o.origin = {k.range.file, k.range.begin, last_range_.end};
+  return o;
 }
 
-bool is_finite(const ir::Shape& shape) {
-  return !std::holds_alternative<ir::Plane>(shape) && !std::holds_alternative<ir::Quadric>(shape);
+// `object { NAME ... }`: the declared object (the read position is its name).
+std::optional<ObjectValue> Interpreter::read_object_reference_or_inline(std::optional<Unsupported>& unsupported) {
+  const Tok name = peek();
+  if (starts_object(name)) return read_object(unsupported);
+  skip();
+  Symbol* s = symbols_.find(name.text);
+  if (!s) {
+    Diagnostic& d = error(name.range, fmt::format("undeclared identifier '{}'", name.text));
+    const std::string suggestion = symbols_.nearest(name.text);
+    if (!suggestion.empty()) d.with_help(fmt::format("did you mean '{}'?", suggestion));
+    symbols_.remember_undeclared(name.text, name.range, diags_.all().size() - 1);
+    throw StatementFailed{};
+  }
+  if (s->kind == Kind::Invalid) throw StatementFailed{};
+  if (s->kind == Kind::Unsupported) {
+    const Unsupported& u = std::get<Unsupported>(s->value);
+    if (!unsupported) {
+      unsupported = u;
+      unsupported->trail.push_back({name.range, fmt::format("'{}' is used here", name.text)});
+    }
+    return std::nullopt;
+  }
+  if (s->kind != Kind::Object) {
+    error(name.range, fmt::format("expected an object but '{}' is {}", name.text, kind_phrase(s->kind)))
+        .with_note(s->declared, fmt::format("'{}' is declared here", name.text));
+    throw StatementFailed{};
+  }
+  const auto& ptr = std::get<std::shared_ptr<const ObjectValue>>(s->value);
+  if (!ptr) return std::nullopt;  // a declared degenerate triangle: its uses are dropped too
+  return *ptr;
+}
+
+bool Interpreter::read_object_modifiers(ObjectValue& o, const Tok& keyword, const Tok& open,
+                                        std::optional<Unsupported>& unsupported) {
+  const std::span<const std::string_view> allowed = has_open_modifiers(keyword)
+                                                        ? std::span<const std::string_view>(kCylinderModifiers)
+                                                        : std::span<const std::string_view>(kModifiers);
+  bool failed = false;
+  bool done = false;
+  while (!done) {
+    const Tok t = peek();
+    if (t.is_punct('}')) {
+      skip();
+      return !failed;
+    }
+    if (t.is_end()) fail_unclosed(open, keyword.text);
+    item(failed, allowed, [&] { done = object_modifier(o, keyword, allowed, unsupported); });
+  }
+  return !failed;
+}
+
+// One modifier of an object at the read position; true when the rest of the object was passed
+// over (a feature povc lacks).
+bool Interpreter::object_modifier(ObjectValue& o, const Tok& keyword, std::span<const std::string_view> allowed,
+                                  std::optional<Unsupported>& unsupported) {
+  {
+    const Tok t = peek();
+    if (auto x = read_transform_item()) {
+      o.transform = then(o.transform, *x);
+      return false;
+    }
+    if (t.is(ast::TokenKind::Keyword)) {
+      switch (t.id) {
+        case kw("pigment"): {
+          skip();
+          const Tok open = open_block("pigment");
+          if (!o.has_texture) o.texture = default_texture_;
+          o.has_texture = true;
+          read_pigment_body(open, o.texture.pigment, unsupported);
+          return false;
+        }
+        case kw("finish"): {
+          skip();
+          const Tok open = open_block("finish");
+          if (!o.has_texture) o.texture = default_texture_;
+          o.has_texture = true;
+          read_finish_body(open, o.texture.finish, unsupported);
+          return false;
+        }
+        case kw("texture"): {
+          skip();
+          const Tok open = open_block("texture");
+          // A texture{} starts from the default texture, not from the object's: POV-Ray layers
+          // it over the earlier one, which it hides unless it is transparent.
+          TextureValue tex = default_texture_;
+          read_texture_body(open, tex, unsupported);
+          if (o.has_texture && (tex.pigment.colour.f != 0 || tex.pigment.colour.t != 0) && !unsupported)
+            unsupported = Unsupported{"layered textures (a transparent texture over another)", t.range, {}};
+          o.texture = tex;
+          o.has_texture = true;
+          return false;
+        }
+        case kw("interior"): {
+          skip();
+          const Tok open = open_block("interior");
+          read_interior_body(open, o.interior, unsupported);
+          return false;
+        }
+        case kw("no_shadow"):
+          skip();
+          o.no_shadow = true;
+          return false;
+        case kw("open"): {
+          skip();
+          if (auto* c = std::get_if<ir::Cylinder>(&o.shape)) {
+            c->open = true;
+          } else if (auto* k = std::get_if<ir::Cone>(&o.shape)) {
+            k->open = true;
+          } else {
+            warning(t.range, fmt::format("'open' has no effect on a {}", shape_name(o.shape)));
+          }
+          return false;
+        }
+        default: break;
+      }
+    }
+    if (t.is(ast::TokenKind::Identifier)) {
+      Symbol* s = symbols_.find(t.text);
+      if (s && s->kind == Kind::Macro) {
+        // A macro here gives modifiers (a texture, transforms ...), read as if written here.
+        skip();
+        call_macro(t, *std::get<std::shared_ptr<const MacroDef>>(s->value));
+        return false;
+      }
+    }
+    return other_item(Context::Object, keyword.text, allowed, unsupported);
+  }
+}
+
+// An item keyword that the block's reader does not read itself: a later feature (recorded,
+// and the rest of the block passed over: true), an item passed over, or an error.
+bool Interpreter::other_item(Context context, std::string_view block, std::span<const std::string_view> allowed,
+                             std::optional<Unsupported>& unsupported) {
+  const Tok t = peek();
+  if (t.is(ast::TokenKind::Keyword)) {
+    if (const Feature* f = find_feature(context, t.id)) {
+      skip();
+      if (f->passed_over) {
+        switch (f->arg) {
+          case ItemArg::None: break;
+          case ItemArg::OptionalFloat: {
+            const Tok n = peek();
+            if (n.is(ast::TokenKind::Number) || n.is_kw(kw("on")) || n.is_kw(kw("off")) || n.is_kw(kw("true")) ||
+                n.is_kw(kw("false")) || n.is_kw(kw("yes")) || n.is_kw(kw("no")) || n.is_punct('('))
+              read_float("a value");
+            break;
+          }
+          case ItemArg::Float: read_float(fmt::format("a value after '{}'", t.text)); break;
+          case ItemArg::Vector: read_numeric(fmt::format("a value after '{}'", t.text)); break;
+          case ItemArg::Block:
+            if (at_punct('{')) skip_balanced();
+            break;
+          case ItemArg::Word: skip(); break;
+        }
+        return false;
+      }
+      if (!unsupported) unsupported = Unsupported{std::string(f->what), t.range, {}};
+      skip_block_rest();
+      return true;
+    }
+  }
+  // Not POV-Ray here either: a slip.
+  std::string message, help;
+  if (t.is(ast::TokenKind::Keyword)) {
+    if (std::find(allowed.begin(), allowed.end(), t.text) != allowed.end()) {
+      message = fmt::format("unexpected '{}' in {}", t.text, block);
+    } else {
+      message = fmt::format("'{}' is not allowed in {}", t.text, block);
+      help = belongs_hint(t.text);
+    }
+  } else if (t.is(ast::TokenKind::Identifier)) {
+    message = fmt::format("unknown keyword '{}' in {}", t.text, block);
+    if (auto k = grammar::nearest_keyword(t.text, allowed)) {
+      help = fmt::format("did you mean '{}'?", *k);
+    } else if (auto any = grammar::nearest_keyword(t.text, grammar::all_keywords());
+               any && find_feature(context, *grammar::find_keyword(*any))) {
+      help = fmt::format("did you mean '{}'? (povc does not support it yet)", *any);
+    } else {
+      std::string list;
+      for (auto k : allowed) list += (list.empty() ? "" : ", ") + std::string(k);
+      help = fmt::format("allowed here: {}", list);
+    }
+  } else {
+    message = fmt::format("unexpected {} in {}: expected '}}' to close the {}", describe(t), block, block);
+  }
+  fail(t.range, message, help);
+}
+
+std::string Interpreter::belongs_hint(std::string_view w) {
+  constexpr std::string_view kFinish[] = {"ambient", "diffuse", "brilliance", "phong", "phong_size", "specular",
+                                          "roughness", "metallic", "reflection", "refraction"};
+  constexpr std::string_view kColour[] = {"color", "colour", "rgb", "rgbf", "rgbt", "rgbft", "red", "green", "blue",
+                                          "filter", "transmit"};
+  auto in = [&](auto& list) { return std::find(std::begin(list), std::end(list), w) != std::end(list); };
+  if (in(kFinish)) return fmt::format("'{}' is a finish item: write it inside finish {{ ... }}", w);
+  if (in(kColour)) return "colours go inside pigment { ... }, as in pigment { color rgb <1, 0, 0> }";
+  if (in(kModifiers)) return fmt::format("'{}' modifies an object: write it inside the object's braces", w);
+  if (w == "open") return "'open' applies only to a cylinder or a cone";
+  return {};
+}
+
+// ---- transforms --------------------------------------------------------------------------------
+
+std::optional<Xform> Interpreter::read_transform_item() {
+  const Tok t = peek();
+  if (!t.is(ast::TokenKind::Keyword)) return std::nullopt;
+  switch (t.id) {
+    case kw("translate"): {
+      skip();
+      const Tok v = peek();
+      const Vec3 d = read_vector("a value after 'translate'");
+      if (!finite(d)) fail(v.range, "this translation is not finite");
+      return translation(d);
+    }
+    case kw("rotate"): {
+      skip();
+      const Tok v = peek();
+      const Vec3 d = read_vector("a value after 'rotate'");
+      if (!finite(d)) fail(v.range, "this rotation is not finite");
+      return rotation(d);
+    }
+    case kw("scale"): {
+      skip();
+      const Tok v = peek();
+      Vec3 s = read_vector("a value after 'scale'");
+      const SourceRange where{v.range.file, v.range.begin, last_range_.end};
+      if (!finite(s)) fail(where, "this scale is not finite");
+      for (int i = 0; i < 3; ++i) {
+        if (s[i] == 0) {
+          warning(where, fmt::format("scaling {} by 0; changed to 1, as POV-Ray does", "xyz"[i]));
+          s[i] = 1;
+        }
+      }
+      return scaling(s);
+    }
+    case kw("matrix"): {
+      skip();
+      const Tok open = expect_punct('<', "expected the 12 numbers of a matrix, written <m00, m01, m02, ..., m32>");
+      std::array<double, 12> m{};
+      for (size_t i = 0; i < 12; ++i) {
+        m[i] = read_float("a number of the matrix");
+        if (i < 11) {
+          if (at_punct('>')) fail(peek().range, fmt::format("a matrix needs 12 numbers but this one has {}", i + 1));
+          expect_punct(',', "expected ',' between the numbers of the matrix");
+        }
+      }
+      if (at_punct(',')) fail(peek().range, "a matrix needs 12 numbers but this one has more");
+      const Tok close = expect_punct('>', "expected '>' after the 12 numbers of the matrix");
+      const SourceRange where{open.range.file, open.range.begin, close.range.end};
+      // A column that maps everything to 0 is changed to scale by 1, as POV-Ray does.
+      for (size_t col = 0; col < 3; ++col) {
+        if (std::fabs(m[col]) < 1e-10 && std::fabs(m[3 + col]) < 1e-10 && std::fabs(m[6 + col]) < 1e-10) {
+          warning(where, fmt::format("matrix column {} scales by 0; m{}{} changed to 1, as POV-Ray does", col, col, col));
+          m[col * 3 + col] = 1;
+        }
+      }
+      auto x = from_matrix(m);
+      if (!x) fail(where, "this matrix is singular (it has no inverse)");
+      return x;
+    }
+    case kw("transform"): {
+      skip();
+      return read_transform_block();
+    }
+    default: return std::nullopt;
+  }
+}
+
+Xform Interpreter::read_transform_block() {
+  const Tok t = peek();
+  if (t.is(ast::TokenKind::Identifier)) {
+    skip();
+    Symbol* s = symbols_.find(t.text);
+    if (!s || s->kind != Kind::Transform) {
+      fail(t.range, s ? fmt::format("expected a transform but '{}' is {}", t.text, kind_phrase(s->kind))
+                      : fmt::format("undeclared identifier '{}'", t.text));
+    }
+    return std::get<Xform>(s->value);
+  }
+  expect_punct('{', "expected '{' or the name of a declared transform after 'transform'");
+  Xform x;
+  for (;;) {
+    const Tok n = peek();
+    if (n.is_punct('}')) {
+      skip();
+      return x;
+    }
+    if (auto item = read_transform_item()) {
+      x = then(x, *item);
+    } else if (n.is_kw(kw("inverse"))) {
+      skip();
+      std::swap(x.to_world, x.to_local);
+    } else if (n.is(ast::TokenKind::Identifier)) {
+      skip();
+      Symbol* s = symbols_.find(n.text);
+      if (!s || s->kind != Kind::Transform) {
+        fail(n.range, s ? fmt::format("expected a transform but '{}' is {}", n.text, kind_phrase(s->kind))
+                        : fmt::format("undeclared identifier '{}'", n.text));
+      }
+      x = then(x, std::get<Xform>(s->value));
+    } else {
+      fail_expected("expected translate, rotate, scale, matrix, inverse or '}' in a transform");
+    }
+  }
 }
 
 }  // namespace povc::lower

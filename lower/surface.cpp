@@ -1,244 +1,301 @@
-#include "lower/surface.h"
-
+// Pigments, finishes, textures and interiors, with POV-Ray's modify-in-place semantics: an item
+// changes what the target has so far, and `pigment { NAME ... }`, `finish { NAME ... }`,
+// `texture { NAME ... }`, `interior { NAME ... }` start from a copy of the declaration. Each
+// reader starts after the block's '{' and reads through its '}'.
 #include <fmt/format.h>
+
+#include "grammar/keywords.h"
+#include "lower/features.h"
+#include "lower/interp.h"
 
 namespace povc::lower {
 
+using grammar::kw;
+
 namespace {
 
-// Looks a reused name up and checks its kind; reports and returns null otherwise (also for a
-// name whose own declaration failed, silently).
-const Symbol* find_base(Evaluator& ev, const ast::Ident& id, Kind want) {
-  const Symbol* s = ev.symbols().find(id.name);
-  if (!s) {
-    ev.symbols().report_undeclared(ev.diags(), id.name, id.range);
-    return nullptr;
+constexpr std::string_view kPigmentItems[] = {"color",  "colour", "rgb", "rgbf",   "rgbt",    "rgbft",
+                                             "srgb",   "red",    "green", "blue", "filter",  "transmit"};
+constexpr std::string_view kFinishItems[] = {"ambient",  "diffuse",   "brilliance", "phong",      "phong_size",
+                                            "specular", "roughness", "metallic",   "reflection", "refraction", "ior"};
+constexpr std::string_view kTextureItems[] = {"pigment", "finish", "normal", "translate", "rotate", "scale", "matrix"};
+constexpr std::string_view kInteriorItems[] = {"ior"};
+
+bool starts_colour_expression(const Tok& t) {
+  if (t.is(ast::TokenKind::Number) || t.is_punct('<') || t.is_punct('(') || t.is_punct('-') || t.is_punct('+'))
+    return true;
+  if (!t.is(ast::TokenKind::Keyword)) return false;
+  switch (t.id) {
+    case kw("color"): case kw("colour"): case kw("rgb"): case kw("rgbf"): case kw("rgbt"): case kw("rgbft"):
+    case kw("srgb"): case kw("srgbf"): case kw("srgbt"): case kw("srgbft"): case kw("red"): case kw("green"):
+    case kw("blue"): case kw("filter"): case kw("transmit"):
+      return true;
+    default: return false;
   }
-  if (s->kind == Kind::Invalid) return nullptr;
-  if (s->kind != want) {
-    ev.symbols().report_wrong_kind(ev.diags(), id.name, id.range, kind_phrase(want), *s);
-    return nullptr;
-  }
-  return s;
-}
-
-template <class OptionalItem>
-bool set_float(Evaluator& ev, const OptionalItem& item, double& target) {
-  if (!item || !item->value) return true;
-  auto v = ev.scalar(*item->value);
-  if (!v) return false;
-  target = *v;
-  return true;
-}
-
-template <class OptionalItem>
-bool set_grey_or_colour(Evaluator& ev, const OptionalItem& item, Vec3& target) {
-  if (!item || !item->value) return true;
-  auto v = ev.grey_or_colour(*item->value);
-  if (!v) return false;
-  target = *v;
-  return true;
-}
-
-bool check_ior(Evaluator& ev, const ast::Item& item, double ior) {
-  if (ior > 0) return true;
-  ev.diags().error(item.value->range, fmt::format("the ior must be positive, not {}", ior));
-  return false;
 }
 
 }  // namespace
 
-bool apply_pigment(Evaluator& ev, const ast::Pigment& pigment, PigmentValue& target) {
-  bool ok = true;
-  for (const ast::PigmentColor& pc : pigment.colors) {
-    if (!pc.value) continue;
-    // `pigment { NAME }`: a declared pigment is reused; otherwise NAME must be a colour.
-    if (const auto* n = std::get_if<ast::Name>(&pc.value->node); n && !pc.color_keyword) {
-      const Symbol* s = ev.symbols().find(n->name);
-      if (s && s->kind == Kind::Invalid) {
-        ok = false;
+// Uses of a declared name inside a block: the symbol if it is of `kind`, after reporting a name
+// that is missing, of another kind, or unusable (recorded in `unsupported`: null is returned).
+Symbol* Interpreter::block_base(const Tok& name, Kind kind, std::optional<Unsupported>& unsupported) {
+  Symbol* s = symbols_.find(name.text);
+  if (!s) {
+    Diagnostic& d = error(name.range, fmt::format("undeclared identifier '{}'", name.text));
+    const std::string suggestion = symbols_.nearest(name.text);
+    if (!suggestion.empty()) d.with_help(fmt::format("did you mean '{}'?", suggestion));
+    symbols_.remember_undeclared(name.text, name.range, diags_.all().size() - 1);
+    throw StatementFailed{};
+  }
+  if (s->kind == Kind::Invalid) throw StatementFailed{};
+  if (s->kind == Kind::Unsupported) {
+    if (!unsupported) {
+      unsupported = std::get<Unsupported>(s->value);
+      unsupported->trail.push_back({name.range, fmt::format("'{}' is used here", name.text)});
+    }
+    return nullptr;
+  }
+  if (s->kind != kind) {
+    error(name.range, fmt::format("expected {} but '{}' is {}", kind_phrase(kind), name.text, kind_phrase(s->kind)))
+        .with_note(s->declared, fmt::format("'{}' is declared here", name.text));
+    throw StatementFailed{};
+  }
+  return s;
+}
+
+// A macro called where a block's items are read: its body is read as if written here.
+bool Interpreter::macro_item(const Tok& t) {
+  if (!t.is(ast::TokenKind::Identifier)) return false;
+  Symbol* s = symbols_.find(t.text);
+  if (!s || s->kind != Kind::Macro) return false;
+  skip();
+  call_macro(t, *std::get<std::shared_ptr<const MacroDef>>(s->value));
+  return true;
+}
+
+void Interpreter::read_pigment_body(const Tok& open, PigmentValue& target, std::optional<Unsupported>& unsupported) {
+  bool failed = false;
+  for (;;) {
+    const Tok t = peek();
+    if (t.is_punct('}')) {
+      skip();
+      if (failed) throw StatementFailed{};  // its errors are reported
+      return;
+    }
+    if (t.is_end()) fail_unclosed(open, "pigment");
+    try {
+      if (macro_item(t)) continue;
+      if (t.is(ast::TokenKind::Identifier)) {
+        Symbol* s = symbols_.find(t.text);
+        if (s && s->kind == Kind::Pigment) {
+          skip();
+          target = std::get<PigmentValue>(s->value);
+          continue;
+        }
+        if (s && !kind_is_numeric(s->kind)) {
+          skip();
+          if (s->kind == Kind::Unsupported || s->kind == Kind::Invalid) {
+            block_base(t, Kind::Pigment, unsupported);
+            continue;
+          }
+          error(t.range, fmt::format("expected a colour or a pigment but '{}' is {}", t.text, kind_phrase(s->kind)))
+              .with_note(s->declared, fmt::format("'{}' is declared here", t.text));
+          throw StatementFailed{};
+        }
+        target.colour = read_colour("a colour or a pigment");
         continue;
       }
-      if (s && s->kind == Kind::Pigment) {
-        target = std::get<PigmentValue>(s->value);
+      if (starts_colour_expression(t)) {
+        target.colour = read_colour("a colour");
         continue;
       }
+      if (read_transform_item()) continue;  // a plain colour is the same wherever it is moved
+      if (other_item(Context::Pigment, "pigment", kPigmentItems, unsupported)) return;
+      } catch (const StatementFailed&) {
+      failed = true;
+      skip_to_item(kPigmentItems);
     }
-    auto v = ev.value(*pc.value, pc.color_keyword ? "a colour" : "a colour or a pigment");
-    if (!v) {
-      ok = false;
-      continue;
-    }
-    if (v->kind == NumKind::Float && v->c[0] != 0) {
-      ev.diags()
-          .warning(pc.value->range, fmt::format("a float used as a colour sets all five channels, filter and "
-                                                "transmit too: this is rgbft <{0}, {0}, {0}, {0}, {0}>",
-                                                v->c[0]))
-          .with_help(fmt::format("write 'rgb {}' for a grey", v->c[0]));
-    }
-    target.colour = ev.to_colour(*v);
   }
-  return ok;
 }
 
-bool apply_finish(Evaluator& ev, const ast::Finish& finish, FinishValue& target) {
-  bool ok = true;
-  if (finish.base) {
-    if (const Symbol* s = find_base(ev, *finish.base, Kind::Finish)) {
-      target = std::get<FinishValue>(s->value);
-    } else {
-      ok = false;
+void Interpreter::read_finish_body(const Tok& open, FinishValue& target, std::optional<Unsupported>& unsupported) {
+  auto grey_or_colour = [&](std::string_view what) { return read_colour(what, true).rgb(); };
+  bool first = true;
+  bool failed = false;
+  for (;;) {
+    const Tok t = peek();
+    if (t.is_punct('}')) {
+      skip();
+      if (failed) throw StatementFailed{};  // its errors are reported
+      return;
     }
-  }
-  ok &= set_grey_or_colour(ev, finish.ambient, target.ambient);
-  ok &= set_float(ev, finish.diffuse, target.diffuse);
-  ok &= set_float(ev, finish.brilliance, target.brilliance);
-  ok &= set_float(ev, finish.phong, target.phong);
-  ok &= set_float(ev, finish.phong_size, target.phong_size);
-  ok &= set_float(ev, finish.specular, target.specular);
-  if (finish.roughness && finish.roughness->value) {
-    if (auto v = ev.scalar(*finish.roughness->value)) {
-      if (*v == 0) ev.diags().warning(finish.roughness->value->range, "zero roughness used");
-      target.roughness = *v;
-    } else {
-      ok = false;
-    }
-  }
-  if (finish.metallic) {
-    if (!finish.metallic->amount) {
-      target.metallic = 1;  // bare `metallic`
-    } else if (auto v = ev.scalar(*finish.metallic->amount)) {
-      target.metallic = *v;
-    } else {
-      ok = false;
-    }
-  }
-  ok &= set_grey_or_colour(ev, finish.reflection, target.reflection);
-  if (finish.refraction && finish.refraction->value) {
-    if (auto v = ev.scalar(*finish.refraction->value)) {
-      target.refraction = *v;
-      if (*v == 1) {
-        ev.diags()
-            .warning(finish.refraction->range,
-                     "'refraction' in a finish is POV-Ray 3.1 syntax, not needed any more")
-            .with_help("a transparent pigment and 'interior { ior F }' are enough for refraction");
-      } else {
-        // The IR has no place for it yet: POV-Ray 3.7 multiplies the light through the surface
-        // (and its shadow filtering) by this value.
-        ev.diags()
-            .warning(
-                finish.refraction->range,
-                fmt::format("povc ignores 'refraction {}' (POV-Ray 3.1 syntax); POV-Ray 3.7 scales the light "
-                            "passing through the surface by it",
-                            *v))
-            .with_help("use the pigment's filter and transmit to control how much light passes through");
+    if (t.is_end()) fail_unclosed(open, "finish");
+    try {
+      if (macro_item(t)) continue;
+      if (first && t.is(ast::TokenKind::Identifier)) {
+        first = false;
+        skip();
+        if (Symbol* s = block_base(t, Kind::Finish, unsupported)) target = std::get<FinishValue>(s->value);
+        continue;
       }
-    } else {
-      ok = false;
-    }
-  }
-  if (finish.ior && finish.ior->value) {
-    if (auto v = ev.scalar(*finish.ior->value)) {
-      if (check_ior(ev, *finish.ior, *v)) {
-        target.ior = *v;
-        ev.diags()
-            .warning(finish.ior->range,
-                     "'ior' in a finish is POV-Ray 3.1 syntax; it sets the object's interior ior")
-            .with_help(fmt::format("write 'interior {{ ior {} }}'", *v));
-      } else {
-        ok = false;
+      first = false;
+      if (!t.is(ast::TokenKind::Keyword)) {
+        if (t.is(ast::TokenKind::Identifier)) other_item(Context::Finish, "finish", kFinishItems, unsupported);
+        fail(t.range, fmt::format("unexpected {} in finish: expected '}}' to close the finish", describe(t)));
       }
-    } else {
-      ok = false;
-    }
-  }
-  return ok;
-}
-
-bool apply_interior(Evaluator& ev, const ast::Interior& interior, InteriorValue& target) {
-  bool ok = true;
-  if (interior.base) {
-    if (const Symbol* s = find_base(ev, *interior.base, Kind::Interior)) {
-      target = std::get<InteriorValue>(s->value);
-    } else {
-      ok = false;
-    }
-  }
-  if (interior.ior && interior.ior->value) {
-    if (auto v = ev.scalar(*interior.ior->value)) {
-      if (check_ior(ev, *interior.ior, *v)) {
-        target.ior = *v;
-      } else {
-        ok = false;
+      const std::string name = fmt::format("a value after '{}'", t.text);
+      switch (t.id) {
+        case kw("ambient"): skip(); target.ambient = grey_or_colour(fmt::format("a colour or a float after '{}'", t.text)); continue;
+        case kw("diffuse"): skip(); target.diffuse = read_float(name); continue;
+        case kw("brilliance"): skip(); target.brilliance = read_float(name); continue;
+        case kw("phong"): skip(); target.phong = read_float(name); continue;
+        case kw("phong_size"): skip(); target.phong_size = read_float(name); continue;
+        case kw("specular"): skip(); target.specular = read_float(name); continue;
+        case kw("roughness"): {
+          skip();
+          const Tok v = peek();
+          target.roughness = read_float(name);
+          if (target.roughness == 0) warning(v.range, "zero roughness used");
+          continue;
+        }
+        case kw("metallic"): {
+          skip();
+          const Tok n = peek();
+          const bool amount = n.is(ast::TokenKind::Number) || n.is_punct('(') || n.is_punct('-') ||
+                              (n.is(ast::TokenKind::Identifier) && symbols_.find(n.text) &&
+                               symbols_.find(n.text)->kind == Kind::Float);
+          target.metallic = amount ? read_float("the metallic amount (a float)") : 1;
+          continue;
+        }
+        case kw("reflection"): {
+          skip();
+          if (at_punct('{')) {
+            // 3.7's block form: only `reflection { C }` (one colour, no modifier) means the plain one.
+            const Tok open = next();
+            const Vec3 c = grey_or_colour("the reflection colour");
+            accept_punct(',');
+            if (!at_punct('}')) {
+              if (!unsupported) unsupported = Unsupported{"'reflection { ... }' with a range, fresnel, falloff, exponent or metallic", open.range, {}};
+              skip_block_rest();
+              continue;
+            }
+            skip();
+            target.reflection = c;
+            continue;
+          }
+          target.reflection = grey_or_colour("a colour or a float after 'reflection'");
+          continue;
+        }
+        case kw("refraction"): {
+          skip();
+          const double v = read_float(name);
+          target.refraction = v;
+          if (v == 1) {
+            warning(t.range, "'refraction' in a finish is POV-Ray 3.1 syntax, not needed any more")
+                .with_help("a transparent pigment and 'interior { ior F }' are enough for refraction");
+          } else {
+            warning(t.range, fmt::format("povc ignores 'refraction {}' (POV-Ray 3.1 syntax); POV-Ray 3.7 scales the light "
+                                         "passing through the surface by it",
+                                         v))
+                .with_help("use the pigment's filter and transmit to control how much light passes through");
+          }
+          continue;
+        }
+        case kw("ior"): {
+          skip();
+          const Tok v = peek();
+          const double ior = read_float(name);
+          if (!(ior > 0)) fail(v.range, fmt::format("the ior must be positive, not {}", ior));
+          target.ior3_1 = ior;
+          warning(t.range, "'ior' in a finish is POV-Ray 3.1 syntax; it sets the object's interior ior")
+              .with_help(fmt::format("write 'interior {{ ior {} }}'", ior));
+          continue;
+        }
+        default: break;
       }
-    } else {
-      ok = false;
+      if (other_item(Context::Finish, "finish", kFinishItems, unsupported)) return;
+      } catch (const StatementFailed&) {
+      failed = true;
+      skip_to_item(kFinishItems);
     }
   }
-  return ok;
 }
 
-bool apply_texture(Evaluator& ev, const ast::Texture& texture, TextureValue& target) {
-  bool ok = true;
-  if (texture.base) {
-    if (const Symbol* s = find_base(ev, *texture.base, Kind::Texture)) {
-      target = std::get<TextureValue>(s->value);
-    } else {
-      ok = false;
+void Interpreter::read_texture_body(const Tok& open, TextureValue& target, std::optional<Unsupported>& unsupported) {
+  bool first = true;
+  bool failed = false;
+  for (;;) {
+    const Tok t = peek();
+    if (t.is_punct('}')) {
+      skip();
+      if (failed) throw StatementFailed{};  // its errors are reported
+      return;
+    }
+    if (t.is_end()) fail_unclosed(open, "texture");
+    try {
+      if (macro_item(t)) continue;
+      if (first && t.is(ast::TokenKind::Identifier)) {
+        first = false;
+        skip();
+        if (Symbol* s = block_base(t, Kind::Texture, unsupported)) target = std::get<TextureValue>(s->value);
+        continue;
+      }
+      first = false;
+      if (t.is_kw(kw("pigment"))) {
+        skip();
+        const Tok inner = open_block("pigment");
+        read_pigment_body(inner, target.pigment, unsupported);
+        continue;
+      }
+      if (t.is_kw(kw("finish"))) {
+        skip();
+        const Tok inner = open_block("finish");
+        read_finish_body(inner, target.finish, unsupported);
+        continue;
+      }
+      if (read_transform_item()) continue;  // plain colours look the same however moved
+      if (other_item(Context::Texture, "texture", kTextureItems, unsupported)) return;
+      } catch (const StatementFailed&) {
+      failed = true;
+      skip_to_item(kTextureItems);
     }
   }
-  for (const auto& item : texture.items) {
-    if (const auto* p = std::get_if<ast::Pigment>(&item)) {
-      ok &= apply_pigment(ev, *p, target.pigment);
-    } else {
-      ok &= apply_finish(ev, std::get<ast::Finish>(item), target.finish);
+}
+
+void Interpreter::read_interior_body(const Tok& open, InteriorValue& target, std::optional<Unsupported>& unsupported) {
+  bool first = true;
+  bool failed = false;
+  for (;;) {
+    const Tok t = peek();
+    if (t.is_punct('}')) {
+      skip();
+      if (failed) throw StatementFailed{};  // its errors are reported
+      return;
+    }
+    if (t.is_end()) fail_unclosed(open, "interior");
+    try {
+      if (macro_item(t)) continue;
+      if (first && t.is(ast::TokenKind::Identifier)) {
+        first = false;
+        skip();
+        if (Symbol* s = block_base(t, Kind::Interior, unsupported)) target = std::get<InteriorValue>(s->value);
+        continue;
+      }
+      first = false;
+      if (t.is_kw(kw("ior"))) {
+        skip();
+        const Tok v = peek();
+        const double ior = read_float("a value after 'ior'");
+        if (!(ior > 0)) fail(v.range, fmt::format("the ior must be positive, not {}", ior));
+        target.ior = ior;
+        continue;
+      }
+      if (other_item(Context::Interior, "interior", kInteriorItems, unsupported)) return;
+      } catch (const StatementFailed&) {
+      failed = true;
+      skip_to_item(kInteriorItems);
     }
   }
-  return ok;
-}
-
-std::optional<PigmentValue> eval_pigment(Evaluator& ev, const ast::Pigment& pigment) {
-  PigmentValue out;
-  if (!apply_pigment(ev, pigment, out)) return std::nullopt;
-  return out;
-}
-
-std::optional<FinishValue> eval_finish(Evaluator& ev, const ast::Finish& finish) {
-  FinishValue out;
-  if (!apply_finish(ev, finish, out)) return std::nullopt;
-  return out;
-}
-
-std::optional<TextureValue> eval_texture(Evaluator& ev, const ast::Texture& texture) {
-  TextureValue out;
-  if (!apply_texture(ev, texture, out)) return std::nullopt;
-  return out;
-}
-
-std::optional<InteriorValue> eval_interior(Evaluator& ev, const ast::Interior& interior) {
-  InteriorValue out;
-  if (!apply_interior(ev, interior, out)) return std::nullopt;
-  return out;
-}
-
-ir::Material make_material(const TextureValue& texture, const InteriorValue& interior) {
-  ir::Material m;
-  const Colour& c = texture.pigment.colour;
-  m.color = c.rgb();
-  m.filter = c.f;
-  m.transmit = c.t;
-  const FinishValue& f = texture.finish;
-  m.ambient = f.ambient;
-  m.diffuse = f.diffuse;
-  m.brilliance = f.brilliance;
-  m.phong = f.phong;
-  m.phong_size = f.phong_size;
-  m.specular = f.specular;
-  m.roughness = f.roughness;
-  m.metallic = f.metallic;
-  m.reflection = f.reflection;
-  m.ior = f.ior ? *f.ior : interior.ior.value_or(1.0);
-  return m;
 }
 
 }  // namespace povc::lower

@@ -12,11 +12,19 @@ const char* kind_phrase(Kind k) {
     case Kind::Float: return "a float";
     case Kind::Vector: return "a vector";
     case Kind::Colour: return "a colour";
+    case Kind::String: return "a string";
+    case Kind::Array: return "an array";
     case Kind::Pigment: return "a pigment";
     case Kind::Finish: return "a finish";
     case Kind::Texture: return "a texture";
     case Kind::Interior: return "an interior";
     case Kind::Object: return "an object";
+    case Kind::Light: return "a light_source";
+    case Kind::Camera: return "a camera";
+    case Kind::Transform: return "a transform";
+    case Kind::Macro: return "a macro";
+    case Kind::File: return "a file handle";
+    case Kind::Unsupported: return "a value povc cannot use yet";
     case Kind::Invalid: return "an invalid declaration";
   }
   return "a value";
@@ -53,27 +61,68 @@ std::string nearest_name(std::string_view name, const std::vector<std::string>& 
   return best;
 }
 
-void Symbols::declare(std::string_view name, Symbol symbol) {
-  if (auto it = table_.find(name); it != table_.end()) {
-    it->second = std::move(symbol);
-    return;
+Symbols::Symbols() { scopes_.emplace_back(); }
+
+void Symbols::push_scope() { scopes_.emplace_back(); }
+
+void Symbols::pop_scope() {
+  if (scopes_.size() > 1) scopes_.pop_back();
+}
+
+std::shared_ptr<Symbol> Symbols::find_shared(std::string_view name) {
+  for (size_t i = scopes_.size(); i-- > 0;) {
+    if (auto it = scopes_[i].find(name); it != scopes_[i].end()) return it->second;
   }
-  table_.emplace(std::string(name), std::move(symbol));
-  order_.emplace_back(name);
+  return nullptr;
 }
 
-const Symbol* Symbols::find(std::string_view name) const {
-  auto it = table_.find(name);
-  return it == table_.end() ? nullptr : &it->second;
+Symbol* Symbols::find(std::string_view name) {
+  for (size_t i = scopes_.size(); i-- > 0;) {
+    if (auto it = scopes_[i].find(name); it != scopes_[i].end()) return it->second.get();
+  }
+  return nullptr;
 }
 
-void Symbols::report_undeclared(Diagnostics& diags, std::string_view name, SourceRange use) {
-  Diagnostic& d = diags.error(use, fmt::format("undeclared identifier '{}'", name));
-  const std::string suggestion = nearest_name(name, order_);
-  if (!suggestion.empty()) d.with_help(fmt::format("did you mean '{}'?", suggestion));
+Symbol& Symbols::declare(std::string_view name, Symbol value, bool local) {
+  Table& table = local ? scopes_.back() : scopes_.front();
+  if (local) {
+    if (auto it = table.find(name); it != table.end()) return *it->second = std::move(value);
+  } else if (Symbol* existing = find(name)) {
+    return *existing = std::move(value);
+  }
+  auto symbol = std::make_shared<Symbol>(std::move(value));
+  Symbol& out = *symbol;
+  if (table.emplace(std::string(name), std::move(symbol)).second && !local) order_.emplace_back(name);
+  if (local && scopes_.size() == 1) order_.emplace_back(name);
+  return out;
+}
+
+void Symbols::bind(std::string_view name, std::shared_ptr<Symbol> symbol) {
+  scopes_.back().insert_or_assign(std::string(name), std::move(symbol));
+}
+
+bool Symbols::undef(std::string_view name) {
+  for (size_t i = scopes_.size(); i-- > 0;) {
+    if (auto it = scopes_[i].find(name); it != scopes_[i].end()) {
+      scopes_[i].erase(it);
+      return true;
+    }
+  }
+  return false;
+}
+
+std::string Symbols::nearest(std::string_view name) const {
+  std::vector<std::string> visible = order_;
+  for (size_t i = 1; i < scopes_.size(); ++i) {
+    for (const auto& [n, s] : scopes_[i]) visible.push_back(n);
+  }
+  return nearest_name(name, visible);
+}
+
+void Symbols::remember_undeclared(std::string_view name, SourceRange use, size_t index) {
   auto it = undeclared_.find(name);
   if (it == undeclared_.end()) it = undeclared_.emplace(std::string(name), std::vector<Use>{}).first;
-  it->second.push_back({use, diags.all().size() - 1});
+  it->second.push_back({use, index});
 }
 
 void Symbols::note_declaration(Diagnostics& diags, std::string_view name, SourceRange range) {
@@ -90,12 +139,6 @@ void Symbols::note_declaration(Diagnostics& diags, std::string_view name, Source
     return true;
   });
   if (uses.empty()) undeclared_.erase(it);
-}
-
-void Symbols::report_wrong_kind(Diagnostics& diags, std::string_view name, SourceRange use,
-                                std::string_view expected, const Symbol& found) const {
-  diags.error(use, fmt::format("expected {} but '{}' is {}", expected, name, kind_phrase(found.kind)))
-      .with_note(found.declared, fmt::format("'{}' is declared here", name));
 }
 
 }  // namespace povc::lower

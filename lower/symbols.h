@@ -1,9 +1,11 @@
-// Declared names, in statement order: `#declare` and `#local` add or replace a name; a use sees
-// only the declarations before it. Also the messages for a name that is missing or of the wrong
-// kind, with a suggestion of the nearest declared name, or a note at the declaration when it
-// comes later in the file.
+// Declared names, as POV-Ray scopes them: a table for the main file, and one more for each
+// include file being read and each macro being run. A use sees the most local name; `#local`
+// declares in the current table; `#declare` changes the most local existing name, or makes a
+// new one in the main file's table. A macro's parameter passed a lone name shares that name's
+// symbol, so that assigning to the parameter changes the caller's variable.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <string_view>
 #include <unordered_map>
@@ -23,34 +25,39 @@ std::string nearest_name(std::string_view name, const std::vector<std::string>& 
 
 class Symbols {
  public:
-  // Adds or replaces a name.
-  void declare(std::string_view name, Symbol symbol);
-  // The symbol a use sees now, or null.
-  const Symbol* find(std::string_view name) const;
+  Symbols();
 
-  // "undeclared identifier 'X'", with "did you mean" help (the nearest name declared so far).
-  // The use is remembered until a declaration of the name turns up further on.
-  void report_undeclared(Diagnostics& diags, std::string_view name, SourceRange use);
-  // Tells of a declaration, in file order, as the statements arrive (also those left unlowered
-  // after too many errors): an undeclared use of its name earlier in the file now points at it
-  // ("'X' is declared here, after its use") instead of suggesting another name. `diags` is the
-  // engine the uses were reported in. A scene may arrive in runs whose AST is freed as soon as
-  // they are lowered, so the uses are settled as the declarations come, not by a look ahead.
+  void push_scope();
+  void pop_scope();
+  size_t depth() const { return scopes_.size(); }
+
+  // The symbol a use sees now, or null.
+  Symbol* find(std::string_view name);
+  std::shared_ptr<Symbol> find_shared(std::string_view name);
+  // #declare (local = false) or #local (true), by POV-Ray's rules. Returns the symbol set.
+  Symbol& declare(std::string_view name, Symbol value, bool local);
+  // Binds `name` in the current scope to `symbol` itself (a macro parameter).
+  void bind(std::string_view name, std::shared_ptr<Symbol> symbol);
+  // #undef: removes the most local `name`; false if there is none.
+  bool undef(std::string_view name);
+
+  // The nearest declared name to `name` (for "did you mean"), or "".
+  std::string nearest(std::string_view name) const;
+  // Remembers an undeclared use reported as diagnostic `index`, so that a declaration of the
+  // name further on can point back at it.
+  void remember_undeclared(std::string_view name, SourceRange use, size_t index);
+  // An undeclared use of `name` earlier in the same file now gets a note at this declaration
+  // ("'X' is declared here, after its use") instead of its suggestion.
   void note_declaration(Diagnostics& diags, std::string_view name, SourceRange range);
 
-  // "expected a colour but 'F1' is a finish", with a note at the declaration.
-  void report_wrong_kind(Diagnostics& diags, std::string_view name, SourceRange use,
-                         std::string_view expected, const Symbol& found) const;
-
  private:
-  // Looked up by the AST's views without making a string of each.
   struct NameHash {
     using is_transparent = void;
     size_t operator()(std::string_view s) const { return std::hash<std::string_view>{}(s); }
   };
-  std::unordered_map<std::string, Symbol, NameHash, std::equal_to<>> table_;
+  using Table = std::unordered_map<std::string, std::shared_ptr<Symbol>, NameHash, std::equal_to<>>;
+  std::vector<Table> scopes_;  // scopes_[0] is the main file's
   std::vector<std::string> order_;  // names in first-declaration order, for stable suggestions
-  // Undeclared uses not yet seen declared later: the use and its diagnostic's index, by name.
   struct Use {
     SourceRange range;
     size_t diagnostic;

@@ -90,56 +90,6 @@ Xform then(const Xform& first, const Xform& second) {
   return {second.to_world * first.to_world, first.to_local * second.to_local};
 }
 
-std::optional<Xform> eval_transform(Evaluator& ev, const ast::Transform& t) {
-  if (!t.value) return std::nullopt;
-  Diagnostics& diags = ev.diags();
-  switch (t.kind) {
-    case ast::TransformKind::Translate: {
-      auto v = ev.vector(*t.value);
-      if (!v) return std::nullopt;
-      return translation(*v);
-    }
-    case ast::TransformKind::Rotate: {
-      auto v = ev.vector(*t.value);
-      if (!v) return std::nullopt;
-      return rotation(*v);
-    }
-    case ast::TransformKind::Scale: {
-      auto v = ev.vector(*t.value);
-      if (!v) return std::nullopt;
-      static constexpr const char* kAxis[] = {"x", "y", "z"};
-      for (int i = 0; i < 3; ++i) {
-        if ((*v)[i] == 0) {
-          diags.warning(t.value->range,
-                        fmt::format("scaling {} by 0; changed to 1, as POV-Ray does", kAxis[i]));
-          (*v)[i] = 1;
-        }
-      }
-      return scaling(*v);
-    }
-    case ast::TransformKind::Matrix: {
-      auto m = ev.matrix(*t.value);
-      if (!m) return std::nullopt;
-      // A column that maps everything to 0 is changed to scale by 1, as POV-Ray does.
-      for (size_t col = 0; col < 3; ++col) {
-        if (std::fabs((*m)[col]) < kEpsilon && std::fabs((*m)[3 + col]) < kEpsilon &&
-            std::fabs((*m)[6 + col]) < kEpsilon) {
-          diags.warning(t.value->range,
-                        fmt::format("matrix column {} scales by 0; m{}{} changed to 1, as POV-Ray does", col,
-                                    col, col));
-          (*m)[col * 3 + col] = 1;
-        }
-      }
-      auto x = from_matrix(*m);
-      if (!x) {
-        diags.error(t.value->range, "this matrix is singular (it has no inverse)");
-        return std::nullopt;
-      }
-      return x;
-    }
-  }
-  return std::nullopt;
-}
 
 ir::Transform to_ir(const Xform& x) {
   ir::Transform out;

@@ -6,8 +6,6 @@
 #include <array>
 #include <optional>
 
-#include "ast/scene.h"
-#include "lower/eval.h"
 #include "lower/values.h"
 #include "trace/ir.h"
 
@@ -22,10 +20,6 @@ std::optional<Xform> from_matrix(const std::array<double, 12>& m);
 
 // `first`, then `second`.
 Xform then(const Xform& first, const Xform& second);
-
-// Evaluates one transform item; reports and returns nothing on error. A zero scale component
-// is changed to 1 with a warning, as POV-Ray does.
-std::optional<Xform> eval_transform(Evaluator& ev, const ast::Transform& t);
 
 ir::Transform to_ir(const Xform& x);
 

@@ -1,6 +1,7 @@
-// The typed values lower/ works with: what an expression evaluates to (a float, a vector or a
-// colour), and what a declaration can hold (also a pigment, finish, texture, interior or object).
-// Everything here is resolved: no AST pointers, no names.
+// The values the interpreter computes: numbers (a float, a vector or a colour), strings, arrays,
+// and the scene's pieces (pigment, finish, texture, interior, object, light, camera, transform),
+// plus macros and file handles, which live among the declared names as POV-Ray keeps them.
+// Everything here is resolved: no token or AST pointers, only numbers and source ranges.
 #pragma once
 
 #include <array>
@@ -8,9 +9,13 @@
 #include <initializer_list>
 #include <memory>
 #include <optional>
+#include <string>
 #include <variant>
+#include <vector>
 
+#include "ast/diagnostics.h"
 #include "ast/source.h"
+#include "ast/token.h"
 #include "trace/ir.h"
 
 namespace povc::lower {
@@ -26,11 +31,11 @@ struct Colour {
   bool operator==(const Colour&) const = default;
 };
 
-// ---- expression values ---------------------------------------------------------------------
+// ---- numbers ---------------------------------------------------------------------------------
 
-// What an expression evaluates to, POV-Ray style: up to five numbers. A float has one, a vector
-// two to five (`<1,2>`, `<1,2,3>`, `<1,2,3,4>`), a colour always five (r g b f t). Components at
-// and past `size` are zero.
+// What a numeric expression evaluates to, POV-Ray style: up to five numbers. A float has one, a
+// vector two to five (`<1,2>`, `<1,2,3>`, `<1,2,3,4>`), a colour always five (r g b f t).
+// Components at and past `size` are zero.
 enum class NumKind { Float, Vector, Colour };
 
 struct Value {
@@ -50,6 +55,7 @@ struct Value {
     for (double v : comps) out.c[static_cast<size_t>(out.size++)] = v;
     return out;
   }
+  static Value of_vec3(const Vec3& v) { return of_vector({v.x, v.y, v.z}); }
   static Value of_colour(const Colour& col) {
     Value out;
     out.kind = NumKind::Colour;
@@ -60,7 +66,7 @@ struct Value {
   Colour channels() const { return {c[0], c[1], c[2], c[3], c[4]}; }
 };
 
-// ---- surfaces ------------------------------------------------------------------------------
+// ---- surfaces --------------------------------------------------------------------------------
 
 // A pigment: povc has plain colours only.
 struct PigmentValue {
@@ -68,37 +74,25 @@ struct PigmentValue {
   bool operator==(const PigmentValue&) const = default;
 };
 
-// A finish with every item at its value; `finish {}` is exactly this default (SEMANTICS.md).
-struct FinishValue {
-  Vec3 ambient{0.1};
-  double diffuse = 0.6;
-  double brilliance = 1;
-  double phong = 0;
-  double phong_size = 40;
-  double specular = 0;
-  double roughness = 0.05;
-  double metallic = 0;
-  Vec3 reflection{0.0};
+// A finish with every item at its value, from ir::FinishItems' defaults: `finish {}` is exactly
+// the default.
+struct FinishValue : ir::FinishItems {
   // The POV-Ray 3.1 forms inside a finish. `ior` replaces the object's interior ior when the
   // object is finished (as POV-Ray 3.7 does); `refraction` scales the transmitted light.
-  std::optional<double> ior;
+  std::optional<double> ior3_1;
   double refraction = 1;
-
-  bool operator==(const FinishValue&) const = default;
 };
 
 struct TextureValue {
   PigmentValue pigment;
   FinishValue finish;
-  bool operator==(const TextureValue&) const = default;
 };
 
 struct InteriorValue {
   std::optional<double> ior;  // unset: 1 (or a finish's 3.1 ior)
-  bool operator==(const InteriorValue&) const = default;
 };
 
-// ---- transforms and objects ----------------------------------------------------------------
+// ---- transforms, objects, lights, cameras ----------------------------------------------------
 
 // An affine map and its inverse, kept together so that the inverse is built exactly from the
 // inverses of the parts rather than by inverting the product.
@@ -112,20 +106,80 @@ struct ObjectValue {
   ir::Shape shape;
   Xform transform;
   TextureValue texture;
-  bool has_texture = false;  // a texture{} was applied (a later one replaces it)
+  bool has_texture = false;  // a texture (or a pigment, finish) was applied
   InteriorValue interior;
   bool no_shadow = false;
   SourceRange origin;  // where the object was written (for `object { NAME }`, that use)
 };
 
-// ---- symbols -------------------------------------------------------------------------------
+struct LightValue {
+  Vec3 position{0.0};
+  Colour colour{1, 1, 1, 0, 0};
+  bool coloured = false;  // a colour was written (POV-Ray 3.7 makes a light without one black)
+  SourceRange origin;
+};
 
-// What a declared name holds. `Invalid` marks a name whose declaration failed: uses of it are
-// not reported again.
-enum class Kind { Float, Vector, Colour, Pigment, Finish, Texture, Interior, Object, Invalid };
+template <class T>
+struct Located {
+  T value{};
+  SourceRange range;
+};
+
+// A camera's items, evaluated; the last of each kind written (SEMANTICS: they are applied in a
+// fixed order whatever order they are written in).
+struct CameraSpec {
+  SourceRange range;  // the whole camera statement
+  std::optional<Located<Vec3>> location, look_at, up, right, direction, sky;
+  std::optional<Located<double>> angle;
+  std::vector<Xform> transforms;
+};
+
+// ---- what the language cannot do in povc yet -------------------------------------------------
+
+// A feature povc does not have yet, met while reading a value: the value is unusable, and it is
+// reported only where the scene uses it (so that a whole include file loads).
+struct Unsupported {
+  std::string feature;      // "pattern 'marble'", "the 'union' object", ...
+  SourceRange where;        // where the feature is written
+  std::vector<Note> trail;  // the declarations it reached the use through
+};
+
+// ---- names -----------------------------------------------------------------------------------
+
+struct Symbol;
+struct MacroDef;
+struct FileHandle;
+
+// `array[N]...`: any number of dimensions, elements of one kind, unset until declared.
+struct ArrayValue {
+  std::vector<int> sizes;
+  std::vector<std::shared_ptr<Symbol>> elements;  // row-major; null: not set
+};
+
+enum class Kind {
+  Float,
+  Vector,
+  Colour,
+  String,
+  Array,
+  Pigment,
+  Finish,
+  Texture,
+  Interior,
+  Object,
+  Light,
+  Camera,
+  Transform,
+  Macro,
+  File,
+  Unsupported,  // a value that uses a feature povc does not have yet
+  Invalid,      // a value whose declaration failed: its uses are not reported again
+};
 
 // "a float", "an interior", ...
 const char* kind_phrase(Kind k);
+
+inline bool kind_is_numeric(Kind k) { return k == Kind::Float || k == Kind::Vector || k == Kind::Colour; }
 
 inline Kind kind_of(const Value& v) {
   switch (v.kind) {
@@ -139,9 +193,21 @@ inline Kind kind_of(const Value& v) {
 struct Symbol {
   Kind kind = Kind::Invalid;
   SourceRange declared;  // the name in its (latest) declaration
-  std::variant<std::monostate, Value, PigmentValue, FinishValue, TextureValue, InteriorValue,
-               std::shared_ptr<const ObjectValue>>
+  std::variant<std::monostate, Value, std::string, std::shared_ptr<ArrayValue>, PigmentValue, FinishValue,
+               TextureValue, InteriorValue, std::shared_ptr<const ObjectValue>, LightValue, CameraSpec, Xform,
+               std::shared_ptr<const MacroDef>, std::shared_ptr<FileHandle>, Unsupported>
       value;
+};
+
+// `#macro NAME (PARAMS) BODY #end`: the body is the tokens between the parameters and the #end
+// of the file (or run) that defines it, which the definition keeps alive.
+struct MacroDef {
+  std::string name;
+  std::vector<std::string> params;
+  std::shared_ptr<const ast::TokenFile> file;
+  uint32_t body_begin = 0;
+  uint32_t body_end = 0;  // the macro's #end
+  SourceRange declared;
 };
 
 }  // namespace povc::lower

@@ -13,8 +13,9 @@
 #include <thread>
 
 #include "ast/printer.h"
+#include "grammar/lexer.h"
 #include "grammar/parser.h"
-#include "lower/lower.h"
+#include "lower/compile.h"
 #include "trace/image_file.h"
 #include "trace/parallel.h"
 #include "trace/render.h"
@@ -41,6 +42,8 @@ struct Args {
   bool stats = false;
   bool quiet = false;
   bool werror = false;
+  std::vector<std::string> library_paths;
+  std::vector<std::string> allow_io;
 };
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
@@ -85,7 +88,7 @@ void report(const Args& a, const povc::Diagnostics& diags) {
   diags.print(std::cerr);
 }
 
-// --dump-ast: the whole scene parsed into one AST, printed.
+// --dump-ast: the scene file's syntax tree, as the grammar builds it.
 int dump_ast(const Args& a) {
   povc::Diagnostics diags;
   diags.set_werror(a.werror);
@@ -94,62 +97,40 @@ int dump_ast(const Args& a) {
     report(a, diags);
     return kIoError;
   }
-  auto parsed = povc::grammar::parse(file, diags);
+  const uint32_t id = diags.add_file(file);
+  auto tokens = povc::grammar::lex_file(file, id, diags);
   report(a, diags);
-  if (!parsed) return kSceneError;
-  // Deliberately never freed: a large scene's AST has millions of nodes, and taking them apart
-  // one by one just before the process exits would cost a noticeable share of the run.
-  const povc::ast::Scene* scene = new povc::ast::Scene(std::move(*parsed));
-  std::cout << (a.json ? povc::ast::print_json(*scene, *file) : povc::ast::print_text(*scene, *file));
+  if (!tokens) return kSceneError;
+  std::cout << (a.json ? povc::ast::print_json(*tokens) : povc::ast::print_text(*tokens));
   return diags.has_errors() ? kSceneError : kOk;
 }
 
-// Reads, parses and lowers the scene and reports its diagnostics; --check and --dump-ir end
-// here. The scene is lowered run by run as it is parsed, each run's AST freed once lowered:
-// memory holds a few runs' AST, never the whole scene's, and lowering overlaps parsing. The
-// source text and the diagnostics go when this returns: the renderer needs neither. `workers`
-// gets the threads that parse here and later build and render, bound one to a core.
+// Reads and compiles the scene and reports its diagnostics; --check and --dump-ir end here.
+// `workers` are the threads that lex a large scene ahead of the reader, and later build and
+// render.
 int read_scene(const Args& a, FrontEnd& front, std::optional<povc::trace::Workers>& workers) {
   povc::Diagnostics diags;
   diags.set_werror(a.werror);
-  const auto t_parse = std::chrono::steady_clock::now();
-  auto file = povc::grammar::read_source(a.scene, diags, static_cast<unsigned>(a.threads));
-  if (!file) {
-    report(a, diags);
-    return kIoError;
-  }
-  povc::lower::Options lower_options;
-  lower_options.compat = a.compat == "povray37" ? povc::ir::Compat::Povray37 : povc::ir::Compat::Assignment;
-  lower_options.max_depth = a.max_depth;
-  lower_options.min_weight = a.min_weight;
-  povc::lower::Lowerer lowerer(lower_options, diags);
-  // Sizes the IR's arrays before the objects are counted: an object statement takes more than
-  // 64 bytes of text in any scene worth streaming (more objects only cost the arrays a move).
-  lowerer.begin(file->text().size() / 64 + 16);
-  // After the threads that begin() and read_source() may start (which keep all the cores): from
-  // here on the calling thread keeps to its core.
   workers.emplace(a.threads);
-  double lower_s = 0;
-  povc::grammar::StreamOptions stream_options;
-  stream_options.threads = static_cast<unsigned>(workers->size());
-  stream_options.run_on_threads = std::bind_front(&povc::trace::Workers::run, &*workers);
-  const bool parsed = povc::grammar::parse_streamed(
-      file, diags,
-      [&](std::span<const povc::ast::Statement> run) {
-        const auto t = std::chrono::steady_clock::now();
-        lowerer.add(run);
-        lower_s += seconds_since(t);
-      },
-      stream_options);
-  if (!parsed) {
-    report(a, diags);
-    return kSceneError;
-  }
-  const auto t_finish = std::chrono::steady_clock::now();
-  front.ir = lowerer.finish();
-  front.lower_seconds = lower_s + seconds_since(t_finish);
-  front.parse_seconds = seconds_since(t_parse) - front.lower_seconds;
+  povc::lower::CompileOptions options;
+  options.compat = a.compat == "povray37" ? povc::ir::Compat::Povray37 : povc::ir::Compat::Assignment;
+  options.max_depth = a.max_depth;
+  options.min_weight = a.min_weight;
+  for (const auto& p : a.library_paths) options.library_paths.emplace_back(p);
+  for (const auto& p : a.allow_io) options.allow_io.emplace_back(p);
+  const std::string out = a.output.empty() ? default_output(a.scene) : a.output;
+  options.output_folder = std::filesystem::path(out).parent_path();
+  if (options.output_folder.empty()) options.output_folder = ".";
+  options.image_width = a.width;
+  options.image_height = a.height;
+  options.threads = static_cast<unsigned>(workers->size());
+  options.run_on_threads = std::bind_front(&povc::trace::Workers::run, &*workers);
+  povc::lower::CompileResult result = povc::lower::compile(a.scene, options, diags);
+  front.ir = std::move(result.scene);
+  front.parse_seconds = result.read_seconds;
+  front.lower_seconds = result.interpret_seconds;
   report(a, diags);
+  if (result.unreadable) return kIoError;
   if (!front.ir || diags.has_errors()) return kSceneError;
   if (a.check) {
     if (a.stats) {
@@ -209,6 +190,13 @@ int main(int argc, char** argv) {
   app.add_option("--bit-depth", a.bit_depth, "Bits per channel of the PNG: 8 or 16")
       ->check(CLI::IsMember({8, 16}))
       ->capture_default_str();
+  app.add_option("-L,--library-path", a.library_paths,
+                 "A folder #include searches (after the scene's folder and the current one); repeatable")
+      ->type_name("DIR");
+  app.add_option("--allow-io", a.allow_io,
+                 "A further folder the scene's #fopen may read and write (it may read its own folder and the "
+                 "library paths, and write beside the output image); repeatable")
+      ->type_name("DIR");
   app.add_flag("--stats", a.stats, "Print times, ray counts and tests per ray on stderr");
   app.add_flag("-q,--quiet", a.quiet, "No progress line and no warnings");
   app.add_flag("--werror", a.werror, "Treat warnings as errors");

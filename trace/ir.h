@@ -129,11 +129,8 @@ struct Pigment {
   double transmit = 0;  // pigment t
 };
 
-// The rest of an object's surface: its finish, and the ior of its interior. Held once per
-// distinct finish and shared by index: a scene's objects mostly differ in their pigments (the
-// bench's field of 200,000 objects has 2,512 finishes), and a whole material per object
-// took more of the IR's memory than the objects themselves.
-struct Finish {
+// A finish's items, at POV-Ray's defaults (SEMANTICS.md, Defaults): the one table of them.
+struct FinishItems {
   Vec3 ambient{0.1};
   double diffuse = 0.6;
   double brilliance = 1;
@@ -143,6 +140,12 @@ struct Finish {
   double roughness = 0.05;
   double metallic = 0;  // 0 = not metallic; bare `metallic` = 1
   Vec3 reflection{0.0};
+};
+
+// The rest of an object's surface: its finish, and the ior of its interior. Held once per
+// distinct finish and shared by index: a scene's objects mostly differ in their pigments, and a
+// whole material per object took more of the IR's memory than the objects themselves.
+struct Finish : FinishItems {
   double ior = 1;
 };
 

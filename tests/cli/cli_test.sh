@@ -144,9 +144,9 @@ case "$case_name" in
     python3 -c "print('object { ' * 200000)" >objects.pov
     expect_status 1 "$povc" objects.pov
     expect_stderr "nesting is too deep"
+    # A long sum is not deep: 200,000 terms are read in a loop.
     python3 -c "print('#declare X = ' + '+'.join(['1'] * 200000) + ';')" >chain.pov
-    expect_status 1 "$povc" --dump-ast chain.pov
-    expect_stderr "nested too deeply"
+    expect_status 0 "$povc" --check chain.pov
     printf '/* /* nested */ still open\n' >comment.pov
     expect_status 1 "$povc" comment.pov
     expect_stderr "unterminated comment"

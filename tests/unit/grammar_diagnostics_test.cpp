@@ -9,7 +9,7 @@
 
 #include "ast/diagnostics.h"
 #include "ast/source.h"
-#include "grammar/parser.h"
+#include "lower/compile.h"
 
 using namespace povc;
 
@@ -26,12 +26,11 @@ struct Fixture {
   uint32_t id;
 };
 
-// All diagnostics of a parse, as printed.
+// All diagnostics of a compile that fails, as printed.
 std::string parse_errors(const std::string& path, const std::string& text) {
   Diagnostics diags;
-  auto file = std::make_shared<const SourceFile>(path, text);
-  const auto scene = grammar::parse(file, diags);
-  CHECK_FALSE(scene.has_value());
+  const auto result = lower::compile_text(path, text, lower::CompileOptions{}, diags);
+  CHECK_FALSE(result.scene.has_value());
   std::ostringstream out;
   diags.print(out);
   return out.str();
@@ -177,7 +176,7 @@ TEST_CASE("parse: the example of LANGUAGE.md character for character") {
 
 TEST_CASE("parse: the assignment's sphere { 1 ... } is told it needs a center and a radius") {
   CHECK(parse_errors("a.pov", "sphere{ 1\npigment{ rgbf<1.0,1.0,1.0,0.5> }\ninterior {ior 1.5}\n}\n") ==
-        "a.pov:2:1: error: expected ',' between the center and the radius of a sphere\n"
+        "a.pov:2:1: error: expected the radius of the sphere (a float)\n"
         "    2 | pigment{ rgbf<1.0,1.0,1.0,0.5> }\n"
         "      | ^~~~~~~\n"
         "      = help: a sphere needs a center and a radius: sphere { <x, y, z>, radius }\n");
@@ -211,6 +210,13 @@ TEST_CASE("parse: 200000 nested parentheses are an error and not a stack overflo
   const std::string out = parse_errors("deep.pov", text);
   // The 257th '(' is at column 13 + 257.
   CHECK(out.rfind("deep.pov:1:270: error: nesting is too deep (more than 256 levels)\n", 0) == 0);
+}
+
+TEST_CASE("parse: 200000 nested vectors are an error and not a stack overflow") {
+  std::string text = "#declare A = ";
+  for (int i = 0; i < 200000; ++i) text += "<1,";
+  const std::string out = parse_errors("deep.pov", text + "\n");
+  CHECK(out.find("error: this expression is nested too deeply") != std::string::npos);
 }
 
 TEST_CASE("Diagnostics: UTF-8 in the line is kept and the caret stays under its character") {

@@ -6,8 +6,7 @@
 #include <string>
 
 #include "ast/diagnostics.h"
-#include "grammar/parser.h"
-#include "lower/lower.h"
+#include "lower/compile.h"
 
 using namespace povc;
 
@@ -38,12 +37,11 @@ struct Run {
   }
 };
 
-std::unique_ptr<Run> run(const std::string& text, lower::Options options = {}) {
+std::unique_ptr<Run> run(const std::string& text, lower::CompileOptions options = {}) {
   auto r = std::make_unique<Run>();
+  options.standard_includes = false;
+  r->scene = lower::compile_text("test.pov", text, options, r->diags).scene;
   r->file = std::make_shared<SourceFile>("test.pov", text);
-  auto ast = grammar::parse(r->file, r->diags);
-  REQUIRE_MESSAGE(ast, r->listing());
-  r->scene = lower::lower(*ast, options, r->diags);
   return r;
 }
 
@@ -372,7 +370,7 @@ TEST_CASE("lower scene: settings defaults by compat, scene values, command-line 
     CHECK(s.min_weight == doctest::Approx(1.0 / 255));
   }
   {
-    lower::Options o;
+    lower::CompileOptions o;
     o.compat = ir::Compat::Povray37;
     auto r = run("sphere { 0, 1 }\n", o);
     REQUIRE(r->scene);
@@ -392,7 +390,7 @@ TEST_CASE("lower scene: settings defaults by compat, scene values, command-line 
     CHECK(s.min_weight == 0.01);
   }
   {
-    lower::Options o;
+    lower::CompileOptions o;
     o.max_depth = 2;
     o.min_weight = 0.5;
     auto r = run(scene, o);
@@ -428,7 +426,7 @@ TEST_CASE("lower scene: light sources") {
 }
 
 TEST_CASE("lower scene: a light without a colour is black under povray37, as POV-Ray 3.7.0.10 renders it") {
-  lower::Options o;
+  lower::CompileOptions o;
   o.compat = ir::Compat::Povray37;
   auto r = run("light_source { <1,2,3> }\nlight_source { <1,2,3> color rgb 0.3 }\n", o);
   REQUIRE(r->scene);

@@ -1,0 +1,328 @@
+// #declare and #local, and what may stand on the right of their '=' (POV-Ray's RVALUE): a
+// number or string expression, a colour, an array, or one of the scene's pieces. The first token
+// decides which, as in POV-Ray.
+#include <fmt/format.h>
+
+#include "grammar/keywords.h"
+#include "lower/features.h"
+#include "lower/interp.h"
+
+namespace povc::lower {
+
+using grammar::kw;
+
+namespace {
+
+Symbol numeric_symbol(const Value& v, SourceRange where) {
+  Symbol s;
+  s.kind = kind_of(v);
+  s.value = v;
+  s.declared = where;
+  return s;
+}
+
+Symbol unsupported_symbol(Unsupported u) {
+  Symbol s;
+  s.kind = Kind::Unsupported;
+  s.declared = u.where;
+  s.value = std::move(u);
+  return s;
+}
+
+bool is_colour_start(const Tok& t) {
+  if (t.kind != ast::TokenKind::Keyword) return false;
+  switch (t.id) {
+    case kw("color"): case kw("colour"): case kw("red"): case kw("green"): case kw("blue"):
+    case kw("filter"): case kw("transmit"):
+      return true;
+    default: return false;
+  }
+}
+
+}  // namespace
+
+Symbol Interpreter::read_rvalue() {
+  const Tok t = peek();
+  Symbol out;
+  out.declared = t.range;
+  std::optional<Unsupported> unsupported;
+  auto finish = [&](Symbol s) {
+    if (unsupported) return unsupported_symbol(*unsupported);
+    s.declared = t.range;
+    return s;
+  };
+  if (t.is(ast::TokenKind::Identifier)) {
+    Symbol* s = symbols_.find(t.text);
+    if (s && s->kind == Kind::Macro) {
+      skip();
+      call_macro(t, *std::get<std::shared_ptr<const MacroDef>>(s->value));
+      return read_rvalue();  // what the macro's body gives
+    }
+    // A name of a scene piece, an array or a string is copied whole; a number starts an expression.
+    if (s && s->kind != Kind::Float && s->kind != Kind::Vector && s->kind != Kind::Colour &&
+        s->kind != Kind::String && !(s->kind == Kind::Array && next_is_index())) {
+      skip();
+      if (s->kind == Kind::Array) {
+        // Arrays are values: the copy is a new array.
+        Symbol copy = *s;
+        copy.value = std::make_shared<ArrayValue>(*std::get<std::shared_ptr<ArrayValue>>(s->value));
+        return copy;
+      }
+      return *s;
+    }
+  }
+  if (t.is(ast::TokenKind::Keyword)) {
+    if (is_colour_start(t)) {
+      Value v = Value::of_colour(read_colour("a colour"));
+      return numeric_symbol(v, t.range);
+    }
+    if (t.id == kw("array")) return read_array();
+    if (starts_object(t)) {
+      auto obj = read_object(unsupported);
+      Symbol s;
+      s.kind = obj ? Kind::Object : Kind::Invalid;
+      if (obj) s.value = std::make_shared<const ObjectValue>(std::move(*obj));
+      return finish(std::move(s));
+    }
+    switch (t.id) {
+      case kw("pigment"): {
+        skip();
+        const Tok open = open_block("pigment");
+        PigmentValue p = default_texture_.pigment;
+        read_pigment_body(open, p, unsupported);
+        Symbol s;
+        s.kind = Kind::Pigment;
+        s.value = p;
+        return finish(std::move(s));
+      }
+      case kw("finish"): {
+        skip();
+        const Tok open = open_block("finish");
+        FinishValue f = default_texture_.finish;
+        read_finish_body(open, f, unsupported);
+        Symbol s;
+        s.kind = Kind::Finish;
+        s.value = f;
+        return finish(std::move(s));
+      }
+      case kw("texture"): {
+        TextureValue tex = default_texture_;
+        int layers = 0;
+        SourceRange second;
+        // A layered texture: `texture { ... } texture { ... }`, looked for without running the
+        // directives after the first one (they may use the texture).
+        while (raw_is_kw(kw("texture"))) {
+          const Tok k = next();
+          const Tok open = open_block("texture");
+          if (++layers == 2) second = k.range;
+          TextureValue layer = default_texture_;
+          read_texture_body(open, layer, unsupported);
+          if (layers == 1) tex = layer;
+        }
+        if (layers > 1 && !unsupported) unsupported = Unsupported{"layered textures", second, {}};
+        Symbol s;
+        s.kind = Kind::Texture;
+        s.value = tex;
+        return finish(std::move(s));
+      }
+      case kw("interior"): {
+        skip();
+        const Tok open = open_block("interior");
+        InteriorValue i;
+        read_interior_body(open, i, unsupported);
+        Symbol s;
+        s.kind = Kind::Interior;
+        s.value = i;
+        return finish(std::move(s));
+      }
+      case kw("transform"): {
+        skip();
+        Symbol s;
+        s.kind = Kind::Transform;
+        s.value = read_transform_block();
+        return finish(std::move(s));
+      }
+      case kw("light_source"): {
+        auto light = read_light(unsupported);
+        Symbol s;
+        s.kind = light ? Kind::Light : Kind::Invalid;
+        if (light) s.value = *light;
+        return finish(std::move(s));
+      }
+      case kw("camera"): {
+        auto cam = read_camera(unsupported);
+        Symbol s;
+        s.kind = cam ? Kind::Camera : Kind::Invalid;
+        if (cam) s.value = *cam;
+        return finish(std::move(s));
+      }
+      default: break;
+    }
+    if (const Feature* f = find_feature(Context::Value, t.id)) {
+      // A value povc does not have yet (a normal, a colour_map, a function ...): skipped whole.
+      skip();
+      if (at_punct('(')) skip_balanced();  // function (x, y, z) { ... }
+      if (at_punct('{')) skip_balanced();
+      return unsupported_symbol({std::string(f->what), t.range, {}});
+    }
+  }
+  const Expr e = read_expression("a value to declare: a float, vector, colour, string, pigment, finish, texture, "
+                                 "interior, object or another value");
+  if (e.is_string) {
+    Symbol s;
+    s.kind = Kind::String;
+    s.value = e.str;
+    s.declared = t.range;
+    return s;
+  }
+  Value v = e.num;
+  // `Colour red 1`: an expression followed by channel items.
+  if (is_colour_start(peek())) {
+    Colour c = to_colour(v);
+    for (;;) {
+      const Tok ch = peek();
+      if (!ch.is_kw(kw("red")) && !ch.is_kw(kw("green")) && !ch.is_kw(kw("blue")) && !ch.is_kw(kw("filter")) &&
+          !ch.is_kw(kw("transmit")))
+        break;
+      skip();
+      const double x = read_float(fmt::format("a value after '{}'", ch.text));
+      double* slots[] = {&c.r, &c.g, &c.b, &c.f, &c.t};
+      const int index = ch.id == kw("red")     ? 0
+                        : ch.id == kw("green") ? 1
+                        : ch.id == kw("blue")  ? 2
+                        : ch.id == kw("filter") ? 3
+                                                : 4;
+      *slots[index] = x;
+    }
+    v = Value::of_colour(c);
+  }
+  return numeric_symbol(v, t.range);
+}
+
+bool Interpreter::next_is_index() {
+  const Frame& f = frames_.back();
+  const ast::Token& after = f.file->tokens[std::min<size_t>(f.pos + 1, f.file->tokens.size() - 1)];
+  return after.kind == ast::TokenKind::Punct && after.id == '[';
+}
+
+// `array [N]... [{ item, ... }]`: N up to five dimensions; an initializer's items are rvalues,
+// nested braces for each further dimension.
+Symbol Interpreter::read_array() {
+  const Tok k = next();
+  auto array = std::make_shared<ArrayValue>();
+  while (at_punct('[')) {
+    const Tok open = next();
+    const double n = read_float("the size of the array (a float)");
+    const Tok close = expect_punct(']', "expected ']' after the size of the array");
+    const int size = builtins::to_int(n);
+    if (size < 1) fail({open.range.file, open.range.begin, close.range.end}, fmt::format("an array's size must be at least 1, not {}", n));
+    array->sizes.push_back(size);
+    if (array->sizes.size() > 5) fail(open.range, "an array has at most 5 dimensions");
+  }
+  if (array->sizes.empty()) fail_expected("expected '[' and the size of the array after 'array'");
+  size_t total = 1;
+  for (int s : array->sizes) {
+    total *= static_cast<size_t>(s);
+    if (total > (size_t{1} << 27)) fail(k.range, "this array is too large (more than 134 million elements)");
+  }
+  array->elements.resize(total);
+  if (at_punct('{')) {
+    size_t next_index = 0;
+    read_array_items(*array, 0, next_index);
+  }
+  Symbol s;
+  s.kind = Kind::Array;
+  s.declared = k.range;
+  s.value = std::move(array);
+  return s;
+}
+
+void Interpreter::read_array_items(ArrayValue& array, size_t dim, size_t& index) {
+  const Tok open = expect_punct('{', fmt::format("expected '{{' for the items of dimension {} of the array", dim + 1));
+  const int count = array.sizes[dim];
+  for (int i = 0; i < count; ++i) {
+    if (dim + 1 < array.sizes.size()) {
+      read_array_items(array, dim + 1, index);
+    } else {
+      auto item = std::make_shared<Symbol>(read_rvalue());
+      if (index > 0) {
+        const Symbol* first = array.elements[0].get();
+        if (first && first->kind != item->kind && item->kind != Kind::Invalid && first->kind != Kind::Invalid &&
+            !(kind_is_numeric(first->kind) && kind_is_numeric(item->kind))) {
+          fail(item->declared, fmt::format("this item is {} but the array's items are {}", kind_phrase(item->kind),
+                                           kind_phrase(first->kind)));
+        }
+      }
+      array.elements[index++] = std::move(item);
+    }
+    if (i + 1 < count) {
+      if (!accept_punct(',')) {
+        if (at_punct('}'))
+          fail(peek().range, fmt::format("this array dimension has {} items, but {} are declared", i + 1, count));
+        fail_expected("expected ',' between the items of the array");
+      }
+    }
+  }
+  accept_punct(',');  // POV-Ray allows a trailing comma
+  if (!at_punct('}')) {
+    if (at_punct(',')) skip();
+    fail(peek().range, fmt::format("too many items: this array dimension has {} items", count));
+  }
+  skip();
+  (void)open;
+}
+
+void Interpreter::run_declare(bool local) {
+  const Tok hash = take_directive();
+  if (accept_kw(kw("deprecated"))) {
+    accept_kw(kw("once"));
+    if (peek().is(ast::TokenKind::String)) skip();
+  }
+  const Tok name = next();
+  if (!name.is(ast::TokenKind::Identifier)) {
+    fail(name.range,
+         name.is(ast::TokenKind::Keyword)
+             ? fmt::format("'{}' is a keyword of the language and cannot be declared", name.text)
+             : fmt::format("expected a name after '{}' but found {}", hash.text, describe(name)),
+         "a name is a letter or '_' followed by letters, digits or '_', and not a keyword");
+  }
+  Symbol* target = nullptr;
+  if (at_punct('[')) {
+    Symbol* array = symbols_.find(name.text);
+    if (!array || array->kind != Kind::Array) {
+      fail(name.range, fmt::format("'{}' is not an array, so '{}[...]' cannot be declared", name.text, name.text));
+    }
+    target = array_element(*array, name, true);
+  }
+  expect_punct('=', fmt::format("expected '=' after the declared name '{}'", name.text));
+  Symbol value;
+  try {
+    value = read_rvalue();
+  } catch (const StatementFailed&) {
+    // Its uses are not reported again.
+    Symbol invalid;
+    invalid.declared = name.range;
+    if (target) {
+      *target = invalid;
+    } else {
+      symbols_.declare(name.text, invalid, local);
+    }
+    throw;
+  }
+  value.declared = name.range;
+  const bool numeric = kind_is_numeric(value.kind);
+  // Stored before the ';' is looked for: looking runs the directives that follow, which may use it.
+  if (target) {
+    *target = std::move(value);
+  } else {
+    symbols_.declare(name.text, std::move(value), local);
+  }
+  const SourceRange value_end = last_range_;
+  if (!accept_punct(';') && numeric && version_ >= 3.5) {
+    warning(value_end, fmt::format("a ';' is needed after the value of '{}' (POV-Ray 3.7 stops here)", name.text))
+        .with_help("#declare and #local of a float, a vector or a colour end with ';'");
+  }
+  symbols_.note_declaration(diags_, name.text, name.range);
+}
+
+}  // namespace povc::lower

@@ -1,0 +1,642 @@
+// Expressions, read from the token stream and evaluated as they are read, as POV-Ray does: a
+// macro called inside an expression pastes its body there (`Two()*3` with a body `1+1` is 3).
+// Precedence: unary + - ! above * / above + -; comparisons, & | and ?: only inside parentheses
+// (at the top level `<` starts the next vector: `box { <0,0,0> <1,1,1> }`).
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "grammar/keywords.h"
+#include "lower/interp.h"
+
+namespace povc::lower {
+
+using grammar::kw;
+
+namespace {
+
+constexpr int kMaxExprDepth = 400;
+constexpr double kPi = 3.1415926535897932384626;
+
+const char* num_phrase(const Value& v) {
+  switch (v.kind) {
+    case NumKind::Float: return "a float";
+    case NumKind::Vector: return "a vector";
+    case NumKind::Colour: return "a colour";
+  }
+  return "a value";
+}
+
+// Brings a value to `size` components of `kind`, as POV-Ray promotes expressions: a float fills
+// every component, a shorter vector gets zeros.
+Value promote(Value v, int size, NumKind kind) {
+  if (v.size == 1) {
+    for (int i = 1; i < size; ++i) v.c[static_cast<size_t>(i)] = v.c[0];
+  }
+  v.size = std::max(v.size, size);
+  v.kind = kind;
+  return v;
+}
+
+// A member name's component index: x y z t / u v / red green blue filter transmit; -1: gray.
+std::optional<int> member_index(std::string_view m) {
+  if (m == "x" || m == "u" || m == "red") return 0;
+  if (m == "y" || m == "v" || m == "green") return 1;
+  if (m == "z" || m == "blue") return 2;
+  if (m == "t" || m == "filter") return 3;
+  if (m == "transmit") return 4;
+  if (m == "gray" || m == "grey") return -1;
+  return std::nullopt;
+}
+
+SourceRange span(SourceRange a, SourceRange b) {
+  if (a.file != b.file) return a;
+  return {a.file, std::min(a.begin, b.begin), std::max(a.end, b.end)};
+}
+
+// Sets what the value being read is meant to be, for as long as it is read.
+struct Expecting {
+  std::string_view& slot;
+  std::string_view saved;
+  Expecting(std::string_view& s, std::string_view what) : slot(s), saved(s) { slot = what; }
+  ~Expecting() { slot = saved; }
+};
+
+// Guards the reader's recursion: 200,000 nested parentheses get a diagnostic, not a crash.
+struct DepthGuard {
+  int& depth;
+  explicit DepthGuard(int& d) : depth(d) { ++depth; }
+  ~DepthGuard() { --depth; }
+};
+
+}  // namespace
+
+// ---- entry points ----------------------------------------------------------------------------
+
+bool Interpreter::starts_expression(const Tok& t) const {
+  switch (t.kind) {
+    case ast::TokenKind::Number: case ast::TokenKind::String: case ast::TokenKind::Identifier: return true;
+    case ast::TokenKind::Punct: return t.id == '(' || t.id == '<' || t.id == '-' || t.id == '+' || t.id == '!';
+    case ast::TokenKind::Keyword:
+      switch (t.id) {
+        case kw("rgb"): case kw("rgbf"): case kw("rgbt"): case kw("rgbft"): case kw("srgb"): case kw("srgbf"):
+        case kw("srgbt"): case kw("srgbft"):
+          return true;
+        default: return is_function_keyword(t.id) || const_cast<Interpreter*>(this)->builtin_constant(t).has_value();
+      }
+    default: return false;
+  }
+}
+
+Interpreter::Expr Interpreter::read_expression(std::string_view what, std::string_view help) {
+  if (!starts_expression(peek())) fail_expected(fmt::format("expected {}", what), help);
+  return additive();
+}
+
+double Interpreter::number_of(const Expr& e, std::string_view what) {
+  if (e.is_string) fail(e.range, fmt::format("expected {} but this is a string", what));
+  if (e.num.kind != NumKind::Float) {
+    // POV-Ray takes a vector's first component where a float is wanted only in a few places;
+    // elsewhere it is a slip.
+    fail(e.range, fmt::format("expected {} but this is {}", what, num_phrase(e.num)));
+  }
+  return e.num.c[0];
+}
+
+Value Interpreter::read_numeric(std::string_view what) {
+  const Expr e = read_expression(what);
+  if (e.is_string) fail(e.range, fmt::format("expected {} but this is a string", what));
+  return e.num;
+}
+
+double Interpreter::read_float(std::string_view what, std::string_view help) {
+  Expecting expecting(expected_, "a float");
+  const Expr e = read_expression(what, help);
+  if (e.is_string) fail(e.range, fmt::format("expected {} but this is a string", what));
+  if (e.num.kind != NumKind::Float) fail(e.range, fmt::format("expected {} but this is {}", what, num_phrase(e.num)));
+  return e.num.c[0];
+}
+
+Vec3 Interpreter::read_vector(std::string_view what, std::string_view help) {
+  Expecting expecting(expected_, "a vector");
+  const Expr e = read_expression(what, help);
+  if (e.is_string) fail(e.range, fmt::format("expected {} but this is a string", what));
+  return to_vector(e.num, e.range);
+}
+
+Vec3 Interpreter::to_vector(const Value& v, SourceRange where) {
+  if (v.kind == NumKind::Colour) fail(where, "expected a vector but this is a colour");
+  if (v.size == 1) return Vec3(v.c[0]);
+  if (v.size == 2) {
+    warning(where, "a 2-component vector where a 3-component vector is expected; its z is 0");
+  } else if (v.size > 3) {
+    fail(where, fmt::format("expected a 3-component vector but this one has {} components", v.size));
+  }
+  return Vec3(v.c[0], v.c[1], v.c[2]);
+}
+
+Colour Interpreter::to_colour(const Value& v) {
+  // A float sets all five channels (POV-Ray: `color 0.5` is rgbft <.5,.5,.5,.5,.5>); a vector
+  // fills r g b [f [t]] and leaves the rest 0.
+  return promote(v, 5, NumKind::Colour).channels();
+}
+
+std::string Interpreter::read_string(std::string_view what) {
+  Expecting expecting(expected_, "a string");
+  const Expr e = read_expression(what);
+  if (!e.is_string) fail(e.range, fmt::format("expected {} but this is {}", what, num_phrase(e.num)));
+  return e.str;
+}
+
+Interpreter::Expr Interpreter::read_condition(std::string_view what) {
+  const Tok open = peek();
+  if (!open.is_punct('(')) fail_expected(fmt::format("expected {}", what));
+  skip();
+  Expr e = full_expression();
+  const Tok close = expect_punct(')', "expected ')' to close the condition");
+  e.range = span(open.range, close.range);
+  return e;
+}
+
+// ---- colours ---------------------------------------------------------------------------------
+
+namespace {
+
+int channel_of(const Tok& t) {
+  if (t.kind != ast::TokenKind::Keyword) return -1;
+  switch (t.id) {
+    case kw("red"): return 0;
+    case kw("green"): return 1;
+    case kw("blue"): return 2;
+    case kw("filter"): return 3;
+    case kw("transmit"): return 4;
+    default: return -1;
+  }
+}
+
+}  // namespace
+
+Colour Interpreter::read_colour(std::string_view what, bool float_is_grey) {
+  Expecting expecting(expected_, "a colour");
+  const bool keyword = accept_kw(kw("color")) || accept_kw(kw("colour"));
+  Colour c;
+  Tok t = peek();
+  if (channel_of(t) < 0) {
+    if (keyword && (t.is_punct('}') || t.is_end()))
+      fail_expected("expected a colour after 'color' (such as rgb <1, 0, 0>)");
+    const Expr e = read_expression(what);
+    if (e.is_string) fail(e.range, fmt::format("expected {} but this is a string", what));
+    c = to_colour(e.num);
+    if (e.num.kind == NumKind::Float && e.num.c[0] != 0 && !float_is_grey) {
+      warning(e.range, fmt::format("a float used as a colour sets all five channels, filter and transmit too: "
+                                   "this is rgbft <{0}, {0}, {0}, {0}, {0}>",
+                                   e.num.c[0]))
+          .with_help(fmt::format("write 'rgb {}' for a grey", e.num.c[0]));
+    }
+  }
+  // `red 1 green 0.5 ...`, after a base colour or alone.
+  for (int ch; (ch = channel_of(peek())) >= 0;) {
+    const Tok name = next();
+    const double v = read_float(fmt::format("a value after '{}'", name.text));
+    double* slots[] = {&c.r, &c.g, &c.b, &c.f, &c.t};
+    *slots[ch] = v;
+  }
+  return c;
+}
+
+// `rgb e`, `rgbf e`, `rgbt e`, `rgbft e`, `srgb...`: the whole (additive) expression after the
+// keyword fills the channels.
+Interpreter::Expr Interpreter::colour_keyword_form(const Tok& k) {
+  Expr operand = additive();
+  if (operand.is_string) fail(operand.range, fmt::format("expected a colour value after '{}'", k.text));
+  static constexpr int kRgb[] = {0, 1, 2}, kRgbf[] = {0, 1, 2, 3}, kRgbt[] = {0, 1, 2, 4},
+                       kRgbft[] = {0, 1, 2, 3, 4};
+  std::span<const int> slots;
+  bool srgb = false;
+  switch (k.id) {
+    case kw("srgb"): srgb = true; [[fallthrough]];
+    case kw("rgb"): slots = kRgb; break;
+    case kw("srgbf"): srgb = true; [[fallthrough]];
+    case kw("rgbf"): slots = kRgbf; break;
+    case kw("srgbt"): srgb = true; [[fallthrough]];
+    case kw("rgbt"): slots = kRgbt; break;
+    case kw("srgbft"): srgb = true; [[fallthrough]];
+    default: slots = kRgbft; break;
+  }
+  const Value& v = operand.num;
+  const int want = static_cast<int>(slots.size());
+  Expr out;
+  out.range = span(k.range, operand.range);
+  out.num.kind = NumKind::Colour;
+  out.num.size = 5;
+  if (v.size == 1) {
+    for (int s : slots) out.num.c[static_cast<size_t>(s)] = v.c[0];
+  } else if (v.kind == NumKind::Colour || v.size > want) {
+    // POV-Ray warns and keeps every component as it is.
+    warning(operand.range,
+            fmt::format("suspicious expression after '{}': {} where {} components are expected; all five "
+                        "channels are taken from it",
+                        k.text,
+                        v.kind == NumKind::Colour ? std::string("a colour") : fmt::format("{} components", v.size),
+                        want));
+    out.num.c = promote(v, 5, NumKind::Colour).c;
+  } else {
+    for (int i = 0; i < v.size; ++i)
+      out.num.c[static_cast<size_t>(slots[static_cast<size_t>(i)])] = v.c[static_cast<size_t>(i)];
+    if (v.size < want) {
+      static constexpr const char* kChannel[] = {"red", "green", "blue", "filter", "transmit"};
+      std::string missing;
+      for (int i = v.size; i < want; ++i) {
+        if (!missing.empty()) missing += i + 1 == want ? " and " : ", ";
+        missing += kChannel[slots[static_cast<size_t>(i)]];
+      }
+      warning(operand.range, fmt::format("'{}' expects {} components but this vector has {}; {} {} 0", k.text,
+                                         want, v.size, missing, want - v.size == 1 ? "is" : "are"));
+    }
+  }
+  if (srgb) {
+    // POV-Ray 3.7 decodes sRGB to its linear working space.
+    for (int i = 0; i < 3; ++i) {
+      double& c = out.num.c[static_cast<size_t>(i)];
+      c = c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
+    }
+  }
+  return out;
+}
+
+// ---- the grammar of expressions ------------------------------------------------------------------
+
+Interpreter::Expr Interpreter::full_expression() {
+  DepthGuard guard(expr_depth_);
+  Expr cond = logical();
+  if (!at_punct('?')) return cond;
+  const Tok q = next();
+  const bool pick = to_bool(number_of(cond, "a condition before '?'"));
+  Expr a = full_expression();
+  expect_punct(':', "expected ':' in the conditional expression (C ? A : B)");
+  Expr b = full_expression();
+  Expr out = pick ? a : b;
+  out.range = span(cond.range, b.range);
+  (void)q;
+  return out;
+}
+
+Interpreter::Expr Interpreter::logical() {
+  Expr l = relational();
+  while (at_punct('&') || at_punct('|')) {
+    const Tok op = next();
+    Expr r = relational();
+    const bool a = to_bool(number_of(l, "a float before the logical operator"));
+    const bool b = to_bool(number_of(r, "a float after the logical operator"));
+    Expr out;
+    out.num = Value::of_float(op.id == '&' ? (a && b) : (a || b));
+    out.range = span(l.range, r.range);
+    l = out;
+  }
+  return l;
+}
+
+Interpreter::Expr Interpreter::relational() {
+  Expr l = additive();
+  for (;;) {
+    const Tok op = peek();
+    const bool rel = op.kind == ast::TokenKind::Punct &&
+                     (op.id == '<' || op.id == '>' || op.id == '=' || op.id == ast::kLessEqual ||
+                      op.id == ast::kGreaterEqual || op.id == ast::kNotEqual);
+    if (!rel) return l;
+    skip();
+    Expr r = additive();
+    l = binary(l, op.id, r, span(l.range, r.range));
+  }
+}
+
+Interpreter::Expr Interpreter::additive() {
+  DepthGuard guard(expr_depth_);
+  if (expr_depth_ > kMaxExprDepth) {
+    fail(peek().range, "this expression is nested too deeply (more than 400 levels of brackets or signs)",
+         "split it into parts with #declare");
+  }
+  Expr l = term();
+  while (at_punct('+') || at_punct('-')) {
+    const Tok op = next();
+    Expr r = term();
+    l = binary(l, op.id, r, span(l.range, r.range));
+  }
+  return l;
+}
+
+Interpreter::Expr Interpreter::term() {
+  Expr l = unary();
+  while (at_punct('*') || at_punct('/')) {
+    const Tok op = next();
+    Expr r = unary();
+    l = binary(l, op.id, r, span(l.range, r.range));
+  }
+  return l;
+}
+
+Interpreter::Expr Interpreter::unary() {
+  const Tok t = peek();
+  if (t.is_punct('-') || t.is_punct('+') || t.is_punct('!')) {
+    skip();
+    DepthGuard guard(expr_depth_);
+    if (expr_depth_ > kMaxExprDepth) fail(t.range, "this expression has too many signs in a row");
+    if (peek().is_end() || peek().is_punct('}') || peek().is_punct(')') || peek().is_punct(','))
+      fail_expected("expected an expression after the sign");
+    Expr e = unary();
+    if (e.is_string) fail(e.range, fmt::format("'{}' cannot apply to a string", t.text));
+    if (t.id == '-') {
+      for (int i = 0; i < e.num.size; ++i) e.num.c[static_cast<size_t>(i)] = -e.num.c[static_cast<size_t>(i)];
+    } else if (t.id == '!') {
+      for (int i = 0; i < e.num.size; ++i)
+        e.num.c[static_cast<size_t>(i)] = to_bool(e.num.c[static_cast<size_t>(i)]) ? 0.0 : 1.0;
+    }
+    e.range = span(t.range, e.range);
+    return e;
+  }
+  return postfix();
+}
+
+Interpreter::Expr Interpreter::postfix() {
+  Expr e = primary();
+  while (at_punct('.')) {
+    const Tok dot = next();
+    const Tok m = next();
+    const SourceRange where = span(e.range, m.range);
+    const auto index = (m.is(ast::TokenKind::Keyword) || m.is(ast::TokenKind::Identifier))
+                           ? member_index(m.text)
+                           : std::nullopt;
+    if (!index) {
+      fail(where, fmt::format("unknown component '.{}'", m.text),
+           "components are .x .y .z .t (.u .v) of a vector, .red .green .blue .filter .transmit .gray of a "
+           "colour");
+    }
+    if (e.is_string || e.num.kind == NumKind::Float) {
+      fail(where, fmt::format("'.{}' needs a vector or a colour but this is {}", m.text,
+                              e.is_string ? "a string" : "a float"));
+    }
+    Expr out;
+    out.range = where;
+    if (*index < 0) {
+      out.num = Value::of_float(0.297 * e.num.c[0] + 0.589 * e.num.c[1] + 0.114 * e.num.c[2]);
+    } else if (*index >= e.num.size) {
+      fail(where, fmt::format("'.{}' is out of range: this vector has {} components", m.text, e.num.size));
+    } else {
+      out.num = Value::of_float(e.num.c[static_cast<size_t>(*index)]);
+    }
+    e = out;
+    (void)dot;
+  }
+  return e;
+}
+
+Interpreter::Expr Interpreter::primary() {
+  const Tok t = next();
+  Expr e;
+  e.range = t.range;
+  switch (t.kind) {
+    case ast::TokenKind::Number: e.num = Value::of_float(t.number); return e;
+    case ast::TokenKind::String:
+      e.is_string = true;
+      e.str = *t.str;
+      return e;
+    case ast::TokenKind::Identifier: return identifier_value(t);
+    case ast::TokenKind::Keyword: {
+      switch (t.id) {
+        case kw("rgb"): case kw("rgbf"): case kw("rgbt"): case kw("rgbft"):
+        case kw("srgb"): case kw("srgbf"): case kw("srgbt"): case kw("srgbft"):
+          return colour_keyword_form(t);
+        default: break;
+      }
+      if (auto v = builtin_constant(t)) {
+        e.num = *v;
+        return e;
+      }
+      return builtin_call(t);
+    }
+    case ast::TokenKind::Punct:
+      if (t.id == '(') {
+        DepthGuard guard(expr_depth_);
+        if (expr_depth_ > kMaxExprDepth)
+          fail(t.range, "this expression is nested too deeply (more than 400 levels of brackets)",
+               "split it into parts with #declare");
+        if (at_punct(')')) fail_expected("expected an expression after '('");
+        Expr inner = full_expression();
+        const Tok close = expect_punct(')', "expected ')' to close the '('");
+        inner.range = span(t.range, close.range);
+        return inner;
+      }
+      if (t.id == '<') return vector_literal(t);
+      break;
+    default: break;
+  }
+  fail(t.is_end() ? SourceRange{last_range_.file, last_range_.end, last_range_.end} : t.range,
+       t.is_end() ? "unexpected end of file: expected an expression"
+                  : fmt::format("expected an expression but found {}", describe(t)));
+}
+
+Interpreter::Expr Interpreter::vector_literal(const Tok& open) {
+  DepthGuard guard(expr_depth_);
+  if (expr_depth_ > kMaxExprDepth) fail(open.range, "this vector is nested too deeply");
+  Expr out;
+  out.num.kind = NumKind::Vector;
+  out.num.size = 0;
+  for (;;) {
+    if (at_punct(',') || at_punct('>')) fail_expected("expected a vector component (a number or an expression)");
+    Expecting expecting(expected_, "a float");
+    const Expr c = additive();
+    if (c.is_string) fail(c.range, "a vector component must be a float, not a string");
+    if (c.num.kind != NumKind::Float) {
+      fail(c.range, fmt::format("a vector component must be a float, but this is {}", num_phrase(c.num)));
+    }
+    if (out.num.size == 5) fail(c.range, "a vector has at most 5 components");
+    out.num.c[static_cast<size_t>(out.num.size++)] = c.num.c[0];
+    if (accept_punct(',')) continue;
+    const Tok close = expect_punct('>', "expected ',' or '>' in a vector");
+    out.range = span(open.range, close.range);
+    break;
+  }
+  if (out.num.size < 2) fail(out.range, "a vector has 2 to 5 components but this one has 1");
+  return out;
+}
+
+Interpreter::Expr Interpreter::binary(const Expr& l, uint16_t op, const Expr& r, SourceRange where) {
+  Expr out;
+  out.range = where;
+  const bool relational = op == '<' || op == '>' || op == '=' || op == ast::kLessEqual ||
+                          op == ast::kGreaterEqual || op == ast::kNotEqual;
+  if (l.is_string || r.is_string) {
+    if (!(l.is_string && r.is_string) || !relational) {
+      fail(where, l.is_string && r.is_string ? "strings cannot be combined with arithmetic operators"
+                                             : "a string cannot be combined with a number",
+           "concat(...) joins strings; str(F, 0, 3) makes a string of a float");
+    }
+    const double d = builtins::strcmp(l.str, r.str);
+    bool v = false;
+    switch (op) {
+      case '<': v = d < 0; break;
+      case '>': v = d > 0; break;
+      case '=': v = d == 0; break;
+      case ast::kLessEqual: v = d <= 0; break;
+      case ast::kGreaterEqual: v = d >= 0; break;
+      default: v = d != 0; break;
+    }
+    out.num = Value::of_float(v);
+    return out;
+  }
+  const NumKind kind = std::max(l.num.kind, r.num.kind);
+  const int size = kind == NumKind::Colour ? 5 : std::max(l.num.size, r.num.size);
+  const Value a = promote(l.num, size, kind);
+  const Value c = promote(r.num, size, kind);
+  out.num = a;
+  bool warned = false;
+  for (size_t i = 0; i < static_cast<size_t>(size); ++i) {
+    const double x = a.c[i], y = c.c[i];
+    double v = 0;
+    switch (op) {
+      case '+': v = x + y; break;
+      case '-': v = x - y; break;
+      case '*': v = x * y; break;
+      case '/': {
+        const auto q = builtins::divide(x, y);
+        if (!q.warning.empty() && !warned) {
+          warning(where, "division by zero: the result is infinite, as in POV-Ray");
+          warned = true;
+        }
+        v = q.value;
+        break;
+      }
+      case '<': v = builtins::less(x, y); break;
+      case '>': v = builtins::greater(x, y); break;
+      case '=': v = builtins::equal(x, y); break;
+      case ast::kLessEqual: v = builtins::less_equal(x, y); break;
+      case ast::kGreaterEqual: v = builtins::greater_equal(x, y); break;
+      default: v = builtins::not_equal(x, y); break;
+    }
+    out.num.c[i] = v;
+  }
+  return out;
+}
+
+// ---- names --------------------------------------------------------------------------------------
+
+std::optional<Value> Interpreter::builtin_constant(const Tok& t) {
+  switch (t.id) {
+    case kw("pi"): return Value::of_float(kPi);
+    case kw("x"): return Value::of_vector({1, 0, 0});
+    case kw("y"): return Value::of_vector({0, 1, 0});
+    case kw("z"): return Value::of_vector({0, 0, 1});
+    case kw("t"): return Value::of_vector({0, 0, 0, 1});
+    case kw("u"): return Value::of_vector({1, 0});
+    case kw("v"): return Value::of_vector({0, 1});
+    case kw("true"): case kw("yes"): case kw("on"): return Value::of_float(1);
+    case kw("false"): case kw("no"): case kw("off"): return Value::of_float(0);
+    case kw("clock"): return Value::of_float(options_.clock);
+    case kw("clock_on"): return Value::of_float(options_.clock_on ? 1 : 0);
+    case kw("version"): return Value::of_float(version_);
+    case kw("now"): return Value::of_float(builtins::now());
+    default: return std::nullopt;
+  }
+}
+
+Interpreter::Expr Interpreter::identifier_value(const Tok& name) {
+  Symbol* s = symbols_.find(name.text);
+  Expr e;
+  e.range = name.range;
+  if (!s) {
+    // The built-in identifiers POV-Ray does not reserve (a scene may declare its own).
+    const std::string_view n = name.text;
+    const std::pair<std::string_view, double> predeclared[] = {
+        {"image_width", options_.image_width},     {"image_height", options_.image_height},
+        {"clock_delta", options_.clock_delta},     {"frame_number", options_.frame_number},
+        {"initial_frame", options_.initial_frame}, {"final_frame", options_.final_frame},
+        {"initial_clock", options_.initial_clock}, {"final_clock", options_.final_clock}};
+    for (const auto& [builtin, value] : predeclared) {
+      if (n == builtin) {
+        e.num = Value::of_float(value);
+        return e;
+      }
+    }
+    if (n == "input_file_name") {
+      e.is_string = true;
+      e.str = diags_.file(frames_.front().file->file).path();
+      return e;
+    }
+    Diagnostic& d = error(name.range, fmt::format("undeclared identifier '{}'", name.text));
+    const std::string suggestion = symbols_.nearest(name.text);
+    if (!suggestion.empty()) d.with_help(fmt::format("did you mean '{}'?", suggestion));
+    symbols_.remember_undeclared(name.text, name.range, diags_.all().size() - 1);
+    throw StatementFailed{};
+  }
+  if (s->kind == Kind::Macro) {
+    const auto macro = std::get<std::shared_ptr<const MacroDef>>(s->value);
+    call_macro(name, *macro);
+    return primary();  // what the body gives: POV-Ray pastes it here
+  }
+  if (s->kind == Kind::Array) {
+    Symbol* element = array_element(*s, name, false);
+    if (!element) fail(name.range, fmt::format("'{}' is an array: name an element, as {}[0]", name.text, name.text));
+    s = element;
+  }
+  switch (s->kind) {
+    case Kind::Float: case Kind::Vector: case Kind::Colour:
+      e.num = std::get<Value>(s->value);
+      e.range = {name.range.file, name.range.begin, last_range_.end};
+      return e;
+    case Kind::String:
+      e.is_string = true;
+      e.str = std::get<std::string>(s->value);
+      return e;
+    case Kind::Invalid: throw StatementFailed{};  // its declaration was reported
+    case Kind::Unsupported: {
+      const Unsupported& u = std::get<Unsupported>(s->value);
+      Diagnostic& d = error(name.range, fmt::format("'{}' cannot be used: it needs {}, which povc does not support yet",
+                                                    name.text, u.feature));
+      d.with_note(u.where, "here");
+      throw StatementFailed{};
+    }
+    default: {
+      Diagnostic& d = error(name.range, fmt::format("expected {} but '{}' is {}", expected_, name.text,
+                                                    kind_phrase(s->kind)));
+      d.with_note(s->declared, fmt::format("'{}' is declared here", name.text));
+      throw StatementFailed{};
+    }
+  }
+}
+
+// `A[i][j]`: the element, or null (with `for_assignment`, an unset element is made).
+Symbol* Interpreter::array_element(Symbol& array, const Tok& name, bool for_assignment) {
+  ArrayValue& a = *std::get<std::shared_ptr<ArrayValue>>(array.value);
+  size_t index = 0;
+  for (size_t dim = 0; dim < a.sizes.size(); ++dim) {
+    const Tok open = peek();
+    if (!open.is_punct('[')) {
+      if (dim == 0) return nullptr;
+      fail(open.range, fmt::format("'{}' has {} dimensions: name an element with {} indices", name.text,
+                                   a.sizes.size(), a.sizes.size()));
+    }
+    skip();
+    const double i = read_float("an array index (a float)");
+    const Tok close = expect_punct(']', "expected ']' after the array index");
+    const int k = builtins::to_int(i);
+    if (k < 0 || k >= a.sizes[dim]) {
+      fail(span(open.range, close.range),
+           fmt::format("array index {} is out of range: '{}' has {} elements{}", k, name.text, a.sizes[dim],
+                       a.sizes.size() > 1 ? fmt::format(" in dimension {}", dim + 1) : std::string()));
+    }
+    index = index * static_cast<size_t>(a.sizes[dim]) + static_cast<size_t>(k);
+  }
+  std::shared_ptr<Symbol>& slot = a.elements[index];
+  if (!slot) {
+    if (!for_assignment) {
+      fail({name.range.file, name.range.begin, last_range_.end},
+           fmt::format("this element of '{}' is not set", name.text),
+           "an array element must be declared before it is used");
+    }
+    slot = std::make_shared<Symbol>();
+  }
+  return slot.get();
+}
+
+}  // namespace povc::lower

@@ -1,0 +1,296 @@
+// The built-in functions of expressions: their arguments read from the token stream, their
+// values computed by lower/builtins (POV-Ray 3.7.0.10's results), errors at the call.
+#include <fmt/format.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "grammar/keywords.h"
+#include "lower/files.h"
+#include "lower/interp.h"
+
+namespace povc::lower {
+
+using grammar::kw;
+
+namespace {
+
+enum class Arg { Float, Vector, String, Any, Name, Object };
+
+struct Signature {
+  uint16_t id;
+  std::initializer_list<Arg> args;
+  bool variadic = false;  // the last argument repeats (min, max, concat, bitwise_*)
+};
+
+// The functions' argument kinds. Variadic ones give their repeated argument last.
+const std::vector<Signature>& signatures() {
+  using A = Arg;
+  static const std::vector<Signature> table = {
+      {kw("abs"), {A::Float}},          {kw("acos"), {A::Float}},
+      {kw("acosh"), {A::Float}},        {kw("asin"), {A::Float}},
+      {kw("asinh"), {A::Float}},        {kw("atan"), {A::Float}},
+      {kw("atan2"), {A::Float, A::Float}},
+      {kw("atanh"), {A::Float}},        {kw("ceil"), {A::Float}},
+      {kw("cos"), {A::Float}},          {kw("cosh"), {A::Float}},
+      {kw("degrees"), {A::Float}},      {kw("div"), {A::Float, A::Float}},
+      {kw("exp"), {A::Float}},          {kw("floor"), {A::Float}},
+      {kw("int"), {A::Float}},          {kw("ln"), {A::Float}},
+      {kw("log"), {A::Float}},          {kw("mod"), {A::Float, A::Float}},
+      {kw("pow"), {A::Float, A::Float}},
+      {kw("radians"), {A::Float}},      {kw("sin"), {A::Float}},
+      {kw("sinh"), {A::Float}},         {kw("sqrt"), {A::Float}},
+      {kw("tan"), {A::Float}},          {kw("tanh"), {A::Float}},
+      {kw("max"), {A::Float, A::Float}, true},
+      {kw("min"), {A::Float, A::Float}, true},
+      {kw("bitwise_and"), {A::Float, A::Float}, true},
+      {kw("bitwise_or"), {A::Float, A::Float}, true},
+      {kw("bitwise_xor"), {A::Float, A::Float}, true},
+      {kw("select"), {A::Float, A::Float, A::Float}},
+      {kw("seed"), {A::Float}},         {kw("rand"), {A::Float}},
+      {kw("asc"), {A::String}},         {kw("strlen"), {A::String}},
+      {kw("val"), {A::String}},         {kw("strcmp"), {A::String, A::String}},
+      {kw("file_exists"), {A::String}}, {kw("str"), {A::Float, A::Float, A::Float}},
+      {kw("vstr"), {A::Float, A::Vector, A::String, A::Float, A::Float}},
+      {kw("concat"), {A::String, A::String}, true},
+      {kw("chr"), {A::Float}},          {kw("strupr"), {A::String}},
+      {kw("strlwr"), {A::String}},      {kw("substr"), {A::String, A::Float, A::Float}},
+      {kw("datetime"), {A::Float}},     {kw("vdot"), {A::Vector, A::Vector}},
+      {kw("vlength"), {A::Vector}},     {kw("vcross"), {A::Vector, A::Vector}},
+      {kw("vnormalize"), {A::Vector}},  {kw("vrotate"), {A::Vector, A::Vector}},
+      {kw("vaxis_rotate"), {A::Vector, A::Vector, A::Float}},
+      {kw("vturbulence"), {A::Float, A::Float, A::Float, A::Vector}},
+      {kw("defined"), {A::Name}},       {kw("dimensions"), {A::Name}},
+      {kw("dimension_size"), {A::Name, A::Float}},
+      {kw("min_extent"), {A::Object}},  {kw("max_extent"), {A::Object}},
+      {kw("inside"), {A::Object, A::Vector}},
+      {kw("trace"), {A::Object, A::Vector, A::Vector}},
+  };
+  return table;
+}
+
+const Signature* find_signature(uint16_t id) {
+  for (const Signature& s : signatures())
+    if (s.id == id) return &s;
+  return nullptr;
+}
+
+}  // namespace
+
+bool is_function_keyword(uint16_t id) { return find_signature(id) != nullptr; }
+
+Interpreter::Expr Interpreter::builtin_call(const Tok& name) {
+  const Signature* sig = find_signature(name.id);
+  if (!sig) {
+    fail(name.range, fmt::format("expected an expression but found '{}'", name.text),
+         grammar::find_keyword(name.text) ? "" : "");
+  }
+  const Tok open = peek();
+  if (!open.is_punct('(')) fail_expected(fmt::format("expected '(' after the function name '{}'", name.text));
+  skip();
+
+  // The arguments, each read as its kind wants.
+  struct ArgValue {
+    Expr e;
+    std::string name;  // Arg::Name: the name as written
+    Symbol* symbol = nullptr;
+  };
+  std::vector<ArgValue> args;
+  const std::vector<Arg> kinds(sig->args);
+  auto kind_at = [&](size_t i) { return i < kinds.size() ? kinds[i] : kinds.back(); };
+  if (!at_punct(')')) {
+    for (;;) {
+      const Arg k = kind_at(args.size());
+      ArgValue a;
+      if (k == Arg::Name) {
+        const Tok n = next();
+        if (!n.is(ast::TokenKind::Identifier) && !n.is(ast::TokenKind::Keyword))
+          fail(n.range, fmt::format("expected a name in '{}(...)' but found {}", name.text, describe(n)));
+        a.name = std::string(n.text);
+        a.e.range = n.range;
+        a.symbol = n.is(ast::TokenKind::Identifier) ? symbols_.find(n.text) : nullptr;
+        if (a.symbol && a.symbol->kind == Kind::Array && at_punct('[') && name.id == kw("defined")) {
+          // defined(A[i]): whether that element is set.
+          ArrayValue& arr = *std::get<std::shared_ptr<ArrayValue>>(a.symbol->value);
+          size_t index = 0;
+          bool in_range = true;
+          for (size_t dim = 0; dim < arr.sizes.size() && at_punct('['); ++dim) {
+            skip();
+            const int i = builtins::to_int(read_float("an array index (a float)"));
+            expect_punct(']', "expected ']' after the array index");
+            in_range = in_range && i >= 0 && i < arr.sizes[dim];
+            index = index * static_cast<size_t>(arr.sizes[dim]) + static_cast<size_t>(std::max(i, 0));
+          }
+          a.symbol = in_range && index < arr.elements.size() ? arr.elements[index].get() : nullptr;
+        }
+      } else if (k == Arg::Object) {
+        const Tok n = peek();
+        std::optional<Unsupported> u;
+        if (n.is(ast::TokenKind::Identifier)) {
+          skip();
+          a.name = std::string(n.text);
+          a.symbol = symbols_.find(n.text);
+          if (!a.symbol) fail(n.range, fmt::format("undeclared identifier '{}'", n.text));
+        } else {
+          fail(n.range, fmt::format("'{}' needs a declared object's name", name.text));
+        }
+        a.e.range = n.range;
+      } else {
+        a.e = full_expression();
+        if (k == Arg::String && !a.e.is_string)
+          fail(a.e.range, fmt::format("argument {} of '{}' must be a string", args.size() + 1, name.text));
+        if ((k == Arg::Float || k == Arg::Vector) && a.e.is_string)
+          fail(a.e.range, fmt::format("argument {} of '{}' must be a {}, not a string", args.size() + 1, name.text,
+                                      k == Arg::Float ? "float" : "vector"));
+        if (k == Arg::Float && a.e.num.kind != NumKind::Float)
+          fail(a.e.range, fmt::format("argument {} of '{}' must be a float, not {}", args.size() + 1, name.text,
+                                      a.e.num.kind == NumKind::Vector ? "a vector" : "a colour"));
+      }
+      args.push_back(std::move(a));
+      if (!accept_punct(',')) break;
+    }
+  }
+  const Tok close = expect_punct(')', fmt::format("expected ',' or ')' after an argument of '{}'", name.text));
+  const SourceRange where{name.range.file, name.range.begin, close.range.end};
+  const size_t n = args.size();
+  const bool optional_last = name.id == kw("select") || name.id == kw("datetime") || name.id == kw("trace");
+  const size_t max_args = sig->variadic ? SIZE_MAX : kinds.size() + (optional_last ? 1 : 0);
+  const size_t min_args = name.id == kw("max") || name.id == kw("min") ? 1 : kinds.size();
+  if (n < min_args || n > max_args) {
+    fail(where, fmt::format("'{}' takes {}{} argument{} but {} {} given", name.text, sig->variadic ? "at least " : "",
+                            min_args, min_args == 1 ? "" : "s", n, n == 1 ? "was" : "were"));
+  }
+
+  auto f = [&](size_t i) { return args[i].e.num.c[0]; };
+  auto v3 = [&](size_t i) { return to_vector(args[i].e.num, args[i].e.range); };
+  auto floats = [&] {
+    std::vector<double> out;
+    for (const ArgValue& a : args) out.push_back(a.e.num.c[0]);
+    return out;
+  };
+  Expr out;
+  out.range = where;
+  auto number = [&](double v) {
+    out.num = Value::of_float(v);
+    return out;
+  };
+  auto vector = [&](const Vec3& v) {
+    out.num = Value::of_vec3(v);
+    return out;
+  };
+  auto text = [&](std::string s) {
+    out.is_string = true;
+    out.str = std::move(s);
+    return out;
+  };
+  // A result with POV-Ray's error or warning, reported at the call.
+  auto checked = [&](auto result) {
+    if (!result.ok()) fail(where, result.error);
+    if (!result.warning.empty()) warning(where, result.warning);
+    return result.value;
+  };
+
+  switch (name.id) {
+    case kw("abs"): return number(builtins::abs(f(0)));
+    case kw("acos"): return number(checked(builtins::acos(f(0))));
+    case kw("acosh"): return number(builtins::acosh(f(0)));
+    case kw("asin"): return number(checked(builtins::asin(f(0))));
+    case kw("asinh"): return number(builtins::asinh(f(0)));
+    case kw("atan"): return number(builtins::atan(f(0)));
+    case kw("atan2"): return number(checked(builtins::atan2(f(0), f(1))));
+    case kw("atanh"): return number(builtins::atanh(f(0)));
+    case kw("ceil"): return number(builtins::ceil(f(0)));
+    case kw("cos"): return number(builtins::cos(f(0)));
+    case kw("cosh"): return number(builtins::cosh(f(0)));
+    case kw("degrees"): return number(builtins::degrees(f(0)));
+    case kw("div"): return number(builtins::div(f(0), f(1)));
+    case kw("exp"): return number(builtins::exp(f(0)));
+    case kw("floor"): return number(builtins::floor(f(0)));
+    case kw("int"): return number(builtins::int_part(f(0)));
+    case kw("ln"): return number(checked(builtins::ln(f(0))));
+    case kw("log"): return number(checked(builtins::log(f(0))));
+    case kw("mod"): return number(builtins::mod(f(0), f(1)));
+    case kw("pow"): return number(checked(builtins::pow(f(0), f(1))));
+    case kw("radians"): return number(builtins::radians(f(0)));
+    case kw("sin"): return number(builtins::sin(f(0)));
+    case kw("sinh"): return number(builtins::sinh(f(0)));
+    case kw("sqrt"): return number(checked(builtins::sqrt(f(0))));
+    case kw("tan"): return number(builtins::tan(f(0)));
+    case kw("tanh"): return number(builtins::tanh(f(0)));
+    case kw("max"): return number(builtins::max(floats()));
+    case kw("min"): return number(builtins::min(floats()));
+    case kw("bitwise_and"): return number(builtins::bitwise_and(floats()));
+    case kw("bitwise_or"): return number(builtins::bitwise_or(floats()));
+    case kw("bitwise_xor"): return number(builtins::bitwise_xor(floats()));
+    case kw("select"):
+      return number(n == 3 ? builtins::select(f(0), f(1), f(2)) : builtins::select(f(0), f(1), f(2), f(3)));
+    case kw("seed"): return number(random_.seed(f(0)));
+    case kw("rand"): return number(checked(random_.rand(f(0))));
+    case kw("asc"): return number(builtins::asc(args[0].e.str));
+    case kw("strlen"): return number(builtins::strlen(args[0].e.str));
+    case kw("val"): return number(builtins::val(args[0].e.str));
+    case kw("strcmp"): return number(builtins::strcmp(args[0].e.str, args[1].e.str));
+    case kw("file_exists"): {
+      std::vector<std::filesystem::path> tried;
+      const std::string& scene = diags_.file(frames_.back().file->file).path();
+      return number(find_include(builtins::to_c_string(args[0].e.str), scene, options_, tried) ? 1 : 0);
+    }
+    case kw("str"): return text(builtins::str(f(0), f(1), f(2)));
+    case kw("vstr"): {
+      const Value& v = args[1].e.num;
+      return text(checked(builtins::vstr(f(0), v.c, v.size, args[2].e.str, f(3), f(4))));
+    }
+    case kw("concat"): {
+      std::vector<std::string> parts;
+      for (const ArgValue& a : args) parts.push_back(a.e.str);
+      return text(builtins::concat(parts));
+    }
+    case kw("chr"): return text(checked(builtins::chr(f(0))));
+    case kw("strupr"): return text(checked(builtins::strupr(args[0].e.str)));
+    case kw("strlwr"): return text(checked(builtins::strlwr(args[0].e.str)));
+    case kw("substr"): return text(checked(builtins::substr(args[0].e.str, f(1), f(2))));
+    case kw("datetime"): {
+      if (n == 2 && !args[1].e.is_string) fail(args[1].e.range, "the format of datetime(...) must be a string");
+      return text(checked(n == 2 ? builtins::datetime(f(0), args[1].e.str) : builtins::datetime(f(0))));
+    }
+    case kw("vdot"): return number(builtins::vdot(v3(0), v3(1)));
+    case kw("vlength"): return number(builtins::vlength(v3(0)));
+    case kw("vcross"): return vector(builtins::vcross(v3(0), v3(1)));
+    case kw("vnormalize"): return vector(checked(builtins::vnormalize(v3(0))));
+    case kw("vrotate"): return vector(builtins::vrotate(v3(0), v3(1)));
+    case kw("vaxis_rotate"): return vector(builtins::vaxis_rotate(v3(0), v3(1), f(2)));
+    case kw("vturbulence"): return vector(builtins::vturbulence(f(0), f(1), f(2), v3(3)));
+    case kw("defined"): return number(args[0].symbol != nullptr);
+    case kw("dimensions"):
+    case kw("dimension_size"): {
+      Symbol* s = args[0].symbol;
+      if (!s || s->kind != Kind::Array)
+        fail(args[0].e.range, fmt::format("'{}' needs an array, and '{}' is {}", name.text, args[0].name,
+                                          s ? kind_phrase(s->kind) : "not declared"));
+      const ArrayValue& a = *std::get<std::shared_ptr<ArrayValue>>(s->value);
+      if (name.id == kw("dimensions")) return number(static_cast<double>(a.sizes.size()));
+      const int d = builtins::to_int(f(1));
+      if (d < 1 || d > static_cast<int>(a.sizes.size()))
+        fail(args[1].e.range, fmt::format("'{}' has {} dimension{}, not {}", args[0].name, a.sizes.size(),
+                                          a.sizes.size() == 1 ? "" : "s", d));
+      return number(a.sizes[static_cast<size_t>(d - 1)]);
+    }
+    case kw("min_extent"):
+    case kw("max_extent"): {
+      Symbol* s = args[0].symbol;
+      if (s->kind != Kind::Object)
+        fail(args[0].e.range, fmt::format("'{}' needs an object, and '{}' is {}", name.text, args[0].name,
+                                          kind_phrase(s->kind)));
+      const auto& obj = std::get<std::shared_ptr<const ObjectValue>>(s->value);
+      ir::Object o;
+      o.shape = obj->shape;
+      o.transform = ir::Transform{false, obj->transform.to_world, obj->transform.to_local};
+      const ir::Aabb box = ir::world_bounds(o);
+      return vector(name.id == kw("min_extent") ? box.lo : box.hi);
+    }
+    default:
+      fail(where, fmt::format("the function '{}' is not supported by povc yet", name.text));
+  }
+}
+
+}  // namespace povc::lower

@@ -1,0 +1,320 @@
+// The interpreter: reads a scene's tokens as POV-Ray does, running its directives as it meets
+// them (#declare, #if, #while, #for, #switch, #macro and its calls, #include ...), and makes the
+// scene's values as it reads them. Statements go to the SceneBuilder, which makes the IR.
+//
+// POV-Ray's language is defined over its token stream: a macro body is pasted where it is
+// called, an #if branch may open a block that a later one closes, a #write's arguments may run
+// across #if branches. So the reader pulls tokens one at a time through peek() and next(),
+// which run any directive at the read position first; the readers of statements, objects and
+// expressions (one file each: expr.cpp, declare.cpp, objects.cpp, surface.cpp, scene.cpp) are
+// recursive-descent over that stream, as POV-Ray's parser is.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <unordered_map>
+#include <vector>
+
+#include "ast/diagnostics.h"
+#include "ast/token.h"
+#include "lower/builtins.h"
+#include "lower/features.h"
+#include "lower/compile.h"
+#include "lower/scene_builder.h"
+#include "lower/symbols.h"
+#include "lower/values.h"
+
+namespace povc::lower {
+
+// A token as the readers see it, copied out of its file (which may be gone once the stream
+// moves on: a macro returns, an include ends).
+struct Tok {
+  ast::TokenKind kind = ast::TokenKind::End;
+  uint16_t id = 0;
+  double number = 0;
+  SourceRange range;
+  std::string_view text;             // as written, in its source file
+  const std::string* str = nullptr;  // a string's value
+
+  bool is(ast::TokenKind k) const { return kind == k; }
+  bool is_kw(uint16_t k) const { return kind == ast::TokenKind::Keyword && id == k; }
+  bool is_punct(uint16_t c) const { return kind == ast::TokenKind::Punct && id == c; }
+  bool is_end() const { return kind == ast::TokenKind::End; }
+};
+
+// Thrown when the reader cannot go on with a statement (a syntax error, already reported): the
+// statement loop drops the statement and goes on with the next one.
+struct StatementFailed {};
+// Thrown at a #error, or after too many errors: reading stops.
+struct ReadingStopped {};
+
+// Whether a keyword is one of the built-in functions (functions.cpp).
+bool is_function_keyword(uint16_t id);
+
+class Interpreter {
+ public:
+  Interpreter(const CompileOptions& options, Diagnostics& diags, SceneBuilder& out);
+  ~Interpreter();
+  Interpreter(const Interpreter&) = delete;
+  Interpreter& operator=(const Interpreter&) = delete;
+
+  // Reads the statements of the main file's tokens, one run after another (each run ends at a
+  // statement's end). Returns false once reading has stopped (#error, too many errors).
+  bool feed(std::shared_ptr<const ast::TokenFile> run);
+  // The end of the main file: checks what must be closed, and finishes the settings.
+  void finish();
+
+  // ---- the token stream ------------------------------------------------------------------------
+  // The next token, after running every directive at the read position.
+  Tok peek();
+  Tok next();
+  void skip() { next(); }
+  bool at_punct(uint16_t c) { return peek().is_punct(c); }
+  bool at_kw(uint16_t k) { return peek().is_kw(k); }
+  // Whether the token at the read position, as written (no directive run, no frame left), is `k`.
+  bool raw_is_kw(uint16_t k) const;
+  bool accept_punct(uint16_t c);
+  bool accept_kw(uint16_t k);
+  // Takes `c` or reports `message` at the next token (and the statement fails).
+  Tok expect_punct(uint16_t c, std::string_view message, std::string_view help = {});
+  // `{` after a block's keyword (`name` for the message).
+  Tok open_block(std::string_view name);
+  // "unexpected end of file: expected '}' to close the NAME", with a note at its '{'.
+  [[noreturn]] void fail_unclosed(const Tok& open, std::string_view name);
+  // Skips to the '}' that closes a block whose '{' has been read, running its directives.
+  void skip_block_rest();
+  // A balanced (...) group or a block: the tokens are read (running directives) and dropped.
+  void skip_balanced();
+  // Runs `read`, one item of a block. If it fails (its error is reported), the rest of the item is
+  // passed over, up to the next of the block's `items` or its '}', and `failed` is set: every
+  // error of a statement is reported, not only its first.
+  template <class F>
+  void item(bool& failed, std::span<const std::string_view> items, F&& read) {
+    try {
+      read();
+    } catch (const StatementFailed&) {
+      failed = true;
+      skip_to_item(items);
+    }
+  }
+  void skip_to_item(std::span<const std::string_view> items);
+
+  // ---- diagnostics -------------------------------------------------------------------------------
+  // An error or warning with the include and macro stack as notes.
+  Diagnostic& error(SourceRange where, std::string message);
+  Diagnostic& warning(SourceRange where, std::string message);
+  // Reports at `where` and fails the statement.
+  [[noreturn]] void fail(SourceRange where, std::string message, std::string help = {});
+  // "expected X" at the next token, in the language's words, and the statement fails.
+  [[noreturn]] void fail_expected(std::string_view what, std::string_view help = {});
+  // The range of the token before the read position (for "unexpected end of file").
+  SourceRange last_range() const { return last_range_; }
+  // What a token is, for messages: "'sphere'", "name 'Foo'", "end of file", ...
+  static std::string describe(const Tok& t);
+
+  // ---- values (expr.cpp) ---------------------------------------------------------------------------
+  struct Expr {
+    bool is_string = false;
+    Value num;
+    std::string str;
+    SourceRange range;
+  };
+  // An expression as POV-Ray reads one where a value is wanted: + - * / and unary signs at the
+  // top level; comparisons, & | and ?: only inside parentheses. `what` names the expected value
+  // for messages ("the radius of a sphere (a float)").
+  Expr read_expression(std::string_view what, std::string_view help = {});
+  // Whether `t` can start an expression (a number, a name, '(', '<', a sign, a function ...).
+  bool starts_expression(const Tok& t) const;
+  Value read_numeric(std::string_view what);
+  double read_float(std::string_view what, std::string_view help = {});
+  Vec3 read_vector(std::string_view what, std::string_view help = {});
+  // [color|colour] then a colour expression and/or channel items (`red 1 filter 0.5`). A float
+  // sets all five channels (with a warning) unless `float_is_grey`, where only r g b are used
+  // (`ambient 0.2`).
+  Colour read_colour(std::string_view what, bool float_is_grey = false);
+  std::string read_string(std::string_view what);
+  // `( expression )` with comparisons and logic allowed, as #if, #while and #switch take it.
+  Expr read_condition(std::string_view what);
+  bool to_bool(double v) const { return builtins::is_true(v); }
+
+  Vec3 to_vector(const Value& v, SourceRange where);
+  Colour to_colour(const Value& v);
+
+  // ---- declarations (declare.cpp) -------------------------------------------------------------------
+  // The value of a #declare, a macro argument or an array element: anything POV-Ray allows on
+  // the right of '='. A value using a feature povc lacks is a Kind::Unsupported symbol.
+  Symbol read_rvalue();
+  Symbols& symbols() { return symbols_; }
+
+  // ---- the scene's pieces (objects.cpp, surface.cpp, scene.cpp) ---------------------------------
+  // An object whose keyword is the read position; nothing if it used a feature povc lacks
+  // (recorded in `unsupported`) or had an error.
+  std::optional<ObjectValue> read_object(std::optional<Unsupported>& unsupported);
+  bool starts_object(const Tok& t) const;
+  void read_pigment_body(const Tok& open, PigmentValue& target, std::optional<Unsupported>& unsupported);
+  void read_finish_body(const Tok& open, FinishValue& target, std::optional<Unsupported>& unsupported);
+  void read_texture_body(const Tok& open, TextureValue& target, std::optional<Unsupported>& unsupported);
+  void read_interior_body(const Tok& open, InteriorValue& target, std::optional<Unsupported>& unsupported);
+  // A transform item at the read position (translate, rotate, scale, matrix, transform), if any.
+  std::optional<Xform> read_transform_item();
+  std::optional<LightValue> read_light(std::optional<Unsupported>& unsupported);
+  std::optional<CameraSpec> read_camera(std::optional<Unsupported>& unsupported);
+
+  const CompileOptions& options() const { return options_; }
+  const std::vector<std::filesystem::path>& inputs() const { return inputs_; }
+  double version() const { return version_; }
+
+ private:
+
+  enum class FrameKind { Main, Include, Macro };
+  struct Frame {
+    std::shared_ptr<const ast::TokenFile> file;
+    uint32_t pos = 0;
+    uint32_t end = 0;  // where the frame ends: its End token, or the macro's #end
+    FrameKind kind = FrameKind::Main;
+    size_t scopes = 0;      // the scope depth to go back to when it ends
+    size_t controls = 0;    // the control stack's size when it began
+    SourceRange site;       // the #include or the macro call
+    const MacroDef* macro = nullptr;
+  };
+  struct Control {
+    enum Kind { While, For, Switch, Macro } kind = While;
+    size_t frame = 0;
+    uint32_t opener = 0;  // the #while, #for or #switch token
+    uint32_t body = 0;    // #for: the first token of its body
+    std::string var;      // #for: the loop variable
+    double last = 0, step = 1;
+  };
+
+  // The stream.
+  void pop_frame();
+  // The directive token at the read position, taken without running it (its handler's first step).
+  Tok take_directive();
+  const ast::Token& at() const;
+  Tok make_tok(const Frame& f, uint32_t index) const;
+  void run_directive();
+  void run_if(uint16_t d);
+  void run_else_reached();
+  void run_while();
+  void run_for();
+  void run_end();
+  void run_switch();
+  void run_switch_clause_reached();
+  void run_break();
+  void run_macro_definition();
+  void run_include();
+  void run_declare(bool local);
+  void run_undef();
+  void run_version();
+  void run_message(uint16_t d);
+  void run_default();
+  void run_fopen();
+  void run_fclose();
+  void run_read();
+  void run_write();
+  // Jumps the current frame to token `index`.
+  void jump(uint32_t index) { frames_.back().pos = index; }
+  // The clause of an #if, #ifdef or #ifndef at `index` is taken or passed over.
+  void enter_if_chain(uint32_t index);
+  bool ifdef_condition();
+
+  // Macros, arrays, transforms.
+  void call_macro(const Tok& name, const MacroDef& macro);
+  bool next_is_index();
+  Symbol read_array();
+  void read_array_items(ArrayValue& array, size_t dim, size_t& index);
+  // `transform { ... }` or `transform NAME` after the `transform` keyword.
+  Xform read_transform_block();
+
+  // Statements (scene.cpp).
+  // Reads one statement (and the directives before it); false at the end of the input.
+  bool statement();
+  void object_statement(std::optional<Unsupported>& unsupported);
+  void recover(size_t frames, size_t scopes, size_t controls, uint32_t start, uint32_t unused);
+  void report_unsupported(const Unsupported& u);
+  void add_light(const LightValue& light);
+  void read_global_settings(std::optional<Unsupported>& unsupported);
+  void read_background(std::optional<Unsupported>& unsupported);
+
+  // Blocks (objects.cpp, surface.cpp).
+  std::optional<ObjectValue> read_object_reference_or_inline(std::optional<Unsupported>& unsupported);
+  // Reads an object's modifiers through its '}'; false if one of them had an error.
+  bool read_object_modifiers(ObjectValue& o, const Tok& keyword, const Tok& open,
+                             std::optional<Unsupported>& unsupported);
+  bool object_modifier(ObjectValue& o, const Tok& keyword, std::span<const std::string_view> allowed,
+                       std::optional<Unsupported>& unsupported);
+  // An item keyword the block's reader does not read itself: a later feature (recorded in
+  // `unsupported`, and the rest of the block passed over: true), an item passed over (false),
+  // or an error (the statement fails).
+  bool other_item(Context context, std::string_view block, std::span<const std::string_view> allowed,
+                  std::optional<Unsupported>& unsupported);
+  static std::string belongs_hint(std::string_view word);
+  Symbol* block_base(const Tok& name, Kind kind, std::optional<Unsupported>& unsupported);
+  bool macro_item(const Tok& t);
+  bool starts_colour_item(const Tok& t);
+
+  // Expressions (expr.cpp).
+  Expr full_expression();
+  Expr logical();
+  Expr relational();
+  Expr additive();
+  Expr term();
+  Expr unary();
+  Expr postfix();
+  Expr primary();
+  Expr identifier_value(const Tok& name);
+  Expr builtin_call(const Tok& name);
+  Expr colour_keyword_form(const Tok& kw);
+  Expr vector_literal(const Tok& open);
+  Expr binary(const Expr& l, uint16_t op, const Expr& r, SourceRange where);
+  std::optional<Value> builtin_constant(const Tok& t);
+  Symbol* array_element(Symbol& array, const Tok& name, bool for_assignment);
+  double number_of(const Expr& e, std::string_view what);
+
+  // Notes for the include and macro stack (innermost first).
+  void add_context(Diagnostic& d) const;
+  void count_error();
+
+  const CompileOptions& options_;
+  Diagnostics& diags_;
+  SceneBuilder& out_;
+  Symbols symbols_;
+  builtins::RandomStreams random_;
+  std::vector<Frame> frames_;
+  std::vector<Control> controls_;
+  SourceRange last_range_;
+  double version_ = 3.62;  // POV-Ray 3.7's version before any #version
+  bool version_seen_ = false;
+  int expr_depth_ = 0;
+  // What the value being read is meant to be ("a float", "a colour" ...), for the message when a
+  // name of another kind stands there.
+  std::string_view expected_ = "a value";
+  uint64_t loop_steps_ = 0;
+  size_t errors_ = 0;
+  bool stopped_ = false;
+
+  // Include files, lexed once each, by their resolved path.
+  std::unordered_map<std::string, std::shared_ptr<const ast::TokenFile>> includes_;
+  // A file opened by #fopen: for reading, its text lexed (POV-Ray reads literals and commas);
+  // for writing, the stream, which is closed (and the file complete) at #fclose or the end.
+  struct OpenFile {
+    std::string path;
+    bool writing = false;
+    std::shared_ptr<const ast::TokenFile> tokens;
+    uint32_t pos = 0;
+    std::unique_ptr<std::ofstream> out;
+  };
+  std::unordered_map<std::string, OpenFile> open_files_;
+  std::optional<SourceRange> camera_range_;
+  std::vector<std::filesystem::path> inputs_;  // the files read, for CompileResult::inputs
+  TextureValue default_texture_;               // #default's
+};
+
+}  // namespace povc::lower

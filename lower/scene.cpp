@@ -1,0 +1,457 @@
+// The scene's statements: objects, light sources, the camera, global_settings, background and
+// #default, read one at a time; a statement with an error is reported and dropped, and reading
+// goes on with the next one, so that one run reports every error.
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "grammar/keywords.h"
+#include "lower/camera.h"
+#include "lower/features.h"
+#include "lower/interp.h"
+#include "lower/transform.h"
+
+namespace povc::lower {
+
+using grammar::kw;
+
+namespace {
+
+constexpr std::string_view kStatements[] = {"sphere", "box",    "cylinder",     "cone",
+                                            "plane",  "quadric", "triangle",    "smooth_triangle",
+                                            "object", "camera", "light_source", "global_settings",
+                                            "background"};
+constexpr std::string_view kCameraItems[] = {"location", "look_at", "up",     "right", "direction", "sky",
+                                             "angle",    "perspective", "translate", "rotate", "scale", "matrix"};
+constexpr std::string_view kLightItems[] = {"color", "colour", "rgb",       "rgbf",   "rgbt",  "rgbft", "red",
+                                            "green", "blue",   "translate", "rotate", "scale", "matrix"};
+constexpr std::string_view kGlobalItems[] = {"ambient_light", "max_trace_level", "adc_bailout", "assumed_gamma"};
+constexpr std::string_view kBackgroundItems[] = {"color", "colour", "rgb", "rgbf", "rgbt", "rgbft",
+                                                 "red",   "green",  "blue", "filter", "transmit"};
+
+bool is_statement_start(const ast::Token& t) {
+  if (t.kind == ast::TokenKind::Directive || t.kind == ast::TokenKind::End) return true;
+  if (t.kind != ast::TokenKind::Keyword) return false;
+  const std::string_view w = grammar::keyword_text(t.id);
+  return std::find(std::begin(kStatements), std::end(kStatements), w) != std::end(kStatements);
+}
+
+}  // namespace
+
+bool Interpreter::statement() {
+  // Where the statement starts, to go back to if it fails: before the directives ahead of it
+  // (one of them may fail), then at its first token (which may be in an include file they opened).
+  size_t frames = frames_.size();
+  size_t scopes = symbols_.depth();
+  size_t controls = controls_.size();
+  uint32_t start = frames_.back().pos;
+  try {
+    const Tok t = peek();
+    if (t.is_end()) return false;
+    frames = frames_.size();
+    scopes = symbols_.depth();
+    controls = controls_.size();
+    start = frames_.back().pos;
+    if (t.is_punct('}')) {
+      fail(t.range, "unexpected '}' at top level: there is no open block to close");
+    }
+    if (t.is(ast::TokenKind::Identifier)) {
+      Symbol* s = symbols_.find(t.text);
+      if (s && s->kind == Kind::Macro) {
+        skip();
+        call_macro(t, *std::get<std::shared_ptr<const MacroDef>>(s->value));
+        return true;  // its body's statements are read by the loop
+      }
+      std::string help = fmt::format("to place a declared object, write object {{ {} }}", t.text);
+      if (!s) {
+        if (auto k = grammar::nearest_keyword(t.text, kStatements)) {
+          fail(t.range, fmt::format("unknown keyword '{}' at top level", t.text), fmt::format("did you mean '{}'?", *k));
+        }
+      }
+      fail(t.range,
+           fmt::format("unexpected name '{}' at top level: expected a statement: an object, light_source, camera, "
+                       "global_settings, background or #declare",
+                       t.text),
+           help);
+    }
+    if (!t.is(ast::TokenKind::Keyword)) {
+      fail(t.range, fmt::format("unexpected {} at top level: expected a statement: an object, light_source, camera, "
+                                "global_settings, background or #declare",
+                                describe(t)));
+    }
+    std::optional<Unsupported> unsupported;
+    switch (t.id) {
+      case kw("camera"): {
+        if (camera_range_) {
+          warning(t.range, "this camera replaces the earlier one: the last camera wins")
+              .with_note(*camera_range_, "the earlier camera is here");
+        }
+        camera_range_ = t.range;
+        auto spec = read_camera(unsupported);
+        if (unsupported) break;
+        if (spec) {
+          const size_t before = diags_.error_count();
+          if (auto cam = resolve_camera(*spec, diags_)) out_.set_camera(*cam);
+          errors_ += diags_.error_count() - before;
+        }
+        break;
+      }
+      case kw("light_source"): {
+        auto light = read_light(unsupported);
+        if (light && !unsupported) add_light(*light);
+        break;
+      }
+      case kw("global_settings"): read_global_settings(unsupported); break;
+      case kw("background"): read_background(unsupported); break;
+      default:
+        if (starts_object(t)) {
+          object_statement(unsupported);
+          break;
+        }
+        if (const Feature* f = find_feature(Context::Statement, t.id)) {
+          skip();
+          if (at_punct('{')) skip_balanced();
+          unsupported = Unsupported{std::string(f->what), t.range, {}};
+          break;
+        }
+        {
+          std::string help;
+          if (auto k = grammar::nearest_keyword(t.text, kStatements); k && *k != t.text)
+            help = fmt::format("did you mean '{}'?", *k);
+          fail(t.range, fmt::format("'{}' cannot start a statement: expected an object, light_source, camera, "
+                                    "global_settings, background or #declare",
+                                    t.text),
+               help);
+        }
+    }
+    if (unsupported) report_unsupported(*unsupported);
+  } catch (const StatementFailed&) {
+    recover(frames, scopes, controls, start, 0);
+  }
+  return true;
+}
+
+void Interpreter::report_unsupported(const Unsupported& u) {
+  Diagnostic& d = error(u.where, fmt::format("{} is not supported by povc yet", u.feature));
+  for (auto it = u.trail.rbegin(); it != u.trail.rend(); ++it) d.with_note(it->range, it->message);
+  d.with_help("povc reads the part of POV-Ray 3.7's language listed in docs/LANGUAGE.md");
+}
+
+// After a failed statement: back to the frame it started in, and on past the statement.
+void Interpreter::recover(size_t frames, size_t scopes, size_t controls, uint32_t start, uint32_t) {
+  while (frames_.size() > frames) pop_frame();
+  while (symbols_.depth() > scopes) symbols_.pop_scope();
+  controls_.resize(std::min(controls_.size(), controls));
+  Frame& f = frames_.back();
+  const auto& tokens = f.file->tokens;
+  if (start + 1 < tokens.size() && tokens[start + 1].kind == ast::TokenKind::Punct && tokens[start + 1].id == '{' &&
+      tokens[start + 1].link != ast::kNoLink && tokens[start + 1].link < f.end) {
+    f.pos = std::max(f.pos, tokens[start + 1].link + 1);
+    return;
+  }
+  // No block to skip: on to the next token that can start a statement, past the failure.
+  uint32_t p = std::max(f.pos, start + 1);
+  int depth = 0;
+  for (; p < f.end; ++p) {
+    const ast::Token& t = tokens[p];
+    if (t.kind == ast::TokenKind::Punct && t.id == '{') ++depth;
+    if (t.kind == ast::TokenKind::Punct && t.id == '}') {
+      if (depth > 0) --depth;
+      continue;
+    }
+    if (depth == 0 && is_statement_start(t)) break;
+  }
+  f.pos = p;
+}
+
+void Interpreter::object_statement(std::optional<Unsupported>& unsupported) {
+  auto obj = read_object(unsupported);
+  if (!obj || unsupported) return;
+  if (!obj->has_texture) {
+    obj->texture = default_texture_;  // the default texture is attached where the object is placed
+  }
+  out_.add_object(*obj);
+}
+
+// ---- lights ----------------------------------------------------------------------------------------
+
+std::optional<LightValue> Interpreter::read_light(std::optional<Unsupported>& unsupported) {
+  const Tok k = next();
+  const Tok open = open_block("light_source");
+  LightValue light;
+  light.origin = k.range;
+  const Tok first = peek();
+  bool positioned = false;
+  if (first.is(ast::TokenKind::Identifier)) {
+    Symbol* s = symbols_.find(first.text);
+    if (s && s->kind == Kind::Light) {
+      skip();
+      light = std::get<LightValue>(s->value);
+      positioned = true;
+    }
+  }
+  if (!positioned) {
+    if (first.is_punct('}') || first.is_kw(kw("color")) || first.is_kw(kw("colour")) || first.is_kw(kw("rgb")))
+      fail(first.range, "expected the position of the light_source (a vector such as <10, 10, -10>)",
+           "a light is written light_source { <x, y, z> color rgb <r, g, b> }");
+    light.position = read_vector("the position of the light_source (a vector such as <10, 10, -10>)");
+    accept_punct(',');
+  }
+  Xform x;
+  bool failed = false;
+  for (;;) {
+    const Tok t = peek();
+    if (t.is_punct('}')) {
+      skip();
+      if (failed) throw StatementFailed{};  // its errors are reported
+      break;
+    }
+    if (t.is_end()) fail_unclosed(open, "light_source");
+    try {
+      if (macro_item(t)) continue;
+      if (auto item = read_transform_item()) {
+        x = then(x, *item);
+        continue;
+      }
+      if (starts_colour_item(t)) {
+        light.colour = read_colour("the colour of the light");
+        light.coloured = true;
+        continue;
+      }
+      if (other_item(Context::Light, "light_source", kLightItems, unsupported)) break;
+      } catch (const StatementFailed&) {
+      failed = true;
+      skip_to_item(kLightItems);
+    }
+  }
+  light.position = transform_point(x.to_world, light.position);
+  return light;
+}
+
+bool Interpreter::starts_colour_item(const Tok& t) {
+  if (t.is(ast::TokenKind::Number) || t.is_punct('<') || t.is_punct('(') || t.is_punct('-')) return true;
+  if (t.is(ast::TokenKind::Identifier)) {
+    const Symbol* s = symbols_.find(t.text);
+    return !s || kind_is_numeric(s->kind);
+  }
+  if (!t.is(ast::TokenKind::Keyword)) return false;
+  switch (t.id) {
+    case kw("color"): case kw("colour"): case kw("rgb"): case kw("rgbf"): case kw("rgbt"): case kw("rgbft"):
+    case kw("srgb"): case kw("srgbf"): case kw("srgbt"): case kw("srgbft"): case kw("red"): case kw("green"):
+    case kw("blue"): case kw("filter"): case kw("transmit"):
+      return true;
+    default: return false;
+  }
+}
+
+void Interpreter::add_light(const LightValue& light) {
+  ir::Light out;
+  out.origin = light.origin;
+  out.position = light.position;
+  out.color = light.colour.rgb();
+  if (!light.coloured && options_.compat == ir::Compat::Povray37) {
+    // POV-Ray 3.7.0.10 gives a light written without a colour none at all: black. The
+    // assignment rules keep SEMANTICS.md's white.
+    out.color = Vec3(0.0);
+    warning(light.origin, "this light_source has no colour: as in POV-Ray 3.7, it is black and lights nothing")
+        .with_help("write 'color rgb 1' for a white light");
+  }
+  if (!std::isfinite(out.position.x) || !std::isfinite(out.position.y) || !std::isfinite(out.position.z)) {
+    error(light.origin, "the position of this light_source is not finite");
+    return;
+  }
+  out_.add_light(out);
+}
+
+// ---- the camera ------------------------------------------------------------------------------------
+
+std::optional<CameraSpec> Interpreter::read_camera(std::optional<Unsupported>& unsupported) {
+  const Tok k = next();
+  const Tok open = open_block("camera");
+  CameraSpec spec;
+  const Tok first = peek();
+  if (first.is(ast::TokenKind::Identifier)) {
+    Symbol* s = symbols_.find(first.text);
+    if (s && s->kind == Kind::Camera) {
+      skip();
+      spec = std::get<CameraSpec>(s->value);
+    }
+  }
+  bool failed = false;
+  for (;;) {
+    const Tok t = peek();
+    if (t.is_punct('}')) {
+      skip();
+      if (failed) throw StatementFailed{};  // its errors are reported
+      break;
+    }
+    if (t.is_end()) fail_unclosed(open, "camera");
+    try {
+      if (macro_item(t)) continue;
+      if (auto x = read_transform_item()) {
+        spec.transforms.push_back(*x);
+        continue;
+      }
+      auto vec_item = [&](std::optional<Located<Vec3>>& slot) {
+        skip();
+        const Tok v = peek();
+        const Vec3 value = read_vector(fmt::format("a value after '{}'", t.text));
+        slot = Located<Vec3>{value, {t.range.file, t.range.begin, last_range_.end}};
+        (void)v;
+      };
+      if (t.is(ast::TokenKind::Keyword)) {
+        switch (t.id) {
+          case kw("location"): vec_item(spec.location); continue;
+          case kw("look_at"): vec_item(spec.look_at); continue;
+          case kw("up"): vec_item(spec.up); continue;
+          case kw("right"): vec_item(spec.right); continue;
+          case kw("direction"): vec_item(spec.direction); continue;
+          case kw("sky"): vec_item(spec.sky); continue;
+          case kw("angle"): {
+            skip();
+            const double a = read_float("a value after 'angle'");
+            spec.angle = Located<double>{a, {t.range.file, t.range.begin, last_range_.end}};
+            continue;
+          }
+          case kw("perspective"): skip(); continue;
+          default: break;
+        }
+      }
+      if (other_item(Context::Camera, "camera", kCameraItems, unsupported)) break;
+      } catch (const StatementFailed&) {
+      failed = true;
+      skip_to_item(kCameraItems);
+    }
+  }
+  spec.range = {k.range.file, k.range.begin, last_range_.end};
+  return spec;
+}
+
+// ---- settings -------------------------------------------------------------------------------------
+
+void Interpreter::read_global_settings(std::optional<Unsupported>& unsupported) {
+  next();
+  const Tok open = open_block("global_settings");
+  bool failed = false;
+  for (;;) {
+    const Tok t = peek();
+    if (t.is_punct('}')) {
+      skip();
+      if (failed) throw StatementFailed{};  // its errors are reported
+      return;
+    }
+    if (t.is_end()) fail_unclosed(open, "global_settings");
+    try {
+      if (macro_item(t)) continue;
+      if (t.is(ast::TokenKind::Keyword)) {
+        switch (t.id) {
+          case kw("ambient_light"): {
+            skip();
+            out_.set_ambient_light(read_colour("a colour or a float after 'ambient_light'", true).rgb());
+            continue;
+          }
+          case kw("max_trace_level"): {
+            skip();
+            const Tok v = peek();
+            const double d = read_float("a value after 'max_trace_level'");
+            int n = static_cast<int>(std::clamp(d, -1e9, 1e9));
+            if (n < 1) {
+              warning(v.range, fmt::format("max_trace_level {} is less than 1; 1 is used", d));
+              n = 1;
+            }
+            out_.set_max_trace_level(n);
+            continue;
+          }
+          case kw("adc_bailout"): skip(); out_.set_adc_bailout(read_float("a value after 'adc_bailout'")); continue;
+          case kw("assumed_gamma"): {
+            skip();
+            const Tok v = peek();
+            const double g = read_float("a value after 'assumed_gamma'");
+            if (g != 1) {
+              warning({t.range.file, t.range.begin, last_range_.end},
+                      fmt::format("povc renders in linear colour: assumed_gamma {} is treated as 1", g))
+                  .with_help("write 'assumed_gamma 1' to compare with POV-Ray");
+            }
+            (void)v;
+            continue;
+          }
+          default: break;
+        }
+      }
+      if (other_item(Context::Global, "global_settings", kGlobalItems, unsupported)) return;
+      } catch (const StatementFailed&) {
+      failed = true;
+      skip_to_item(kGlobalItems);
+    }
+  }
+}
+
+void Interpreter::read_background(std::optional<Unsupported>& unsupported) {
+  next();
+  expect_punct('{', "expected '{' after 'background'");
+  const Tok t = peek();
+  if (t.is_punct('}')) fail(t.range, "expected a colour in background (such as rgb <0.2, 0.3, 0.8>)");
+  if (!starts_colour_item(t) && t.is(ast::TokenKind::Identifier) == false) {
+    other_item(Context::Statement, "background", kBackgroundItems, unsupported);
+  }
+  if (t.is(ast::TokenKind::Identifier) && symbols_.find(t.text) == nullptr) {
+    if (auto k = grammar::nearest_keyword(t.text, kBackgroundItems)) {
+      fail(t.range, fmt::format("unknown keyword '{}' in background", t.text), fmt::format("did you mean '{}'?", *k));
+    }
+  }
+  const Colour c = read_colour("a colour in background (such as rgb <0.2, 0.3, 0.8>)");
+  const Tok close = peek();
+  if (!close.is_punct('}')) {
+    fail(close.range, fmt::format("unexpected {} in background: expected '}}' to close the background", describe(close)));
+  }
+  skip();
+  out_.set_background(c.rgb());
+}
+
+void Interpreter::run_default() {
+  take_directive();
+  const Tok open = open_block("#default");
+  for (;;) {
+    const Tok t = peek();
+    if (t.is_punct('}')) {
+      skip();
+      return;
+    }
+    if (t.is_end()) fail_unclosed(open, "#default");
+    std::optional<Unsupported> unsupported;
+    if (t.is_kw(kw("texture"))) {
+      skip();
+      const Tok open = open_block("texture");
+      TextureValue tex = default_texture_;
+      read_texture_body(open, tex, unsupported);
+      if (!unsupported) default_texture_ = tex;
+    } else if (t.is_kw(kw("pigment"))) {
+      skip();
+      const Tok open = open_block("pigment");
+      PigmentValue p = default_texture_.pigment;
+      read_pigment_body(open, p, unsupported);
+      if (!unsupported) default_texture_.pigment = p;
+    } else if (t.is_kw(kw("finish"))) {
+      skip();
+      const Tok open = open_block("finish");
+      FinishValue f = default_texture_.finish;
+      read_finish_body(open, f, unsupported);
+      if (!unsupported) default_texture_.finish = f;
+    } else if (t.is_kw(kw("normal"))) {
+      skip();
+      if (at_punct('{')) skip_balanced();
+      unsupported = Unsupported{"'normal' (in #default)", t.range, {}};
+    } else {
+      fail(t.range, fmt::format("expected texture, pigment, finish or normal in #default but found {}", describe(t)));
+    }
+    if (unsupported) report_unsupported(*unsupported);
+  }
+}
+
+void Interpreter::finish() {
+  if (!version_seen_) {
+    // POV-Ray 3.7 warns after parsing; povc says it once too (the scene reads as 3.62 until then).
+  }
+}
+
+}  // namespace povc::lower

@@ -1,0 +1,190 @@
+// The IR half of lowering: objects in order with their finishes shared, and the settings.
+#include "lower/scene_builder.h"
+
+#include <algorithm>
+#include <array>
+#include <bit>
+#include <cstring>
+#include <vector>
+
+#include "lower/transform.h"
+
+namespace povc::lower {
+
+// The finishes' deduplication: an open-addressing table of indices into the scene's finishes,
+// keyed by the finishes' bits (+0 and -0 differ: harmless), with no allocation per finish.
+// Each slot keeps the top 32 bits of its finish's hash, which also give its home slot: the
+// table grows without hashing anything again.
+//
+// The table lists the first kMaxListed distinct finishes and then stops growing, so that it
+// stays in a core's cache. Sharing finishes only saves memory, never changes the picture: a
+// scene with more distinct finishes keeps a copy per object for those past the listed ones.
+class SceneBuilder::FinishTable {
+ public:
+  static constexpr size_t kMaxListed = 4096;  // 8,192 slots of 8 bytes
+
+  // What intern() looks `f` up by: its hash.
+  static uint32_t tag_of(const ir::Finish& f) {
+    Key key;
+    key_of(f, key);
+    return hash(key);
+  }
+
+  // Hints that the slot where `tag` starts its probe, then the finish listed there, are read
+  // soon. Only hints: a table that grows in between moves the slots.
+  void prefetch_slot(uint32_t tag) const {
+    if (!slots_.empty()) __builtin_prefetch(&slots_[home(tag)]);
+  }
+  void prefetch_listed(uint32_t tag, const std::vector<ir::Finish>& finishes) const {
+    if (slots_.empty()) return;
+    const uint32_t index = slots_[home(tag)].index;
+    if (index == kEmpty) return;
+    const char* f = reinterpret_cast<const char*>(&finishes[index]);
+    __builtin_prefetch(f);
+    __builtin_prefetch(f + sizeof(ir::Finish) - 1);  // 112 bytes: two or three lines
+  }
+
+  // The index of `f` (whose tag_of() is `tag`) in `finishes`: that of a listed finish with the
+  // same bits, else `f` appended (and listed, while there is room).
+  uint32_t intern(const ir::Finish& f, uint32_t tag, std::vector<ir::Finish>& finishes) {
+    const bool listing = listed_ < kMaxListed;
+    if (listing && 2 * (listed_ + 1) > slots_.size()) grow();
+    Key key;
+    key_of(f, key);
+    const size_t mask = slots_.size() - 1;
+    for (size_t i = home(tag);; i = (i + 1) & mask) {
+      Slot& s = slots_[i];
+      if (s.index == kEmpty) {
+        const auto index = static_cast<uint32_t>(finishes.size());
+        finishes.push_back(f);
+        if (listing) {
+          s = {index, tag};
+          ++listed_;
+        }
+        return index;
+      }
+      if (s.tag == tag) {
+        Key other;
+        key_of(finishes[s.index], other);
+        if (std::memcmp(&key, &other, sizeof key) == 0) return s.index;
+      }
+    }
+  }
+
+ private:
+  static constexpr uint32_t kEmpty = UINT32_MAX;
+  using Key = std::array<double, 14>;
+  struct Slot {
+    uint32_t index = kEmpty;
+    uint32_t tag = 0;
+  };
+
+  static void key_of(const ir::Finish& f, Key& k) {
+    k = {f.ambient.x, f.ambient.y, f.ambient.z, f.diffuse,      f.brilliance,   f.phong,        f.phong_size,
+         f.specular,  f.roughness, f.metallic,  f.reflection.x, f.reflection.y, f.reflection.z, f.ior};
+  }
+
+  static uint32_t hash(const Key& k) {
+    uint64_t h = 1469598103934665603ull;  // FNV-1a over the values' bits, then a final mix
+    for (double d : k) {
+      uint64_t bits;
+      std::memcpy(&bits, &d, sizeof bits);
+      h = (h ^ bits) * 1099511628211ull;
+    }
+    h ^= h >> 29;
+    h *= 0xbf58476d1ce4e5b9ull;
+    h ^= h >> 32;
+    return static_cast<uint32_t>(h >> 32);
+  }
+
+  size_t home(uint32_t tag) const { return static_cast<size_t>(tag) >> shift_; }
+
+  void grow() {
+    std::vector<Slot> old = std::move(slots_);
+    const size_t size = old.empty() ? 64 : 2 * old.size();
+    slots_.assign(size, Slot{});
+    shift_ = 32 - std::countr_zero(size);
+    const size_t mask = size - 1;
+    for (const Slot& s : old) {
+      if (s.index == kEmpty) continue;
+      size_t i = home(s.tag);
+      while (slots_[i].index != kEmpty) i = (i + 1) & mask;
+      slots_[i] = s;
+    }
+  }
+
+  std::vector<Slot> slots_;
+  size_t listed_ = 0;
+  int shift_ = 32;
+};
+
+SceneBuilder::SceneBuilder(const CompileOptions& options)
+    : options_(options), finishes_(std::make_unique<FinishTable>()) {}
+
+SceneBuilder::~SceneBuilder() = default;
+
+void SceneBuilder::reserve(size_t objects) { scene_.objects.reserve(objects); }
+
+void SceneBuilder::add_object(const ObjectValue& v) {
+  ir::Object& out = scene_.objects.emplace_back();
+  out.shape = v.shape;
+  out.transform = to_ir(v.transform);
+  const ir::Material m = make_material(v.texture, v.interior);
+  out.pigment = m;
+  pending_.push_back(m);  // out.finish is set by intern_pending()
+  if (pending_.size() == kPendingBatch) intern_pending();
+  out.no_shadow = v.no_shadow;
+  out.finite = is_finite(out.shape);
+  out.origin = v.origin;
+}
+
+// The pending objects' finishes, shared: each is looked up in the table by its hash, in a batch,
+// with each slot's and finish's cache lines asked for some lookups ahead, so that the misses
+// of a large scene overlap. The finishes are listed in object order, as one at a time would
+// list them.
+void SceneBuilder::intern_pending() {
+  const size_t n = pending_.size();
+  tags_.resize(n);
+  for (size_t i = 0; i < n; ++i) {
+    tags_[i] = FinishTable::tag_of(pending_[i]);
+    finishes_->prefetch_slot(tags_[i]);
+  }
+  constexpr size_t kAhead = 8;
+  ir::Object* objects = scene_.objects.data() + (scene_.objects.size() - n);
+  for (size_t i = 0; i < n; ++i) {
+    if (i + kAhead < n) finishes_->prefetch_listed(tags_[i + kAhead], scene_.finishes);
+    objects[i].finish = finishes_->intern(pending_[i], tags_[i], scene_.finishes);
+  }
+  pending_.clear();
+}
+
+ir::Scene SceneBuilder::finish() {
+  intern_pending();
+  ir::Settings& s = scene_.settings;
+  s.compat = options_.compat;
+  if (ambient_light_) {
+    s.ambient_light = *ambient_light_;
+  } else {
+    s.ambient_light = options_.compat == ir::Compat::Povray37 ? Vec3(1.0) : Vec3(0.0);
+  }
+  s.max_depth = options_.max_depth.value_or(max_trace_level_.value_or(5));
+  s.min_weight = options_.min_weight.value_or(adc_bailout_.value_or(1.0 / 255.0));
+  return std::move(scene_);
+}
+
+ir::Material make_material(const TextureValue& texture, const InteriorValue& interior) {
+  ir::Material m;
+  const Colour& c = texture.pigment.colour;
+  m.color = c.rgb();
+  m.filter = c.f;
+  m.transmit = c.t;
+  static_cast<ir::FinishItems&>(m) = texture.finish;
+  m.ior = texture.finish.ior3_1 ? *texture.finish.ior3_1 : interior.ior.value_or(1.0);
+  return m;
+}
+
+bool is_finite(const ir::Shape& shape) {
+  return !std::holds_alternative<ir::Plane>(shape) && !std::holds_alternative<ir::Quadric>(shape);
+}
+
+}  // namespace povc::lower

@@ -1,0 +1,59 @@
+// The IR as the interpreter's statements make it: objects in order (finishes shared), lights,
+// the camera and the global settings, with the command line's overrides and the defaults of
+// the rule set applied at the end.
+#pragma once
+
+#include <memory>
+#include <optional>
+
+#include "lower/compile.h"
+#include "lower/values.h"
+#include "trace/ir.h"
+
+namespace povc::lower {
+
+class SceneBuilder {
+ public:
+  explicit SceneBuilder(const CompileOptions& options);
+  ~SceneBuilder();
+  SceneBuilder(const SceneBuilder&) = delete;
+  SceneBuilder& operator=(const SceneBuilder&) = delete;
+
+  // About how many objects will come: sizes the IR's array (more only cost a move).
+  void reserve(size_t objects);
+  void add_object(const ObjectValue& object);
+  void add_light(const ir::Light& light) { scene_.lights.push_back(light); }
+  void set_camera(const ir::Camera& camera) { scene_.camera = camera; }
+  void set_background(const Vec3& colour) { scene_.settings.background = colour; }
+  void set_ambient_light(const Vec3& colour) { ambient_light_ = colour; }
+  void set_max_trace_level(int n) { max_trace_level_ = n; }
+  void set_adc_bailout(double v) { adc_bailout_ = v; }
+
+  // The IR, every default and override applied.
+  ir::Scene finish();
+
+ private:
+  class FinishTable;
+  void intern_pending();
+
+  const CompileOptions& options_;
+  ir::Scene scene_;
+  std::unique_ptr<FinishTable> finishes_;
+  // The finishes of the last objects added, whose indices are not set yet (they are the last
+  // pending_.size() objects): interned in batches.
+  static constexpr size_t kPendingBatch = 1024;
+  std::vector<ir::Finish> pending_;
+  std::vector<uint32_t> tags_;
+  std::optional<Vec3> ambient_light_;
+  std::optional<int> max_trace_level_;
+  std::optional<double> adc_bailout_;
+};
+
+// The render material of a finished object. The ior is a finish's POV-Ray 3.1 `ior` if given
+// (POV-Ray 3.7 promotes it over the interior's), else the interior's, else 1.
+ir::Material make_material(const TextureValue& texture, const InteriorValue& interior);
+
+// Infinite shapes (plane, quadric) have no bounding box.
+bool is_finite(const ir::Shape& shape);
+
+}  // namespace povc::lower
