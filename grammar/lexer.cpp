@@ -281,7 +281,11 @@ struct directive {
     while (p < end && (*p == ' ' || *p == '\t')) ++p;
     const char* q = word_end(p, end);
     if (q == p) {
-      throw LexError{p < end ? p : begin, "expected a directive after '#' (such as #declare, #if or #include)", ""};
+      // POV-Ray passes over a '#' that starts no directive.
+      st.diags.warning({st.out.file, st.offset(begin), st.offset(begin) + 1}, "a '#' without a directive is ignored")
+          .with_help("directives are written #declare, #if, #include ...");
+      in.bump(1);
+      return true;
     }
     const std::string_view w(p, static_cast<size_t>(q - p));
     const auto id = find_directive(w);

@@ -46,6 +46,7 @@ Symbol Interpreter::read_rvalue() {
   Symbol out;
   out.declared = t.range;
   std::optional<Unsupported> unsupported;
+  SinkScope sink(*this, unsupported);
   auto finish = [&](Symbol s) {
     if (unsupported) return unsupported_symbol(*unsupported);
     s.declared = t.range;
@@ -58,22 +59,11 @@ Symbol Interpreter::read_rvalue() {
       call_macro(t, *std::get<std::shared_ptr<const MacroDef>>(s->value));
       return read_rvalue();  // what the macro's body gives
     }
-    // A name of a scene piece, an array or a string is copied whole; a number starts an expression.
-    if (s && s->kind != Kind::Float && s->kind != Kind::Vector && s->kind != Kind::Colour &&
-        s->kind != Kind::String && !(s->kind == Kind::Array && next_is_index())) {
-      skip();
-      if (s->kind == Kind::Array) {
-        // Arrays are values: the copy is a new array.
-        Symbol copy = *s;
-        copy.value = std::make_shared<ArrayValue>(*std::get<std::shared_ptr<ArrayValue>>(s->value));
-        return copy;
-      }
-      return *s;
-    }
   }
   if (t.is(ast::TokenKind::Keyword)) {
     if (is_colour_start(t)) {
       Value v = Value::of_colour(read_colour("a colour"));
+      if (unsupported) return unsupported_symbol(*unsupported);
       return numeric_symbol(v, t.range);
     }
     if (t.id == kw("array")) return read_array();
@@ -168,6 +158,15 @@ Symbol Interpreter::read_rvalue() {
   }
   const Expr e = read_expression("a value to declare: a float, vector, colour, string, pigment, finish, texture, "
                                  "interior, object or another value");
+  if (unsupported) return unsupported_symbol(*unsupported);
+  if (e.other) {
+    // A name of a scene piece, an array or a file: copied whole (an array is a value: the copy
+    // is a new array).
+    Symbol copy = *e.other;
+    if (copy.kind == Kind::Array)
+      copy.value = std::make_shared<ArrayValue>(*std::get<std::shared_ptr<ArrayValue>>(copy.value));
+    return copy;
+  }
   if (e.is_string) {
     Symbol s;
     s.kind = Kind::String;
@@ -196,13 +195,8 @@ Symbol Interpreter::read_rvalue() {
     }
     v = Value::of_colour(c);
   }
+  if (unsupported) return unsupported_symbol(*unsupported);
   return numeric_symbol(v, t.range);
-}
-
-bool Interpreter::next_is_index() {
-  const Frame& f = frames_.back();
-  const ast::Token& after = f.file->tokens[std::min<size_t>(f.pos + 1, f.file->tokens.size() - 1)];
-  return after.kind == ast::TokenKind::Punct && after.id == '[';
 }
 
 // `array [N]... [{ item, ... }]`: N up to five dimensions; an initializer's items are rvalues,
@@ -210,7 +204,9 @@ bool Interpreter::next_is_index() {
 Symbol Interpreter::read_array() {
   const Tok k = next();
   auto array = std::make_shared<ArrayValue>();
-  while (at_punct('[')) {
+  // Each dimension, and the initializer, is looked for as written: looking through the stream
+  // would run the directives after the declaration, which may use the array.
+  while (raw_is_punct('[')) {
     const Tok open = next();
     const double n = read_float("the size of the array (a float)");
     const Tok close = expect_punct(']', "expected ']' after the size of the array");
@@ -226,7 +222,7 @@ Symbol Interpreter::read_array() {
     if (total > (size_t{1} << 27)) fail(k.range, "this array is too large (more than 134 million elements)");
   }
   array->elements.resize(total);
-  if (at_punct('{')) {
+  if (raw_is_punct('{')) {
     size_t next_index = 0;
     read_array_items(*array, 0, next_index);
   }
@@ -247,7 +243,8 @@ void Interpreter::read_array_items(ArrayValue& array, size_t dim, size_t& index)
       auto item = std::make_shared<Symbol>(read_rvalue());
       if (index > 0) {
         const Symbol* first = array.elements[0].get();
-        if (first && first->kind != item->kind && item->kind != Kind::Invalid && first->kind != Kind::Invalid &&
+        auto wildcard = [](Kind k) { return k == Kind::Invalid || k == Kind::Unsupported; };
+        if (first && first->kind != item->kind && !wildcard(item->kind) && !wildcard(first->kind) &&
             !(kind_is_numeric(first->kind) && kind_is_numeric(item->kind))) {
           fail(item->declared, fmt::format("this item is {} but the array's items are {}", kind_phrase(item->kind),
                                            kind_phrase(first->kind)));
@@ -255,15 +252,11 @@ void Interpreter::read_array_items(ArrayValue& array, size_t dim, size_t& index)
       }
       array.elements[index++] = std::move(item);
     }
-    if (i + 1 < count) {
-      if (!accept_punct(',')) {
-        if (at_punct('}'))
-          fail(peek().range, fmt::format("this array dimension has {} items, but {} are declared", i + 1, count));
-        fail_expected("expected ',' between the items of the array");
-      }
-    }
+    // The commas between items are optional, as in POV-Ray; a last one may follow.
+    accept_punct(',');
+    if (i + 1 < count && at_punct('}'))
+      fail(peek().range, fmt::format("this array dimension has {} items, but {} are declared", i + 1, count));
   }
-  accept_punct(',');  // POV-Ray allows a trailing comma
   if (!at_punct('}')) {
     if (at_punct(',')) skip();
     fail(peek().range, fmt::format("too many items: this array dimension has {} items", count));
@@ -292,7 +285,7 @@ void Interpreter::run_declare(bool local) {
     if (!array || array->kind != Kind::Array) {
       fail(name.range, fmt::format("'{}' is not an array, so '{}[...]' cannot be declared", name.text, name.text));
     }
-    target = array_element(*array, name, true);
+    target = array_element(*array, name, ElementUse::Assign);
   }
   expect_punct('=', fmt::format("expected '=' after the declared name '{}'", name.text));
   Symbol value;

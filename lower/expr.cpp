@@ -94,7 +94,24 @@ Interpreter::Expr Interpreter::read_expression(std::string_view what, std::strin
   return additive();
 }
 
+void Interpreter::fail_other(const Expr& e, std::string_view expected) {
+  if (e.other->kind == Kind::Invalid) throw StatementFailed{};  // its declaration was reported
+  Diagnostic& d = error(e.range, fmt::format("expected {} but '{}' is {}", expected, e.name, kind_phrase(e.other->kind)));
+  d.with_note(e.other->declared, fmt::format("'{}' is declared here", e.name));
+  throw StatementFailed{};
+}
+
+bool Interpreter::optional_float_follows() {
+  const Tok t = peek();
+  if (t.is(ast::TokenKind::Identifier)) {
+    const Symbol* s = symbols_.find(t.text);
+    return s && s->kind == Kind::Float;
+  }
+  return starts_expression(t);
+}
+
 double Interpreter::number_of(const Expr& e, std::string_view what) {
+  if (e.other) fail_other(e, "a float");
   if (e.is_string) fail(e.range, fmt::format("expected {} but this is a string", what));
   if (e.num.kind != NumKind::Float) {
     // POV-Ray takes a vector's first component where a float is wanted only in a few places;
@@ -106,6 +123,7 @@ double Interpreter::number_of(const Expr& e, std::string_view what) {
 
 Value Interpreter::read_numeric(std::string_view what) {
   const Expr e = read_expression(what);
+  if (e.other) fail_other(e, expected_ == "a value" ? "a float, a vector or a colour" : expected_);
   if (e.is_string) fail(e.range, fmt::format("expected {} but this is a string", what));
   return e.num;
 }
@@ -113,6 +131,7 @@ Value Interpreter::read_numeric(std::string_view what) {
 double Interpreter::read_float(std::string_view what, std::string_view help) {
   Expecting expecting(expected_, "a float");
   const Expr e = read_expression(what, help);
+  if (e.other) fail_other(e, "a float");
   if (e.is_string) fail(e.range, fmt::format("expected {} but this is a string", what));
   if (e.num.kind != NumKind::Float) fail(e.range, fmt::format("expected {} but this is {}", what, num_phrase(e.num)));
   return e.num.c[0];
@@ -121,6 +140,7 @@ double Interpreter::read_float(std::string_view what, std::string_view help) {
 Vec3 Interpreter::read_vector(std::string_view what, std::string_view help) {
   Expecting expecting(expected_, "a vector");
   const Expr e = read_expression(what, help);
+  if (e.other) fail_other(e, "a vector");
   if (e.is_string) fail(e.range, fmt::format("expected {} but this is a string", what));
   return to_vector(e.num, e.range);
 }
@@ -145,6 +165,7 @@ Colour Interpreter::to_colour(const Value& v) {
 std::string Interpreter::read_string(std::string_view what) {
   Expecting expecting(expected_, "a string");
   const Expr e = read_expression(what);
+  if (e.other) fail_other(e, "a string");
   if (!e.is_string) fail(e.range, fmt::format("expected {} but this is {}", what, num_phrase(e.num)));
   return e.str;
 }
@@ -186,6 +207,7 @@ Colour Interpreter::read_colour(std::string_view what, bool float_is_grey) {
     if (keyword && (t.is_punct('}') || t.is_end()))
       fail_expected("expected a colour after 'color' (such as rgb <1, 0, 0>)");
     const Expr e = read_expression(what);
+    if (e.other) fail_other(e, "a colour");
     if (e.is_string) fail(e.range, fmt::format("expected {} but this is a string", what));
     c = to_colour(e.num);
     if (e.num.kind == NumKind::Float && e.num.c[0] != 0 && !float_is_grey) {
@@ -209,6 +231,7 @@ Colour Interpreter::read_colour(std::string_view what, bool float_is_grey) {
 // keyword fills the channels.
 Interpreter::Expr Interpreter::colour_keyword_form(const Tok& k) {
   Expr operand = additive();
+  if (operand.other) fail_other(operand, "a colour value");
   if (operand.is_string) fail(operand.range, fmt::format("expected a colour value after '{}'", k.text));
   static constexpr int kRgb[] = {0, 1, 2}, kRgbf[] = {0, 1, 2, 3}, kRgbt[] = {0, 1, 2, 4},
                        kRgbft[] = {0, 1, 2, 3, 4};
@@ -318,6 +341,9 @@ Interpreter::Expr Interpreter::additive() {
          "split it into parts with #declare");
   }
   Expr l = term();
+  // A string has no arithmetic: nothing after it is looked at, as in POV-Ray (looking would run
+  // the directives that follow `#debug "..."` before it prints).
+  if (l.is_string || l.other) return l;
   while (at_punct('+') || at_punct('-')) {
     const Tok op = next();
     Expr r = term();
@@ -328,6 +354,7 @@ Interpreter::Expr Interpreter::additive() {
 
 Interpreter::Expr Interpreter::term() {
   Expr l = unary();
+  if (l.is_string || l.other) return l;
   while (at_punct('*') || at_punct('/')) {
     const Tok op = next();
     Expr r = unary();
@@ -345,6 +372,7 @@ Interpreter::Expr Interpreter::unary() {
     if (peek().is_end() || peek().is_punct('}') || peek().is_punct(')') || peek().is_punct(','))
       fail_expected("expected an expression after the sign");
     Expr e = unary();
+    if (e.other) fail_other(e, "a float, a vector or a colour");
     if (e.is_string) fail(e.range, fmt::format("'{}' cannot apply to a string", t.text));
     if (t.id == '-') {
       for (int i = 0; i < e.num.size; ++i) e.num.c[static_cast<size_t>(i)] = -e.num.c[static_cast<size_t>(i)];
@@ -360,6 +388,7 @@ Interpreter::Expr Interpreter::unary() {
 
 Interpreter::Expr Interpreter::postfix() {
   Expr e = primary();
+  if (e.is_string || e.other) return e;
   while (at_punct('.')) {
     const Tok dot = next();
     const Tok m = next();
@@ -446,16 +475,21 @@ Interpreter::Expr Interpreter::vector_literal(const Tok& open) {
     if (at_punct(',') || at_punct('>')) fail_expected("expected a vector component (a number or an expression)");
     Expecting expecting(expected_, "a float");
     const Expr c = additive();
+    if (c.other) fail_other(c, "a float");
     if (c.is_string) fail(c.range, "a vector component must be a float, not a string");
     if (c.num.kind != NumKind::Float) {
       fail(c.range, fmt::format("a vector component must be a float, but this is {}", num_phrase(c.num)));
     }
     if (out.num.size == 5) fail(c.range, "a vector has at most 5 components");
     out.num.c[static_cast<size_t>(out.num.size++)] = c.num.c[0];
+    // The commas are optional, as in POV-Ray: `<1 2 3>` is <1, 2, 3> (and `<1 -2>` is <-1>).
     if (accept_punct(',')) continue;
-    const Tok close = expect_punct('>', "expected ',' or '>' in a vector");
-    out.range = span(open.range, close.range);
-    break;
+    if (at_punct('>')) {
+      const Tok close = next();
+      out.range = span(open.range, close.range);
+      break;
+    }
+    if (!starts_expression(peek())) fail_expected("expected ',' or '>' in a vector");
   }
   if (out.num.size < 2) fail(out.range, "a vector has 2 to 5 components but this one has 1");
   return out;
@@ -466,6 +500,8 @@ Interpreter::Expr Interpreter::binary(const Expr& l, uint16_t op, const Expr& r,
   out.range = where;
   const bool relational = op == '<' || op == '>' || op == '=' || op == ast::kLessEqual ||
                           op == ast::kGreaterEqual || op == ast::kNotEqual;
+  if (l.other) fail_other(l, "a float, a vector or a colour");
+  if (r.other) fail_other(r, "a float, a vector or a colour");
   if (l.is_string || r.is_string) {
     if (!(l.is_string && r.is_string) || !relational) {
       fail(where, l.is_string && r.is_string ? "strings cannot be combined with arithmetic operators"
@@ -575,9 +611,7 @@ Interpreter::Expr Interpreter::identifier_value(const Tok& name) {
     return primary();  // what the body gives: POV-Ray pastes it here
   }
   if (s->kind == Kind::Array) {
-    Symbol* element = array_element(*s, name, false);
-    if (!element) fail(name.range, fmt::format("'{}' is an array: name an element, as {}[0]", name.text, name.text));
-    s = element;
+    if (Symbol* element = array_element(*s, name, ElementUse::Read)) s = element;  // else the whole array
   }
   switch (s->kind) {
     case Kind::Float: case Kind::Vector: case Kind::Colour:
@@ -591,22 +625,32 @@ Interpreter::Expr Interpreter::identifier_value(const Tok& name) {
     case Kind::Invalid: throw StatementFailed{};  // its declaration was reported
     case Kind::Unsupported: {
       const Unsupported& u = std::get<Unsupported>(s->value);
-      Diagnostic& d = error(name.range, fmt::format("'{}' cannot be used: it needs {}, which povc does not support yet",
-                                                    name.text, u.feature));
-      d.with_note(u.where, "here");
-      throw StatementFailed{};
+      if (!unsupported_sink_) {
+        Diagnostic& d = error(name.range, fmt::format("'{}' cannot be used: it needs {}, which povc does not support yet",
+                                                      name.text, u.feature));
+        d.with_note(u.where, "here");
+        throw StatementFailed{};
+      }
+      if (!*unsupported_sink_) {
+        *unsupported_sink_ = u;
+        (*unsupported_sink_)->trail.push_back({name.range, fmt::format("'{}' is used here", name.text)});
+      }
+      // A function's arguments are passed over; the value stands in as 1.
+      if (at_punct('(')) skip_balanced();
+      e.num = Value::of_float(1);
+      return e;
     }
-    default: {
-      Diagnostic& d = error(name.range, fmt::format("expected {} but '{}' is {}", expected_, name.text,
-                                                    kind_phrase(s->kind)));
-      d.with_note(s->declared, fmt::format("'{}' is declared here", name.text));
-      throw StatementFailed{};
-    }
+    default:
+      e.other = s;
+      e.name = name.text;
+      e.range = {name.range.file, name.range.begin, last_range_.end};
+      return e;
   }
 }
 
-// `A[i][j]`: the element, or null (with `for_assignment`, an unset element is made).
-Symbol* Interpreter::array_element(Symbol& array, const Tok& name, bool for_assignment) {
+// `A[i][j]`: the element, or null when no '[' follows. An unset element is an error, is made
+// (ElementUse::Assign), or is null (ElementUse::Test).
+Symbol* Interpreter::array_element(Symbol& array, const Tok& name, ElementUse use) {
   ArrayValue& a = *std::get<std::shared_ptr<ArrayValue>>(array.value);
   size_t index = 0;
   for (size_t dim = 0; dim < a.sizes.size(); ++dim) {
@@ -629,7 +673,8 @@ Symbol* Interpreter::array_element(Symbol& array, const Tok& name, bool for_assi
   }
   std::shared_ptr<Symbol>& slot = a.elements[index];
   if (!slot) {
-    if (!for_assignment) {
+    if (use == ElementUse::Test) return nullptr;
+    if (use == ElementUse::Read) {
       fail({name.range.file, name.range.begin, last_range_.end},
            fmt::format("this element of '{}' is not set", name.text),
            "an array element must be declared before it is used");

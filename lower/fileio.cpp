@@ -93,7 +93,8 @@ void Interpreter::run_read() {
   OpenFile& f = it->second;
   const auto& t = f.tokens->tokens;
   bool at_end = false;
-  while (accept_punct(',')) {
+  // The commas between the names are optional, as in POV-Ray.
+  while (accept_punct(',') || peek().is(ast::TokenKind::Identifier)) {
     const Tok var = next();
     if (!var.is(ast::TokenKind::Identifier))
       fail(var.range, fmt::format("expected the name of a variable to read into but found {}", describe(var)));
@@ -157,7 +158,9 @@ void Interpreter::run_write() {
   if (it == open_files_.end() || !it->second.writing)
     fail(handle.range, fmt::format("'{}' is not a file opened for writing", handle.text));
   std::string text;
-  while (accept_punct(',')) {
+  // The commas between the items are optional, as in POV-Ray: `#write (F "text")`.
+  while (!at_punct(')')) {
+    accept_punct(',');
     if (at_punct(')')) break;
     const Tok k = peek();
     int binary_bytes = 0;

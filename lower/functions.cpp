@@ -19,7 +19,7 @@ enum class Arg { Float, Vector, String, Any, Name, Object };
 
 struct Signature {
   uint16_t id;
-  std::initializer_list<Arg> args;
+  std::vector<Arg> args;
   bool variadic = false;  // the last argument repeats (min, max, concat, bitwise_*)
 };
 
@@ -96,7 +96,7 @@ Interpreter::Expr Interpreter::builtin_call(const Tok& name) {
     Symbol* symbol = nullptr;
   };
   std::vector<ArgValue> args;
-  const std::vector<Arg> kinds(sig->args);
+  const std::vector<Arg>& kinds = sig->args;
   auto kind_at = [&](size_t i) { return i < kinds.size() ? kinds[i] : kinds.back(); };
   if (!at_punct(')')) {
     for (;;) {
@@ -137,6 +137,7 @@ Interpreter::Expr Interpreter::builtin_call(const Tok& name) {
         a.e.range = n.range;
       } else {
         a.e = full_expression();
+        if (a.e.other) fail_other(a.e, k == Arg::String ? "a string" : k == Arg::Vector ? "a vector" : "a float");
         if (k == Arg::String && !a.e.is_string)
           fail(a.e.range, fmt::format("argument {} of '{}' must be a string", args.size() + 1, name.text));
         if ((k == Arg::Float || k == Arg::Vector) && a.e.is_string)
@@ -147,7 +148,8 @@ Interpreter::Expr Interpreter::builtin_call(const Tok& name) {
                                       a.e.num.kind == NumKind::Vector ? "a vector" : "a colour"));
       }
       args.push_back(std::move(a));
-      if (!accept_punct(',')) break;
+      // POV-Ray takes the arguments without their commas too.
+      if (!accept_punct(',') && (at_punct(')') || !starts_expression(peek()))) break;
     }
   }
   const Tok close = expect_punct(')', fmt::format("expected ',' or ')' after an argument of '{}'", name.text));
@@ -155,7 +157,9 @@ Interpreter::Expr Interpreter::builtin_call(const Tok& name) {
   const size_t n = args.size();
   const bool optional_last = name.id == kw("select") || name.id == kw("datetime") || name.id == kw("trace");
   const size_t max_args = sig->variadic ? SIZE_MAX : kinds.size() + (optional_last ? 1 : 0);
-  const size_t min_args = name.id == kw("max") || name.id == kw("min") ? 1 : kinds.size();
+  // min, max and concat take one argument too in POV-Ray 3.7.0.10 (its manual says two).
+  const size_t min_args =
+      name.id == kw("max") || name.id == kw("min") || name.id == kw("concat") ? 1 : kinds.size();
   if (n < min_args || n > max_args) {
     fail(where, fmt::format("'{}' takes {}{} argument{} but {} {} given", name.text, sig->variadic ? "at least " : "",
                             min_args, min_args == 1 ? "" : "s", n, n == 1 ? "was" : "were"));
@@ -278,6 +282,13 @@ Interpreter::Expr Interpreter::builtin_call(const Tok& name) {
     case kw("min_extent"):
     case kw("max_extent"): {
       Symbol* s = args[0].symbol;
+      if (s->kind == Kind::Unsupported && unsupported_sink_) {
+        if (!*unsupported_sink_) {
+          *unsupported_sink_ = std::get<Unsupported>(s->value);
+          (*unsupported_sink_)->trail.push_back({args[0].e.range, fmt::format("'{}' is used here", args[0].name)});
+        }
+        return vector(Vec3(0.0));
+      }
       if (s->kind != Kind::Object)
         fail(args[0].e.range, fmt::format("'{}' needs an object, and '{}' is {}", name.text, args[0].name,
                                           kind_phrase(s->kind)));

@@ -89,6 +89,11 @@ bool Interpreter::raw_is_kw(uint16_t k) const {
   return t.kind == ast::TokenKind::Keyword && t.id == k;
 }
 
+bool Interpreter::raw_is_punct(uint16_t c) const {
+  const ast::Token& t = at();
+  return t.kind == ast::TokenKind::Punct && t.id == c;
+}
+
 bool Interpreter::accept_punct(uint16_t c) {
   if (!at_punct(c)) return false;
   skip();
@@ -254,10 +259,7 @@ void Interpreter::enter_if_chain(uint32_t index) {
 
 // An #elseif or #else reached at the end of the branch that was taken: on after the #end.
 void Interpreter::run_else_reached() {
-  const auto& tokens = frames_.back().file->tokens;
-  uint32_t i = frames_.back().pos;
-  while (tokens[i].id != dir("end")) i = tokens[i].link;
-  jump(i + 1);
+  jump(end_of(frames_.back().pos) + 1);
 }
 
 // `#ifdef (NAME)`, `#ifdef (NAME[i]...)`: whether the name, or the array element, is defined.
@@ -268,7 +270,7 @@ bool Interpreter::ifdef_condition() {
   if (name.is(ast::TokenKind::Identifier)) {
     Symbol* s = symbols_.find(name.text);
     if (s && at_punct('[')) {
-      Symbol* e = s->kind == Kind::Array ? array_element(*s, name, false) : nullptr;
+      Symbol* e = s->kind == Kind::Array ? array_element(*s, name, ElementUse::Test) : nullptr;
       defined = e && e->kind != Kind::Invalid;
     } else {
       defined = s != nullptr;
@@ -442,7 +444,17 @@ void Interpreter::run_break() {
     return;
   }
   controls_.pop_back();
-  jump(frames_.back().file->tokens[c.opener].link + 1);
+  jump(end_of(c.opener) + 1);
+}
+
+// The #end of the construct whose opener (or clause) is at `index`: a #switch's and an #if's
+// links run through their clauses.
+uint32_t Interpreter::end_of(uint32_t index) const {
+  const auto& tokens = frames_.back().file->tokens;
+  do {
+    index = tokens[index].link;
+  } while (tokens[index].id != dir("end"));
+  return index;
 }
 
 void Interpreter::run_macro_definition() {
@@ -459,14 +471,13 @@ void Interpreter::run_macro_definition() {
   def->declared = name.range;
   expect_punct('(', "expected '(' and the parameters after the macro's name",
                "the parentheses are needed even without parameters: #macro Name () ... #end");
-  if (!at_punct(')')) {
-    for (;;) {
-      const Tok p = next();
-      if (!p.is(ast::TokenKind::Identifier))
-        fail(p.range, fmt::format("expected the name of a parameter but found {}", describe(p)));
-      def->params.emplace_back(p.text);
-      if (!accept_punct(',')) break;
-    }
+  // POV-Ray allows a comma after the last parameter, and none between them.
+  while (!at_punct(')')) {
+    const Tok p = next();
+    if (!p.is(ast::TokenKind::Identifier))
+      fail(p.range, fmt::format("expected the name of a parameter but found {}", describe(p)));
+    def->params.emplace_back(p.text);
+    accept_punct(',');
   }
   expect_punct(')', "expected ',' or ')' after a parameter of the macro");
   Frame& now = frames_.back();
@@ -511,7 +522,9 @@ void Interpreter::call_macro(const Tok& name, const MacroDef& macro) {
         args.push_back(std::make_shared<Symbol>(read_rvalue()));
       }
       arg_ranges.push_back({first.range.file, first.range.begin, last_range_.end});
-      if (!accept_punct(',')) break;
+      // The commas between arguments are optional, as in POV-Ray.
+      if (!accept_punct(',') && at_punct(')')) break;
+      if (at_punct(')')) break;
     }
   }
   const Tok close = expect_punct(')', "expected ',' or ')' after an argument of the macro");

@@ -80,6 +80,7 @@ class Interpreter {
   bool at_kw(uint16_t k) { return peek().is_kw(k); }
   // Whether the token at the read position, as written (no directive run, no frame left), is `k`.
   bool raw_is_kw(uint16_t k) const;
+  bool raw_is_punct(uint16_t c) const;
   bool accept_punct(uint16_t c);
   bool accept_kw(uint16_t k);
   // Takes `c` or reports `message` at the next token (and the statement fails).
@@ -125,6 +126,10 @@ class Interpreter {
     Value num;
     std::string str;
     SourceRange range;
+    // A name (or array element) of another kind (a texture, an object ...): only a declaration
+    // or a macro argument can take it whole; anywhere else it is an error naming it.
+    const Symbol* other = nullptr;
+    std::string_view name;
   };
   // An expression as POV-Ray reads one where a value is wanted: + - * / and unary signs at the
   // top level; comparisons, & | and ?: only inside parentheses. `what` names the expected value
@@ -221,13 +226,13 @@ class Interpreter {
   void run_write();
   // Jumps the current frame to token `index`.
   void jump(uint32_t index) { frames_.back().pos = index; }
+  uint32_t end_of(uint32_t index) const;
   // The clause of an #if, #ifdef or #ifndef at `index` is taken or passed over.
   void enter_if_chain(uint32_t index);
   bool ifdef_condition();
 
   // Macros, arrays, transforms.
   void call_macro(const Tok& name, const MacroDef& macro);
-  bool next_is_index();
   Symbol read_array();
   void read_array_items(ArrayValue& array, size_t dim, size_t& index);
   // `transform { ... }` or `transform NAME` after the `transform` keyword.
@@ -257,6 +262,12 @@ class Interpreter {
                   std::optional<Unsupported>& unsupported);
   static std::string belongs_hint(std::string_view word);
   Symbol* block_base(const Tok& name, Kind kind, std::optional<Unsupported>& unsupported);
+  // The symbol of a name just read, or of the array element it starts (`A[i][j]`); null when
+  // the name is not declared.
+  Symbol* named(const Tok& name);
+  // Reports "expected X but 'NAME' is Y" for an expression that is a name of another kind.
+  [[noreturn]] void fail_other(const Expr& e, std::string_view expected);
+  bool optional_float_follows();
   bool macro_item(const Tok& t);
   bool starts_colour_item(const Tok& t);
 
@@ -275,7 +286,8 @@ class Interpreter {
   Expr vector_literal(const Tok& open);
   Expr binary(const Expr& l, uint16_t op, const Expr& r, SourceRange where);
   std::optional<Value> builtin_constant(const Tok& t);
-  Symbol* array_element(Symbol& array, const Tok& name, bool for_assignment);
+  enum class ElementUse { Read, Assign, Test };
+  Symbol* array_element(Symbol& array, const Tok& name, ElementUse use);
   double number_of(const Expr& e, std::string_view what);
 
   // Notes for the include and macro stack (innermost first).
@@ -296,6 +308,17 @@ class Interpreter {
   // What the value being read is meant to be ("a float", "a colour" ...), for the message when a
   // name of another kind stands there.
   std::string_view expected_ = "a value";
+  // Where a use of a value povc cannot use yet is recorded while a statement or a declaration is
+  // read (so that a declaration using one becomes one itself); null: such a use is an error.
+  std::optional<Unsupported>* unsupported_sink_ = nullptr;
+  struct SinkScope {
+    Interpreter& in;
+    std::optional<Unsupported>* saved;
+    SinkScope(Interpreter& i, std::optional<Unsupported>& slot) : in(i), saved(i.unsupported_sink_) {
+      in.unsupported_sink_ = &slot;
+    }
+    ~SinkScope() { in.unsupported_sink_ = saved; }
+  };
   uint64_t loop_steps_ = 0;
   size_t errors_ = 0;
   bool stopped_ = false;

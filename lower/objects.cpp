@@ -298,7 +298,7 @@ std::optional<ObjectValue> Interpreter::read_object_reference_or_inline(std::opt
   const Tok name = peek();
   if (starts_object(name)) return read_object(unsupported);
   skip();
-  Symbol* s = symbols_.find(name.text);
+  Symbol* s = named(name);
   if (!s) {
     Diagnostic& d = error(name.range, fmt::format("undeclared identifier '{}'", name.text));
     const std::string suggestion = symbols_.nearest(name.text);
@@ -433,13 +433,9 @@ bool Interpreter::other_item(Context context, std::string_view block, std::span<
       if (f->passed_over) {
         switch (f->arg) {
           case ItemArg::None: break;
-          case ItemArg::OptionalFloat: {
-            const Tok n = peek();
-            if (n.is(ast::TokenKind::Number) || n.is_kw(kw("on")) || n.is_kw(kw("off")) || n.is_kw(kw("true")) ||
-                n.is_kw(kw("false")) || n.is_kw(kw("yes")) || n.is_kw(kw("no")) || n.is_punct('('))
-              read_float("a value");
+          case ItemArg::OptionalFloat:
+            if (optional_float_follows()) read_float("a value");
             break;
-          }
           case ItemArg::Float: read_float(fmt::format("a value after '{}'", t.text)); break;
           case ItemArg::Vector: read_numeric(fmt::format("a value after '{}'", t.text)); break;
           case ItemArg::Block:

@@ -79,7 +79,28 @@ bool Interpreter::statement() {
                                 "global_settings, background or #declare",
                                 describe(t)));
     }
+    // POV-Ray 1's directives without their '#' (`default { ... }`), which POV-Ray 3.7 still reads.
+    switch (t.id) {
+      case kw("declare"): case kw("local"): case kw("default"): case kw("include"): case kw("version"):
+      case kw("undef"): {
+        warning(t.range, fmt::format("'{0}' should be written '#{0}'", t.text));
+        if (t.id == kw("declare") || t.id == kw("local")) {
+          run_declare(t.id == kw("local"));
+        } else if (t.id == kw("default")) {
+          run_default();
+        } else if (t.id == kw("include")) {
+          run_include();
+        } else if (t.id == kw("version")) {
+          run_version();
+        } else {
+          run_undef();
+        }
+        return true;
+      }
+      default: break;
+    }
     std::optional<Unsupported> unsupported;
+    SinkScope sink(*this, unsupported);
     switch (t.id) {
       case kw("camera"): {
         if (camera_range_) {
@@ -183,10 +204,10 @@ std::optional<LightValue> Interpreter::read_light(std::optional<Unsupported>& un
   const Tok first = peek();
   bool positioned = false;
   if (first.is(ast::TokenKind::Identifier)) {
-    Symbol* s = symbols_.find(first.text);
-    if (s && s->kind == Kind::Light) {
+    const Symbol* s = symbols_.find(first.text);
+    if (s && (s->kind == Kind::Light || s->kind == Kind::Unsupported)) {
       skip();
-      light = std::get<LightValue>(s->value);
+      if (Symbol* base = block_base(first, Kind::Light, unsupported)) light = std::get<LightValue>(base->value);
       positioned = true;
     }
   }
@@ -271,11 +292,8 @@ std::optional<CameraSpec> Interpreter::read_camera(std::optional<Unsupported>& u
   CameraSpec spec;
   const Tok first = peek();
   if (first.is(ast::TokenKind::Identifier)) {
-    Symbol* s = symbols_.find(first.text);
-    if (s && s->kind == Kind::Camera) {
-      skip();
-      spec = std::get<CameraSpec>(s->value);
-    }
+    skip();
+    if (Symbol* base = block_base(first, Kind::Camera, unsupported)) spec = std::get<CameraSpec>(base->value);
   }
   bool failed = false;
   for (;;) {

@@ -38,8 +38,14 @@ bool starts_colour_expression(const Tok& t) {
 
 // Uses of a declared name inside a block: the symbol if it is of `kind`, after reporting a name
 // that is missing, of another kind, or unusable (recorded in `unsupported`: null is returned).
-Symbol* Interpreter::block_base(const Tok& name, Kind kind, std::optional<Unsupported>& unsupported) {
+Symbol* Interpreter::named(const Tok& name) {
   Symbol* s = symbols_.find(name.text);
+  if (s && s->kind == Kind::Array && at_punct('[')) return array_element(*s, name, ElementUse::Read);
+  return s;
+}
+
+Symbol* Interpreter::block_base(const Tok& name, Kind kind, std::optional<Unsupported>& unsupported) {
+  Symbol* s = named(name);
   if (!s) {
     Diagnostic& d = error(name.range, fmt::format("undeclared identifier '{}'", name.text));
     const std::string suggestion = symbols_.nearest(name.text);
@@ -86,23 +92,15 @@ void Interpreter::read_pigment_body(const Tok& open, PigmentValue& target, std::
     try {
       if (macro_item(t)) continue;
       if (t.is(ast::TokenKind::Identifier)) {
-        Symbol* s = symbols_.find(t.text);
-        if (s && s->kind == Kind::Pigment) {
-          skip();
-          target = std::get<PigmentValue>(s->value);
+        // A declared pigment, or a colour expression (which may go on: `Red * 0.5`).
+        const Expr e = read_expression("a colour or a pigment");
+        if (e.other && e.other->kind == Kind::Pigment) {
+          target = std::get<PigmentValue>(e.other->value);
           continue;
         }
-        if (s && !kind_is_numeric(s->kind)) {
-          skip();
-          if (s->kind == Kind::Unsupported || s->kind == Kind::Invalid) {
-            block_base(t, Kind::Pigment, unsupported);
-            continue;
-          }
-          error(t.range, fmt::format("expected a colour or a pigment but '{}' is {}", t.text, kind_phrase(s->kind)))
-              .with_note(s->declared, fmt::format("'{}' is declared here", t.text));
-          throw StatementFailed{};
-        }
-        target.colour = read_colour("a colour or a pigment");
+        if (e.other) fail_other(e, "a colour or a pigment");
+        if (e.is_string) fail(e.range, "expected a colour or a pigment but this is a string");
+        target.colour = to_colour(e.num);
         continue;
       }
       if (starts_colour_expression(t)) {
@@ -160,11 +158,7 @@ void Interpreter::read_finish_body(const Tok& open, FinishValue& target, std::op
         }
         case kw("metallic"): {
           skip();
-          const Tok n = peek();
-          const bool amount = n.is(ast::TokenKind::Number) || n.is_punct('(') || n.is_punct('-') ||
-                              (n.is(ast::TokenKind::Identifier) && symbols_.find(n.text) &&
-                               symbols_.find(n.text)->kind == Kind::Float);
-          target.metallic = amount ? read_float("the metallic amount (a float)") : 1;
+          target.metallic = optional_float_follows() ? read_float("the metallic amount (a float)") : 1;
           continue;
         }
         case kw("reflection"): {

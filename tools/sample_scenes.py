@@ -293,14 +293,16 @@ class Yardstick:
         result = Result(rel)
         opts = scene_options(scene)
         povc = [a.povc] + self.library_option + ["--compat", "povray37", "-t", "1"] + opts.povc
-        # Scenes include files beside them: povc runs in the scene's folder.
-        check = PROCESSES.run(povc + ["--check", scene.name], scene.parent, a.check_timeout)
-        result.check_s = check.seconds
-        if classify_povc(result, check, "check", a.check_timeout):
-            return result
-
+        # Scenes include files beside them: povc runs in the scene's folder. The output image,
+        # and so what a scene's #fopen writes, goes to a scratch folder.
         scratch = Path(tempfile.mkdtemp(dir=self.work))
         try:
+            check = PROCESSES.run(povc + ["--check", scene.name, "-o", str(scratch / "povc.png")], scene.parent,
+                                  a.check_timeout)
+            result.check_s = check.seconds
+            if classify_povc(result, check, "check", a.check_timeout):
+                return result
+
             image = scratch / "povc.png"
             render = PROCESSES.run(povc + ["--render", scene.name, "-o", str(image), "-W", str(a.width),
                                            "-H", str(a.height)], scene.parent, a.render_timeout)
