@@ -344,7 +344,26 @@ struct stray {
   }
 };
 
-struct token : pegtl::sor<word, number, string_literal, directive, punctuation, stray> {};
+// One token, its rule chosen by its first byte: the same as trying word, number, string_literal,
+// directive, punctuation and stray in turn (their first bytes do not overlap, but for '.', which
+// starts a number only before a digit), without trying each.
+struct token {
+  using rule_t = token;
+  using subs_t = pegtl::type_list<word, number, string_literal, directive, punctuation, stray>;
+
+  template <pegtl::apply_mode A, pegtl::rewind_mode M, template <typename...> class Action,
+            template <typename...> class Control, typename ParseInput>
+  static bool match(ParseInput& in, LexState& st) {
+    if (in.empty()) return false;
+    const char c = in.peek_char();
+    if (is_word_start(c)) return word::match<A, M, Action, Control>(in, st);
+    if (is_digit(c) || (c == '.' && in.size(2) >= 2 && is_digit(in.peek_char(1))))
+      return number::match<A, M, Action, Control>(in, st);
+    if (c == '"') return string_literal::match<A, M, Action, Control>(in, st);
+    if (c == '#') return directive::match<A, M, Action, Control>(in, st);
+    return punctuation::match<A, M, Action, Control>(in, st) || stray::match<A, M, Action, Control>(in, st);
+  }
+};
 struct tokens : pegtl::seq<sep, pegtl::star<token, sep>, pegtl::eof> {};
 
 }  // namespace

@@ -49,13 +49,28 @@ bool word_is(const char* p, const char* end, const char* word) {
 
 }  // namespace
 
+namespace {
+
+// The bytes the cut scan must look at; any other byte is passed over in the tight loop.
+struct Stops {
+  bool stop[256] = {};
+  Stops() {
+    for (unsigned char c : {'{', '}', '(', ')', '"', '/', '#'}) stop[c] = true;
+  }
+};
+const Stops kStops;
+
+}  // namespace
+
 const char* run_end(const char* from, const char* target, const char* end) {
   const char* p = from;
   long braces = 0, parens = 0, directives = 0;
-  while (p < end) {
+  for (;;) {
+    while (p < end && !kStops.stop[static_cast<unsigned char>(*p)]) ++p;
+    if (p >= end) break;
     const char c = *p;
-    if (c == '/' && p + 1 < end && (p[1] == '/' || p[1] == '*')) {
-      p = skip_blank(p, end);
+    if (c == '/') {
+      p = p + 1 < end && (p[1] == '/' || p[1] == '*') ? skip_blank(p, end) : p + 1;
     } else if (c == '"') {
       // A string: to its closing quote, over escapes.
       ++p;
@@ -82,7 +97,7 @@ const char* run_end(const char* from, const char* target, const char* end) {
     } else if (c == ')') {
       if (--parens < 0) return nullptr;
       ++p;
-    } else if (c == '}') {
+    } else {  // '}'
       if (--braces < 0) return nullptr;
       ++p;
       if (braces == 0 && parens == 0 && directives == 0 && p >= target) {
@@ -91,10 +106,6 @@ const char* run_end(const char* from, const char* target, const char* end) {
         if (word_is(q, end, "texture")) continue;  // a layered texture goes on
         return q;
       }
-    } else if (is_word_char(c)) {
-      while (p < end && is_word_char(*p)) ++p;
-    } else {
-      ++p;
     }
   }
   return end;

@@ -184,7 +184,7 @@ Symbol Interpreter::read_rvalue() {
           !ch.is_kw(kw("transmit")))
         break;
       skip();
-      const double x = read_float(fmt::format("a value after '{}'", ch.text));
+      const double x = read_float({"a value after '{}'", ch.text});
       double* slots[] = {&c.r, &c.g, &c.b, &c.f, &c.t};
       const int index = ch.id == kw("red")     ? 0
                         : ch.id == kw("green") ? 1
@@ -287,7 +287,7 @@ void Interpreter::run_declare(bool local) {
     }
     target = array_element(*array, name, ElementUse::Assign);
   }
-  expect_punct('=', fmt::format("expected '=' after the declared name '{}'", name.text));
+  expect_punct('=', {"expected '=' after the declared name '{}'", name.text});
   Symbol value;
   try {
     value = read_rvalue();

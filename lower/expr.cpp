@@ -16,7 +16,9 @@ using grammar::kw;
 
 namespace {
 
-constexpr int kMaxExprDepth = 400;
+// Brackets, vectors and signs nested deeper than this are an error, not a stack overflow (the
+// grammar already allows brackets only 256 deep).
+constexpr int kMaxExprDepth = 300;
 constexpr double kPi = 3.1415926535897932384626;
 
 const char* num_phrase(const Value& v) {
@@ -89,8 +91,12 @@ bool Interpreter::starts_expression(const Tok& t) const {
   }
 }
 
-Interpreter::Expr Interpreter::read_expression(std::string_view what, std::string_view help) {
-  if (!starts_expression(peek())) fail_expected(fmt::format("expected {}", what), help);
+Interpreter::Expr Interpreter::read_expression(What what, std::string_view help) {
+  if (const Tok t = peek(); !starts_expression(t)) {
+    if (t.is(ast::TokenKind::Keyword) && raw_next_is_punct('('))
+      fail(t.range, fmt::format("unknown function '{}'", t.text), function_suggestion(t.text));
+    fail_expected(fmt::format("expected {}", what.str()), help);
+  }
   return additive();
 }
 
@@ -110,38 +116,94 @@ bool Interpreter::optional_float_follows() {
   return starts_expression(t);
 }
 
-double Interpreter::number_of(const Expr& e, std::string_view what) {
+double Interpreter::number_of(const Expr& e, What what) {
   if (e.other) fail_other(e, "a float");
-  if (e.is_string) fail(e.range, fmt::format("expected {} but this is a string", what));
+  if (e.is_string) fail(e.range, fmt::format("expected {} but this is a string", what.str()));
   if (e.num.kind != NumKind::Float) {
     // POV-Ray takes a vector's first component where a float is wanted only in a few places;
     // elsewhere it is a slip.
-    fail(e.range, fmt::format("expected {} but this is {}", what, num_phrase(e.num)));
+    fail(e.range, fmt::format("expected {} but this is {}", what.str(), num_phrase(e.num)));
   }
   return e.num.c[0];
 }
 
-Value Interpreter::read_numeric(std::string_view what) {
+Value Interpreter::read_numeric(What what) {
   const Expr e = read_expression(what);
   if (e.other) fail_other(e, expected_ == "a value" ? "a float, a vector or a colour" : expected_);
-  if (e.is_string) fail(e.range, fmt::format("expected {} but this is a string", what));
+  if (e.is_string) fail(e.range, fmt::format("expected {} but this is a string", what.str()));
   return e.num;
 }
 
-double Interpreter::read_float(std::string_view what, std::string_view help) {
+// The quick reading of the commonest expressions: a number or a vector of numbers (each
+// optionally signed), written plainly and followed by a token that cannot continue them. What
+// they mean is certain from the tokens alone; anything else takes the full reader.
+namespace {
+
+bool continues_expression(const ast::Token& t) {
+  if (t.kind == ast::TokenKind::Directive || t.kind == ast::TokenKind::End) return true;  // not known yet
+  if (t.kind != ast::TokenKind::Punct) return false;
+  return t.id == '+' || t.id == '-' || t.id == '*' || t.id == '/' || t.id == '.';
+}
+
+// A signed number at tokens[i]: its value, and i past it.
+bool signed_number(const std::vector<ast::Token>& t, uint32_t& i, uint32_t end, double& out) {
+  double sign = 1;
+  if (i < end && t[i].kind == ast::TokenKind::Punct && t[i].id == '-') {
+    sign = -1;
+    ++i;
+  }
+  if (i >= end || t[i].kind != ast::TokenKind::Number) return false;
+  out = sign * t[i++].number;
+  return true;
+}
+
+}  // namespace
+
+bool Interpreter::quick_float(double& out) {
+  const Frame& f = frames_.back();
+  const auto& t = f.file->tokens;
+  uint32_t i = f.pos;
+  if (!signed_number(t, i, f.end, out) || i >= f.end || continues_expression(t[i])) return false;
+  last_range_ = {f.file->file, t[i - 1].begin, t[i - 1].end};
+  frames_.back().pos = i;
+  return true;
+}
+
+bool Interpreter::quick_vector(Vec3& out) {
+  const Frame& f = frames_.back();
+  const auto& t = f.file->tokens;
+  uint32_t i = f.pos;
+  auto punct = [&](uint16_t c) { return i < f.end && t[i].kind == ast::TokenKind::Punct && t[i].id == c; };
+  if (!punct('<')) return false;
+  ++i;
+  for (int k = 0; k < 3; ++k) {
+    if (!signed_number(t, i, f.end, out[k])) return false;
+    if (!punct(k < 2 ? ',' : '>')) return false;
+    ++i;
+  }
+  if (i >= f.end || continues_expression(t[i])) return false;
+  last_range_ = {f.file->file, t[i - 1].begin, t[i - 1].end};
+  frames_.back().pos = i;
+  return true;
+}
+
+double Interpreter::read_float(What what, std::string_view help) {
+  if (double quick; quick_float(quick)) return quick;
   Expecting expecting(expected_, "a float");
   const Expr e = read_expression(what, help);
   if (e.other) fail_other(e, "a float");
-  if (e.is_string) fail(e.range, fmt::format("expected {} but this is a string", what));
-  if (e.num.kind != NumKind::Float) fail(e.range, fmt::format("expected {} but this is {}", what, num_phrase(e.num)));
+  if (e.is_string) fail(e.range, fmt::format("expected {} but this is a string", what.str()));
+  if (e.num.kind != NumKind::Float) fail(e.range, fmt::format("expected {} but this is {}", what.str(), num_phrase(e.num)));
   return e.num.c[0];
 }
 
-Vec3 Interpreter::read_vector(std::string_view what, std::string_view help) {
+Vec3 Interpreter::read_vector(What what, std::string_view help) {
+  if (Vec3 quick; quick_vector(quick)) return quick;
+  if (double quick; quick_float(quick)) return Vec3(quick);
   Expecting expecting(expected_, "a vector");
   const Expr e = read_expression(what, help);
   if (e.other) fail_other(e, "a vector");
-  if (e.is_string) fail(e.range, fmt::format("expected {} but this is a string", what));
+  if (e.is_string) fail(e.range, fmt::format("expected {} but this is a string", what.str()));
   return to_vector(e.num, e.range);
 }
 
@@ -162,17 +224,17 @@ Colour Interpreter::to_colour(const Value& v) {
   return promote(v, 5, NumKind::Colour).channels();
 }
 
-std::string Interpreter::read_string(std::string_view what) {
+std::string Interpreter::read_string(What what) {
   Expecting expecting(expected_, "a string");
   const Expr e = read_expression(what);
   if (e.other) fail_other(e, "a string");
-  if (!e.is_string) fail(e.range, fmt::format("expected {} but this is {}", what, num_phrase(e.num)));
+  if (!e.is_string) fail(e.range, fmt::format("expected {} but this is {}", what.str(), num_phrase(e.num)));
   return e.str;
 }
 
-Interpreter::Expr Interpreter::read_condition(std::string_view what) {
+Interpreter::Expr Interpreter::read_condition(What what) {
   const Tok open = peek();
-  if (!open.is_punct('(')) fail_expected(fmt::format("expected {}", what));
+  if (!open.is_punct('(')) fail_expected(fmt::format("expected {}", what.str()));
   skip();
   Expr e = full_expression();
   const Tok close = expect_punct(')', "expected ')' to close the condition");
@@ -198,17 +260,24 @@ int channel_of(const Tok& t) {
 
 }  // namespace
 
-Colour Interpreter::read_colour(std::string_view what, bool float_is_grey) {
+Colour Interpreter::read_colour(What what, bool float_is_grey) {
   Expecting expecting(expected_, "a colour");
   const bool keyword = accept_kw(kw("color")) || accept_kw(kw("colour"));
   Colour c;
   Tok t = peek();
-  if (channel_of(t) < 0) {
+  Vec3 rgb;
+  double grey = 0;
+  if (float_is_grey && quick_float(grey)) {
+    c = {grey, grey, grey, grey, grey};
+  } else if (t.is_kw(kw("rgb")) && (++frames_.back().pos, quick_vector(rgb))) {
+    c = {rgb.x, rgb.y, rgb.z, 0, 0};
+  } else if (channel_of(t) < 0) {
+    if (t.is_kw(kw("rgb"))) --frames_.back().pos;  // the quick reading did not take it
     if (keyword && (t.is_punct('}') || t.is_end()))
       fail_expected("expected a colour after 'color' (such as rgb <1, 0, 0>)");
     const Expr e = read_expression(what);
     if (e.other) fail_other(e, "a colour");
-    if (e.is_string) fail(e.range, fmt::format("expected {} but this is a string", what));
+    if (e.is_string) fail(e.range, fmt::format("expected {} but this is a string", what.str()));
     c = to_colour(e.num);
     if (e.num.kind == NumKind::Float && e.num.c[0] != 0 && !float_is_grey) {
       warning(e.range, fmt::format("a float used as a colour sets all five channels, filter and transmit too: "
@@ -220,7 +289,7 @@ Colour Interpreter::read_colour(std::string_view what, bool float_is_grey) {
   // `red 1 green 0.5 ...`, after a base colour or alone.
   for (int ch; (ch = channel_of(peek())) >= 0;) {
     const Tok name = next();
-    const double v = read_float(fmt::format("a value after '{}'", name.text));
+    const double v = read_float({"a value after '{}'", name.text});
     double* slots[] = {&c.r, &c.g, &c.b, &c.f, &c.t};
     *slots[ch] = v;
   }
@@ -230,6 +299,8 @@ Colour Interpreter::read_colour(std::string_view what, bool float_is_grey) {
 // `rgb e`, `rgbf e`, `rgbt e`, `rgbft e`, `srgb...`: the whole (additive) expression after the
 // keyword fills the channels.
 Interpreter::Expr Interpreter::colour_keyword_form(const Tok& k) {
+  if (!starts_expression(peek()))
+    fail_expected({"expected a colour value after '{}' (a vector such as <1, 0, 0>, or a float)", k.text});
   Expr operand = additive();
   if (operand.other) fail_other(operand, "a colour value");
   if (operand.is_string) fail(operand.range, fmt::format("expected a colour value after '{}'", k.text));
@@ -291,7 +362,6 @@ Interpreter::Expr Interpreter::colour_keyword_form(const Tok& k) {
 // ---- the grammar of expressions ------------------------------------------------------------------
 
 Interpreter::Expr Interpreter::full_expression() {
-  DepthGuard guard(expr_depth_);
   Expr cond = logical();
   if (!at_punct('?')) return cond;
   const Tok q = next();
@@ -335,17 +405,13 @@ Interpreter::Expr Interpreter::relational() {
 }
 
 Interpreter::Expr Interpreter::additive() {
-  DepthGuard guard(expr_depth_);
-  if (expr_depth_ > kMaxExprDepth) {
-    fail(peek().range, "this expression is nested too deeply (more than 400 levels of brackets or signs)",
-         "split it into parts with #declare");
-  }
   Expr l = term();
   // A string has no arithmetic: nothing after it is looked at, as in POV-Ray (looking would run
   // the directives that follow `#debug "..."` before it prints).
   if (l.is_string || l.other) return l;
   while (at_punct('+') || at_punct('-')) {
     const Tok op = next();
+    if (!starts_expression(peek())) fail_expected({"expected an expression after '{}'", op.text});
     Expr r = term();
     l = binary(l, op.id, r, span(l.range, r.range));
   }
@@ -357,6 +423,7 @@ Interpreter::Expr Interpreter::term() {
   if (l.is_string || l.other) return l;
   while (at_punct('*') || at_punct('/')) {
     const Tok op = next();
+    if (!starts_expression(peek())) fail_expected({"expected an expression after '{}'", op.text});
     Expr r = unary();
     l = binary(l, op.id, r, span(l.range, r.range));
   }
@@ -369,8 +436,7 @@ Interpreter::Expr Interpreter::unary() {
     skip();
     DepthGuard guard(expr_depth_);
     if (expr_depth_ > kMaxExprDepth) fail(t.range, "this expression has too many signs in a row");
-    if (peek().is_end() || peek().is_punct('}') || peek().is_punct(')') || peek().is_punct(','))
-      fail_expected("expected an expression after the sign");
+    if (!starts_expression(peek())) fail_expected("expected an expression after the sign");
     Expr e = unary();
     if (e.other) fail_other(e, "a float, a vector or a colour");
     if (e.is_string) fail(e.range, fmt::format("'{}' cannot apply to a string", t.text));
@@ -421,7 +487,14 @@ Interpreter::Expr Interpreter::postfix() {
 }
 
 Interpreter::Expr Interpreter::primary() {
-  const Tok t = next();
+  const Tok t = peek();
+  if (!starts_expression(t) || t.is_punct('-') || t.is_punct('+') || t.is_punct('!')) {
+    // Nothing is taken, so that the block around goes on from here.
+    if (t.is(ast::TokenKind::Keyword) && raw_next_is_punct('('))
+      fail(t.range, fmt::format("unknown function '{}'", t.text), function_suggestion(t.text));
+    fail_expected(t.is_end() ? What("expected an expression") : What("expected an expression but found {}", describe(t)));
+  }
+  skip();
   Expr e;
   e.range = t.range;
   switch (t.kind) {
@@ -444,25 +517,20 @@ Interpreter::Expr Interpreter::primary() {
       }
       return builtin_call(t);
     }
-    case ast::TokenKind::Punct:
-      if (t.id == '(') {
-        DepthGuard guard(expr_depth_);
-        if (expr_depth_ > kMaxExprDepth)
-          fail(t.range, "this expression is nested too deeply (more than 400 levels of brackets)",
-               "split it into parts with #declare");
-        if (at_punct(')')) fail_expected("expected an expression after '('");
-        Expr inner = full_expression();
-        const Tok close = expect_punct(')', "expected ')' to close the '('");
-        inner.range = span(t.range, close.range);
-        return inner;
-      }
-      if (t.id == '<') return vector_literal(t);
-      break;
     default: break;
   }
-  fail(t.is_end() ? SourceRange{last_range_.file, last_range_.end, last_range_.end} : t.range,
-       t.is_end() ? "unexpected end of file: expected an expression"
-                  : fmt::format("expected an expression but found {}", describe(t)));
+  if (t.id == '(') {
+    DepthGuard guard(expr_depth_);
+    if (expr_depth_ > kMaxExprDepth)
+      fail(t.range, "this expression is nested too deeply (more than 300 levels of brackets)",
+           "split it into parts with #declare");
+    if (at_punct(')')) fail_expected("expected an expression after '('");
+    Expr inner = full_expression();
+    const Tok close = expect_closing(')', t, "expected ')' to close the '('");
+    inner.range = span(t.range, close.range);
+    return inner;
+  }
+  return vector_literal(t);  // '<'
 }
 
 Interpreter::Expr Interpreter::vector_literal(const Tok& open) {
@@ -489,7 +557,13 @@ Interpreter::Expr Interpreter::vector_literal(const Tok& open) {
       out.range = span(open.range, close.range);
       break;
     }
-    if (!starts_expression(peek())) fail_expected("expected ',' or '>' in a vector");
+    if (!starts_expression(peek())) {
+      Diagnostic& d = error(peek().is_end() ? SourceRange{last_range_.file, last_range_.end, last_range_.end} : peek().range,
+                            peek().is_end() ? "unexpected end of file: expected ',' or '>' in a vector"
+                                            : "expected ',' or '>' in a vector");
+      d.with_note(open.range, "to match this '<'");
+      throw StatementFailed{};
+    }
   }
   if (out.num.size < 2) fail(out.range, "a vector has 2 to 5 components but this one has 1");
   return out;
@@ -598,6 +672,12 @@ Interpreter::Expr Interpreter::identifier_value(const Tok& name) {
       e.is_string = true;
       e.str = diags_.file(frames_.front().file->file).path();
       return e;
+    }
+    if (raw_is_punct('(')) {
+      // `foo(...)`: neither a function of the language nor a declared macro.
+      const std::string macro = symbols_.nearest(name.text);
+      fail(name.range, fmt::format("unknown function '{}'", name.text),
+           macro.empty() ? function_suggestion(name.text) : fmt::format("did you mean '{}'?", macro));
     }
     Diagnostic& d = error(name.range, fmt::format("undeclared identifier '{}'", name.text));
     const std::string suggestion = symbols_.nearest(name.text);

@@ -79,6 +79,16 @@ const Signature* find_signature(uint16_t id) {
 
 bool is_function_keyword(uint16_t id) { return find_signature(id) != nullptr; }
 
+std::string Interpreter::function_suggestion(std::string_view name) {
+  std::vector<std::string> names;
+  for (const Signature& s : signatures()) names.emplace_back(grammar::keyword_text(s.id));
+  const std::string near = nearest_name(name, names);
+  if (!near.empty()) return fmt::format("did you mean '{}'?", near);
+  std::string list;
+  for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
+  return fmt::format("the functions are {}", list);
+}
+
 Interpreter::Expr Interpreter::builtin_call(const Tok& name) {
   const Signature* sig = find_signature(name.id);
   if (!sig) {
@@ -86,7 +96,7 @@ Interpreter::Expr Interpreter::builtin_call(const Tok& name) {
          grammar::find_keyword(name.text) ? "" : "");
   }
   const Tok open = peek();
-  if (!open.is_punct('(')) fail_expected(fmt::format("expected '(' after the function name '{}'", name.text));
+  if (!open.is_punct('(')) fail_expected({"expected '(' after the function name '{}'", name.text});
   skip();
 
   // The arguments, each read as its kind wants.
@@ -152,7 +162,7 @@ Interpreter::Expr Interpreter::builtin_call(const Tok& name) {
       if (!accept_punct(',') && (at_punct(')') || !starts_expression(peek()))) break;
     }
   }
-  const Tok close = expect_punct(')', fmt::format("expected ',' or ')' after an argument of '{}'", name.text));
+  const Tok close = expect_closing(')', open, {"expected ',' or ')' after an argument of '{}'", name.text});
   const SourceRange where{name.range.file, name.range.begin, close.range.end};
   const size_t n = args.size();
   const bool optional_last = name.id == kw("select") || name.id == kw("datetime") || name.id == kw("trace");

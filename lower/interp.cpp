@@ -41,19 +41,19 @@ const ast::Token& Interpreter::at() const {
   return f.file->tokens[std::min<size_t>(f.pos, f.file->tokens.size() - 1)];
 }
 
-Tok Interpreter::make_tok(const Frame& f, uint32_t index) const {
-  const ast::Token& t = f.file->tokens[index];
+Tok Interpreter::make_tok(const Frame& f, const ast::Token& t) {
   Tok out;
   out.kind = t.kind;
   out.id = t.id;
   out.number = t.number;
-  out.range = f.file->range(t);
-  out.text = f.file->text(t);
+  out.range = {f.file->file, t.begin, t.end};
+  out.text = std::string_view(f.file->source->text().data() + t.begin, t.end - t.begin);
   if (t.kind == ast::TokenKind::String) out.str = &f.file->strings[t.link];
   return out;
 }
 
 Tok Interpreter::peek() {
+  if (const ast::Token* t = plain()) return make_tok(frames_.back(), *t);
   for (;;) {
     Frame& f = frames_.back();
     const bool ended = f.pos >= f.end || f.file->tokens[f.pos].kind == ast::TokenKind::End;
@@ -76,6 +76,13 @@ Tok Interpreter::take_directive() {
 }
 
 Tok Interpreter::next() {
+  if (const ast::Token* p = plain()) {
+    Frame& f = frames_.back();
+    Tok t = make_tok(f, *p);
+    ++f.pos;
+    last_range_ = t.range;
+    return t;
+  }
   Tok t = peek();
   if (!t.is_end()) {
     ++frames_.back().pos;
@@ -94,8 +101,31 @@ bool Interpreter::raw_is_punct(uint16_t c) const {
   return t.kind == ast::TokenKind::Punct && t.id == c;
 }
 
+bool Interpreter::raw_next_is_punct(uint16_t c) const {
+  const Frame& f = frames_.back();
+  if (f.pos + 1 >= f.file->tokens.size()) return false;
+  const ast::Token& t = f.file->tokens[f.pos + 1];
+  return t.kind == ast::TokenKind::Punct && t.id == c;
+}
+
+Tok Interpreter::expect_closing(uint16_t c, const Tok& open, What message) {
+  if (at_punct(c)) return next();
+  const Tok t = peek();
+  Diagnostic& d = error(t.is_end() ? SourceRange{last_range_.file, last_range_.end, last_range_.end} : t.range,
+                        t.is_end() ? fmt::format("unexpected end of file: {}", message.str()) : message.str());
+  d.with_note(open.range, fmt::format("to match this '{}'", open.text));
+  throw StatementFailed{};
+}
+
 bool Interpreter::accept_punct(uint16_t c) {
-  if (!at_punct(c)) return false;
+  if (const ast::Token* t = plain()) {
+    if (t->kind != ast::TokenKind::Punct || t->id != c) return false;
+    Frame& f = frames_.back();
+    last_range_ = {f.file->file, t->begin, t->end};
+    ++f.pos;
+    return true;
+  }
+  if (!peek().is_punct(c)) return false;
   skip();
   return true;
 }
@@ -106,18 +136,23 @@ bool Interpreter::accept_kw(uint16_t k) {
   return true;
 }
 
-Tok Interpreter::expect_punct(uint16_t c, std::string_view message, std::string_view help) {
+std::string What::str() const {
+  return formatted_ ? fmt::format(fmt::runtime(pattern_), arg_) : std::string(pattern_);
+}
+
+Tok Interpreter::expect_punct(uint16_t c, What message, std::string_view help) {
   if (!at_punct(c)) fail_expected(message, help);
   return next();
 }
 
-Tok Interpreter::open_block(std::string_view name) {
-  return expect_punct('{', fmt::format("expected '{{' after '{}'", name));
-}
+Tok Interpreter::open_block(std::string_view name) { return expect_punct('{', {"expected '{{' after '{}'", name}); }
 
 void Interpreter::fail_unclosed(const Tok& open, std::string_view name) {
-  Diagnostic& d = error({last_range_.file, last_range_.end, last_range_.end},
-                        fmt::format("unexpected end of file: expected '}}' to close the {}", name));
+  // The innermost block left open is reported; the blocks around it are not, again.
+  const SourceRange at{last_range_.file, last_range_.end, last_range_.end};
+  if (eof_reported_ && eof_reported_->file == at.file && eof_reported_->begin == at.begin) throw StatementFailed{};
+  eof_reported_ = at;
+  Diagnostic& d = error(at, fmt::format("unexpected end of file: expected '}}' to close the {}", name));
   d.with_note(open.range, fmt::format("the {} was opened here", name));
   throw StatementFailed{};
 }
@@ -494,7 +529,7 @@ void Interpreter::run_macro_definition() {
 }
 
 void Interpreter::call_macro(const Tok& name, const MacroDef& macro) {
-  expect_punct('(', fmt::format("expected '(' after the macro name '{}'", name.text),
+  expect_punct('(', {"expected '(' after the macro name '{}'", name.text},
                "a macro is called with its arguments in parentheses: Name (...)");
   std::vector<std::shared_ptr<Symbol>> args;
   std::vector<SourceRange> arg_ranges;
@@ -630,7 +665,7 @@ void Interpreter::run_version() {
 
 void Interpreter::run_message(uint16_t d) {
   const Tok hash = take_directive();
-  const std::string text = read_string(fmt::format("a string after '{}'", hash.text));
+  const std::string text = read_string({"a string after '{}'", hash.text});
   const SourceRange where{hash.range.file, hash.range.begin, last_range_.end};
   if (d == dir("warning")) {
     std::string line = text;
@@ -690,9 +725,9 @@ void Interpreter::fail(SourceRange where, std::string message, std::string help)
 std::string Interpreter::describe(const Tok& t) {
   switch (t.kind) {
     case ast::TokenKind::End: return "the end of the file";
-    case ast::TokenKind::Number: return fmt::format("the number {}", t.text);
+    case ast::TokenKind::Number: return fmt::format("number '{}'", t.text);
     case ast::TokenKind::String: return "a string";
-    case ast::TokenKind::Identifier: return fmt::format("the name '{}'", t.text);
+    case ast::TokenKind::Identifier: return fmt::format("name '{}'", t.text);
     case ast::TokenKind::Keyword: return fmt::format("'{}'", t.text);
     case ast::TokenKind::Punct: return fmt::format("'{}'", t.text);
     case ast::TokenKind::Directive: return fmt::format("'{}'", t.text);
@@ -700,16 +735,16 @@ std::string Interpreter::describe(const Tok& t) {
   return "a token";
 }
 
-void Interpreter::fail_expected(std::string_view what, std::string_view help) {
+void Interpreter::fail_expected(What what, std::string_view help) {
   const Tok t = peek();
   std::string message;
   SourceRange where = t.range;
   if (t.is_end()) {
-    message = fmt::format("unexpected end of file: {}", what);
+    message = fmt::format("unexpected end of file: {}", what.str());
     where = {last_range_.file, last_range_.end, last_range_.end};
     if (where.file != t.range.file) where = t.range;
   } else {
-    message = std::string(what);
+    message = what.str();
   }
   fail(where, std::move(message), std::string(help));
 }

@@ -49,9 +49,28 @@ struct Tok {
   bool is_end() const { return kind == ast::TokenKind::End; }
 };
 
+// What a reader expects, for its messages, formatted only when a message needs it (the readers
+// name what they read at every step, and nearly always nothing goes wrong).
+class What {
+ public:
+  What(const char* text) : pattern_(text) {}  // NOLINT: a literal description converts
+  What(std::string_view text) : pattern_(text) {}  // NOLINT
+  What(const std::string& text) : pattern_(text) {}  // NOLINT
+  // `pattern` holds one "{}" for `arg`.
+  What(std::string_view pattern, std::string_view arg) : pattern_(pattern), arg_(arg), formatted_(true) {}
+  std::string str() const;
+
+ private:
+  std::string_view pattern_, arg_;
+  bool formatted_ = false;
+};
+
 // Thrown when the reader cannot go on with a statement (a syntax error, already reported): the
 // statement loop drops the statement and goes on with the next one.
 struct StatementFailed {};
+// Thrown when a statement's keyword turns up inside a block (its '}' is missing, already
+// reported): the blocks are left and that statement is read next.
+struct BlockLeftOpen {};
 // Thrown at a #error, or after too many errors: reading stops.
 struct ReadingStopped {};
 
@@ -76,15 +95,27 @@ class Interpreter {
   Tok peek();
   Tok next();
   void skip() { next(); }
-  bool at_punct(uint16_t c) { return peek().is_punct(c); }
-  bool at_kw(uint16_t k) { return peek().is_kw(k); }
+  bool at_punct(uint16_t c) {
+    if (const ast::Token* t = plain()) return t->kind == ast::TokenKind::Punct && t->id == c;
+    return peek().is_punct(c);
+  }
+  bool at_kw(uint16_t k) {
+    if (const ast::Token* t = plain()) return t->kind == ast::TokenKind::Keyword && t->id == k;
+    return peek().is_kw(k);
+  }
   // Whether the token at the read position, as written (no directive run, no frame left), is `k`.
   bool raw_is_kw(uint16_t k) const;
   bool raw_is_punct(uint16_t c) const;
+  // Whether the token after the read position, as written, is `c` (`sqr (`).
+  bool raw_next_is_punct(uint16_t c) const;
+  // The closing bracket `c` of `open`, or an error with a note at `open`.
+  Tok expect_closing(uint16_t c, const Tok& open, What message);
+  // "did you mean ..." among the functions and the macros declared, or the list of functions.
+  std::string function_suggestion(std::string_view name);
   bool accept_punct(uint16_t c);
   bool accept_kw(uint16_t k);
   // Takes `c` or reports `message` at the next token (and the statement fails).
-  Tok expect_punct(uint16_t c, std::string_view message, std::string_view help = {});
+  Tok expect_punct(uint16_t c, What message, std::string_view help = {});
   // `{` after a block's keyword (`name` for the message).
   Tok open_block(std::string_view name);
   // "unexpected end of file: expected '}' to close the NAME", with a note at its '{'.
@@ -114,7 +145,7 @@ class Interpreter {
   // Reports at `where` and fails the statement.
   [[noreturn]] void fail(SourceRange where, std::string message, std::string help = {});
   // "expected X" at the next token, in the language's words, and the statement fails.
-  [[noreturn]] void fail_expected(std::string_view what, std::string_view help = {});
+  [[noreturn]] void fail_expected(What what, std::string_view help = {});
   // The range of the token before the read position (for "unexpected end of file").
   SourceRange last_range() const { return last_range_; }
   // What a token is, for messages: "'sphere'", "name 'Foo'", "end of file", ...
@@ -134,19 +165,23 @@ class Interpreter {
   // An expression as POV-Ray reads one where a value is wanted: + - * / and unary signs at the
   // top level; comparisons, & | and ?: only inside parentheses. `what` names the expected value
   // for messages ("the radius of a sphere (a float)").
-  Expr read_expression(std::string_view what, std::string_view help = {});
+  Expr read_expression(What what, std::string_view help = {});
   // Whether `t` can start an expression (a number, a name, '(', '<', a sign, a function ...).
   bool starts_expression(const Tok& t) const;
-  Value read_numeric(std::string_view what);
-  double read_float(std::string_view what, std::string_view help = {});
-  Vec3 read_vector(std::string_view what, std::string_view help = {});
+  // A plain number, or vector of three, at the read position is taken at once (true); else
+  // nothing is read.
+  bool quick_float(double& out);
+  bool quick_vector(Vec3& out);
+  Value read_numeric(What what);
+  double read_float(What what, std::string_view help = {});
+  Vec3 read_vector(What what, std::string_view help = {});
   // [color|colour] then a colour expression and/or channel items (`red 1 filter 0.5`). A float
   // sets all five channels (with a warning) unless `float_is_grey`, where only r g b are used
   // (`ambient 0.2`).
-  Colour read_colour(std::string_view what, bool float_is_grey = false);
-  std::string read_string(std::string_view what);
+  Colour read_colour(What what, bool float_is_grey = false);
+  std::string read_string(What what);
   // `( expression )` with comparisons and logic allowed, as #if, #while and #switch take it.
-  Expr read_condition(std::string_view what);
+  Expr read_condition(What what);
   bool to_bool(double v) const { return builtins::is_true(v); }
 
   Vec3 to_vector(const Value& v, SourceRange where);
@@ -199,11 +234,20 @@ class Interpreter {
   };
 
   // The stream.
+  // The token at the read position when reading it needs no directive run and no frame ended
+  // (nearly always); else null, and peek() does the rest.
+  const ast::Token* plain() const {
+    const Frame& f = frames_.back();
+    if (f.pos >= f.end) return nullptr;
+    const ast::Token* t = &f.file->tokens[f.pos];
+    return t->kind == ast::TokenKind::Directive ? nullptr : t;
+  }
   void pop_frame();
   // The directive token at the read position, taken without running it (its handler's first step).
   Tok take_directive();
   const ast::Token& at() const;
-  Tok make_tok(const Frame& f, uint32_t index) const;
+  Tok make_tok(const Frame& f, uint32_t index) const { return make_tok(f, f.file->tokens[index]); }
+  static Tok make_tok(const Frame& f, const ast::Token& t);
   void run_directive();
   void run_if(uint16_t d);
   void run_else_reached();
@@ -253,13 +297,13 @@ class Interpreter {
   // Reads an object's modifiers through its '}'; false if one of them had an error.
   bool read_object_modifiers(ObjectValue& o, const Tok& keyword, const Tok& open,
                              std::optional<Unsupported>& unsupported);
-  bool object_modifier(ObjectValue& o, const Tok& keyword, std::span<const std::string_view> allowed,
+  bool object_modifier(ObjectValue& o, const Tok& keyword, const Tok& open, std::span<const std::string_view> allowed,
                        std::optional<Unsupported>& unsupported);
   // An item keyword the block's reader does not read itself: a later feature (recorded in
   // `unsupported`, and the rest of the block passed over: true), an item passed over (false),
   // or an error (the statement fails).
   bool other_item(Context context, std::string_view block, std::span<const std::string_view> allowed,
-                  std::optional<Unsupported>& unsupported);
+                  std::optional<Unsupported>& unsupported, const Tok* open = nullptr);
   static std::string belongs_hint(std::string_view word);
   Symbol* block_base(const Tok& name, Kind kind, std::optional<Unsupported>& unsupported);
   // The symbol of a name just read, or of the array element it starts (`A[i][j]`); null when
@@ -288,7 +332,7 @@ class Interpreter {
   std::optional<Value> builtin_constant(const Tok& t);
   enum class ElementUse { Read, Assign, Test };
   Symbol* array_element(Symbol& array, const Tok& name, ElementUse use);
-  double number_of(const Expr& e, std::string_view what);
+  double number_of(const Expr& e, What what);
 
   // Notes for the include and macro stack (innermost first).
   void add_context(Diagnostic& d) const;
@@ -302,6 +346,7 @@ class Interpreter {
   std::vector<Frame> frames_;
   std::vector<Control> controls_;
   SourceRange last_range_;
+  std::optional<SourceRange> eof_reported_;  // the end of file already reported (fail_unclosed)
   double version_ = 3.62;  // POV-Ray 3.7's version before any #version
   bool version_seen_ = false;
   int expr_depth_ = 0;

@@ -48,9 +48,7 @@ constexpr std::string_view kCylinderModifiers[] = {"pigment", "finish",    "text
 
 bool finite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
-bool has_open_modifiers(const Tok& keyword) {
-  return keyword.is_kw(kw("cylinder")) || keyword.is_kw(kw("cone")) || keyword.is_kw(kw("object"));
-}
+bool has_open_modifiers(const Tok& keyword) { return keyword.is_kw(kw("cylinder")) || keyword.is_kw(kw("cone")); }
 
 }  // namespace
 
@@ -70,19 +68,19 @@ namespace {
 struct ParamReader {
   Interpreter& in;
   const char* help;
-  Vec3 vec(std::string_view what) {
+  Vec3 vec(What what) {
     const Vec3 v = check(in.read_vector(what, help), what);
     in.accept_punct(',');
     return v;
   }
-  double flt(std::string_view what) {
+  double flt(What what) {
     const double v = in.read_float(what, help);
-    if (!std::isfinite(v)) in.fail(in.last_range(), fmt::format("{} is not a finite number", what));
+    if (!std::isfinite(v)) in.fail(in.last_range(), fmt::format("{} is not a finite number", what.str()));
     in.accept_punct(',');
     return v;
   }
-  Vec3 check(const Vec3& v, std::string_view what) {
-    if (!finite(v)) in.fail(in.last_range(), fmt::format("{} is not finite", what));
+  Vec3 check(const Vec3& v, const What& what) {
+    if (!finite(v)) in.fail(in.last_range(), fmt::format("{} is not finite", what.str()));
     return v;
   }
 };
@@ -97,18 +95,18 @@ std::optional<ObjectValue> Interpreter::read_object(std::optional<Unsupported>& 
     if (at_punct('{')) skip_balanced();
     return std::nullopt;
   }
-  const Tok open = expect_punct('{', fmt::format("expected '{{' after '{}'", word));
+  const Tok open = expect_punct('{', {"expected '{{' after '{}'", word});
   ObjectValue o;
   bool dropped = false;  // a degenerate triangle, dropped with a warning as POV-Ray does
   bool ok = true;
   auto with_help = [&](const char* help) { return ParamReader{*this, help}; };
   // Reads a parameter; its message names what it is and the shape's form.
-  auto vec = [&](ParamReader& p, std::string_view what) {
-    if (at_punct('}')) fail_expected(fmt::format("expected {}", what), p.help);
+  auto vec = [&](ParamReader& p, What what) {
+    if (at_punct('}')) fail_expected(fmt::format("expected {}", what.str()), p.help);
     return p.vec(what);
   };
-  auto flt = [&](ParamReader& p, std::string_view what) {
-    if (at_punct('}')) fail_expected(fmt::format("expected {}", what), p.help);
+  auto flt = [&](ParamReader& p, What what) {
+    if (at_punct('}')) fail_expected(fmt::format("expected {}", what.str()), p.help);
     return p.flt(what);
   };
   bool failed = false;
@@ -219,9 +217,9 @@ std::optional<ObjectValue> Interpreter::read_object(std::optional<Unsupported>& 
         Vec3 pts[3], normals[3];
         static constexpr const char* kOrdinal[] = {"first", "second", "third"};
         for (int i = 0; i < 3; ++i) {
-          pts[i] = vec(p, fmt::format("the {} corner of the smooth_triangle (a vector)", kOrdinal[i]));
+          pts[i] = vec(p, {"the {} corner of the smooth_triangle (a vector)", kOrdinal[i]});
           const Tok n_tok = peek();
-          normals[i] = vec(p, fmt::format("the normal at the {} corner of the smooth_triangle (a vector)", kOrdinal[i]));
+          normals[i] = vec(p, {"the normal at the {} corner of the smooth_triangle (a vector)", kOrdinal[i]});
           if (normals[i] == Vec3(0.0)) {
             error(n_tok.range, "the normal of a smooth_triangle corner must not be zero");
             ok = false;
@@ -299,6 +297,15 @@ std::optional<ObjectValue> Interpreter::read_object_reference_or_inline(std::opt
   if (starts_object(name)) return read_object(unsupported);
   skip();
   Symbol* s = named(name);
+  if (!s && at_punct('{')) {
+    // `object { sphre { ... } }`: a misspelled object keyword.
+    std::vector<std::string_view> shapes{"sphere", "box", "cylinder", "cone", "plane", "quadric", "triangle",
+                                         "smooth_triangle", "object"};
+    Diagnostic& d = error(name.range, fmt::format("unknown keyword '{}' in object", name.text));
+    if (auto near = grammar::nearest_keyword(name.text, shapes)) d.with_help(fmt::format("did you mean '{}'?", *near));
+    d.with_help("write object { sphere { ... } } or object { Declared_Name }");
+    throw StatementFailed{};
+  }
   if (!s) {
     Diagnostic& d = error(name.range, fmt::format("undeclared identifier '{}'", name.text));
     const std::string suggestion = symbols_.nearest(name.text);
@@ -339,15 +346,15 @@ bool Interpreter::read_object_modifiers(ObjectValue& o, const Tok& keyword, cons
       return !failed;
     }
     if (t.is_end()) fail_unclosed(open, keyword.text);
-    item(failed, allowed, [&] { done = object_modifier(o, keyword, allowed, unsupported); });
+    item(failed, allowed, [&] { done = object_modifier(o, keyword, open, allowed, unsupported); });
   }
   return !failed;
 }
 
 // One modifier of an object at the read position; true when the rest of the object was passed
 // over (a feature povc lacks).
-bool Interpreter::object_modifier(ObjectValue& o, const Tok& keyword, std::span<const std::string_view> allowed,
-                                  std::optional<Unsupported>& unsupported) {
+bool Interpreter::object_modifier(ObjectValue& o, const Tok& keyword, const Tok& open,
+                                  std::span<const std::string_view> allowed, std::optional<Unsupported>& unsupported) {
   {
     const Tok t = peek();
     if (auto x = read_transform_item()) {
@@ -396,6 +403,7 @@ bool Interpreter::object_modifier(ObjectValue& o, const Tok& keyword, std::span<
           o.no_shadow = true;
           return false;
         case kw("open"): {
+          if (!has_open_modifiers(keyword)) break;  // not allowed here: reported below
           skip();
           if (auto* c = std::get_if<ir::Cylinder>(&o.shape)) {
             c->open = true;
@@ -418,14 +426,14 @@ bool Interpreter::object_modifier(ObjectValue& o, const Tok& keyword, std::span<
         return false;
       }
     }
-    return other_item(Context::Object, keyword.text, allowed, unsupported);
+    return other_item(Context::Object, keyword.text, allowed, unsupported, &open);
   }
 }
 
 // An item keyword that the block's reader does not read itself: a later feature (recorded,
 // and the rest of the block passed over: true), an item passed over, or an error.
 bool Interpreter::other_item(Context context, std::string_view block, std::span<const std::string_view> allowed,
-                             std::optional<Unsupported>& unsupported) {
+                             std::optional<Unsupported>& unsupported, const Tok* open) {
   const Tok t = peek();
   if (t.is(ast::TokenKind::Keyword)) {
     if (const Feature* f = find_feature(context, t.id)) {
@@ -436,8 +444,8 @@ bool Interpreter::other_item(Context context, std::string_view block, std::span<
           case ItemArg::OptionalFloat:
             if (optional_float_follows()) read_float("a value");
             break;
-          case ItemArg::Float: read_float(fmt::format("a value after '{}'", t.text)); break;
-          case ItemArg::Vector: read_numeric(fmt::format("a value after '{}'", t.text)); break;
+          case ItemArg::Float: read_float({"a value after '{}'", t.text}); break;
+          case ItemArg::Vector: read_numeric({"a value after '{}'", t.text}); break;
           case ItemArg::Block:
             if (at_punct('{')) skip_balanced();
             break;
@@ -452,29 +460,53 @@ bool Interpreter::other_item(Context context, std::string_view block, std::span<
   }
   // Not POV-Ray here either: a slip.
   std::string message, help;
+  auto allowed_list = [&] {
+    std::string list;
+    for (auto k : allowed) list += (list.empty() ? "" : ", ") + std::string(k);
+    return fmt::format("allowed here: {}", list);
+  };
   if (t.is(ast::TokenKind::Keyword)) {
     if (std::find(allowed.begin(), allowed.end(), t.text) != allowed.end()) {
       message = fmt::format("unexpected '{}' in {}", t.text, block);
+    } else if (std::string hint = belongs_hint(t.text); !hint.empty()) {
+      message = fmt::format("'{}' is not allowed in {}", t.text, block);
+      help = std::move(hint);
+    } else if (auto k = grammar::nearest_keyword(t.text, allowed)) {
+      message = fmt::format("unknown keyword '{}' in {}", t.text, block);
+      help = fmt::format("did you mean '{}'?", *k);
     } else {
       message = fmt::format("'{}' is not allowed in {}", t.text, block);
-      help = belongs_hint(t.text);
     }
   } else if (t.is(ast::TokenKind::Identifier)) {
-    message = fmt::format("unknown keyword '{}' in {}", t.text, block);
-    if (auto k = grammar::nearest_keyword(t.text, allowed)) {
+    const Symbol* s = symbols_.find(t.text);
+    if (auto k = grammar::nearest_keyword(t.text, allowed); k && !s) {
+      message = fmt::format("unknown keyword '{}' in {}", t.text, block);
       help = fmt::format("did you mean '{}'?", *k);
     } else if (auto any = grammar::nearest_keyword(t.text, grammar::all_keywords());
-               any && find_feature(context, *grammar::find_keyword(*any))) {
+               any && !s && find_feature(context, *grammar::find_keyword(*any))) {
+      message = fmt::format("unknown keyword '{}' in {}", t.text, block);
       help = fmt::format("did you mean '{}'? (povc does not support it yet)", *any);
+    } else if (s) {
+      message = fmt::format("'{}' ({}) cannot stand here in {}", t.text, kind_phrase(s->kind), block);
+      help = allowed_list();
     } else {
-      std::string list;
-      for (auto k : allowed) list += (list.empty() ? "" : ", ") + std::string(k);
-      help = fmt::format("allowed here: {}", list);
+      message = fmt::format("unknown keyword '{}' in {}", t.text, block);
+      help = allowed_list();
     }
   } else {
     message = fmt::format("unexpected {} in {}: expected '}}' to close the {}", describe(t), block, block);
   }
-  fail(t.range, message, help);
+  Diagnostic& d = error(t.range, message);
+  if (!help.empty()) d.with_help(help);
+  // A statement's keyword inside a block: most likely the block's '}' is missing.
+  constexpr std::string_view kStarts[] = {"sphere", "box", "cylinder", "cone", "plane", "quadric", "triangle",
+                                          "smooth_triangle", "object", "camera", "light_source", "global_settings",
+                                          "background"};
+  if (open && t.is(ast::TokenKind::Keyword) && std::find(std::begin(kStarts), std::end(kStarts), t.text) != std::end(kStarts)) {
+    d.with_note(open->range, fmt::format("the {} was opened here", block));
+    throw BlockLeftOpen{};
+  }
+  throw StatementFailed{};
 }
 
 std::string Interpreter::belongs_hint(std::string_view w) {
@@ -487,6 +519,10 @@ std::string Interpreter::belongs_hint(std::string_view w) {
   if (in(kColour)) return "colours go inside pigment { ... }, as in pigment { color rgb <1, 0, 0> }";
   if (in(kModifiers)) return fmt::format("'{}' modifies an object: write it inside the object's braces", w);
   if (w == "open") return "'open' applies only to a cylinder or a cone";
+  constexpr std::string_view kStarts[] = {"sphere", "box", "cylinder", "cone", "plane", "quadric", "triangle",
+                                          "smooth_triangle", "object", "camera", "light_source", "global_settings",
+                                          "background"};
+  if (in(kStarts)) return fmt::format("'{}' starts a statement of its own: close this block first", w);
   return {};
 }
 

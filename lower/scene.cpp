@@ -148,6 +148,11 @@ bool Interpreter::statement() {
     if (unsupported) report_unsupported(*unsupported);
   } catch (const StatementFailed&) {
     recover(frames, scopes, controls, start, 0);
+  } catch (const BlockLeftOpen&) {
+    // Back to the statement's frame, where the statement that turned up is read next.
+    while (frames_.size() > frames) pop_frame();
+    while (symbols_.depth() > scopes) symbols_.pop_scope();
+    controls_.resize(std::min(controls_.size(), controls));
   }
   return true;
 }
@@ -239,7 +244,7 @@ std::optional<LightValue> Interpreter::read_light(std::optional<Unsupported>& un
         light.coloured = true;
         continue;
       }
-      if (other_item(Context::Light, "light_source", kLightItems, unsupported)) break;
+      if (other_item(Context::Light, "light_source", kLightItems, unsupported, &open)) break;
       } catch (const StatementFailed&) {
       failed = true;
       skip_to_item(kLightItems);
@@ -253,7 +258,7 @@ bool Interpreter::starts_colour_item(const Tok& t) {
   if (t.is(ast::TokenKind::Number) || t.is_punct('<') || t.is_punct('(') || t.is_punct('-')) return true;
   if (t.is(ast::TokenKind::Identifier)) {
     const Symbol* s = symbols_.find(t.text);
-    return !s || kind_is_numeric(s->kind);
+    return s && kind_is_numeric(s->kind);  // an undeclared one is reported as a misspelled keyword
   }
   if (!t.is(ast::TokenKind::Keyword)) return false;
   switch (t.id) {
@@ -291,7 +296,7 @@ std::optional<CameraSpec> Interpreter::read_camera(std::optional<Unsupported>& u
   const Tok open = open_block("camera");
   CameraSpec spec;
   const Tok first = peek();
-  if (first.is(ast::TokenKind::Identifier)) {
+  if (first.is(ast::TokenKind::Identifier) && symbols_.find(first.text)) {
     skip();
     if (Symbol* base = block_base(first, Kind::Camera, unsupported)) spec = std::get<CameraSpec>(base->value);
   }
@@ -313,7 +318,7 @@ std::optional<CameraSpec> Interpreter::read_camera(std::optional<Unsupported>& u
       auto vec_item = [&](std::optional<Located<Vec3>>& slot) {
         skip();
         const Tok v = peek();
-        const Vec3 value = read_vector(fmt::format("a value after '{}'", t.text));
+        const Vec3 value = read_vector({"a value after '{}'", t.text});
         slot = Located<Vec3>{value, {t.range.file, t.range.begin, last_range_.end}};
         (void)v;
       };
@@ -335,7 +340,7 @@ std::optional<CameraSpec> Interpreter::read_camera(std::optional<Unsupported>& u
           default: break;
         }
       }
-      if (other_item(Context::Camera, "camera", kCameraItems, unsupported)) break;
+      if (other_item(Context::Camera, "camera", kCameraItems, unsupported, &open)) break;
       } catch (const StatementFailed&) {
       failed = true;
       skip_to_item(kCameraItems);
@@ -396,7 +401,7 @@ void Interpreter::read_global_settings(std::optional<Unsupported>& unsupported) 
           default: break;
         }
       }
-      if (other_item(Context::Global, "global_settings", kGlobalItems, unsupported)) return;
+      if (other_item(Context::Global, "global_settings", kGlobalItems, unsupported, &open)) return;
       } catch (const StatementFailed&) {
       failed = true;
       skip_to_item(kGlobalItems);

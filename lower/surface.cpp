@@ -108,7 +108,7 @@ void Interpreter::read_pigment_body(const Tok& open, PigmentValue& target, std::
         continue;
       }
       if (read_transform_item()) continue;  // a plain colour is the same wherever it is moved
-      if (other_item(Context::Pigment, "pigment", kPigmentItems, unsupported)) return;
+      if (other_item(Context::Pigment, "pigment", kPigmentItems, unsupported, &open)) return;
       } catch (const StatementFailed&) {
       failed = true;
       skip_to_item(kPigmentItems);
@@ -117,7 +117,7 @@ void Interpreter::read_pigment_body(const Tok& open, PigmentValue& target, std::
 }
 
 void Interpreter::read_finish_body(const Tok& open, FinishValue& target, std::optional<Unsupported>& unsupported) {
-  auto grey_or_colour = [&](std::string_view what) { return read_colour(what, true).rgb(); };
+  auto grey_or_colour = [&](What what) { return read_colour(what, true).rgb(); };
   bool first = true;
   bool failed = false;
   for (;;) {
@@ -130,7 +130,7 @@ void Interpreter::read_finish_body(const Tok& open, FinishValue& target, std::op
     if (t.is_end()) fail_unclosed(open, "finish");
     try {
       if (macro_item(t)) continue;
-      if (first && t.is(ast::TokenKind::Identifier)) {
+      if (first && t.is(ast::TokenKind::Identifier) && symbols_.find(t.text)) {
         first = false;
         skip();
         if (Symbol* s = block_base(t, Kind::Finish, unsupported)) target = std::get<FinishValue>(s->value);
@@ -138,12 +138,12 @@ void Interpreter::read_finish_body(const Tok& open, FinishValue& target, std::op
       }
       first = false;
       if (!t.is(ast::TokenKind::Keyword)) {
-        if (t.is(ast::TokenKind::Identifier)) other_item(Context::Finish, "finish", kFinishItems, unsupported);
+        if (t.is(ast::TokenKind::Identifier)) other_item(Context::Finish, "finish", kFinishItems, unsupported, &open);
         fail(t.range, fmt::format("unexpected {} in finish: expected '}}' to close the finish", describe(t)));
       }
-      const std::string name = fmt::format("a value after '{}'", t.text);
+      const What name{"a value after '{}'", t.text};
       switch (t.id) {
-        case kw("ambient"): skip(); target.ambient = grey_or_colour(fmt::format("a colour or a float after '{}'", t.text)); continue;
+        case kw("ambient"): skip(); target.ambient = grey_or_colour({"a colour or a float after '{}'", t.text}); continue;
         case kw("diffuse"): skip(); target.diffuse = read_float(name); continue;
         case kw("brilliance"): skip(); target.brilliance = read_float(name); continue;
         case kw("phong"): skip(); target.phong = read_float(name); continue;
@@ -207,7 +207,7 @@ void Interpreter::read_finish_body(const Tok& open, FinishValue& target, std::op
         }
         default: break;
       }
-      if (other_item(Context::Finish, "finish", kFinishItems, unsupported)) return;
+      if (other_item(Context::Finish, "finish", kFinishItems, unsupported, &open)) return;
       } catch (const StatementFailed&) {
       failed = true;
       skip_to_item(kFinishItems);
@@ -228,7 +228,7 @@ void Interpreter::read_texture_body(const Tok& open, TextureValue& target, std::
     if (t.is_end()) fail_unclosed(open, "texture");
     try {
       if (macro_item(t)) continue;
-      if (first && t.is(ast::TokenKind::Identifier)) {
+      if (first && t.is(ast::TokenKind::Identifier) && symbols_.find(t.text)) {
         first = false;
         skip();
         if (Symbol* s = block_base(t, Kind::Texture, unsupported)) target = std::get<TextureValue>(s->value);
@@ -248,7 +248,7 @@ void Interpreter::read_texture_body(const Tok& open, TextureValue& target, std::
         continue;
       }
       if (read_transform_item()) continue;  // plain colours look the same however moved
-      if (other_item(Context::Texture, "texture", kTextureItems, unsupported)) return;
+      if (other_item(Context::Texture, "texture", kTextureItems, unsupported, &open)) return;
       } catch (const StatementFailed&) {
       failed = true;
       skip_to_item(kTextureItems);
@@ -269,7 +269,7 @@ void Interpreter::read_interior_body(const Tok& open, InteriorValue& target, std
     if (t.is_end()) fail_unclosed(open, "interior");
     try {
       if (macro_item(t)) continue;
-      if (first && t.is(ast::TokenKind::Identifier)) {
+      if (first && t.is(ast::TokenKind::Identifier) && symbols_.find(t.text)) {
         first = false;
         skip();
         if (Symbol* s = block_base(t, Kind::Interior, unsupported)) target = std::get<InteriorValue>(s->value);
@@ -284,7 +284,7 @@ void Interpreter::read_interior_body(const Tok& open, InteriorValue& target, std
         target.ior = ior;
         continue;
       }
-      if (other_item(Context::Interior, "interior", kInteriorItems, unsupported)) return;
+      if (other_item(Context::Interior, "interior", kInteriorItems, unsupported, &open)) return;
       } catch (const StatementFailed&) {
       failed = true;
       skip_to_item(kInteriorItems);

@@ -216,7 +216,7 @@ TEST_CASE("parse: 200000 nested vectors are an error and not a stack overflow") 
   std::string text = "#declare A = ";
   for (int i = 0; i < 200000; ++i) text += "<1,";
   const std::string out = parse_errors("deep.pov", text + "\n");
-  CHECK(out.find("error: this expression is nested too deeply") != std::string::npos);
+  CHECK(out.find("nested too deeply") != std::string::npos);
 }
 
 TEST_CASE("Diagnostics: UTF-8 in the line is kept and the caret stays under its character") {

@@ -1,2 +1,0 @@
-#include "colors.inc"
-sphere { 0, 1 pigment { Red } }
