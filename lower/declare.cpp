@@ -29,6 +29,23 @@ Symbol unsupported_symbol(Unsupported u) {
   return s;
 }
 
+// A copy of an array, its elements copied too (arrays of arrays included).
+std::shared_ptr<ArrayValue> copy_array(const ArrayValue& a) {
+  auto out = std::make_shared<ArrayValue>();
+  out->sizes = a.sizes;
+  out->elements.reserve(a.elements.size());
+  for (const auto& e : a.elements) {
+    if (!e) {
+      out->elements.emplace_back();
+      continue;
+    }
+    auto copy = std::make_shared<Symbol>(*e);
+    if (copy->kind == Kind::Array) copy->value = copy_array(*std::get<std::shared_ptr<ArrayValue>>(copy->value));
+    out->elements.push_back(std::move(copy));
+  }
+  return out;
+}
+
 bool is_colour_start(const Tok& t) {
   if (t.kind != ast::TokenKind::Keyword) return false;
   switch (t.id) {
@@ -163,8 +180,7 @@ Symbol Interpreter::read_rvalue() {
     // A name of a scene piece, an array or a file: copied whole (an array is a value: the copy
     // is a new array).
     Symbol copy = *e.other;
-    if (copy.kind == Kind::Array)
-      copy.value = std::make_shared<ArrayValue>(*std::get<std::shared_ptr<ArrayValue>>(copy.value));
+    if (copy.kind == Kind::Array) copy.value = copy_array(*std::get<std::shared_ptr<ArrayValue>>(copy.value));
     return copy;
   }
   if (e.is_string) {

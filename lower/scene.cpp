@@ -63,6 +63,12 @@ bool Interpreter::statement() {
         return true;  // its body's statements are read by the loop
       }
       std::string help = fmt::format("to place a declared object, write object {{ {} }}", t.text);
+      if (!s && raw_next_is_punct('(')) {
+        const std::string near = symbols_.nearest(t.text);
+        fail(t.range, fmt::format("unknown macro '{}'", t.text),
+             near.empty() ? "a macro is declared with #macro Name (...) ... #end before it is called"
+                          : fmt::format("did you mean '{}'?", near));
+      }
       if (!s) {
         if (auto k = grammar::nearest_keyword(t.text, kStatements)) {
           fail(t.range, fmt::format("unknown keyword '{}' at top level", t.text), fmt::format("did you mean '{}'?", *k));

@@ -1,0 +1,2 @@
+// Includes itself: a cycle povc stops at.
+#include "includes_itself.inc"
