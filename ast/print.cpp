@@ -81,7 +81,8 @@ class TextPrinter {
   void block(uint32_t word, uint32_t open) {
     flush();
     const uint32_t at = word == kNoLink ? f_.tokens[open].begin : f_.tokens[word].begin;
-    line(fmt::format("{}{{}}", word == kNoLink ? std::string() : std::string(f_.text(f_.tokens[word])) + " "), at);
+    line(fmt::format("{}{{}}", word == kNoLink ? std::string() : std::string(f_.text(f_.tokens[word])) + " "),
+         at);
     ++depth_;
   }
   void block_end() {
@@ -177,7 +178,8 @@ class JsonPrinter {
   void directive(uint32_t i) {
     item();
     const Token& t = f_.tokens[i];
-    out_ += fmt::format(R"({{"kind": "directive", "loc": {}, "text": {})", loc(t.begin, t.end), quoted(f_.text(t)));
+    out_ += fmt::format(R"({{"kind": "directive", "loc": {}, "text": {})", loc(t.begin, t.end),
+                        quoted(f_.text(t)));
     open_children();
   }
   void directive_end() { close_children(); }

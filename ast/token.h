@@ -48,8 +48,8 @@ struct Token {
 
 struct TokenFile {
   std::shared_ptr<const SourceFile> source;
-  uint32_t file = 0;           // the file's Diagnostics id
-  std::vector<Token> tokens;   // the last one is End
+  uint32_t file = 0;          // the file's Diagnostics id
+  std::vector<Token> tokens;  // the last one is End
   std::vector<std::string> strings;
 
   SourceRange range(const Token& t) const { return {file, t.begin, t.end}; }

@@ -83,8 +83,8 @@ struct sep {
   using rule_t = sep;
   using subs_t = pegtl::type_list<>;
 
-  template <pegtl::apply_mode, pegtl::rewind_mode, template <typename...> class,
-            template <typename...> class, typename ParseInput, typename... States>
+  template <pegtl::apply_mode, pegtl::rewind_mode, template <typename...> class, template <typename...> class,
+            typename ParseInput, typename... States>
   static bool match(ParseInput& in, States&&...) {
     const char* p = in.current();
     const char* const end = in.end();
@@ -115,8 +115,8 @@ struct word {
   using rule_t = word;
   using subs_t = pegtl::type_list<>;
 
-  template <pegtl::apply_mode, pegtl::rewind_mode, template <typename...> class,
-            template <typename...> class, typename ParseInput>
+  template <pegtl::apply_mode, pegtl::rewind_mode, template <typename...> class, template <typename...> class,
+            typename ParseInput>
   static bool match(ParseInput& in, LexState& st) {
     const char* p = in.current();
     if (p == in.end() || !is_word_start(*p)) return false;
@@ -138,8 +138,8 @@ struct number {
   using rule_t = number;
   using subs_t = pegtl::type_list<>;
 
-  template <pegtl::apply_mode, pegtl::rewind_mode, template <typename...> class,
-            template <typename...> class, typename ParseInput>
+  template <pegtl::apply_mode, pegtl::rewind_mode, template <typename...> class, template <typename...> class,
+            typename ParseInput>
   static bool match(ParseInput& in, LexState& st) {
     const char* const begin = in.current();
     const char* const end = in.end();
@@ -175,8 +175,9 @@ struct number {
       const std::string copy(text);
       value = std::strtod(copy.c_str(), nullptr);
       if (std::isinf(value)) {
-        st.diags.error({st.out.file, st.offset(begin), st.offset(p)},
-                       fmt::format("number '{}' does not fit in a double", copy))
+        st.diags
+            .error({st.out.file, st.offset(begin), st.offset(p)},
+                   fmt::format("number '{}' does not fit in a double", copy))
             .with_help("the largest number is about 1.8e308");
         st.ok = false;
         value = 0;
@@ -194,8 +195,8 @@ struct string_literal {
   using rule_t = string_literal;
   using subs_t = pegtl::type_list<>;
 
-  template <pegtl::apply_mode, pegtl::rewind_mode, template <typename...> class,
-            template <typename...> class, typename ParseInput>
+  template <pegtl::apply_mode, pegtl::rewind_mode, template <typename...> class, template <typename...> class,
+            typename ParseInput>
   static bool match(ParseInput& in, LexState& st) {
     const char* const begin = in.current();
     const char* const end = in.end();
@@ -230,7 +231,10 @@ struct string_literal {
           unsigned code = 0;
           for (int i = 0; i < 4; ++i, ++p) {
             const char h = p < end ? *p : '\0';
-            const int d = is_digit(h) ? h - '0' : (h >= 'a' && h <= 'f') ? h - 'a' + 10 : (h >= 'A' && h <= 'F') ? h - 'A' + 10 : -1;
+            const int d = is_digit(h)              ? h - '0'
+                          : (h >= 'a' && h <= 'f') ? h - 'a' + 10
+                          : (h >= 'A' && h <= 'F') ? h - 'A' + 10
+                                                   : -1;
             if (d < 0) {
               throw LexError{p - 2 - i, "'\\u' must be followed by four hexadecimal digits", "", 2};
             }
@@ -240,8 +244,9 @@ struct string_literal {
           break;
         }
         default:
-          throw LexError{p - 2, fmt::format("unknown escape '\\{}' in a string", e),
-                         "write '\\\\' for a backslash (a Windows path: \"C:\\\\fonts\\\\a.ttf\", or use '/')", 2};
+          throw LexError{
+              p - 2, fmt::format("unknown escape '\\{}' in a string", e),
+              "write '\\\\' for a backslash (a Windows path: \"C:\\\\fonts\\\\a.ttf\", or use '/')", 2};
       }
     }
     ++p;
@@ -271,8 +276,8 @@ struct directive {
   using rule_t = directive;
   using subs_t = pegtl::type_list<>;
 
-  template <pegtl::apply_mode, pegtl::rewind_mode, template <typename...> class,
-            template <typename...> class, typename ParseInput>
+  template <pegtl::apply_mode, pegtl::rewind_mode, template <typename...> class, template <typename...> class,
+            typename ParseInput>
   static bool match(ParseInput& in, LexState& st) {
     const char* const begin = in.current();
     const char* const end = in.end();
@@ -282,7 +287,9 @@ struct directive {
     const char* q = word_end(p, end);
     if (q == p) {
       // POV-Ray passes over a '#' that starts no directive.
-      st.diags.warning({st.out.file, st.offset(begin), st.offset(begin) + 1}, "a '#' without a directive is ignored")
+      st.diags
+          .warning({st.out.file, st.offset(begin), st.offset(begin) + 1},
+                   "a '#' without a directive is ignored")
           .with_help("directives are written #declare, #if, #include ...");
       in.bump(1);
       return true;
@@ -292,7 +299,8 @@ struct directive {
     if (!id) {
       std::string help;
       if (auto k = nearest_keyword(w, all_directives())) help = fmt::format("did you mean '#{}'?", *k);
-      throw LexError{begin, fmt::format("unknown directive '#{}'", w), help, static_cast<uint32_t>(q - begin)};
+      throw LexError{begin, fmt::format("unknown directive '#{}'", w), help,
+                     static_cast<uint32_t>(q - begin)};
     }
     st.push(ast::TokenKind::Directive, begin, q, *id);
     in.bump(static_cast<size_t>(q - begin));
@@ -305,8 +313,8 @@ struct punctuation {
   using rule_t = punctuation;
   using subs_t = pegtl::type_list<>;
 
-  template <pegtl::apply_mode, pegtl::rewind_mode, template <typename...> class,
-            template <typename...> class, typename ParseInput>
+  template <pegtl::apply_mode, pegtl::rewind_mode, template <typename...> class, template <typename...> class,
+            typename ParseInput>
   static bool match(ParseInput& in, LexState& st) {
     const char* const p = in.current();
     if (p == in.end()) return false;
@@ -317,9 +325,27 @@ struct punctuation {
       return true;
     }
     switch (*p) {
-      case '{': case '}': case '(': case ')': case '[': case ']': case '<': case '>': case ',':
-      case ';': case '=': case '+': case '-': case '*': case '/': case '.': case '?': case ':':
-      case '!': case '&': case '|':
+      case '{':
+      case '}':
+      case '(':
+      case ')':
+      case '[':
+      case ']':
+      case '<':
+      case '>':
+      case ',':
+      case ';':
+      case '=':
+      case '+':
+      case '-':
+      case '*':
+      case '/':
+      case '.':
+      case '?':
+      case ':':
+      case '!':
+      case '&':
+      case '|':
         st.push(ast::TokenKind::Punct, p, p + 1, static_cast<uint16_t>(*p));
         in.bump(1);
         return true;
@@ -333,8 +359,8 @@ struct stray {
   using rule_t = stray;
   using subs_t = pegtl::type_list<>;
 
-  template <pegtl::apply_mode, pegtl::rewind_mode, template <typename...> class,
-            template <typename...> class, typename ParseInput>
+  template <pegtl::apply_mode, pegtl::rewind_mode, template <typename...> class, template <typename...> class,
+            typename ParseInput>
   static bool match(ParseInput& in, LexState&) {
     const char* p = in.current();
     if (p == in.end()) return false;

@@ -1,5 +1,3 @@
-#include "grammar/parser.h"
-
 #include <fcntl.h>
 #include <fmt/format.h>
 #include <unistd.h>
@@ -10,6 +8,8 @@
 #include <filesystem>
 #include <system_error>
 #include <thread>
+
+#include "grammar/parser.h"
 
 namespace povc::grammar {
 

@@ -44,7 +44,8 @@ const char* skip_blank(const char* p, const char* end) {
 
 bool word_is(const char* p, const char* end, const char* word) {
   const size_t n = std::strlen(word);
-  return static_cast<size_t>(end - p) >= n && std::memcmp(p, word, n) == 0 && (p + n == end || !is_word_char(p[n]));
+  return static_cast<size_t>(end - p) >= n && std::memcmp(p, word, n) == 0 &&
+         (p + n == end || !is_word_char(p[n]));
 }
 
 }  // namespace

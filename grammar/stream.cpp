@@ -17,8 +17,8 @@ struct Run {
   const char* begin = nullptr;
   const char* end = nullptr;
   std::shared_ptr<const ast::TokenFile> tokens;  // null after an error
-  Diagnostics diags;           // the run's own, moved into the stream's in file order
-  std::exception_ptr failure;  // anything else the lexer threw (out of memory)
+  Diagnostics diags;                             // the run's own, moved into the stream's in file order
+  std::exception_ptr failure;                    // anything else the lexer threw (out of memory)
   bool lexed = false;
 };
 

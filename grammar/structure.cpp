@@ -19,9 +19,9 @@ bool opens_construct(uint16_t d) {
 bool is_if_family(uint16_t d) { return d == dir("if") || d == dir("ifdef") || d == dir("ifndef"); }
 
 struct Construct {
-  uint32_t opener;        // the token that opened it
-  uint32_t last_clause;   // the opener or its latest #elseif / #else / #case / #range
-  size_t bracket_base;    // the bracket stack's size when the current body began
+  uint32_t opener;       // the token that opened it
+  uint32_t last_clause;  // the opener or its latest #elseif / #else / #case / #range
+  size_t bracket_base;   // the bracket stack's size when the current body began
   bool seen_else = false;
 };
 
@@ -78,7 +78,9 @@ bool link_structure(ast::TokenFile& file, Diagnostics& diags) {
     const bool clause = d == dir("elseif") || d == dir("else") || d == dir("case") || d == dir("range");
     if (!clause && d != dir("end")) continue;
     if (constructs.empty()) {
-      diags.error(where(i), fmt::format("'{}' without a matching #if, #while, #for, #switch or #macro", text(i)))
+      diags
+          .error(where(i),
+                 fmt::format("'{}' without a matching #if, #while, #for, #switch or #macro", text(i)))
           .with_help("every #if, #ifdef, #ifndef, #while, #for, #switch and #macro ends with one #end");
       ok = false;
       continue;

@@ -31,6 +31,7 @@ CompileResult run(std::shared_ptr<const SourceFile> file, const CompileOptions& 
   grammar::StreamOptions stream;
   stream.threads = options.threads;
   stream.run_on_threads = options.run_on_threads;
+  stream.run_bytes = options.run_bytes;
   const auto t0 = std::chrono::steady_clock::now();
   const bool lexed = grammar::lex_streamed(
       file, id, diags,

@@ -47,6 +47,7 @@ struct CompileOptions {
   // scene is lexed on the calling thread.
   unsigned threads = 1;
   std::function<void(int n, const std::function<void(int)>& task)> run_on_threads;
+  size_t run_bytes = size_t{128} << 10;  // about how much text each lexed run holds
 };
 
 struct CompileResult {

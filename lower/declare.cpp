@@ -40,7 +40,8 @@ std::shared_ptr<ArrayValue> copy_array(const ArrayValue& a) {
       continue;
     }
     auto copy = std::make_shared<Symbol>(*e);
-    if (copy->kind == Kind::Array) copy->value = copy_array(*std::get<std::shared_ptr<ArrayValue>>(copy->value));
+    if (copy->kind == Kind::Array)
+      copy->value = copy_array(*std::get<std::shared_ptr<ArrayValue>>(copy->value));
     out->elements.push_back(std::move(copy));
   }
   return out;
@@ -49,9 +50,13 @@ std::shared_ptr<ArrayValue> copy_array(const ArrayValue& a) {
 bool is_colour_start(const Tok& t) {
   if (t.kind != ast::TokenKind::Keyword) return false;
   switch (t.id) {
-    case kw("color"): case kw("colour"): case kw("red"): case kw("green"): case kw("blue"):
-    case kw("filter"): case kw("transmit"):
-      return true;
+    case kw("color"):
+    case kw("colour"):
+    case kw("red"):
+    case kw("green"):
+    case kw("blue"):
+    case kw("filter"):
+    case kw("transmit"): return true;
     default: return false;
   }
 }
@@ -173,8 +178,9 @@ Symbol Interpreter::read_rvalue() {
       return unsupported_symbol({std::string(f->what), t.range, {}});
     }
   }
-  const Expr e = read_expression("a value to declare: a float, vector, colour, string, pigment, finish, texture, "
-                                 "interior, object or another value");
+  const Expr e = read_expression(
+      "a value to declare: a float, vector, colour, string, pigment, finish, texture, "
+      "interior, object or another value");
   if (unsupported) return unsupported_symbol(*unsupported);
   if (e.other) {
     // A name of a scene piece, an array or a file: copied whole (an array is a value: the copy
@@ -196,15 +202,15 @@ Symbol Interpreter::read_rvalue() {
     Colour c = to_colour(v);
     for (;;) {
       const Tok ch = peek();
-      if (!ch.is_kw(kw("red")) && !ch.is_kw(kw("green")) && !ch.is_kw(kw("blue")) && !ch.is_kw(kw("filter")) &&
-          !ch.is_kw(kw("transmit")))
+      if (!ch.is_kw(kw("red")) && !ch.is_kw(kw("green")) && !ch.is_kw(kw("blue")) &&
+          !ch.is_kw(kw("filter")) && !ch.is_kw(kw("transmit")))
         break;
       skip();
       const double x = read_float({"a value after '{}'", ch.text});
       double* slots[] = {&c.r, &c.g, &c.b, &c.f, &c.t};
-      const int index = ch.id == kw("red")     ? 0
-                        : ch.id == kw("green") ? 1
-                        : ch.id == kw("blue")  ? 2
+      const int index = ch.id == kw("red")      ? 0
+                        : ch.id == kw("green")  ? 1
+                        : ch.id == kw("blue")   ? 2
                         : ch.id == kw("filter") ? 3
                                                 : 4;
       *slots[index] = x;
@@ -227,7 +233,9 @@ Symbol Interpreter::read_array() {
     const double n = read_float("the size of the array (a float)");
     const Tok close = expect_punct(']', "expected ']' after the size of the array");
     const int size = builtins::to_int(n);
-    if (size < 1) fail({open.range.file, open.range.begin, close.range.end}, fmt::format("an array's size must be at least 1, not {}", n));
+    if (size < 1)
+      fail({open.range.file, open.range.begin, close.range.end},
+           fmt::format("an array's size must be at least 1, not {}", n));
     array->sizes.push_back(size);
     if (array->sizes.size() > 5) fail(open.range, "an array has at most 5 dimensions");
   }
@@ -250,7 +258,8 @@ Symbol Interpreter::read_array() {
 }
 
 void Interpreter::read_array_items(ArrayValue& array, size_t dim, size_t& index) {
-  const Tok open = expect_punct('{', fmt::format("expected '{{' for the items of dimension {} of the array", dim + 1));
+  const Tok open =
+      expect_punct('{', fmt::format("expected '{{' for the items of dimension {} of the array", dim + 1));
   const int count = array.sizes[dim];
   for (int i = 0; i < count; ++i) {
     if (dim + 1 < array.sizes.size()) {
@@ -262,8 +271,8 @@ void Interpreter::read_array_items(ArrayValue& array, size_t dim, size_t& index)
         auto wildcard = [](Kind k) { return k == Kind::Invalid || k == Kind::Unsupported; };
         if (first && first->kind != item->kind && !wildcard(item->kind) && !wildcard(first->kind) &&
             !(kind_is_numeric(first->kind) && kind_is_numeric(item->kind))) {
-          fail(item->declared, fmt::format("this item is {} but the array's items are {}", kind_phrase(item->kind),
-                                           kind_phrase(first->kind)));
+          fail(item->declared, fmt::format("this item is {} but the array's items are {}",
+                                           kind_phrase(item->kind), kind_phrase(first->kind)));
         }
       }
       array.elements[index++] = std::move(item);
@@ -299,7 +308,8 @@ void Interpreter::run_declare(bool local) {
   if (at_punct('[')) {
     Symbol* array = symbols_.find(name.text);
     if (!array || array->kind != Kind::Array) {
-      fail(name.range, fmt::format("'{}' is not an array, so '{}[...]' cannot be declared", name.text, name.text));
+      fail(name.range,
+           fmt::format("'{}' is not an array, so '{}[...]' cannot be declared", name.text, name.text));
     }
     target = array_element(*array, name, ElementUse::Assign);
   }
@@ -328,7 +338,8 @@ void Interpreter::run_declare(bool local) {
   }
   const SourceRange value_end = last_range_;
   if (!accept_punct(';') && numeric && version_ >= 3.5) {
-    warning(value_end, fmt::format("a ';' is needed after the value of '{}' (POV-Ray 3.7 stops here)", name.text))
+    warning(value_end,
+            fmt::format("a ';' is needed after the value of '{}' (POV-Ray 3.7 stops here)", name.text))
         .with_help("#declare and #local of a float, a vector or a colour end with ';'");
   }
   symbols_.note_declaration(diags_, name.text, name.range);

@@ -78,14 +78,23 @@ struct DepthGuard {
 
 bool Interpreter::starts_expression(const Tok& t) const {
   switch (t.kind) {
-    case ast::TokenKind::Number: case ast::TokenKind::String: case ast::TokenKind::Identifier: return true;
-    case ast::TokenKind::Punct: return t.id == '(' || t.id == '<' || t.id == '-' || t.id == '+' || t.id == '!';
+    case ast::TokenKind::Number:
+    case ast::TokenKind::String:
+    case ast::TokenKind::Identifier: return true;
+    case ast::TokenKind::Punct:
+      return t.id == '(' || t.id == '<' || t.id == '-' || t.id == '+' || t.id == '!';
     case ast::TokenKind::Keyword:
       switch (t.id) {
-        case kw("rgb"): case kw("rgbf"): case kw("rgbt"): case kw("rgbft"): case kw("srgb"): case kw("srgbf"):
-        case kw("srgbt"): case kw("srgbft"):
-          return true;
-        default: return is_function_keyword(t.id) || const_cast<Interpreter*>(this)->builtin_constant(t).has_value();
+        case kw("rgb"):
+        case kw("rgbf"):
+        case kw("rgbt"):
+        case kw("rgbft"):
+        case kw("srgb"):
+        case kw("srgbf"):
+        case kw("srgbt"):
+        case kw("srgbft"): return true;
+        default:
+          return is_function_keyword(t.id) || const_cast<Interpreter*>(this)->builtin_constant(t).has_value();
       }
     default: return false;
   }
@@ -102,7 +111,8 @@ Interpreter::Expr Interpreter::read_expression(What what, std::string_view help)
 
 void Interpreter::fail_other(const Expr& e, std::string_view expected) {
   if (e.other->kind == Kind::Invalid) throw StatementFailed{};  // its declaration was reported
-  Diagnostic& d = error(e.range, fmt::format("expected {} but '{}' is {}", expected, e.name, kind_phrase(e.other->kind)));
+  Diagnostic& d =
+      error(e.range, fmt::format("expected {} but '{}' is {}", expected, e.name, kind_phrase(e.other->kind)));
   d.with_note(e.other->declared, fmt::format("'{}' is declared here", e.name));
   throw StatementFailed{};
 }
@@ -193,7 +203,8 @@ double Interpreter::read_float(What what, std::string_view help) {
   const Expr e = read_expression(what, help);
   if (e.other) fail_other(e, "a float");
   if (e.is_string) fail(e.range, fmt::format("expected {} but this is a string", what.str()));
-  if (e.num.kind != NumKind::Float) fail(e.range, fmt::format("expected {} but this is {}", what.str(), num_phrase(e.num)));
+  if (e.num.kind != NumKind::Float)
+    fail(e.range, fmt::format("expected {} but this is {}", what.str(), num_phrase(e.num)));
   return e.num.c[0];
 }
 
@@ -280,9 +291,10 @@ Colour Interpreter::read_colour(What what, bool float_is_grey) {
     if (e.is_string) fail(e.range, fmt::format("expected {} but this is a string", what.str()));
     c = to_colour(e.num);
     if (e.num.kind == NumKind::Float && e.num.c[0] != 0 && !float_is_grey) {
-      warning(e.range, fmt::format("a float used as a colour sets all five channels, filter and transmit too: "
-                                   "this is rgbft <{0}, {0}, {0}, {0}, {0}>",
-                                   e.num.c[0]))
+      warning(e.range,
+              fmt::format("a float used as a colour sets all five channels, filter and transmit too: "
+                          "this is rgbft <{0}, {0}, {0}, {0}, {0}>",
+                          e.num.c[0]))
           .with_help(fmt::format("write 'rgb {}' for a grey", e.num.c[0]));
     }
   }
@@ -329,11 +341,12 @@ Interpreter::Expr Interpreter::colour_keyword_form(const Tok& k) {
   } else if (v.kind == NumKind::Colour || v.size > want) {
     // POV-Ray warns and keeps every component as it is.
     warning(operand.range,
-            fmt::format("suspicious expression after '{}': {} where {} components are expected; all five "
-                        "channels are taken from it",
-                        k.text,
-                        v.kind == NumKind::Colour ? std::string("a colour") : fmt::format("{} components", v.size),
-                        want));
+            fmt::format(
+                "suspicious expression after '{}': {} where {} components are expected; all five "
+                "channels are taken from it",
+                k.text,
+                v.kind == NumKind::Colour ? std::string("a colour") : fmt::format("{} components", v.size),
+                want));
     out.num.c = promote(v, 5, NumKind::Colour).c;
   } else {
     for (int i = 0; i < v.size; ++i)
@@ -492,7 +505,8 @@ Interpreter::Expr Interpreter::primary() {
     // Nothing is taken, so that the block around goes on from here.
     if (t.is(ast::TokenKind::Keyword) && raw_next_is_punct('('))
       fail(t.range, fmt::format("unknown function '{}'", t.text), function_suggestion(t.text));
-    fail_expected(t.is_end() ? What("expected an expression") : What("expected an expression but found {}", describe(t)));
+    fail_expected(t.is_end() ? What("expected an expression")
+                             : What("expected an expression but found {}", describe(t)));
   }
   skip();
   Expr e;
@@ -506,9 +520,14 @@ Interpreter::Expr Interpreter::primary() {
     case ast::TokenKind::Identifier: return identifier_value(t);
     case ast::TokenKind::Keyword: {
       switch (t.id) {
-        case kw("rgb"): case kw("rgbf"): case kw("rgbt"): case kw("rgbft"):
-        case kw("srgb"): case kw("srgbf"): case kw("srgbt"): case kw("srgbft"):
-          return colour_keyword_form(t);
+        case kw("rgb"):
+        case kw("rgbf"):
+        case kw("rgbt"):
+        case kw("rgbft"):
+        case kw("srgb"):
+        case kw("srgbf"):
+        case kw("srgbt"):
+        case kw("srgbft"): return colour_keyword_form(t);
         default: break;
       }
       if (auto v = builtin_constant(t)) {
@@ -540,7 +559,8 @@ Interpreter::Expr Interpreter::vector_literal(const Tok& open) {
   out.num.kind = NumKind::Vector;
   out.num.size = 0;
   for (;;) {
-    if (at_punct(',') || at_punct('>')) fail_expected("expected a vector component (a number or an expression)");
+    if (at_punct(',') || at_punct('>'))
+      fail_expected("expected a vector component (a number or an expression)");
     Expecting expecting(expected_, "a float");
     const Expr c = additive();
     if (c.other) fail_other(c, "a float");
@@ -558,9 +578,10 @@ Interpreter::Expr Interpreter::vector_literal(const Tok& open) {
       break;
     }
     if (!starts_expression(peek())) {
-      Diagnostic& d = error(peek().is_end() ? SourceRange{last_range_.file, last_range_.end, last_range_.end} : peek().range,
-                            peek().is_end() ? "unexpected end of file: expected ',' or '>' in a vector"
-                                            : "expected ',' or '>' in a vector");
+      Diagnostic& d = error(
+          peek().is_end() ? SourceRange{last_range_.file, last_range_.end, last_range_.end} : peek().range,
+          peek().is_end() ? "unexpected end of file: expected ',' or '>' in a vector"
+                          : "expected ',' or '>' in a vector");
       d.with_note(open.range, "to match this '<'");
       throw StatementFailed{};
     }
@@ -578,8 +599,9 @@ Interpreter::Expr Interpreter::binary(const Expr& l, uint16_t op, const Expr& r,
   if (r.other) fail_other(r, "a float, a vector or a colour");
   if (l.is_string || r.is_string) {
     if (!(l.is_string && r.is_string) || !relational) {
-      fail(where, l.is_string && r.is_string ? "strings cannot be combined with arithmetic operators"
-                                             : "a string cannot be combined with a number",
+      fail(where,
+           l.is_string && r.is_string ? "strings cannot be combined with arithmetic operators"
+                                      : "a string cannot be combined with a number",
            "concat(...) joins strings; str(F, 0, 3) makes a string of a float");
     }
     const double d = builtins::strcmp(l.str, r.str);
@@ -640,8 +662,12 @@ std::optional<Value> Interpreter::builtin_constant(const Tok& t) {
     case kw("t"): return Value::of_vector({0, 0, 0, 1});
     case kw("u"): return Value::of_vector({1, 0});
     case kw("v"): return Value::of_vector({0, 1});
-    case kw("true"): case kw("yes"): case kw("on"): return Value::of_float(1);
-    case kw("false"): case kw("no"): case kw("off"): return Value::of_float(0);
+    case kw("true"):
+    case kw("yes"):
+    case kw("on"): return Value::of_float(1);
+    case kw("false"):
+    case kw("no"):
+    case kw("off"): return Value::of_float(0);
     case kw("clock"): return Value::of_float(options_.clock);
     case kw("clock_on"): return Value::of_float(options_.clock_on ? 1 : 0);
     case kw("version"): return Value::of_float(version_);
@@ -694,7 +720,9 @@ Interpreter::Expr Interpreter::identifier_value(const Tok& name) {
     if (Symbol* element = array_element(*s, name, ElementUse::Read)) s = element;  // else the whole array
   }
   switch (s->kind) {
-    case Kind::Float: case Kind::Vector: case Kind::Colour:
+    case Kind::Float:
+    case Kind::Vector:
+    case Kind::Colour:
       e.num = std::get<Value>(s->value);
       e.range = {name.range.file, name.range.begin, last_range_.end};
       return e;
@@ -706,8 +734,9 @@ Interpreter::Expr Interpreter::identifier_value(const Tok& name) {
     case Kind::Unsupported: {
       const Unsupported& u = std::get<Unsupported>(s->value);
       if (!unsupported_sink_) {
-        Diagnostic& d = error(name.range, fmt::format("'{}' cannot be used: it needs {}, which povc does not support yet",
-                                                      name.text, u.feature));
+        Diagnostic& d =
+            error(name.range, fmt::format("'{}' cannot be used: it needs {}, which povc does not support yet",
+                                          name.text, u.feature));
         d.with_note(u.where, "here");
         throw StatementFailed{};
       }

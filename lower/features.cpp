@@ -23,30 +23,83 @@ struct Entry {
 
 // Words povc's later issues read: shapes and CSG, patterns and maps, lights, cameras, media.
 constexpr std::string_view kShapes[] = {
-    "bicubic_patch", "blob",    "cubic", "difference", "disc", "height_field", "intersection", "isosurface",
-    "julia_fractal", "lathe",   "light_group", "merge", "mesh", "mesh2",      "ovus",         "parametric",
-    "poly",          "polygon", "prism", "quartic", "sor",  "sphere_sweep", "superellipsoid", "text",
-    "torus",         "union"};
+    "bicubic_patch", "blob",           "cubic", "difference",  "disc",  "height_field", "intersection",
+    "isosurface",    "julia_fractal",  "lathe", "light_group", "merge", "mesh",         "mesh2",
+    "ovus",          "parametric",     "poly",  "polygon",     "prism", "quartic",      "sor",
+    "sphere_sweep",  "superellipsoid", "text",  "torus",       "union"};
 constexpr std::string_view kPatterns[] = {
-    "agate",  "aoi",          "average", "boxed",     "bozo",   "brick",   "bumps",      "cells",
-    "checker", "crackle",     "cubic",   "cylindrical", "density_file", "dents", "facets", "function",
-    "gradient", "granite",    "hexagon", "image_map", "image_pattern", "julia", "leopard", "magnet",
-    "mandel",  "marble",      "object",  "onion",     "pavement", "pigment_pattern", "planar", "quilted",
-    "radial",  "ripples",     "slope",   "spherical", "spiral1", "spiral2", "spotted",    "square",
-    "tiling",  "triangular",  "waves",   "wood",      "wrinkles"};
-constexpr std::string_view kPatternModifiers[] = {
-    "color_map", "colour_map", "pigment_map", "turbulence", "octaves", "omega", "lambda", "frequency",
-    "phase", "ramp_wave", "triangle_wave", "sine_wave", "scallop_wave", "cubic_wave", "poly_wave", "warp",
-    "noise_generator", "agate_turb", "brick_size", "mortar", "form", "metric", "offset", "solid",
-    "orientation", "dist_exp", "major_radius", "uv_mapping", "exponent", "interpolate", "once", "map_type",
-    "use_alpha", "use_color", "use_colour", "use_index", "filter", "transmit", "gif", "png", "jpeg", "tga",
-    "tiff", "ppm", "pgm", "sys", "iff", "hdr", "exr", "premultiplied", "coords", "slope_map", "accuracy",
-    "num_layers", "gamma", "falloff", "tolerance"};
+    "agate",        "aoi",       "average",       "boxed",    "bozo",     "brick",
+    "bumps",        "cells",     "checker",       "crackle",  "cubic",    "cylindrical",
+    "density_file", "dents",     "facets",        "function", "gradient", "granite",
+    "hexagon",      "image_map", "image_pattern", "julia",    "leopard",  "magnet",
+    "mandel",       "marble",    "object",        "onion",    "pavement", "pigment_pattern",
+    "planar",       "quilted",   "radial",        "ripples",  "slope",    "spherical",
+    "spiral1",      "spiral2",   "spotted",       "square",   "tiling",   "triangular",
+    "waves",        "wood",      "wrinkles"};
+constexpr std::string_view kPatternModifiers[] = {"color_map",
+                                                  "colour_map",
+                                                  "pigment_map",
+                                                  "turbulence",
+                                                  "octaves",
+                                                  "omega",
+                                                  "lambda",
+                                                  "frequency",
+                                                  "phase",
+                                                  "ramp_wave",
+                                                  "triangle_wave",
+                                                  "sine_wave",
+                                                  "scallop_wave",
+                                                  "cubic_wave",
+                                                  "poly_wave",
+                                                  "warp",
+                                                  "noise_generator",
+                                                  "agate_turb",
+                                                  "brick_size",
+                                                  "mortar",
+                                                  "form",
+                                                  "metric",
+                                                  "offset",
+                                                  "solid",
+                                                  "orientation",
+                                                  "dist_exp",
+                                                  "major_radius",
+                                                  "uv_mapping",
+                                                  "exponent",
+                                                  "interpolate",
+                                                  "once",
+                                                  "map_type",
+                                                  "use_alpha",
+                                                  "use_color",
+                                                  "use_colour",
+                                                  "use_index",
+                                                  "filter",
+                                                  "transmit",
+                                                  "gif",
+                                                  "png",
+                                                  "jpeg",
+                                                  "tga",
+                                                  "tiff",
+                                                  "ppm",
+                                                  "pgm",
+                                                  "sys",
+                                                  "iff",
+                                                  "hdr",
+                                                  "exr",
+                                                  "premultiplied",
+                                                  "coords",
+                                                  "slope_map",
+                                                  "accuracy",
+                                                  "num_layers",
+                                                  "gamma",
+                                                  "falloff",
+                                                  "tolerance"};
 
 std::vector<Entry> make_entries() {
   std::vector<Entry> e;
   auto add = [&](Context c, std::string_view kw, std::string_view what, bool passed = false,
-                 ItemArg arg = ItemArg::None) { e.push_back({c, kw, what, passed, arg}); };
+                 ItemArg arg = ItemArg::None) {
+    e.push_back({c, kw, what, passed, arg});
+  };
   using A = ItemArg;
   for (std::string_view s : kShapes) {
     add(Context::Statement, s, "");
@@ -58,8 +111,9 @@ std::vector<Entry> make_entries() {
     add(c, "rainbow", "'rainbow'");
     add(c, "media", "'media'");
   }
-  for (std::string_view v : {"color_map", "colour_map", "pigment_map", "normal_map", "slope_map", "texture_map",
-                             "density_map", "normal", "density", "material", "function", "spline"}) {
+  for (std::string_view v :
+       {"color_map", "colour_map", "pigment_map", "normal_map", "slope_map", "texture_map", "density_map",
+        "normal", "density", "material", "function", "spline"}) {
     add(Context::Value, v, "");
   }
   // Object modifiers.
@@ -72,8 +126,8 @@ std::vector<Entry> make_entries() {
   add(Context::Object, "photons", "", true, A::Block);
   add(Context::Object, "radiosity", "", true, A::Block);
   add(Context::Object, "bounded_by", "", true, A::Block);  // a hint: the picture is the same without it
-  for (std::string_view m : {"clipped_by", "no_image", "no_reflection", "double_illuminate", "inverse", "normal",
-                             "material", "interior_texture", "uv_mapping", "texture_list"}) {
+  for (std::string_view m : {"clipped_by", "no_image", "no_reflection", "double_illuminate", "inverse",
+                             "normal", "material", "interior_texture", "uv_mapping", "texture_list"}) {
     add(Context::Object, m, "");
   }
   // Pigments.
@@ -82,12 +136,13 @@ std::vector<Entry> make_entries() {
   add(Context::Pigment, "quick_color", "", true, A::Vector);  // POV-Ray uses it only at quality < 6
   add(Context::Pigment, "quick_colour", "", true, A::Vector);
   // Finishes.
-  for (std::string_view f : {"crand", "conserve_energy", "emission", "irid", "reflection_exponent", "subsurface",
-                             "fresnel", "albedo"}) {
+  for (std::string_view f : {"crand", "conserve_energy", "emission", "irid", "reflection_exponent",
+                             "subsurface", "fresnel", "albedo"}) {
     add(Context::Finish, f, "");
   }
   // Textures.
-  for (std::string_view t : {"normal", "texture_map", "material_map", "tiles", "uv_mapping"}) add(Context::Texture, t, "");
+  for (std::string_view t : {"normal", "texture_map", "material_map", "tiles", "uv_mapping"})
+    add(Context::Texture, t, "");
   for (std::string_view p : kPatterns) add(Context::Texture, p, "pattern");
   add(Context::Texture, "quick_color", "", true, A::Vector);
   add(Context::Texture, "quick_colour", "", true, A::Vector);
@@ -97,16 +152,32 @@ std::vector<Entry> make_entries() {
     add(Context::Interior, i, "");
   }
   // Cameras.
-  for (std::string_view c : {"orthographic", "fisheye", "ultra_wide_angle", "omnimax", "panoramic", "spherical",
-                             "cylinder", "mesh_camera", "aperture", "blur_samples", "focal_point", "confidence",
-                             "variance", "bokeh", "normal"}) {
+  for (std::string_view c : {"orthographic", "fisheye", "ultra_wide_angle", "omnimax", "panoramic",
+                             "spherical", "cylinder", "mesh_camera", "aperture", "blur_samples",
+                             "focal_point", "confidence", "variance", "bokeh", "normal"}) {
     add(Context::Camera, c, "");
   }
   // Lights.
-  for (std::string_view l : {"spotlight", "cylinder", "parallel", "area_light", "fade_distance", "fade_power",
-                             "shadowless", "looks_like", "projected_through", "media_interaction",
-                             "media_attenuation", "point_at", "radius", "falloff", "tightness", "circular",
-                             "orient", "adaptive", "jitter", "area_illumination"}) {
+  for (std::string_view l : {"spotlight",
+                             "cylinder",
+                             "parallel",
+                             "area_light",
+                             "fade_distance",
+                             "fade_power",
+                             "shadowless",
+                             "looks_like",
+                             "projected_through",
+                             "media_interaction",
+                             "media_attenuation",
+                             "point_at",
+                             "radius",
+                             "falloff",
+                             "tightness",
+                             "circular",
+                             "orient",
+                             "adaptive",
+                             "jitter",
+                             "area_illumination"}) {
     add(Context::Light, l, "");
   }
   add(Context::Light, "photons", "", true, A::Block);

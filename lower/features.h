@@ -25,7 +25,7 @@ enum class ItemArg {
 };
 
 struct Feature {
-  std::string_view what;  // for messages: "pattern 'marble'", "'area_light' in a light_source"
+  std::string_view what;     // for messages: "pattern 'marble'", "'area_light' in a light_source"
   bool passed_over = false;  // read and dropped: it changes nothing in povc's pictures
   ItemArg arg = ItemArg::None;
 };

@@ -19,13 +19,15 @@ void Interpreter::run_fopen() {
   const Tok hash = take_directive();
   const Tok handle = next();
   if (!handle.is(ast::TokenKind::Identifier))
-    fail(handle.range, fmt::format("expected the name of a file handle after '#fopen' but found {}", describe(handle)),
+    fail(handle.range,
+         fmt::format("expected the name of a file handle after '#fopen' but found {}", describe(handle)),
          "#fopen Handle \"file name\" read | write | append");
   const Tok name_tok = peek();
   const std::string name = builtins::to_c_string(read_string("the name of the file to open (a string)"));
   const Tok mode = next();
   if (!mode.is_kw(kw("read")) && !mode.is_kw(kw("write")) && !mode.is_kw(kw("append")))
-    fail(mode.range, fmt::format("expected read, write or append after the file name but found {}", describe(mode)));
+    fail(mode.range,
+         fmt::format("expected read, write or append after the file name but found {}", describe(mode)));
   const std::string key(handle.text);
   if (open_files_.count(key)) fail(handle.range, fmt::format("the file handle '{}' is already open", key));
   const fs::path scene_folder = fs::path(diags_.file(frames_.front().file->file).path()).parent_path();
@@ -55,7 +57,9 @@ void Interpreter::run_fopen() {
     for (const fs::path& input : inputs_) {
       std::error_code ec;
       if (fs::equivalent(input, path, ec))
-        fail(name_tok.range, fmt::format("'{}' is a file this scene reads; povc does not let the scene overwrite it", path.string()));
+        fail(name_tok.range,
+             fmt::format("'{}' is a file this scene reads; povc does not let the scene overwrite it",
+                         path.string()));
     }
     f.writing = true;
     f.path = path.string();
@@ -97,7 +101,8 @@ void Interpreter::run_read() {
   while (accept_punct(',') || peek().is(ast::TokenKind::Identifier)) {
     const Tok var = next();
     if (!var.is(ast::TokenKind::Identifier))
-      fail(var.range, fmt::format("expected the name of a variable to read into but found {}", describe(var)));
+      fail(var.range,
+           fmt::format("expected the name of a variable to read into but found {}", describe(var)));
     // The next item of the file: a string, a number (with its sign) or a vector literal.
     auto punct = [&](uint32_t i, char c) { return t[i].kind == ast::TokenKind::Punct && t[i].id == c; };
     if (f.pos < t.size() && punct(f.pos, ',')) ++f.pos;
@@ -129,7 +134,8 @@ void Interpreter::run_read() {
           ++f.pos;
           continue;
         }
-        if (!punct(f.pos, '>')) fail(f.tokens->range(t[f.pos]), "expected ',' or '>' in a vector of the #read file");
+        if (!punct(f.pos, '>'))
+          fail(f.tokens->range(t[f.pos]), "expected ',' or '>' in a vector of the #read file");
         ++f.pos;
         break;
       }
@@ -168,13 +174,33 @@ void Interpreter::run_write() {
     if (k.is(ast::TokenKind::Keyword)) {
       switch (k.id) {
         case kw("uint8"): binary_bytes = 1; break;
-        case kw("sint8"): binary_bytes = 1; is_signed = true; break;
+        case kw("sint8"):
+          binary_bytes = 1;
+          is_signed = true;
+          break;
         case kw("uint16be"): binary_bytes = 2; break;
-        case kw("uint16le"): binary_bytes = 2; little = true; break;
-        case kw("sint16be"): binary_bytes = 2; is_signed = true; break;
-        case kw("sint16le"): binary_bytes = 2; is_signed = true; little = true; break;
-        case kw("sint32be"): binary_bytes = 4; is_signed = true; break;
-        case kw("sint32le"): binary_bytes = 4; is_signed = true; little = true; break;
+        case kw("uint16le"):
+          binary_bytes = 2;
+          little = true;
+          break;
+        case kw("sint16be"):
+          binary_bytes = 2;
+          is_signed = true;
+          break;
+        case kw("sint16le"):
+          binary_bytes = 2;
+          is_signed = true;
+          little = true;
+          break;
+        case kw("sint32be"):
+          binary_bytes = 4;
+          is_signed = true;
+          break;
+        case kw("sint32le"):
+          binary_bytes = 4;
+          is_signed = true;
+          little = true;
+          break;
         default: break;
       }
     }
@@ -183,7 +209,8 @@ void Interpreter::run_write() {
       // The values up to the next comma, each as a binary integer (rounded, clamped to the range).
       const Value v = read_numeric("a value to write");
       const double lo = is_signed ? -std::ldexp(1.0, 8 * binary_bytes - 1) : 0;
-      const double hi = is_signed ? std::ldexp(1.0, 8 * binary_bytes - 1) - 1 : std::ldexp(1.0, 8 * binary_bytes) - 1;
+      const double hi =
+          is_signed ? std::ldexp(1.0, 8 * binary_bytes - 1) - 1 : std::ldexp(1.0, 8 * binary_bytes) - 1;
       for (int i = 0; i < v.size; ++i) {
         const auto n = static_cast<int64_t>(std::clamp(std::round(v.c[static_cast<size_t>(i)]), lo, hi));
         for (int b = 0; b < binary_bytes; ++b) {
@@ -200,7 +227,8 @@ void Interpreter::run_write() {
       text += fmt::format("{}", e.num.c[0]);
     } else {
       text += '<';
-      for (int i = 0; i < e.num.size; ++i) text += fmt::format("{}{}", i ? "," : "", e.num.c[static_cast<size_t>(i)]);
+      for (int i = 0; i < e.num.size; ++i)
+        text += fmt::format("{}{}", i ? "," : "", e.num.c[static_cast<size_t>(i)]);
       text += '>';
     }
   }

@@ -14,7 +14,7 @@ namespace povc::lower {
 namespace fs = std::filesystem;
 
 std::optional<fs::path> standard_include_folder() {
-  static const std::optional<fs::path> found = [] () -> std::optional<fs::path> {
+  static const std::optional<fs::path> found = []() -> std::optional<fs::path> {
     for (const char* candidate : {"/usr/share/povray-3.7/include", "/usr/local/share/povray-3.7/include",
                                   "/usr/share/povray/include", "/usr/local/share/povray/include"}) {
       std::error_code ec;

@@ -27,42 +27,65 @@ struct Signature {
 const std::vector<Signature>& signatures() {
   using A = Arg;
   static const std::vector<Signature> table = {
-      {kw("abs"), {A::Float}},          {kw("acos"), {A::Float}},
-      {kw("acosh"), {A::Float}},        {kw("asin"), {A::Float}},
-      {kw("asinh"), {A::Float}},        {kw("atan"), {A::Float}},
+      {kw("abs"), {A::Float}},
+      {kw("acos"), {A::Float}},
+      {kw("acosh"), {A::Float}},
+      {kw("asin"), {A::Float}},
+      {kw("asinh"), {A::Float}},
+      {kw("atan"), {A::Float}},
       {kw("atan2"), {A::Float, A::Float}},
-      {kw("atanh"), {A::Float}},        {kw("ceil"), {A::Float}},
-      {kw("cos"), {A::Float}},          {kw("cosh"), {A::Float}},
-      {kw("degrees"), {A::Float}},      {kw("div"), {A::Float, A::Float}},
-      {kw("exp"), {A::Float}},          {kw("floor"), {A::Float}},
-      {kw("int"), {A::Float}},          {kw("ln"), {A::Float}},
-      {kw("log"), {A::Float}},          {kw("mod"), {A::Float, A::Float}},
+      {kw("atanh"), {A::Float}},
+      {kw("ceil"), {A::Float}},
+      {kw("cos"), {A::Float}},
+      {kw("cosh"), {A::Float}},
+      {kw("degrees"), {A::Float}},
+      {kw("div"), {A::Float, A::Float}},
+      {kw("exp"), {A::Float}},
+      {kw("floor"), {A::Float}},
+      {kw("int"), {A::Float}},
+      {kw("ln"), {A::Float}},
+      {kw("log"), {A::Float}},
+      {kw("mod"), {A::Float, A::Float}},
       {kw("pow"), {A::Float, A::Float}},
-      {kw("radians"), {A::Float}},      {kw("sin"), {A::Float}},
-      {kw("sinh"), {A::Float}},         {kw("sqrt"), {A::Float}},
-      {kw("tan"), {A::Float}},          {kw("tanh"), {A::Float}},
+      {kw("radians"), {A::Float}},
+      {kw("sin"), {A::Float}},
+      {kw("sinh"), {A::Float}},
+      {kw("sqrt"), {A::Float}},
+      {kw("tan"), {A::Float}},
+      {kw("tanh"), {A::Float}},
       {kw("max"), {A::Float, A::Float}, true},
       {kw("min"), {A::Float, A::Float}, true},
       {kw("bitwise_and"), {A::Float, A::Float}, true},
       {kw("bitwise_or"), {A::Float, A::Float}, true},
       {kw("bitwise_xor"), {A::Float, A::Float}, true},
       {kw("select"), {A::Float, A::Float, A::Float}},
-      {kw("seed"), {A::Float}},         {kw("rand"), {A::Float}},
-      {kw("asc"), {A::String}},         {kw("strlen"), {A::String}},
-      {kw("val"), {A::String}},         {kw("strcmp"), {A::String, A::String}},
-      {kw("file_exists"), {A::String}}, {kw("str"), {A::Float, A::Float, A::Float}},
+      {kw("seed"), {A::Float}},
+      {kw("rand"), {A::Float}},
+      {kw("asc"), {A::String}},
+      {kw("strlen"), {A::String}},
+      {kw("val"), {A::String}},
+      {kw("strcmp"), {A::String, A::String}},
+      {kw("file_exists"), {A::String}},
+      {kw("str"), {A::Float, A::Float, A::Float}},
       {kw("vstr"), {A::Float, A::Vector, A::String, A::Float, A::Float}},
       {kw("concat"), {A::String, A::String}, true},
-      {kw("chr"), {A::Float}},          {kw("strupr"), {A::String}},
-      {kw("strlwr"), {A::String}},      {kw("substr"), {A::String, A::Float, A::Float}},
-      {kw("datetime"), {A::Float}},     {kw("vdot"), {A::Vector, A::Vector}},
-      {kw("vlength"), {A::Vector}},     {kw("vcross"), {A::Vector, A::Vector}},
-      {kw("vnormalize"), {A::Vector}},  {kw("vrotate"), {A::Vector, A::Vector}},
+      {kw("chr"), {A::Float}},
+      {kw("strupr"), {A::String}},
+      {kw("strlwr"), {A::String}},
+      {kw("substr"), {A::String, A::Float, A::Float}},
+      {kw("datetime"), {A::Float}},
+      {kw("vdot"), {A::Vector, A::Vector}},
+      {kw("vlength"), {A::Vector}},
+      {kw("vcross"), {A::Vector, A::Vector}},
+      {kw("vnormalize"), {A::Vector}},
+      {kw("vrotate"), {A::Vector, A::Vector}},
       {kw("vaxis_rotate"), {A::Vector, A::Vector, A::Float}},
       {kw("vturbulence"), {A::Float, A::Float, A::Float, A::Vector}},
-      {kw("defined"), {A::Name}},       {kw("dimensions"), {A::Name}},
+      {kw("defined"), {A::Name}},
+      {kw("dimensions"), {A::Name}},
       {kw("dimension_size"), {A::Name, A::Float}},
-      {kw("min_extent"), {A::Object}},  {kw("max_extent"), {A::Object}},
+      {kw("min_extent"), {A::Object}},
+      {kw("max_extent"), {A::Object}},
       {kw("inside"), {A::Object, A::Vector}},
       {kw("trace"), {A::Object, A::Vector, A::Vector}},
   };
@@ -147,15 +170,16 @@ Interpreter::Expr Interpreter::builtin_call(const Tok& name) {
         a.e.range = n.range;
       } else {
         a.e = full_expression();
-        if (a.e.other) fail_other(a.e, k == Arg::String ? "a string" : k == Arg::Vector ? "a vector" : "a float");
+        if (a.e.other)
+          fail_other(a.e, k == Arg::String ? "a string" : k == Arg::Vector ? "a vector" : "a float");
         if (k == Arg::String && !a.e.is_string)
           fail(a.e.range, fmt::format("argument {} of '{}' must be a string", args.size() + 1, name.text));
         if ((k == Arg::Float || k == Arg::Vector) && a.e.is_string)
-          fail(a.e.range, fmt::format("argument {} of '{}' must be a {}, not a string", args.size() + 1, name.text,
-                                      k == Arg::Float ? "float" : "vector"));
+          fail(a.e.range, fmt::format("argument {} of '{}' must be a {}, not a string", args.size() + 1,
+                                      name.text, k == Arg::Float ? "float" : "vector"));
         if (k == Arg::Float && a.e.num.kind != NumKind::Float)
-          fail(a.e.range, fmt::format("argument {} of '{}' must be a float, not {}", args.size() + 1, name.text,
-                                      a.e.num.kind == NumKind::Vector ? "a vector" : "a colour"));
+          fail(a.e.range, fmt::format("argument {} of '{}' must be a float, not {}", args.size() + 1,
+                                      name.text, a.e.num.kind == NumKind::Vector ? "a vector" : "a colour"));
       }
       args.push_back(std::move(a));
       // POV-Ray takes the arguments without their commas too.
@@ -171,8 +195,9 @@ Interpreter::Expr Interpreter::builtin_call(const Tok& name) {
   const size_t min_args =
       name.id == kw("max") || name.id == kw("min") || name.id == kw("concat") ? 1 : kinds.size();
   if (n < min_args || n > max_args) {
-    fail(where, fmt::format("'{}' takes {}{} argument{} but {} {} given", name.text, sig->variadic ? "at least " : "",
-                            min_args, min_args == 1 ? "" : "s", n, n == 1 ? "was" : "were"));
+    fail(where, fmt::format("'{}' takes {}{} argument{} but {} {} given", name.text,
+                            sig->variadic ? "at least " : "", min_args, min_args == 1 ? "" : "s", n,
+                            n == 1 ? "was" : "were"));
   }
 
   auto f = [&](size_t i) { return args[i].e.num.c[0]; };
@@ -264,7 +289,8 @@ Interpreter::Expr Interpreter::builtin_call(const Tok& name) {
     case kw("strlwr"): return text(checked(builtins::strlwr(args[0].e.str)));
     case kw("substr"): return text(checked(builtins::substr(args[0].e.str, f(1), f(2))));
     case kw("datetime"): {
-      if (n == 2 && !args[1].e.is_string) fail(args[1].e.range, "the format of datetime(...) must be a string");
+      if (n == 2 && !args[1].e.is_string)
+        fail(args[1].e.range, "the format of datetime(...) must be a string");
       return text(checked(n == 2 ? builtins::datetime(f(0), args[1].e.str) : builtins::datetime(f(0))));
     }
     case kw("vdot"): return number(builtins::vdot(v3(0), v3(1)));
@@ -295,7 +321,8 @@ Interpreter::Expr Interpreter::builtin_call(const Tok& name) {
       if (s->kind == Kind::Unsupported && unsupported_sink_) {
         if (!*unsupported_sink_) {
           *unsupported_sink_ = std::get<Unsupported>(s->value);
-          (*unsupported_sink_)->trail.push_back({args[0].e.range, fmt::format("'{}' is used here", args[0].name)});
+          (*unsupported_sink_)
+              ->trail.push_back({args[0].e.range, fmt::format("'{}' is used here", args[0].name)});
         }
         return vector(Vec3(0.0));
       }
@@ -309,8 +336,7 @@ Interpreter::Expr Interpreter::builtin_call(const Tok& name) {
       const ir::Aabb box = ir::world_bounds(o);
       return vector(name.id == kw("min_extent") ? box.lo : box.hi);
     }
-    default:
-      fail(where, fmt::format("the function '{}' is not supported by povc yet", name.text));
+    default: fail(where, fmt::format("the function '{}' is not supported by povc yet", name.text));
   }
 }
 

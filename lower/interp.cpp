@@ -111,8 +111,9 @@ bool Interpreter::raw_next_is_punct(uint16_t c) const {
 Tok Interpreter::expect_closing(uint16_t c, const Tok& open, What message) {
   if (at_punct(c)) return next();
   const Tok t = peek();
-  Diagnostic& d = error(t.is_end() ? SourceRange{last_range_.file, last_range_.end, last_range_.end} : t.range,
-                        t.is_end() ? fmt::format("unexpected end of file: {}", message.str()) : message.str());
+  Diagnostic& d =
+      error(t.is_end() ? SourceRange{last_range_.file, last_range_.end, last_range_.end} : t.range,
+            t.is_end() ? fmt::format("unexpected end of file: {}", message.str()) : message.str());
   d.with_note(open.range, fmt::format("to match this '{}'", open.text));
   throw StatementFailed{};
 }
@@ -145,12 +146,15 @@ Tok Interpreter::expect_punct(uint16_t c, What message, std::string_view help) {
   return next();
 }
 
-Tok Interpreter::open_block(std::string_view name) { return expect_punct('{', {"expected '{{' after '{}'", name}); }
+Tok Interpreter::open_block(std::string_view name) {
+  return expect_punct('{', {"expected '{{' after '{}'", name});
+}
 
 void Interpreter::fail_unclosed(const Tok& open, std::string_view name) {
   // The innermost block left open is reported; the blocks around it are not, again.
   const SourceRange at{last_range_.file, last_range_.end, last_range_.end};
-  if (eof_reported_ && eof_reported_->file == at.file && eof_reported_->begin == at.begin) throw StatementFailed{};
+  if (eof_reported_ && eof_reported_->file == at.file && eof_reported_->begin == at.begin)
+    throw StatementFailed{};
   eof_reported_ = at;
   Diagnostic& d = error(at, fmt::format("unexpected end of file: expected '}}' to close the {}", name));
   d.with_note(open.range, fmt::format("the {} was opened here", name));
@@ -183,7 +187,8 @@ void Interpreter::skip_to_item(std::span<const std::string_view> items) {
     if (t.is_end()) return;
     if (depth == 0) {
       if (t.is_punct('}')) return;
-      if (t.is(ast::TokenKind::Keyword) && std::find(items.begin(), items.end(), t.text) != items.end()) return;
+      if (t.is(ast::TokenKind::Keyword) && std::find(items.begin(), items.end(), t.text) != items.end())
+        return;
     }
     if (t.is_punct('{')) ++depth;
     if (t.is_punct('}')) --depth;
@@ -287,15 +292,14 @@ void Interpreter::enter_if_chain(uint32_t index) {
     const ast::Token& t = frames_.back().file->tokens[index];
     jump(index + 1);
     if (t.id != dir("elseif")) return;  // #else or #end
-    if (to_bool(number_of(read_condition("a condition in parentheses after '#elseif'"), "a condition"))) return;
+    if (to_bool(number_of(read_condition("a condition in parentheses after '#elseif'"), "a condition")))
+      return;
     index = t.link;
   }
 }
 
 // An #elseif or #else reached at the end of the branch that was taken: on after the #end.
-void Interpreter::run_else_reached() {
-  jump(end_of(frames_.back().pos) + 1);
-}
+void Interpreter::run_else_reached() { jump(end_of(frames_.back().pos) + 1); }
 
 // `#ifdef (NAME)`, `#ifdef (NAME[i]...)`: whether the name, or the array element, is defined.
 bool Interpreter::ifdef_condition() {
@@ -320,7 +324,8 @@ bool Interpreter::ifdef_condition() {
 void Interpreter::run_while() {
   const uint32_t opener = frames_.back().pos;
   ++frames_.back().pos;
-  const bool go = to_bool(number_of(read_condition("a condition in parentheses after '#while'"), "a condition"));
+  const bool go =
+      to_bool(number_of(read_condition("a condition in parentheses after '#while'"), "a condition"));
   if (!go) {
     jump(frames_.back().file->tokens[opener].link + 1);
     return;
@@ -544,7 +549,8 @@ void Interpreter::call_macro(const Tok& name, const MacroDef& macro) {
       if (lone) {
         std::shared_ptr<Symbol> s = symbols_.find_shared(first.text);
         if (!s) {
-          fail(first.range, fmt::format("'{}' is passed to macro '{}' but is not declared", first.text, name.text),
+          fail(first.range,
+               fmt::format("'{}' is passed to macro '{}' but is not declared", first.text, name.text),
                "a name passed to a macro must be declared first (the macro may assign to it)");
         }
         if (s->kind == Kind::Macro) {
@@ -564,14 +570,16 @@ void Interpreter::call_macro(const Tok& name, const MacroDef& macro) {
   }
   const Tok close = expect_punct(')', "expected ',' or ')' after an argument of the macro");
   if (args.size() != macro.params.size()) {
-    Diagnostic& d = error(name.range, fmt::format("macro '{}' takes {} argument{}, but {} {} given", macro.name,
-                                                  macro.params.size(), macro.params.size() == 1 ? "" : "s",
-                                                  args.size(), args.size() == 1 ? "is" : "are"));
+    Diagnostic& d =
+        error(name.range,
+              fmt::format("macro '{}' takes {} argument{}, but {} {} given", macro.name, macro.params.size(),
+                          macro.params.size() == 1 ? "" : "s", args.size(), args.size() == 1 ? "is" : "are"));
     d.with_note(macro.declared, fmt::format("'{}' is declared here", macro.name));
     throw StatementFailed{};
   }
   if (frames_.size() >= kMaxFrames) {
-    fail(name.range, fmt::format("macros are nested too deeply here (more than {} calls at once)", kMaxFrames),
+    fail(name.range,
+         fmt::format("macros are nested too deeply here (more than {} calls at once)", kMaxFrames),
          "a macro that calls itself needs a condition that ends the recursion");
   }
   Frame f;
@@ -649,7 +657,8 @@ void Interpreter::run_undef() {
   const Tok name = next();
   if (!name.is(ast::TokenKind::Identifier))
     fail(name.range, fmt::format("expected a name after '#undef' but found {}", describe(name)));
-  if (!symbols_.undef(name.text)) warning(name.range, fmt::format("'#undef {}': '{}' is not declared", name.text, name.text));
+  if (!symbols_.undef(name.text))
+    warning(name.range, fmt::format("'#undef {}': '{}' is not declared", name.text, name.text));
   (void)hash;
 }
 

@@ -25,8 +25,8 @@
 #include "ast/diagnostics.h"
 #include "ast/token.h"
 #include "lower/builtins.h"
-#include "lower/features.h"
 #include "lower/compile.h"
+#include "lower/features.h"
 #include "lower/scene_builder.h"
 #include "lower/symbols.h"
 #include "lower/values.h"
@@ -53,8 +53,8 @@ struct Tok {
 // name what they read at every step, and nearly always nothing goes wrong).
 class What {
  public:
-  What(const char* text) : pattern_(text) {}  // NOLINT: a literal description converts
-  What(std::string_view text) : pattern_(text) {}  // NOLINT
+  What(const char* text) : pattern_(text) {}         // NOLINT: a literal description converts
+  What(std::string_view text) : pattern_(text) {}    // NOLINT
   What(const std::string& text) : pattern_(text) {}  // NOLINT
   // `pattern` holds one "{}" for `arg`.
   What(std::string_view pattern, std::string_view arg) : pattern_(pattern), arg_(arg), formatted_(true) {}
@@ -212,16 +212,15 @@ class Interpreter {
   double version() const { return version_; }
 
  private:
-
   enum class FrameKind { Main, Include, Macro };
   struct Frame {
     std::shared_ptr<const ast::TokenFile> file;
     uint32_t pos = 0;
     uint32_t end = 0;  // where the frame ends: its End token, or the macro's #end
     FrameKind kind = FrameKind::Main;
-    size_t scopes = 0;      // the scope depth to go back to when it ends
-    size_t controls = 0;    // the control stack's size when it began
-    SourceRange site;       // the #include or the macro call
+    size_t scopes = 0;    // the scope depth to go back to when it ends
+    size_t controls = 0;  // the control stack's size when it began
+    SourceRange site;     // the #include or the macro call
     const MacroDef* macro = nullptr;
   };
   struct Control {
@@ -297,8 +296,8 @@ class Interpreter {
   // Reads an object's modifiers through its '}'; false if one of them had an error.
   bool read_object_modifiers(ObjectValue& o, const Tok& keyword, const Tok& open,
                              std::optional<Unsupported>& unsupported);
-  bool object_modifier(ObjectValue& o, const Tok& keyword, const Tok& open, std::span<const std::string_view> allowed,
-                       std::optional<Unsupported>& unsupported);
+  bool object_modifier(ObjectValue& o, const Tok& keyword, const Tok& open,
+                       std::span<const std::string_view> allowed, std::optional<Unsupported>& unsupported);
   // An item keyword the block's reader does not read itself: a later feature (recorded in
   // `unsupported`, and the rest of the block passed over: true), an item passed over (false),
   // or an error (the statement fails).
@@ -313,6 +312,7 @@ class Interpreter {
   [[noreturn]] void fail_other(const Expr& e, std::string_view expected);
   bool optional_float_follows();
   bool macro_item(const Tok& t);
+  void undeclared_base(const Tok& name, std::span<const std::string_view> items);
   bool starts_colour_item(const Tok& t);
 
   // Expressions (expr.cpp).
@@ -347,7 +347,7 @@ class Interpreter {
   std::vector<Control> controls_;
   SourceRange last_range_;
   std::optional<SourceRange> eof_reported_;  // the end of file already reported (fail_unclosed)
-  double version_ = 3.62;  // POV-Ray 3.7's version before any #version
+  double version_ = 3.62;                    // POV-Ray 3.7's version before any #version
   bool version_seen_ = false;
   int expr_depth_ = 0;
   // What the value being read is meant to be ("a float", "a colour" ...), for the message when a

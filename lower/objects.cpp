@@ -31,35 +31,48 @@ const char* shape_name(const ir::Shape& s) {
 
 constexpr const char* kSphereHelp = "a sphere needs a center and a radius: sphere { <x, y, z>, radius }";
 constexpr const char* kBoxHelp = "a box is given by two opposite corners: box { <x1, y1, z1>, <x2, y2, z2> }";
-constexpr const char* kCylinderHelp = "a cylinder needs two end points and a radius: cylinder { <base>, <cap>, radius }";
+constexpr const char* kCylinderHelp =
+    "a cylinder needs two end points and a radius: cylinder { <base>, <cap>, radius }";
 constexpr const char* kConeHelp =
     "a cone needs two end points, each with a radius: cone { <base>, base_radius, <cap>, cap_radius }";
 constexpr const char* kPlaneHelp = "a plane is given by its normal and its distance: plane { <0, 1, 0>, 0 }";
-constexpr const char* kQuadricHelp = "a quadric has four parts: quadric { <A, B, C>, <D, E, F>, <G, H, I>, J }";
+constexpr const char* kQuadricHelp =
+    "a quadric has four parts: quadric { <A, B, C>, <D, E, F>, <G, H, I>, J }";
 constexpr const char* kTriangleHelp = "a triangle has three corners: triangle { <a>, <b>, <c> }";
 constexpr const char* kSmoothHelp =
-    "a smooth_triangle has three corners, each followed by its normal: smooth_triangle { <a>, <na>, <b>, <nb>, "
+    "a smooth_triangle has three corners, each followed by its normal: smooth_triangle { <a>, <na>, <b>, "
+    "<nb>, "
     "<c>, <nc> }";
 
-constexpr std::string_view kModifiers[] = {"pigment", "finish", "texture",  "interior", "translate",
-                                          "rotate",  "scale",  "matrix",   "transform", "no_shadow"};
-constexpr std::string_view kCylinderModifiers[] = {"pigment", "finish",    "texture",   "interior", "translate", "rotate",
-                                                  "scale",   "matrix",    "transform", "no_shadow", "open"};
+constexpr std::string_view kModifiers[] = {"pigment", "finish", "texture", "interior",  "translate",
+                                           "rotate",  "scale",  "matrix",  "transform", "no_shadow"};
+constexpr std::string_view kCylinderModifiers[] = {"pigment",   "finish",    "texture", "interior",
+                                                   "translate", "rotate",    "scale",   "matrix",
+                                                   "transform", "no_shadow", "open"};
 
 bool finite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
-bool has_open_modifiers(const Tok& keyword) { return keyword.is_kw(kw("cylinder")) || keyword.is_kw(kw("cone")); }
+bool has_open_modifiers(const Tok& keyword) {
+  return keyword.is_kw(kw("cylinder")) || keyword.is_kw(kw("cone"));
+}
 
 }  // namespace
 
 bool Interpreter::starts_object(const Tok& t) const {
   if (t.kind != ast::TokenKind::Keyword) return false;
   switch (t.id) {
-    case kw("sphere"): case kw("box"): case kw("cylinder"): case kw("cone"): case kw("plane"):
-    case kw("quadric"): case kw("triangle"): case kw("smooth_triangle"): case kw("object"):
-      return true;
-    default: return find_feature(Context::Statement, t.id) != nullptr && t.id != kw("sky_sphere") &&
-                    t.id != kw("fog") && t.id != kw("rainbow") && t.id != kw("media");
+    case kw("sphere"):
+    case kw("box"):
+    case kw("cylinder"):
+    case kw("cone"):
+    case kw("plane"):
+    case kw("quadric"):
+    case kw("triangle"):
+    case kw("smooth_triangle"):
+    case kw("object"): return true;
+    default:
+      return find_feature(Context::Statement, t.id) != nullptr && t.id != kw("sky_sphere") &&
+             t.id != kw("fog") && t.id != kw("rainbow") && t.id != kw("media");
   }
 }
 
@@ -110,180 +123,192 @@ std::optional<ObjectValue> Interpreter::read_object(std::optional<Unsupported>& 
     return p.flt(what);
   };
   bool failed = false;
-  item(failed, has_open_modifiers(k) ? std::span<const std::string_view>(kCylinderModifiers) : std::span<const std::string_view>(kModifiers), [&] {
-    switch (k.id) {
-      case kw("sphere"): {
-        ParamReader p = with_help(kSphereHelp);
-        const Vec3 c = vec(p, "the center of the sphere (a vector such as <0, 1, 0>)");
-        const Tok r_tok = peek();
-        const double r = flt(p, "the radius of the sphere (a float)");
-        if (r <= 0) {
-          error(r_tok.range, fmt::format("the radius of a sphere must be positive, not {}", r));
-          ok = false;
-        }
-        o.shape = ir::Sphere{c, r};
-        break;
-      }
-      case kw("box"): {
-        ParamReader p = with_help(kBoxHelp);
-        const Vec3 a = vec(p, "the first corner of the box (a vector)");
-        const Vec3 b = vec(p, "the second corner of the box (a vector)");
-        o.shape = ir::Box{glm::min(a, b), glm::max(a, b)};
-        break;
-      }
-      case kw("cylinder"): {
-        ParamReader p = with_help(kCylinderHelp);
-        const Vec3 base = vec(p, "the base point of the cylinder (a vector)");
-        const Tok cap_tok = peek();
-        const Vec3 cap = vec(p, "the cap point of the cylinder (a vector)");
-        const Tok r_tok = peek();
-        const double r = flt(p, "the radius of the cylinder (a float)");
-        if (r <= 0) {
-          error(r_tok.range, fmt::format("the radius of a cylinder must be positive, not {}", r));
-          ok = false;
-        }
-        if (base == cap) {
-          error(k.range, "the base and the cap of this cylinder are the same point").with_note(cap_tok.range, "the cap is here");
-          ok = false;
-        }
-        o.shape = ir::Cylinder{base, cap, r, false};
-        break;
-      }
-      case kw("cone"): {
-        ParamReader p = with_help(kConeHelp);
-        const Vec3 base = vec(p, "the base point of the cone (a vector)");
-        const Tok r0_tok = peek();
-        const double r0 = flt(p, "the base radius of the cone (a float)");
-        const Tok cap_tok = peek();
-        const Vec3 cap = vec(p, "the cap point of the cone (a vector)");
-        const Tok r1_tok = peek();
-        const double r1 = flt(p, "the cap radius of the cone (a float)");
-        for (const auto& [r, t] : {std::pair{r0, r0_tok}, std::pair{r1, r1_tok}}) {
-          if (r < 0) {
-            error(t.range, fmt::format("the radius of a cone must not be negative, not {}", r));
-            ok = false;
-          }
-        }
-        if (r0 == 0 && r1 == 0) {
-          error(k.range, "both radii of this cone are zero");
-          ok = false;
-        }
-        if (base == cap) {
-          error(k.range, "the base and the cap of this cone are the same point").with_note(cap_tok.range, "the cap is here");
-          ok = false;
-        }
-        if (r0 == r1) {
-          o.shape = ir::Cylinder{base, cap, r0, false};  // equal radii: a cylinder
-        } else {
-          o.shape = ir::Cone{base, r0, cap, r1, false};
-        }
-        break;
-      }
-      case kw("plane"): {
-        ParamReader p = with_help(kPlaneHelp);
-        const Tok n_tok = peek();
-        const Vec3 n = vec(p, "the normal of the plane (a vector)");
-        const double d = flt(p, "the distance of the plane (a float)");
-        if (n == Vec3(0.0)) {
-          error(n_tok.range, "the normal of a plane must not be zero");
-          ok = false;
-        }
-        o.shape = ir::Plane{ok ? glm::normalize(n) : Vec3(0, 1, 0), d};
-        break;
-      }
-      case kw("quadric"): {
-        ParamReader p = with_help(kQuadricHelp);
-        const Vec3 abc = vec(p, "the squared-term coefficients <A, B, C> of the quadric");
-        const Vec3 def = vec(p, "the mixed-term coefficients <D, E, F> of the quadric");
-        const Vec3 ghi = vec(p, "the linear-term coefficients <G, H, I> of the quadric");
-        const double j = flt(p, "the constant term J of the quadric (a float)");
-        o.shape = ir::Quadric{abc.x, abc.y, abc.z, def.x, def.y, def.z, ghi.x, ghi.y, ghi.z, j};
-        break;
-      }
-      case kw("triangle"): {
-        ParamReader p = with_help(kTriangleHelp);
-        const Vec3 a = vec(p, "the first corner of the triangle (a vector)");
-        const Vec3 b = vec(p, "the second corner of the triangle (a vector)");
-        const Vec3 c = vec(p, "the third corner of the triangle (a vector)");
-        if (is_degenerate_triangle(a, b, c)) {
-          warning(k.range, "degenerate triangle: its corners are on one line; it is dropped");
-          dropped = true;
-        }
-        o.shape = ir::Triangle{{a, b, c}};
-        break;
-      }
-      case kw("smooth_triangle"): {
-        ParamReader p = with_help(kSmoothHelp);
-        Vec3 pts[3], normals[3];
-        static constexpr const char* kOrdinal[] = {"first", "second", "third"};
-        for (int i = 0; i < 3; ++i) {
-          pts[i] = vec(p, {"the {} corner of the smooth_triangle (a vector)", kOrdinal[i]});
-          const Tok n_tok = peek();
-          normals[i] = vec(p, {"the normal at the {} corner of the smooth_triangle (a vector)", kOrdinal[i]});
-          if (normals[i] == Vec3(0.0)) {
-            error(n_tok.range, "the normal of a smooth_triangle corner must not be zero");
-            ok = false;
-          }
-        }
-        if (ok && is_degenerate_triangle(pts[0], pts[1], pts[2])) {
-          warning(k.range, "degenerate triangle: its corners are on one line; it is dropped");
-          dropped = true;
-        }
-        if (ok) {
-          o.shape = ir::SmoothTriangle{{pts[0], pts[1], pts[2]},
-                                       {glm::normalize(normals[0]), glm::normalize(normals[1]), glm::normalize(normals[2])}};
-        }
-        break;
-      }
-      case kw("object"): {
-        const Tok inner = peek();
-        if (inner.is(ast::TokenKind::Identifier)) {
-          Symbol* s = symbols_.find(inner.text);
-          if (s && s->kind == Kind::Macro) {
-            skip();
-            call_macro(inner, *std::get<std::shared_ptr<const MacroDef>>(s->value));
-            if (!starts_object(peek()) && !peek().is(ast::TokenKind::Identifier))
-              fail_expected(fmt::format("expected an object from the macro '{}'", inner.text));
-            // The macro's object is read as if written here.
-            auto sub = read_object_reference_or_inline(unsupported);
-            if (!sub) {
-              dropped = true;
-            } else {
-              o = std::move(*sub);
-            }
-            break;
-          }
-          auto sub = read_object_reference_or_inline(unsupported);
-          if (!sub) {
-            dropped = true;
-          } else {
-            o = std::move(*sub);
-          }
-        } else if (starts_object(inner)) {
-          auto sub = read_object(unsupported);
-          if (!sub) {
-            dropped = true;
-          } else {
-            o = std::move(*sub);
-          }
-        } else if (inner.is_kw(kw("light_source"))) {
-          fail(inner.range, "povc places a light_source written in object { } as a light only at top level");
-        } else {
-          std::vector<std::string_view> shapes{"sphere", "box", "cylinder", "cone", "plane", "quadric", "triangle",
-                                               "smooth_triangle", "object"};
-          std::string help = "write object { sphere { ... } } or object { Declared_Name }";
-          if (inner.is(ast::TokenKind::Keyword)) {
-            if (auto near = grammar::nearest_keyword(inner.text, shapes)) help = fmt::format("did you mean '{}'?", *near);
-          }
-          fail(inner.range, fmt::format("expected an object or the name of a declared object after 'object {{' but found {}",
-                                        describe(inner)),
-               help);
-        }
-        break;
-      }
-      default: break;
-    }
-  });
+  item(failed,
+       has_open_modifiers(k) ? std::span<const std::string_view>(kCylinderModifiers)
+                             : std::span<const std::string_view>(kModifiers),
+       [&] {
+         switch (k.id) {
+           case kw("sphere"): {
+             ParamReader p = with_help(kSphereHelp);
+             const Vec3 c = vec(p, "the center of the sphere (a vector such as <0, 1, 0>)");
+             const Tok r_tok = peek();
+             const double r = flt(p, "the radius of the sphere (a float)");
+             if (r <= 0) {
+               error(r_tok.range, fmt::format("the radius of a sphere must be positive, not {}", r));
+               ok = false;
+             }
+             o.shape = ir::Sphere{c, r};
+             break;
+           }
+           case kw("box"): {
+             ParamReader p = with_help(kBoxHelp);
+             const Vec3 a = vec(p, "the first corner of the box (a vector)");
+             const Vec3 b = vec(p, "the second corner of the box (a vector)");
+             o.shape = ir::Box{glm::min(a, b), glm::max(a, b)};
+             break;
+           }
+           case kw("cylinder"): {
+             ParamReader p = with_help(kCylinderHelp);
+             const Vec3 base = vec(p, "the base point of the cylinder (a vector)");
+             const Tok cap_tok = peek();
+             const Vec3 cap = vec(p, "the cap point of the cylinder (a vector)");
+             const Tok r_tok = peek();
+             const double r = flt(p, "the radius of the cylinder (a float)");
+             if (r <= 0) {
+               error(r_tok.range, fmt::format("the radius of a cylinder must be positive, not {}", r));
+               ok = false;
+             }
+             if (base == cap) {
+               error(k.range, "the base and the cap of this cylinder are the same point")
+                   .with_note(cap_tok.range, "the cap is here");
+               ok = false;
+             }
+             o.shape = ir::Cylinder{base, cap, r, false};
+             break;
+           }
+           case kw("cone"): {
+             ParamReader p = with_help(kConeHelp);
+             const Vec3 base = vec(p, "the base point of the cone (a vector)");
+             const Tok r0_tok = peek();
+             const double r0 = flt(p, "the base radius of the cone (a float)");
+             const Tok cap_tok = peek();
+             const Vec3 cap = vec(p, "the cap point of the cone (a vector)");
+             const Tok r1_tok = peek();
+             const double r1 = flt(p, "the cap radius of the cone (a float)");
+             for (const auto& [r, t] : {std::pair{r0, r0_tok}, std::pair{r1, r1_tok}}) {
+               if (r < 0) {
+                 error(t.range, fmt::format("the radius of a cone must not be negative, not {}", r));
+                 ok = false;
+               }
+             }
+             if (r0 == 0 && r1 == 0) {
+               error(k.range, "both radii of this cone are zero");
+               ok = false;
+             }
+             if (base == cap) {
+               error(k.range, "the base and the cap of this cone are the same point")
+                   .with_note(cap_tok.range, "the cap is here");
+               ok = false;
+             }
+             if (r0 == r1) {
+               o.shape = ir::Cylinder{base, cap, r0, false};  // equal radii: a cylinder
+             } else {
+               o.shape = ir::Cone{base, r0, cap, r1, false};
+             }
+             break;
+           }
+           case kw("plane"): {
+             ParamReader p = with_help(kPlaneHelp);
+             const Tok n_tok = peek();
+             const Vec3 n = vec(p, "the normal of the plane (a vector)");
+             const double d = flt(p, "the distance of the plane (a float)");
+             if (n == Vec3(0.0)) {
+               error(n_tok.range, "the normal of a plane must not be zero");
+               ok = false;
+             }
+             o.shape = ir::Plane{ok ? glm::normalize(n) : Vec3(0, 1, 0), d};
+             break;
+           }
+           case kw("quadric"): {
+             ParamReader p = with_help(kQuadricHelp);
+             const Vec3 abc = vec(p, "the squared-term coefficients <A, B, C> of the quadric");
+             const Vec3 def = vec(p, "the mixed-term coefficients <D, E, F> of the quadric");
+             const Vec3 ghi = vec(p, "the linear-term coefficients <G, H, I> of the quadric");
+             const double j = flt(p, "the constant term J of the quadric (a float)");
+             o.shape = ir::Quadric{abc.x, abc.y, abc.z, def.x, def.y, def.z, ghi.x, ghi.y, ghi.z, j};
+             break;
+           }
+           case kw("triangle"): {
+             ParamReader p = with_help(kTriangleHelp);
+             const Vec3 a = vec(p, "the first corner of the triangle (a vector)");
+             const Vec3 b = vec(p, "the second corner of the triangle (a vector)");
+             const Vec3 c = vec(p, "the third corner of the triangle (a vector)");
+             if (is_degenerate_triangle(a, b, c)) {
+               warning(k.range, "degenerate triangle: its corners are on one line; it is dropped");
+               dropped = true;
+             }
+             o.shape = ir::Triangle{{a, b, c}};
+             break;
+           }
+           case kw("smooth_triangle"): {
+             ParamReader p = with_help(kSmoothHelp);
+             Vec3 pts[3], normals[3];
+             static constexpr const char* kOrdinal[] = {"first", "second", "third"};
+             for (int i = 0; i < 3; ++i) {
+               pts[i] = vec(p, {"the {} corner of the smooth_triangle (a vector)", kOrdinal[i]});
+               const Tok n_tok = peek();
+               normals[i] =
+                   vec(p, {"the normal at the {} corner of the smooth_triangle (a vector)", kOrdinal[i]});
+               if (normals[i] == Vec3(0.0)) {
+                 error(n_tok.range, "the normal of a smooth_triangle corner must not be zero");
+                 ok = false;
+               }
+             }
+             if (ok && is_degenerate_triangle(pts[0], pts[1], pts[2])) {
+               warning(k.range, "degenerate triangle: its corners are on one line; it is dropped");
+               dropped = true;
+             }
+             if (ok) {
+               o.shape = ir::SmoothTriangle{
+                   {pts[0], pts[1], pts[2]},
+                   {glm::normalize(normals[0]), glm::normalize(normals[1]), glm::normalize(normals[2])}};
+             }
+             break;
+           }
+           case kw("object"): {
+             const Tok inner = peek();
+             if (inner.is(ast::TokenKind::Identifier)) {
+               Symbol* s = symbols_.find(inner.text);
+               if (s && s->kind == Kind::Macro) {
+                 skip();
+                 call_macro(inner, *std::get<std::shared_ptr<const MacroDef>>(s->value));
+                 if (!starts_object(peek()) && !peek().is(ast::TokenKind::Identifier))
+                   fail_expected(fmt::format("expected an object from the macro '{}'", inner.text));
+                 // The macro's object is read as if written here.
+                 auto sub = read_object_reference_or_inline(unsupported);
+                 if (!sub) {
+                   dropped = true;
+                 } else {
+                   o = std::move(*sub);
+                 }
+                 break;
+               }
+               auto sub = read_object_reference_or_inline(unsupported);
+               if (!sub) {
+                 dropped = true;
+               } else {
+                 o = std::move(*sub);
+               }
+             } else if (starts_object(inner)) {
+               auto sub = read_object(unsupported);
+               if (!sub) {
+                 dropped = true;
+               } else {
+                 o = std::move(*sub);
+               }
+             } else if (inner.is_kw(kw("light_source"))) {
+               fail(inner.range,
+                    "povc places a light_source written in object { } as a light only at top level");
+             } else {
+               std::vector<std::string_view> shapes{"sphere", "box",     "cylinder", "cone",
+                                                    "plane",  "quadric", "triangle", "smooth_triangle",
+                                                    "object"};
+               std::string help = "write object { sphere { ... } } or object { Declared_Name }";
+               if (inner.is(ast::TokenKind::Keyword)) {
+                 if (auto near = grammar::nearest_keyword(inner.text, shapes))
+                   help = fmt::format("did you mean '{}'?", *near);
+               }
+               fail(inner.range,
+                    fmt::format(
+                        "expected an object or the name of a declared object after 'object {{' but found {}",
+                        describe(inner)),
+                    help);
+             }
+             break;
+           }
+           default: break;
+         }
+       });
   failed |= !read_object_modifiers(o, k, open, unsupported);
   if (failed) throw StatementFailed{};  // every error of it is reported
   if (!ok || dropped || unsupported) return std::nullopt;
@@ -292,17 +317,19 @@ std::optional<ObjectValue> Interpreter::read_object(std::optional<Unsupported>& 
 }
 
 // `object { NAME ... }`: the declared object (the read position is its name).
-std::optional<ObjectValue> Interpreter::read_object_reference_or_inline(std::optional<Unsupported>& unsupported) {
+std::optional<ObjectValue> Interpreter::read_object_reference_or_inline(
+    std::optional<Unsupported>& unsupported) {
   const Tok name = peek();
   if (starts_object(name)) return read_object(unsupported);
   skip();
   Symbol* s = named(name);
   if (!s && at_punct('{')) {
     // `object { sphre { ... } }`: a misspelled object keyword.
-    std::vector<std::string_view> shapes{"sphere", "box", "cylinder", "cone", "plane", "quadric", "triangle",
-                                         "smooth_triangle", "object"};
+    std::vector<std::string_view> shapes{"sphere",  "box",      "cylinder",        "cone",  "plane",
+                                         "quadric", "triangle", "smooth_triangle", "object"};
     Diagnostic& d = error(name.range, fmt::format("unknown keyword '{}' in object", name.text));
-    if (auto near = grammar::nearest_keyword(name.text, shapes)) d.with_help(fmt::format("did you mean '{}'?", *near));
+    if (auto near = grammar::nearest_keyword(name.text, shapes))
+      d.with_help(fmt::format("did you mean '{}'?", *near));
     d.with_help("write object { sphere { ... } } or object { Declared_Name }");
     throw StatementFailed{};
   }
@@ -334,9 +361,9 @@ std::optional<ObjectValue> Interpreter::read_object_reference_or_inline(std::opt
 
 bool Interpreter::read_object_modifiers(ObjectValue& o, const Tok& keyword, const Tok& open,
                                         std::optional<Unsupported>& unsupported) {
-  const std::span<const std::string_view> allowed = has_open_modifiers(keyword)
-                                                        ? std::span<const std::string_view>(kCylinderModifiers)
-                                                        : std::span<const std::string_view>(kModifiers);
+  const std::span<const std::string_view> allowed =
+      has_open_modifiers(keyword) ? std::span<const std::string_view>(kCylinderModifiers)
+                                  : std::span<const std::string_view>(kModifiers);
   bool failed = false;
   bool done = false;
   while (!done) {
@@ -354,7 +381,8 @@ bool Interpreter::read_object_modifiers(ObjectValue& o, const Tok& keyword, cons
 // One modifier of an object at the read position; true when the rest of the object was passed
 // over (a feature povc lacks).
 bool Interpreter::object_modifier(ObjectValue& o, const Tok& keyword, const Tok& open,
-                                  std::span<const std::string_view> allowed, std::optional<Unsupported>& unsupported) {
+                                  std::span<const std::string_view> allowed,
+                                  std::optional<Unsupported>& unsupported) {
   {
     const Tok t = peek();
     if (auto x = read_transform_item()) {
@@ -432,7 +460,8 @@ bool Interpreter::object_modifier(ObjectValue& o, const Tok& keyword, const Tok&
 
 // An item keyword that the block's reader does not read itself: a later feature (recorded,
 // and the rest of the block passed over: true), an item passed over, or an error.
-bool Interpreter::other_item(Context context, std::string_view block, std::span<const std::string_view> allowed,
+bool Interpreter::other_item(Context context, std::string_view block,
+                             std::span<const std::string_view> allowed,
                              std::optional<Unsupported>& unsupported, const Tok* open) {
   const Tok t = peek();
   if (t.is(ast::TokenKind::Keyword)) {
@@ -499,10 +528,11 @@ bool Interpreter::other_item(Context context, std::string_view block, std::span<
   Diagnostic& d = error(t.range, message);
   if (!help.empty()) d.with_help(help);
   // A statement's keyword inside a block: most likely the block's '}' is missing.
-  constexpr std::string_view kStarts[] = {"sphere", "box", "cylinder", "cone", "plane", "quadric", "triangle",
-                                          "smooth_triangle", "object", "camera", "light_source", "global_settings",
-                                          "background"};
-  if (open && t.is(ast::TokenKind::Keyword) && std::find(std::begin(kStarts), std::end(kStarts), t.text) != std::end(kStarts)) {
+  constexpr std::string_view kStarts[] = {
+      "sphere",          "box",    "cylinder", "cone",         "plane",           "quadric",   "triangle",
+      "smooth_triangle", "object", "camera",   "light_source", "global_settings", "background"};
+  if (open && t.is(ast::TokenKind::Keyword) &&
+      std::find(std::begin(kStarts), std::end(kStarts), t.text) != std::end(kStarts)) {
     d.with_note(open->range, fmt::format("the {} was opened here", block));
     throw BlockLeftOpen{};
   }
@@ -510,18 +540,18 @@ bool Interpreter::other_item(Context context, std::string_view block, std::span<
 }
 
 std::string Interpreter::belongs_hint(std::string_view w) {
-  constexpr std::string_view kFinish[] = {"ambient", "diffuse", "brilliance", "phong", "phong_size", "specular",
-                                          "roughness", "metallic", "reflection", "refraction"};
-  constexpr std::string_view kColour[] = {"color", "colour", "rgb", "rgbf", "rgbt", "rgbft", "red", "green", "blue",
-                                          "filter", "transmit"};
+  constexpr std::string_view kFinish[] = {"ambient",  "diffuse",   "brilliance", "phong",      "phong_size",
+                                          "specular", "roughness", "metallic",   "reflection", "refraction"};
+  constexpr std::string_view kColour[] = {"color", "colour", "rgb",  "rgbf",   "rgbt",    "rgbft",
+                                          "red",   "green",  "blue", "filter", "transmit"};
   auto in = [&](auto& list) { return std::find(std::begin(list), std::end(list), w) != std::end(list); };
   if (in(kFinish)) return fmt::format("'{}' is a finish item: write it inside finish {{ ... }}", w);
   if (in(kColour)) return "colours go inside pigment { ... }, as in pigment { color rgb <1, 0, 0> }";
   if (in(kModifiers)) return fmt::format("'{}' modifies an object: write it inside the object's braces", w);
   if (w == "open") return "'open' applies only to a cylinder or a cone";
-  constexpr std::string_view kStarts[] = {"sphere", "box", "cylinder", "cone", "plane", "quadric", "triangle",
-                                          "smooth_triangle", "object", "camera", "light_source", "global_settings",
-                                          "background"};
+  constexpr std::string_view kStarts[] = {
+      "sphere",          "box",    "cylinder", "cone",         "plane",           "quadric",   "triangle",
+      "smooth_triangle", "object", "camera",   "light_source", "global_settings", "background"};
   if (in(kStarts)) return fmt::format("'{}' starts a statement of its own: close this block first", w);
   return {};
 }
@@ -562,12 +592,14 @@ std::optional<Xform> Interpreter::read_transform_item() {
     }
     case kw("matrix"): {
       skip();
-      const Tok open = expect_punct('<', "expected the 12 numbers of a matrix, written <m00, m01, m02, ..., m32>");
+      const Tok open =
+          expect_punct('<', "expected the 12 numbers of a matrix, written <m00, m01, m02, ..., m32>");
       std::array<double, 12> m{};
       for (size_t i = 0; i < 12; ++i) {
         m[i] = read_float("a number of the matrix");
         if (i < 11) {
-          if (at_punct('>')) fail(peek().range, fmt::format("a matrix needs 12 numbers but this one has {}", i + 1));
+          if (at_punct('>'))
+            fail(peek().range, fmt::format("a matrix needs 12 numbers but this one has {}", i + 1));
           expect_punct(',', "expected ',' between the numbers of the matrix");
         }
       }
@@ -577,7 +609,8 @@ std::optional<Xform> Interpreter::read_transform_item() {
       // A column that maps everything to 0 is changed to scale by 1, as POV-Ray does.
       for (size_t col = 0; col < 3; ++col) {
         if (std::fabs(m[col]) < 1e-10 && std::fabs(m[3 + col]) < 1e-10 && std::fabs(m[6 + col]) < 1e-10) {
-          warning(where, fmt::format("matrix column {} scales by 0; m{}{} changed to 1, as POV-Ray does", col, col, col));
+          warning(where, fmt::format("matrix column {} scales by 0; m{}{} changed to 1, as POV-Ray does", col,
+                                     col, col));
           m[col * 3 + col] = 1;
         }
       }

@@ -17,16 +17,17 @@ using grammar::kw;
 
 namespace {
 
-constexpr std::string_view kStatements[] = {"sphere", "box",    "cylinder",     "cone",
-                                            "plane",  "quadric", "triangle",    "smooth_triangle",
-                                            "object", "camera", "light_source", "global_settings",
-                                            "background"};
-constexpr std::string_view kCameraItems[] = {"location", "look_at", "up",     "right", "direction", "sky",
-                                             "angle",    "perspective", "translate", "rotate", "scale", "matrix"};
+constexpr std::string_view kStatements[] = {
+    "sphere",          "box",    "cylinder", "cone",         "plane",           "quadric",   "triangle",
+    "smooth_triangle", "object", "camera",   "light_source", "global_settings", "background"};
+constexpr std::string_view kCameraItems[] = {"location",  "look_at", "up",    "right",
+                                             "direction", "sky",     "angle", "perspective",
+                                             "translate", "rotate",  "scale", "matrix"};
 constexpr std::string_view kLightItems[] = {"color", "colour", "rgb",       "rgbf",   "rgbt",  "rgbft", "red",
                                             "green", "blue",   "translate", "rotate", "scale", "matrix"};
-constexpr std::string_view kGlobalItems[] = {"ambient_light", "max_trace_level", "adc_bailout", "assumed_gamma"};
-constexpr std::string_view kBackgroundItems[] = {"color", "colour", "rgb", "rgbf", "rgbt", "rgbft",
+constexpr std::string_view kGlobalItems[] = {"ambient_light", "max_trace_level", "adc_bailout",
+                                             "assumed_gamma"};
+constexpr std::string_view kBackgroundItems[] = {"color", "colour", "rgb",  "rgbf",   "rgbt",    "rgbft",
                                                  "red",   "green",  "blue", "filter", "transmit"};
 
 bool is_statement_start(const ast::Token& t) {
@@ -71,23 +72,30 @@ bool Interpreter::statement() {
       }
       if (!s) {
         if (auto k = grammar::nearest_keyword(t.text, kStatements)) {
-          fail(t.range, fmt::format("unknown keyword '{}' at top level", t.text), fmt::format("did you mean '{}'?", *k));
+          fail(t.range, fmt::format("unknown keyword '{}' at top level", t.text),
+               fmt::format("did you mean '{}'?", *k));
         }
       }
       fail(t.range,
-           fmt::format("unexpected name '{}' at top level: expected a statement: an object, light_source, camera, "
-                       "global_settings, background or #declare",
-                       t.text),
+           fmt::format(
+               "unexpected name '{}' at top level: expected a statement: an object, light_source, camera, "
+               "global_settings, background or #declare",
+               t.text),
            help);
     }
     if (!t.is(ast::TokenKind::Keyword)) {
-      fail(t.range, fmt::format("unexpected {} at top level: expected a statement: an object, light_source, camera, "
-                                "global_settings, background or #declare",
-                                describe(t)));
+      fail(t.range,
+           fmt::format("unexpected {} at top level: expected a statement: an object, light_source, camera, "
+                       "global_settings, background or #declare",
+                       describe(t)));
     }
     // POV-Ray 1's directives without their '#' (`default { ... }`), which POV-Ray 3.7 still reads.
     switch (t.id) {
-      case kw("declare"): case kw("local"): case kw("default"): case kw("include"): case kw("version"):
+      case kw("declare"):
+      case kw("local"):
+      case kw("default"):
+      case kw("include"):
+      case kw("version"):
       case kw("undef"): {
         warning(t.range, fmt::format("'{0}' should be written '#{0}'", t.text));
         if (t.id == kw("declare") || t.id == kw("local")) {
@@ -145,9 +153,10 @@ bool Interpreter::statement() {
           std::string help;
           if (auto k = grammar::nearest_keyword(t.text, kStatements); k && *k != t.text)
             help = fmt::format("did you mean '{}'?", *k);
-          fail(t.range, fmt::format("'{}' cannot start a statement: expected an object, light_source, camera, "
-                                    "global_settings, background or #declare",
-                                    t.text),
+          fail(t.range,
+               fmt::format("'{}' cannot start a statement: expected an object, light_source, camera, "
+                           "global_settings, background or #declare",
+                           t.text),
                help);
         }
     }
@@ -176,8 +185,9 @@ void Interpreter::recover(size_t frames, size_t scopes, size_t controls, uint32_
   controls_.resize(std::min(controls_.size(), controls));
   Frame& f = frames_.back();
   const auto& tokens = f.file->tokens;
-  if (start + 1 < tokens.size() && tokens[start + 1].kind == ast::TokenKind::Punct && tokens[start + 1].id == '{' &&
-      tokens[start + 1].link != ast::kNoLink && tokens[start + 1].link < f.end) {
+  if (start + 1 < tokens.size() && tokens[start + 1].kind == ast::TokenKind::Punct &&
+      tokens[start + 1].id == '{' && tokens[start + 1].link != ast::kNoLink &&
+      tokens[start + 1].link < f.end) {
     f.pos = std::max(f.pos, tokens[start + 1].link + 1);
     return;
   }
@@ -218,12 +228,14 @@ std::optional<LightValue> Interpreter::read_light(std::optional<Unsupported>& un
     const Symbol* s = symbols_.find(first.text);
     if (s && (s->kind == Kind::Light || s->kind == Kind::Unsupported)) {
       skip();
-      if (Symbol* base = block_base(first, Kind::Light, unsupported)) light = std::get<LightValue>(base->value);
+      if (Symbol* base = block_base(first, Kind::Light, unsupported))
+        light = std::get<LightValue>(base->value);
       positioned = true;
     }
   }
   if (!positioned) {
-    if (first.is_punct('}') || first.is_kw(kw("color")) || first.is_kw(kw("colour")) || first.is_kw(kw("rgb")))
+    if (first.is_punct('}') || first.is_kw(kw("color")) || first.is_kw(kw("colour")) ||
+        first.is_kw(kw("rgb")))
       fail(first.range, "expected the position of the light_source (a vector such as <10, 10, -10>)",
            "a light is written light_source { <x, y, z> color rgb <r, g, b> }");
     light.position = read_vector("the position of the light_source (a vector such as <10, 10, -10>)");
@@ -251,7 +263,7 @@ std::optional<LightValue> Interpreter::read_light(std::optional<Unsupported>& un
         continue;
       }
       if (other_item(Context::Light, "light_source", kLightItems, unsupported, &open)) break;
-      } catch (const StatementFailed&) {
+    } catch (const StatementFailed&) {
       failed = true;
       skip_to_item(kLightItems);
     }
@@ -268,10 +280,21 @@ bool Interpreter::starts_colour_item(const Tok& t) {
   }
   if (!t.is(ast::TokenKind::Keyword)) return false;
   switch (t.id) {
-    case kw("color"): case kw("colour"): case kw("rgb"): case kw("rgbf"): case kw("rgbt"): case kw("rgbft"):
-    case kw("srgb"): case kw("srgbf"): case kw("srgbt"): case kw("srgbft"): case kw("red"): case kw("green"):
-    case kw("blue"): case kw("filter"): case kw("transmit"):
-      return true;
+    case kw("color"):
+    case kw("colour"):
+    case kw("rgb"):
+    case kw("rgbf"):
+    case kw("rgbt"):
+    case kw("rgbft"):
+    case kw("srgb"):
+    case kw("srgbf"):
+    case kw("srgbt"):
+    case kw("srgbft"):
+    case kw("red"):
+    case kw("green"):
+    case kw("blue"):
+    case kw("filter"):
+    case kw("transmit"): return true;
     default: return false;
   }
 }
@@ -285,7 +308,8 @@ void Interpreter::add_light(const LightValue& light) {
     // POV-Ray 3.7.0.10 gives a light written without a colour none at all: black. The
     // assignment rules keep SEMANTICS.md's white.
     out.color = Vec3(0.0);
-    warning(light.origin, "this light_source has no colour: as in POV-Ray 3.7, it is black and lights nothing")
+    warning(light.origin,
+            "this light_source has no colour: as in POV-Ray 3.7, it is black and lights nothing")
         .with_help("write 'color rgb 1' for a white light");
   }
   if (!std::isfinite(out.position.x) || !std::isfinite(out.position.y) || !std::isfinite(out.position.z)) {
@@ -347,7 +371,7 @@ std::optional<CameraSpec> Interpreter::read_camera(std::optional<Unsupported>& u
         }
       }
       if (other_item(Context::Camera, "camera", kCameraItems, unsupported, &open)) break;
-      } catch (const StatementFailed&) {
+    } catch (const StatementFailed&) {
       failed = true;
       skip_to_item(kCameraItems);
     }
@@ -391,7 +415,10 @@ void Interpreter::read_global_settings(std::optional<Unsupported>& unsupported) 
             out_.set_max_trace_level(n);
             continue;
           }
-          case kw("adc_bailout"): skip(); out_.set_adc_bailout(read_float("a value after 'adc_bailout'")); continue;
+          case kw("adc_bailout"):
+            skip();
+            out_.set_adc_bailout(read_float("a value after 'adc_bailout'"));
+            continue;
           case kw("assumed_gamma"): {
             skip();
             const Tok v = peek();
@@ -408,7 +435,7 @@ void Interpreter::read_global_settings(std::optional<Unsupported>& unsupported) 
         }
       }
       if (other_item(Context::Global, "global_settings", kGlobalItems, unsupported, &open)) return;
-      } catch (const StatementFailed&) {
+    } catch (const StatementFailed&) {
       failed = true;
       skip_to_item(kGlobalItems);
     }
@@ -425,13 +452,15 @@ void Interpreter::read_background(std::optional<Unsupported>& unsupported) {
   }
   if (t.is(ast::TokenKind::Identifier) && symbols_.find(t.text) == nullptr) {
     if (auto k = grammar::nearest_keyword(t.text, kBackgroundItems)) {
-      fail(t.range, fmt::format("unknown keyword '{}' in background", t.text), fmt::format("did you mean '{}'?", *k));
+      fail(t.range, fmt::format("unknown keyword '{}' in background", t.text),
+           fmt::format("did you mean '{}'?", *k));
     }
   }
   const Colour c = read_colour("a colour in background (such as rgb <0.2, 0.3, 0.8>)");
   const Tok close = peek();
   if (!close.is_punct('}')) {
-    fail(close.range, fmt::format("unexpected {} in background: expected '}}' to close the background", describe(close)));
+    fail(close.range,
+         fmt::format("unexpected {} in background: expected '}}' to close the background", describe(close)));
   }
   skip();
   out_.set_background(c.rgb());
@@ -471,7 +500,8 @@ void Interpreter::run_default() {
       if (at_punct('{')) skip_balanced();
       unsupported = Unsupported{"'normal' (in #default)", t.range, {}};
     } else {
-      fail(t.range, fmt::format("expected texture, pigment, finish or normal in #default but found {}", describe(t)));
+      fail(t.range,
+           fmt::format("expected texture, pigment, finish or normal in #default but found {}", describe(t)));
     }
     if (unsupported) report_unsupported(*unsupported);
   }

@@ -14,22 +14,36 @@ using grammar::kw;
 
 namespace {
 
-constexpr std::string_view kPigmentItems[] = {"color",  "colour", "rgb", "rgbf",   "rgbt",    "rgbft",
-                                             "srgb",   "red",    "green", "blue", "filter",  "transmit"};
-constexpr std::string_view kFinishItems[] = {"ambient",  "diffuse",   "brilliance", "phong",      "phong_size",
-                                            "specular", "roughness", "metallic",   "reflection", "refraction", "ior"};
-constexpr std::string_view kTextureItems[] = {"pigment", "finish", "normal", "translate", "rotate", "scale", "matrix"};
+constexpr std::string_view kPigmentItems[] = {"color", "colour", "rgb",   "rgbf", "rgbt",   "rgbft",
+                                              "srgb",  "red",    "green", "blue", "filter", "transmit"};
+constexpr std::string_view kFinishItems[] = {"ambient",    "diffuse",    "brilliance", "phong",
+                                             "phong_size", "specular",   "roughness",  "metallic",
+                                             "reflection", "refraction", "ior"};
+constexpr std::string_view kTextureItems[] = {"pigment", "finish", "normal", "translate",
+                                              "rotate",  "scale",  "matrix"};
 constexpr std::string_view kInteriorItems[] = {"ior"};
 
 bool starts_colour_expression(const Tok& t) {
-  if (t.is(ast::TokenKind::Number) || t.is_punct('<') || t.is_punct('(') || t.is_punct('-') || t.is_punct('+'))
+  if (t.is(ast::TokenKind::Number) || t.is_punct('<') || t.is_punct('(') || t.is_punct('-') ||
+      t.is_punct('+'))
     return true;
   if (!t.is(ast::TokenKind::Keyword)) return false;
   switch (t.id) {
-    case kw("color"): case kw("colour"): case kw("rgb"): case kw("rgbf"): case kw("rgbt"): case kw("rgbft"):
-    case kw("srgb"): case kw("srgbf"): case kw("srgbt"): case kw("srgbft"): case kw("red"): case kw("green"):
-    case kw("blue"): case kw("filter"): case kw("transmit"):
-      return true;
+    case kw("color"):
+    case kw("colour"):
+    case kw("rgb"):
+    case kw("rgbf"):
+    case kw("rgbt"):
+    case kw("rgbft"):
+    case kw("srgb"):
+    case kw("srgbf"):
+    case kw("srgbt"):
+    case kw("srgbft"):
+    case kw("red"):
+    case kw("green"):
+    case kw("blue"):
+    case kw("filter"):
+    case kw("transmit"): return true;
     default: return false;
   }
 }
@@ -62,11 +76,25 @@ Symbol* Interpreter::block_base(const Tok& name, Kind kind, std::optional<Unsupp
     return nullptr;
   }
   if (s->kind != kind) {
-    error(name.range, fmt::format("expected {} but '{}' is {}", kind_phrase(kind), name.text, kind_phrase(s->kind)))
+    error(name.range,
+          fmt::format("expected {} but '{}' is {}", kind_phrase(kind), name.text, kind_phrase(s->kind)))
         .with_note(s->declared, fmt::format("'{}' is declared here", name.text));
     throw StatementFailed{};
   }
   return s;
+}
+
+// The first item of a finish, texture or interior may name a declared one to start from: an
+// undeclared name there is reported as such, unless it is a misspelled keyword of the block.
+void Interpreter::undeclared_base(const Tok& name, std::span<const std::string_view> items) {
+  if (!name.is(ast::TokenKind::Identifier) || symbols_.find(name.text) ||
+      grammar::nearest_keyword(name.text, items))
+    return;
+  Diagnostic& d = error(name.range, fmt::format("undeclared identifier '{}'", name.text));
+  const std::string suggestion = symbols_.nearest(name.text);
+  if (!suggestion.empty()) d.with_help(fmt::format("did you mean '{}'?", suggestion));
+  symbols_.remember_undeclared(name.text, name.range, diags_.all().size() - 1);
+  throw StatementFailed{};
 }
 
 // A macro called where a block's items are read: its body is read as if written here.
@@ -79,7 +107,8 @@ bool Interpreter::macro_item(const Tok& t) {
   return true;
 }
 
-void Interpreter::read_pigment_body(const Tok& open, PigmentValue& target, std::optional<Unsupported>& unsupported) {
+void Interpreter::read_pigment_body(const Tok& open, PigmentValue& target,
+                                    std::optional<Unsupported>& unsupported) {
   bool failed = false;
   for (;;) {
     const Tok t = peek();
@@ -109,14 +138,15 @@ void Interpreter::read_pigment_body(const Tok& open, PigmentValue& target, std::
       }
       if (read_transform_item()) continue;  // a plain colour is the same wherever it is moved
       if (other_item(Context::Pigment, "pigment", kPigmentItems, unsupported, &open)) return;
-      } catch (const StatementFailed&) {
+    } catch (const StatementFailed&) {
       failed = true;
       skip_to_item(kPigmentItems);
     }
   }
 }
 
-void Interpreter::read_finish_body(const Tok& open, FinishValue& target, std::optional<Unsupported>& unsupported) {
+void Interpreter::read_finish_body(const Tok& open, FinishValue& target,
+                                   std::optional<Unsupported>& unsupported) {
   auto grey_or_colour = [&](What what) { return read_colour(what, true).rgb(); };
   bool first = true;
   bool failed = false;
@@ -130,6 +160,7 @@ void Interpreter::read_finish_body(const Tok& open, FinishValue& target, std::op
     if (t.is_end()) fail_unclosed(open, "finish");
     try {
       if (macro_item(t)) continue;
+      if (first) undeclared_base(t, kFinishItems);
       if (first && t.is(ast::TokenKind::Identifier) && symbols_.find(t.text)) {
         first = false;
         skip();
@@ -138,17 +169,36 @@ void Interpreter::read_finish_body(const Tok& open, FinishValue& target, std::op
       }
       first = false;
       if (!t.is(ast::TokenKind::Keyword)) {
-        if (t.is(ast::TokenKind::Identifier)) other_item(Context::Finish, "finish", kFinishItems, unsupported, &open);
+        if (t.is(ast::TokenKind::Identifier))
+          other_item(Context::Finish, "finish", kFinishItems, unsupported, &open);
         fail(t.range, fmt::format("unexpected {} in finish: expected '}}' to close the finish", describe(t)));
       }
       const What name{"a value after '{}'", t.text};
       switch (t.id) {
-        case kw("ambient"): skip(); target.ambient = grey_or_colour({"a colour or a float after '{}'", t.text}); continue;
-        case kw("diffuse"): skip(); target.diffuse = read_float(name); continue;
-        case kw("brilliance"): skip(); target.brilliance = read_float(name); continue;
-        case kw("phong"): skip(); target.phong = read_float(name); continue;
-        case kw("phong_size"): skip(); target.phong_size = read_float(name); continue;
-        case kw("specular"): skip(); target.specular = read_float(name); continue;
+        case kw("ambient"):
+          skip();
+          target.ambient = grey_or_colour({"a colour or a float after '{}'", t.text});
+          continue;
+        case kw("diffuse"):
+          skip();
+          target.diffuse = read_float(name);
+          continue;
+        case kw("brilliance"):
+          skip();
+          target.brilliance = read_float(name);
+          continue;
+        case kw("phong"):
+          skip();
+          target.phong = read_float(name);
+          continue;
+        case kw("phong_size"):
+          skip();
+          target.phong_size = read_float(name);
+          continue;
+        case kw("specular"):
+          skip();
+          target.specular = read_float(name);
+          continue;
         case kw("roughness"): {
           skip();
           const Tok v = peek();
@@ -169,7 +219,11 @@ void Interpreter::read_finish_body(const Tok& open, FinishValue& target, std::op
             const Vec3 c = grey_or_colour("the reflection colour");
             accept_punct(',');
             if (!at_punct('}')) {
-              if (!unsupported) unsupported = Unsupported{"'reflection { ... }' with a range, fresnel, falloff, exponent or metallic", open.range, {}};
+              if (!unsupported)
+                unsupported =
+                    Unsupported{"'reflection { ... }' with a range, fresnel, falloff, exponent or metallic",
+                                open.range,
+                                {}};
               skip_block_rest();
               continue;
             }
@@ -188,9 +242,11 @@ void Interpreter::read_finish_body(const Tok& open, FinishValue& target, std::op
             warning(t.range, "'refraction' in a finish is POV-Ray 3.1 syntax, not needed any more")
                 .with_help("a transparent pigment and 'interior { ior F }' are enough for refraction");
           } else {
-            warning(t.range, fmt::format("povc ignores 'refraction {}' (POV-Ray 3.1 syntax); POV-Ray 3.7 scales the light "
-                                         "passing through the surface by it",
-                                         v))
+            warning(
+                t.range,
+                fmt::format("povc ignores 'refraction {}' (POV-Ray 3.1 syntax); POV-Ray 3.7 scales the light "
+                            "passing through the surface by it",
+                            v))
                 .with_help("use the pigment's filter and transmit to control how much light passes through");
           }
           continue;
@@ -208,14 +264,15 @@ void Interpreter::read_finish_body(const Tok& open, FinishValue& target, std::op
         default: break;
       }
       if (other_item(Context::Finish, "finish", kFinishItems, unsupported, &open)) return;
-      } catch (const StatementFailed&) {
+    } catch (const StatementFailed&) {
       failed = true;
       skip_to_item(kFinishItems);
     }
   }
 }
 
-void Interpreter::read_texture_body(const Tok& open, TextureValue& target, std::optional<Unsupported>& unsupported) {
+void Interpreter::read_texture_body(const Tok& open, TextureValue& target,
+                                    std::optional<Unsupported>& unsupported) {
   bool first = true;
   bool failed = false;
   for (;;) {
@@ -228,6 +285,7 @@ void Interpreter::read_texture_body(const Tok& open, TextureValue& target, std::
     if (t.is_end()) fail_unclosed(open, "texture");
     try {
       if (macro_item(t)) continue;
+      if (first) undeclared_base(t, kTextureItems);
       if (first && t.is(ast::TokenKind::Identifier) && symbols_.find(t.text)) {
         first = false;
         skip();
@@ -249,14 +307,15 @@ void Interpreter::read_texture_body(const Tok& open, TextureValue& target, std::
       }
       if (read_transform_item()) continue;  // plain colours look the same however moved
       if (other_item(Context::Texture, "texture", kTextureItems, unsupported, &open)) return;
-      } catch (const StatementFailed&) {
+    } catch (const StatementFailed&) {
       failed = true;
       skip_to_item(kTextureItems);
     }
   }
 }
 
-void Interpreter::read_interior_body(const Tok& open, InteriorValue& target, std::optional<Unsupported>& unsupported) {
+void Interpreter::read_interior_body(const Tok& open, InteriorValue& target,
+                                     std::optional<Unsupported>& unsupported) {
   bool first = true;
   bool failed = false;
   for (;;) {
@@ -269,10 +328,12 @@ void Interpreter::read_interior_body(const Tok& open, InteriorValue& target, std
     if (t.is_end()) fail_unclosed(open, "interior");
     try {
       if (macro_item(t)) continue;
+      if (first) undeclared_base(t, kInteriorItems);
       if (first && t.is(ast::TokenKind::Identifier) && symbols_.find(t.text)) {
         first = false;
         skip();
-        if (Symbol* s = block_base(t, Kind::Interior, unsupported)) target = std::get<InteriorValue>(s->value);
+        if (Symbol* s = block_base(t, Kind::Interior, unsupported))
+          target = std::get<InteriorValue>(s->value);
         continue;
       }
       first = false;
@@ -285,7 +346,7 @@ void Interpreter::read_interior_body(const Tok& open, InteriorValue& target, std
         continue;
       }
       if (other_item(Context::Interior, "interior", kInteriorItems, unsupported, &open)) return;
-      } catch (const StatementFailed&) {
+    } catch (const StatementFailed&) {
       failed = true;
       skip_to_item(kInteriorItems);
     }

@@ -56,7 +56,7 @@ class Symbols {
     size_t operator()(std::string_view s) const { return std::hash<std::string_view>{}(s); }
   };
   using Table = std::unordered_map<std::string, std::shared_ptr<Symbol>, NameHash, std::equal_to<>>;
-  std::vector<Table> scopes_;  // scopes_[0] is the main file's
+  std::vector<Table> scopes_;       // scopes_[0] is the main file's
   std::vector<std::string> order_;  // names in first-declaration order, for stable suggestions
   struct Use {
     SourceRange range;

@@ -90,7 +90,6 @@ Xform then(const Xform& first, const Xform& second) {
   return {second.to_world * first.to_world, first.to_local * second.to_local};
 }
 
-
 ir::Transform to_ir(const Xform& x) {
   ir::Transform out;
   out.to_world = x.to_world;

@@ -20,14 +20,22 @@ cmake --build build-fuzz -j"$(nproc)" --target fuzz_scene
 
 seeds=build-fuzz/seeds
 mkdir -p "$seeds" build-fuzz/corpus build-fuzz/artifacts
-for f in tests/grammar/cases/*.pov tests/conformance/*.pov scenes/*.pov; do
+for f in tests/grammar/cases/*.pov tests/grammar/cases/inc/*.inc tests/conformance/*.pov scenes/*.pov; do
   [ -e "$f" ] && cp "$f" "$seeds/$(basename "$(dirname "$f")")_$(basename "$f")"
 done
-# Every quoted word of the keyword tables, and the punctuation around them.
+# POV-Ray's sample scenes too, where povray-examples is installed (the real language at work).
+if [ -d /usr/share/povray-3.7/scenes ]; then
+  find -L /usr/share/povray-3.7/scenes -name '*.pov' | while read -r f; do
+    cp "$f" "$seeds/sample_$(echo "${f#/usr/share/povray-3.7/scenes/}" | tr / _)"
+  done
+fi
+# Every reserved word, each directive with its '#', and the punctuation around them.
 {
-  grep -o '"[#A-Za-z_][A-Za-z_0-9]*"' grammar/keywords.h | sort -u
-  printf '"%s"\n' '{' '}' '<' '>' ',' ';' '=' '(' ')' '+' '-' '*' '/' '#declare' '#local' '#version' \
-    '//' '/*' '*/' '1e308' '1e-300' '-0' '0.5' 'x' 'y' 'z' 'pi'
+  grep -o '"[A-Za-z_][A-Za-z_0-9]*"' grammar/keywords.h | sort -u
+  printf '"#%s"\n' break case debug declare default else elseif end error fclose fopen for if ifdef ifndef \
+    include local macro range read render statistics switch undef version warning while write
+  printf '"%s"\n' '{' '}' '<' '>' '[' ']' ',' ';' '=' '(' ')' '+' '-' '*' '/' '?' ':' '&' '|' '!' '<=' '!=' \
+    '//' '/*' '*/' '\"' '1e308' '1e-300' '-0' '0.5' 'x' 'y' 'z' 'pi' 'Name(' 'Name[0]'
 } > build-fuzz/povray.dict
 
 build-fuzz/tests/fuzz/fuzz_scene build-fuzz/corpus "$seeds" -dict=build-fuzz/povray.dict \

@@ -1,8 +1,9 @@
 // A libFuzzer target over the whole pipeline: any bytes as a scene file, taken through what
-// `povc --dump-ast`, `--check` and `--render` do (the AST printers, the streamed parse and
-// lowering, the diagnostics' formatting, then a small render). Whatever the input, it must end
-// in diagnostics or a picture: never a crash, a sanitizer report or an endless loop. Built only
-// with clang (tests/fuzz/CMakeLists.txt); tools/fuzz.sh builds and runs it.
+// `povc --dump-ast`, `--check` and `--render` do (the syntax tree's printers, the lexing in
+// runs and the interpreter with its directives, the diagnostics' formatting, then a small
+// render). Whatever the input, it must end in diagnostics or a picture: never a crash, a
+// sanitizer report or an endless loop (the scene's loops are bounded here). Built only with
+// clang (tests/fuzz/CMakeLists.txt); tools/fuzz.sh builds and runs it.
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -12,8 +13,8 @@
 
 #include "ast/printer.h"
 #include "ast/source.h"
-#include "grammar/parser.h"
-#include "lower/lower.h"
+#include "grammar/lexer.h"
+#include "lower/compile.h"
 #include "trace/render.h"
 
 namespace {
@@ -26,34 +27,35 @@ void print(const povc::Diagnostics& diags) {
 
 void dump_ast(const std::shared_ptr<const povc::SourceFile>& file) {
   povc::Diagnostics diags;
-  auto scene = povc::grammar::parse(file, diags, 1);
+  const uint32_t id = diags.add_file(file);
+  auto tokens = povc::grammar::lex_file(file, id, diags);
   print(diags);
-  if (!scene) return;
-  (void)povc::ast::print_text(*scene, *file);
-  (void)povc::ast::print_json(*scene, *file);
+  if (!tokens) return;
+  (void)povc::ast::print_text(*tokens);
+  (void)povc::ast::print_json(*tokens);
 }
 
-void check_and_render(const std::shared_ptr<const povc::SourceFile>& file, povc::ir::Compat compat) {
+void check_and_render(std::string_view text, povc::ir::Compat compat) {
   povc::Diagnostics diags;
-  povc::lower::Options options;
+  povc::lower::CompileOptions options;
   options.compat = compat;
-  povc::lower::Lowerer lowerer(options, diags);
-  lowerer.begin(file->text().size() / 64 + 16);
-  povc::grammar::StreamOptions stream;
-  stream.threads = 2;
-  stream.run_bytes = 256;  // many runs even in a small input: their seams are tested too
-  const bool parsed = povc::grammar::parse_streamed(
-      file, diags, [&](std::span<const povc::ast::Statement> run) { lowerer.add(run); }, stream);
-  std::optional<povc::ir::Scene> ir;
-  if (parsed) ir = lowerer.finish();
+  options.threads = 2;
+  options.run_bytes = 256;  // many runs even in a small input: their seams are tested too
+  options.max_loop_steps = 100000;
+  // Whatever a mutated #fopen writes goes nowhere: no folder is writable.
+  options.output_folder = "/nonexistent-povc-fuzz-output";
+  std::ostringstream debug;
+  options.debug_stream = &debug;
+  auto result = povc::lower::compile_text("fuzz.pov", text, options, diags);
   print(diags);
-  if (!ir || diags.has_errors()) return;
+  if (!result.scene || diags.has_errors()) return;
+  const povc::ir::Scene& ir = *result.scene;
   povc::trace::RenderOptions render;
   render.width = 12;
   render.height = 9;
   render.threads = 2;
   povc::trace::render_rows(
-      *ir, render, [](const povc::trace::Rows&) {}, nullptr);
+      ir, render, [](const povc::trace::Rows&) {}, nullptr);
 }
 
 }  // namespace
@@ -62,7 +64,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const auto file = std::make_shared<const povc::SourceFile>(
       "fuzz.pov", std::string_view(reinterpret_cast<const char*>(data), size));
   dump_ast(file);
-  check_and_render(file, povc::ir::Compat::Assignment);
-  check_and_render(file, povc::ir::Compat::Povray37);
+  check_and_render(file->text(), povc::ir::Compat::Assignment);
+  check_and_render(file->text(), povc::ir::Compat::Povray37);
   return 0;
 }

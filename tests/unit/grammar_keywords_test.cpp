@@ -16,18 +16,19 @@ using sv = std::string_view;
 namespace lists {
 constexpr sv kObjectModifier[] = {"pigment", "finish", "texture", "interior", "translate",
                                   "rotate",  "scale",  "matrix",  "no_shadow"};
-constexpr sv kStatement[] = {"sphere", "box",    "cylinder", "cone",         "plane",          "quadric", "triangle",
-                             "smooth_triangle", "object", "camera", "light_source", "global_settings", "background"};
+constexpr sv kStatement[] = {
+    "sphere",          "box",    "cylinder", "cone",         "plane",           "quadric",   "triangle",
+    "smooth_triangle", "object", "camera",   "light_source", "global_settings", "background"};
 constexpr sv kFinish[] = {"ambient",   "diffuse",  "brilliance", "phong",      "phong_size", "specular",
                           "roughness", "metallic", "reflection", "refraction", "ior"};
-constexpr sv kCamera[] = {"location", "look_at", "up", "right", "direction", "sky", "angle", "perspective",
-                          "translate", "rotate", "scale", "matrix"};
+constexpr sv kCamera[] = {"location", "look_at",     "up",        "right",  "direction", "sky",
+                          "angle",    "perspective", "translate", "rotate", "scale",     "matrix"};
 constexpr sv kInterior[] = {"ior"};
-constexpr sv kLight[] = {"color", "colour", "rgb", "rgbf", "rgbt", "rgbft", "red", "green", "blue",
-                         "translate", "rotate", "scale", "matrix"};
+constexpr sv kLight[] = {"color", "colour", "rgb",       "rgbf",   "rgbt",  "rgbft", "red",
+                         "green", "blue",   "translate", "rotate", "scale", "matrix"};
 constexpr sv kGlobal[] = {"ambient_light", "max_trace_level", "adc_bailout", "assumed_gamma"};
-constexpr sv kColor[] = {"color", "colour", "rgb", "rgbf", "rgbt", "rgbft", "red", "green", "blue", "filter",
-                         "transmit"};
+constexpr sv kColor[] = {"color", "colour", "rgb",  "rgbf",   "rgbt",    "rgbft",
+                         "red",   "green",  "blue", "filter", "transmit"};
 }  // namespace lists
 namespace kl = lists;
 
@@ -82,8 +83,8 @@ TEST_CASE("nearest_keyword: among keywords equally near the first listed wins") 
 }
 
 TEST_CASE("find_keyword: POV-Ray 3.7's reserved words as whole words, each with its id") {
-  for (sv w : {"sphere", "smooth_triangle", "phong_size", "rgbft", "open", "sqrt", "pi", "x", "union", "ifndef",
-               "steps", "vturbulence"}) {
+  for (sv w : {"sphere", "smooth_triangle", "phong_size", "rgbft", "open", "sqrt", "pi", "x", "union",
+               "ifndef", "steps", "vturbulence"}) {
     REQUIRE(find_keyword(w));
     CHECK(keyword_text(*find_keyword(w)) == w);
   }
