@@ -54,7 +54,9 @@ void Interpreter::run_fopen() {
       fail(name_tok.range, fmt::format("povc does not let a scene write '{}'", path.string()),
            "a scene writes beside the output image; --allow-io DIR adds a folder");
     }
-    for (const fs::path& input : inputs_) {
+    std::vector<fs::path> read_so_far = inputs_;
+    read_so_far.emplace_back(diags_.file(frames_.front().file->file).path());  // the scene itself
+    for (const fs::path& input : read_so_far) {
       std::error_code ec;
       if (fs::equivalent(input, path, ec))
         fail(name_tok.range,
@@ -224,11 +226,11 @@ void Interpreter::run_write() {
     if (e.is_string) {
       text += builtins::to_c_string(e.str);
     } else if (e.num.kind == NumKind::Float) {
-      text += fmt::format("{}", e.num.c[0]);
+      text += fmt::format("{:g}", e.num.c[0]);  // printf's %g, as POV-Ray writes them
     } else {
       text += '<';
       for (int i = 0; i < e.num.size; ++i)
-        text += fmt::format("{}{}", i ? "," : "", e.num.c[static_cast<size_t>(i)]);
+        text += fmt::format("{}{:g}", i ? "," : "", e.num.c[static_cast<size_t>(i)]);
       text += '>';
     }
   }

@@ -30,6 +30,7 @@ struct Args {
   bool render = false;
   bool dump_ast = false;
   bool dump_ir = false;
+  bool dump_expanded = false;
   bool check = false;
   bool json = false;
   int width = 512;
@@ -143,6 +144,10 @@ int read_scene(const Args& a, FrontEnd& front, std::optional<povc::trace::Worker
     std::cout << povc::ir::dump(*front.ir);
     return kOk;
   }
+  if (a.dump_expanded) {
+    std::cout << povc::ir::print_sdl(*front.ir, a.scene);
+    return kOk;
+  }
   return kContinue;
 }
 
@@ -158,11 +163,15 @@ int main(int argc, char** argv) {
   auto* render_flag = app.add_flag("--render", a.render, "Render the scene to an image (the default action)");
   auto* ast_flag = app.add_flag("--dump-ast", a.dump_ast, "Print the scene as parsed (the AST) and exit");
   auto* ir_flag = app.add_flag("--dump-ir", a.dump_ir, "Print the resolved render IR and exit");
+  auto* expanded_flag = app.add_flag(
+      "--dump-expanded", a.dump_expanded,
+      "Print the scene after its includes, macros, loops and conditions as plain SDL (values for names) and exit");
   auto* check_flag = app.add_flag(
       "--check", a.check, "Read and resolve the scene, report its errors and warnings, render nothing");
-  render_flag->excludes(ast_flag)->excludes(ir_flag)->excludes(check_flag);
-  ast_flag->excludes(ir_flag)->excludes(check_flag);
-  ir_flag->excludes(check_flag);
+  render_flag->excludes(ast_flag)->excludes(ir_flag)->excludes(check_flag)->excludes(expanded_flag);
+  ast_flag->excludes(ir_flag)->excludes(check_flag)->excludes(expanded_flag);
+  ir_flag->excludes(check_flag)->excludes(expanded_flag);
+  check_flag->excludes(expanded_flag);
   app.add_flag("--json", a.json, "With --dump-ast: print JSON instead of the indented tree")->needs(ast_flag);
   app.add_option("-o,--output", a.output,
                  "Output image (.png, or .ppm); default: SCENE's name with .png here");

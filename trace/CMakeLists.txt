@@ -4,6 +4,7 @@ add_library(povc_trace
   noise.cpp
   image_file.cpp
   ir_dump.cpp
+  ir_sdl.cpp
   primitive.cpp
   parallel.cpp
   progress.cpp

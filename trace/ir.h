@@ -201,6 +201,9 @@ inline const Finish& finish_of(const Scene& scene, const Object& o) {
 
 // `povc --dump-ir`: a stable, readable listing of the IR.
 std::string dump(const Scene& scene);
+// `povc --dump-expanded`: the scene as plain SDL that POV-Ray and povc read back to the same
+// picture (trace/ir_sdl.cpp); `source` names the scene it came from.
+std::string print_sdl(const Scene& scene, const std::string& source);
 
 // The box of a shape in its own space; unbounded (+-infinity) for planes and quadrics.
 Aabb local_bounds(const Shape& shape);

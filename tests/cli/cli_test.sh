@@ -4,6 +4,7 @@
 set -u
 povc=$1
 case_name=$2
+imgcompare=${3:-}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cd "$work" || exit 2
@@ -44,10 +45,61 @@ sphere { <0, 0, 0>, Radius pigment { color Undeclared } }
 POV
 
 case "$case_name" in
+  dump_expanded)
+    # The expanded scene renders to the same bytes in povc, and to POV-Ray's picture of the
+    # original in POV-Ray; conformance/dir_rand_grid's loops, rand() and include make it.
+    scene=$(dirname "$0")/../conformance/dir_rand_grid.pov
+    ref=$(dirname "$0")/../conformance/ref/dir_rand_grid.png
+    expect_status 0 "$povc" --dump-expanded --compat povray37 "$scene"
+    cp out.txt expanded.pov
+    grep -q '#' <(grep -v '^//\|^#version' expanded.pov) && fail "the expanded scene still has directives"
+    expect_status 0 "$povc" --render --compat povray37 -W 200 -H 150 -q "$scene" -o original.png
+    expect_status 0 "$povc" --render --compat povray37 -W 200 -H 150 -q expanded.pov -o expanded.png
+    cmp -s original.png expanded.png || fail "the expanded scene renders differently in povc"
+    if command -v povray >/dev/null; then
+      povray +Iexpanded.pov +Opovray.png +W200 +H150 -D -A -GA File_Gamma=1.0 >/dev/null 2>&1 ||
+        fail "POV-Ray does not render the expanded scene"
+      "$imgcompare" povray.png "$ref" >cmp.txt || fail "POV-Ray's render of it differs: $(cat cmp.txt)"
+    fi
+    ;;
+  file_io)
+    # #write beside the output image, #read it back; reading or writing elsewhere is refused
+    # unless --allow-io names the folder.
+    mkdir -p scene out other
+    cat >scene/io.pov <<'POV'
+#version 3.7;
+#fopen Out "data.txt" write
+#write (Out, "\"label\", ", 2.5, ", ", <1, 2, 3>, "\n")
+#fclose Out
+#fopen In "../out/data.txt" read
+#read (In, Label, Value, Vector)
+#fclose In
+#debug concat(Label, " ", str(Value, 0, 1), " ", vstr(3, Vector, ",", 0, 0), "\n")
+POV
+    expect_status 1 "$povc" --check scene/io.pov -o out/io.png
+    expect_stderr "povc does not let a scene read"
+    expect_status 0 "$povc" --check scene/io.pov -o out/io.png --allow-io out
+    expect_stderr "label 2.5 1,2,3"
+    [ -f out/data.txt ] || fail "#write wrote no out/data.txt"
+    cat >scene/escape.pov <<'POV'
+#version 3.7;
+#fopen Out "../other/escaped.txt" write
+POV
+    expect_status 1 "$povc" --check scene/escape.pov -o out/x.png
+    expect_stderr "povc does not let a scene write"
+    [ -e other/escaped.txt ] && fail "a write outside the output folder was not refused"
+    cat >scene/clobber.pov <<'POV'
+#version 3.7;
+#fopen Out "clobber.pov" write
+POV
+    expect_status 1 "$povc" --check scene/clobber.pov -o scene/x.png
+    expect_stderr "is a file this scene reads"
+    grep -q fopen scene/clobber.pov || fail "the scene file was overwritten"
+    ;;
   help)
     expect_status 0 "$povc" --help
-    for opt in --render --dump-ast --dump-ir --json --output --width --height --max-depth --min-weight \
-      --threads --compat --bit-depth --stats --quiet --werror; do
+    for opt in --render --dump-ast --dump-ir --dump-expanded --json --output --width --height --max-depth \
+      --min-weight --threads --compat --bit-depth --stats --quiet --werror --library-path --allow-io; do
       grep -qF -- "$opt" out.txt || fail "--help does not document $opt"
     done
     grep -qF "Exit status" out.txt || fail "--help does not state the exit statuses"

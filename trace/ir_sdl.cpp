@@ -1,0 +1,88 @@
+// `povc --dump-expanded`: the scene as the interpreter left it, written back as plain SDL that
+// POV-Ray and povc both read: every include read, every macro, loop and condition run, every
+// name replaced by its value. Each number is written with the digits that read back to the same
+// double, so that the file renders to the same picture.
+#include <fmt/format.h>
+
+#include <string>
+
+#include "trace/ir.h"
+
+namespace povc::ir {
+namespace {
+
+double tidy(double v) { return v == 0 ? 0.0 : v; }
+// The shortest form that reads back to the same double.
+std::string num(double v) { return fmt::format("{}", tidy(v)); }
+std::string vec(const Vec3& v) { return fmt::format("<{}, {}, {}>", num(v.x), num(v.y), num(v.z)); }
+
+struct ShapeSdl {
+  std::string operator()(const Sphere& s) const { return fmt::format("sphere {{ {}, {}", vec(s.center), num(s.radius)); }
+  std::string operator()(const Box& b) const { return fmt::format("box {{ {}, {}", vec(b.lo), vec(b.hi)); }
+  std::string operator()(const Cylinder& c) const {
+    return fmt::format("cylinder {{ {}, {}, {}{}", vec(c.base), vec(c.cap), num(c.radius), c.open ? " open" : "");
+  }
+  std::string operator()(const Cone& c) const {
+    return fmt::format("cone {{ {}, {}, {}, {}{}", vec(c.base), num(c.base_radius), vec(c.cap), num(c.cap_radius),
+                       c.open ? " open" : "");
+  }
+  std::string operator()(const Plane& p) const { return fmt::format("plane {{ {}, {}", vec(p.normal), num(p.distance)); }
+  std::string operator()(const Quadric& q) const {
+    return fmt::format("quadric {{ <{}, {}, {}>, <{}, {}, {}>, <{}, {}, {}>, {}", num(q.a), num(q.b), num(q.c),
+                       num(q.d), num(q.e), num(q.f), num(q.g), num(q.h), num(q.i), num(q.j));
+  }
+  std::string operator()(const Triangle& t) const {
+    return fmt::format("triangle {{ {}, {}, {}", vec(t.p[0]), vec(t.p[1]), vec(t.p[2]));
+  }
+  std::string operator()(const SmoothTriangle& t) const {
+    return fmt::format("smooth_triangle {{ {}, {}, {}, {}, {}, {}", vec(t.p[0]), vec(t.n[0]), vec(t.p[1]), vec(t.n[1]),
+                       vec(t.p[2]), vec(t.n[2]));
+  }
+};
+
+// POV-Ray's `matrix <m00, m01, m02, m10, ..., m32>`: x' = x m00 + y m10 + z m20 + m30.
+std::string matrix(const Mat4& m) {
+  std::string out = "matrix <";
+  for (int row = 0; row < 4; ++row) {
+    for (int col = 0; col < 3; ++col) out += fmt::format("{}{}", row || col ? ", " : "", num(m[row][col]));
+  }
+  return out + ">";
+}
+
+}  // namespace
+
+std::string print_sdl(const Scene& scene, const std::string& source) {
+  std::string out = fmt::format(
+      "// {}, as povc read it: includes, macros, loops and conditions done, names replaced by values.\n"
+      "#version 3.7;\n",
+      source);
+  const Settings& s = scene.settings;
+  out += fmt::format("global_settings {{ assumed_gamma 1.0 ambient_light rgb {} max_trace_level {} adc_bailout {} }}\n",
+                     vec(s.ambient_light), s.max_depth, num(s.min_weight));
+  out += fmt::format("background {{ rgb {} }}\n", vec(s.background));
+  const Camera& c = scene.camera;
+  out += fmt::format("camera {{ location {} direction {} up {} right {} }}\n", vec(c.location), vec(c.direction),
+                     vec(c.up), vec(c.right));
+  for (const Light& l : scene.lights) {
+    out += fmt::format("light_source {{ {} color rgb {} }}\n", vec(l.position), vec(l.color));
+  }
+  for (const Object& o : scene.objects) {
+    const Finish& f = finish_of(scene, o);
+    out += std::visit(ShapeSdl{}, o.shape);
+    out += fmt::format("\n  pigment {{ rgbft <{}, {}, {}, {}, {}> }}\n", num(o.pigment.color.x), num(o.pigment.color.y),
+                       num(o.pigment.color.z), num(o.pigment.filter), num(o.pigment.transmit));
+    out += fmt::format(
+        "  finish {{ ambient rgb {} diffuse {} brilliance {} phong {} phong_size {} specular {} roughness {}",
+        vec(f.ambient), num(f.diffuse), num(f.brilliance), num(f.phong), num(f.phong_size), num(f.specular),
+        num(f.roughness));
+    if (f.metallic != 0) out += fmt::format(" metallic {}", num(f.metallic));
+    out += fmt::format(" reflection rgb {} }}\n", vec(f.reflection));
+    if (f.ior != 1) out += fmt::format("  interior {{ ior {} }}\n", num(f.ior));
+    if (!o.transform->identity) out += "  " + matrix(o.transform->to_world) + "\n";
+    if (o.no_shadow) out += "  no_shadow\n";
+    out += "}\n";
+  }
+  return out;
+}
+
+}  // namespace povc::ir
