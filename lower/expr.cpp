@@ -374,25 +374,38 @@ Interpreter::Expr Interpreter::colour_keyword_form(const Tok& k) {
 
 // ---- the grammar of expressions ------------------------------------------------------------------
 
+namespace {
+
+bool is_relational(uint16_t op) {
+  return op == '<' || op == '>' || op == '=' || op == ast::kLessEqual || op == ast::kGreaterEqual ||
+         op == ast::kNotEqual;
+}
+
+}  // namespace
+
+// Inside parentheses: comparisons over sums, & and | over them, then ?:. The common case, a sum
+// alone, costs one look at the token after it.
 Interpreter::Expr Interpreter::full_expression() {
-  Expr cond = logical();
+  Expr e = additive();
+  const Tok t = peek();
+  if (t.kind != ast::TokenKind::Punct || !(is_relational(t.id) || t.id == '&' || t.id == '|' || t.id == '?'))
+    return e;
+  Expr cond = logical(relational(std::move(e)));
   if (!at_punct('?')) return cond;
-  const Tok q = next();
+  skip();
   const bool pick = to_bool(number_of(cond, "a condition before '?'"));
   Expr a = full_expression();
   expect_punct(':', "expected ':' in the conditional expression (C ? A : B)");
   Expr b = full_expression();
   Expr out = pick ? a : b;
   out.range = span(cond.range, b.range);
-  (void)q;
   return out;
 }
 
-Interpreter::Expr Interpreter::logical() {
-  Expr l = relational();
+Interpreter::Expr Interpreter::logical(Expr l) {
   while (at_punct('&') || at_punct('|')) {
     const Tok op = next();
-    Expr r = relational();
+    Expr r = relational(additive());
     const bool a = to_bool(number_of(l, "a float before the logical operator"));
     const bool b = to_bool(number_of(r, "a float after the logical operator"));
     Expr out;
@@ -403,14 +416,10 @@ Interpreter::Expr Interpreter::logical() {
   return l;
 }
 
-Interpreter::Expr Interpreter::relational() {
-  Expr l = additive();
+Interpreter::Expr Interpreter::relational(Expr l) {
   for (;;) {
     const Tok op = peek();
-    const bool rel = op.kind == ast::TokenKind::Punct &&
-                     (op.id == '<' || op.id == '>' || op.id == '=' || op.id == ast::kLessEqual ||
-                      op.id == ast::kGreaterEqual || op.id == ast::kNotEqual);
-    if (!rel) return l;
+    if (op.kind != ast::TokenKind::Punct || !is_relational(op.id)) return l;
     skip();
     Expr r = additive();
     l = binary(l, op.id, r, span(l.range, r.range));
@@ -593,8 +602,7 @@ Interpreter::Expr Interpreter::vector_literal(const Tok& open) {
 Interpreter::Expr Interpreter::binary(const Expr& l, uint16_t op, const Expr& r, SourceRange where) {
   Expr out;
   out.range = where;
-  const bool relational = op == '<' || op == '>' || op == '=' || op == ast::kLessEqual ||
-                          op == ast::kGreaterEqual || op == ast::kNotEqual;
+  const bool relational = is_relational(op);
   if (l.other) fail_other(l, "a float, a vector or a colour");
   if (r.other) fail_other(r, "a float, a vector or a colour");
   if (l.is_string || r.is_string) {
@@ -732,7 +740,7 @@ Interpreter::Expr Interpreter::identifier_value(const Tok& name) {
       return e;
     case Kind::Invalid: throw StatementFailed{};  // its declaration was reported
     case Kind::Unsupported: {
-      const Unsupported& u = std::get<Unsupported>(s->value);
+      const Unsupported& u = std::get<Boxed<Unsupported>>(s->value);
       if (!unsupported_sink_) {
         Diagnostic& d =
             error(name.range, fmt::format("'{}' cannot be used: it needs {}, which povc does not support yet",

@@ -92,10 +92,14 @@ const std::vector<Signature>& signatures() {
   return table;
 }
 
+// The signatures by keyword id: every call and every "can this start an expression" asks.
 const Signature* find_signature(uint16_t id) {
-  for (const Signature& s : signatures())
-    if (s.id == id) return &s;
-  return nullptr;
+  static const std::vector<const Signature*> by_id = [] {
+    std::vector<const Signature*> table(grammar::kKeywordCount, nullptr);
+    for (const Signature& s : signatures()) table[s.id] = &s;
+    return table;
+  }();
+  return id < by_id.size() ? by_id[id] : nullptr;
 }
 
 }  // namespace
@@ -129,6 +133,7 @@ Interpreter::Expr Interpreter::builtin_call(const Tok& name) {
     Symbol* symbol = nullptr;
   };
   std::vector<ArgValue> args;
+  args.reserve(4);
   const std::vector<Arg>& kinds = sig->args;
   auto kind_at = [&](size_t i) { return i < kinds.size() ? kinds[i] : kinds.back(); };
   if (!at_punct(')')) {
@@ -320,7 +325,7 @@ Interpreter::Expr Interpreter::builtin_call(const Tok& name) {
       Symbol* s = args[0].symbol;
       if (s->kind == Kind::Unsupported && unsupported_sink_) {
         if (!*unsupported_sink_) {
-          *unsupported_sink_ = std::get<Unsupported>(s->value);
+          *unsupported_sink_ = std::get<Boxed<Unsupported>>(s->value);
           (*unsupported_sink_)
               ->trail.push_back({args[0].e.range, fmt::format("'{}' is used here", args[0].name)});
         }

@@ -47,7 +47,7 @@ Tok Interpreter::make_tok(const Frame& f, const ast::Token& t) {
   out.id = t.id;
   out.number = t.number;
   out.range = {f.file->file, t.begin, t.end};
-  out.text = std::string_view(f.file->source->text().data() + t.begin, t.end - t.begin);
+  out.text = std::string_view(f.text + t.begin, t.end - t.begin);
   if (t.kind == ast::TokenKind::String) out.str = &f.file->strings[t.link];
   return out;
 }
@@ -220,8 +220,7 @@ void Interpreter::pop_frame() {
 
 bool Interpreter::feed(std::shared_ptr<const ast::TokenFile> run) {
   if (stopped_) return false;
-  Frame main;
-  main.file = std::move(run);
+  Frame main = frame_over(std::move(run));
   main.end = static_cast<uint32_t>(main.file->tokens.size() - 1);
   main.kind = FrameKind::Main;
   main.scopes = 1;
@@ -582,8 +581,7 @@ void Interpreter::call_macro(const Tok& name, const MacroDef& macro) {
          fmt::format("macros are nested too deeply here (more than {} calls at once)", kMaxFrames),
          "a macro that calls itself needs a condition that ends the recursion");
   }
-  Frame f;
-  f.file = macro.file;
+  Frame f = frame_over(macro.file);
   f.pos = macro.body_begin;
   f.end = macro.body_end;
   f.kind = FrameKind::Macro;
@@ -640,8 +638,7 @@ void Interpreter::run_include() {
       throw StatementFailed{};
     }
   }
-  Frame f;
-  f.file = cached;
+  Frame f = frame_over(cached);
   f.pos = 0;
   f.end = static_cast<uint32_t>(cached->tokens.size() - 1);
   f.kind = FrameKind::Include;

@@ -215,6 +215,9 @@ class Interpreter {
   enum class FrameKind { Main, Include, Macro };
   struct Frame {
     std::shared_ptr<const ast::TokenFile> file;
+    // The file's tokens and text, read at every token (file keeps them alive).
+    const ast::Token* tokens = nullptr;
+    const char* text = nullptr;
     uint32_t pos = 0;
     uint32_t end = 0;  // where the frame ends: its End token, or the macro's #end
     FrameKind kind = FrameKind::Main;
@@ -238,8 +241,16 @@ class Interpreter {
   const ast::Token* plain() const {
     const Frame& f = frames_.back();
     if (f.pos >= f.end) return nullptr;
-    const ast::Token* t = &f.file->tokens[f.pos];
+    const ast::Token* t = &f.tokens[f.pos];
     return t->kind == ast::TokenKind::Directive ? nullptr : t;
+  }
+  // A frame over `file`, its cached pointers set.
+  static Frame frame_over(std::shared_ptr<const ast::TokenFile> file) {
+    Frame f;
+    f.tokens = file->tokens.data();
+    f.text = file->source->text().data();
+    f.file = std::move(file);
+    return f;
   }
   void pop_frame();
   // The directive token at the read position, taken without running it (its handler's first step).
@@ -317,8 +328,8 @@ class Interpreter {
 
   // Expressions (expr.cpp).
   Expr full_expression();
-  Expr logical();
-  Expr relational();
+  Expr logical(Expr left);
+  Expr relational(Expr left);
   Expr additive();
   Expr term();
   Expr unary();

@@ -342,7 +342,7 @@ std::optional<ObjectValue> Interpreter::read_object_reference_or_inline(
   }
   if (s->kind == Kind::Invalid) throw StatementFailed{};
   if (s->kind == Kind::Unsupported) {
-    const Unsupported& u = std::get<Unsupported>(s->value);
+    const Unsupported& u = std::get<Boxed<Unsupported>>(s->value);
     if (!unsupported) {
       unsupported = u;
       unsupported->trail.push_back({name.range, fmt::format("'{}' is used here", name.text)});
@@ -635,7 +635,7 @@ Xform Interpreter::read_transform_block() {
       fail(t.range, s ? fmt::format("expected a transform but '{}' is {}", t.text, kind_phrase(s->kind))
                       : fmt::format("undeclared identifier '{}'", t.text));
     }
-    return std::get<Xform>(s->value);
+    return std::get<Boxed<Xform>>(s->value);
   }
   expect_punct('{', "expected '{' or the name of a declared transform after 'transform'");
   Xform x;
@@ -657,7 +657,7 @@ Xform Interpreter::read_transform_block() {
         fail(n.range, s ? fmt::format("expected a transform but '{}' is {}", n.text, kind_phrase(s->kind))
                         : fmt::format("undeclared identifier '{}'", n.text));
       }
-      x = then(x, std::get<Xform>(s->value));
+      x = then(x, std::get<Boxed<Xform>>(s->value));
     } else {
       fail_expected("expected translate, rotate, scale, matrix, inverse or '}' in a transform");
     }

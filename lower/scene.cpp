@@ -229,7 +229,7 @@ std::optional<LightValue> Interpreter::read_light(std::optional<Unsupported>& un
     if (s && (s->kind == Kind::Light || s->kind == Kind::Unsupported)) {
       skip();
       if (Symbol* base = block_base(first, Kind::Light, unsupported))
-        light = std::get<LightValue>(base->value);
+        light = std::get<Boxed<LightValue>>(base->value);
       positioned = true;
     }
   }
@@ -328,7 +328,7 @@ std::optional<CameraSpec> Interpreter::read_camera(std::optional<Unsupported>& u
   const Tok first = peek();
   if (first.is(ast::TokenKind::Identifier) && symbols_.find(first.text)) {
     skip();
-    if (Symbol* base = block_base(first, Kind::Camera, unsupported)) spec = std::get<CameraSpec>(base->value);
+    if (Symbol* base = block_base(first, Kind::Camera, unsupported)) spec = std::get<Boxed<CameraSpec>>(base->value);
   }
   bool failed = false;
   for (;;) {

@@ -70,7 +70,7 @@ Symbol* Interpreter::block_base(const Tok& name, Kind kind, std::optional<Unsupp
   if (s->kind == Kind::Invalid) throw StatementFailed{};
   if (s->kind == Kind::Unsupported) {
     if (!unsupported) {
-      unsupported = std::get<Unsupported>(s->value);
+      unsupported = std::get<Boxed<Unsupported>>(s->value);
       unsupported->trail.push_back({name.range, fmt::format("'{}' is used here", name.text)});
     }
     return nullptr;
@@ -164,7 +164,7 @@ void Interpreter::read_finish_body(const Tok& open, FinishValue& target,
       if (first && t.is(ast::TokenKind::Identifier) && symbols_.find(t.text)) {
         first = false;
         skip();
-        if (Symbol* s = block_base(t, Kind::Finish, unsupported)) target = std::get<FinishValue>(s->value);
+        if (Symbol* s = block_base(t, Kind::Finish, unsupported)) target = std::get<Boxed<FinishValue>>(s->value);
         continue;
       }
       first = false;
@@ -289,7 +289,7 @@ void Interpreter::read_texture_body(const Tok& open, TextureValue& target,
       if (first && t.is(ast::TokenKind::Identifier) && symbols_.find(t.text)) {
         first = false;
         skip();
-        if (Symbol* s = block_base(t, Kind::Texture, unsupported)) target = std::get<TextureValue>(s->value);
+        if (Symbol* s = block_base(t, Kind::Texture, unsupported)) target = std::get<Boxed<TextureValue>>(s->value);
         continue;
       }
       first = false;

@@ -66,55 +66,80 @@ Symbols::Symbols() { scopes_.emplace_back(); }
 void Symbols::push_scope() { scopes_.emplace_back(); }
 
 void Symbols::pop_scope() {
-  if (scopes_.size() > 1) scopes_.pop_back();
+  if (scopes_.size() <= 1) return;
+  const size_t level = scopes_.size() - 1;
+  for (std::string_view name : scopes_.back()) {
+    auto it = names_.find(name);
+    if (it == names_.end()) continue;
+    std::vector<Binding>& stack = it->second;
+    while (!stack.empty() && stack.back().scope == level) stack.pop_back();
+  }
+  scopes_.pop_back();
+}
+
+Symbols::Binding* Symbols::top(std::string_view name) {
+  auto it = names_.find(name);
+  return it == names_.end() || it->second.empty() ? nullptr : &it->second.back();
 }
 
 std::shared_ptr<Symbol> Symbols::find_shared(std::string_view name) {
-  for (size_t i = scopes_.size(); i-- > 0;) {
-    if (auto it = scopes_[i].find(name); it != scopes_[i].end()) return it->second;
-  }
-  return nullptr;
+  Binding* b = top(name);
+  return b ? b->symbol : nullptr;
 }
 
 Symbol* Symbols::find(std::string_view name) {
-  for (size_t i = scopes_.size(); i-- > 0;) {
-    if (auto it = scopes_[i].find(name); it != scopes_[i].end()) return it->second.get();
-  }
-  return nullptr;
+  Binding* b = top(name);
+  return b ? b->symbol.get() : nullptr;
 }
 
 Symbol& Symbols::declare(std::string_view name, Symbol value, bool local) {
-  Table& table = local ? scopes_.back() : scopes_.front();
-  if (local) {
-    if (auto it = table.find(name); it != table.end()) return *it->second = std::move(value);
-  } else if (Symbol* existing = find(name)) {
-    return *existing = std::move(value);
+  const size_t level = local ? scopes_.size() - 1 : 0;
+  auto it = names_.find(name);
+  if (it != names_.end() && !it->second.empty()) {
+    Binding& innermost = it->second.back();
+    // #declare changes the most local existing name; #local a name of the current scope.
+    if (!local || innermost.scope == level) return *innermost.symbol = std::move(value);
   }
+  if (it == names_.end()) it = names_.emplace(std::string(name), std::vector<Binding>{}).first;
+  std::vector<Binding>& stack = it->second;
   auto symbol = std::make_shared<Symbol>(std::move(value));
   Symbol& out = *symbol;
-  if (table.emplace(std::string(name), std::move(symbol)).second && !local) order_.emplace_back(name);
-  if (local && scopes_.size() == 1) order_.emplace_back(name);
+  // A global goes under the locals that hide it; a local on top.
+  if (level == 0) {
+    if (std::find_if(stack.begin(), stack.end(), [](const Binding& b) { return b.scope == 0; }) == stack.end())
+      order_.emplace_back(name);
+    stack.insert(stack.begin(), Binding{0, std::move(symbol)});
+  } else {
+    stack.push_back(Binding{level, std::move(symbol)});
+  }
+  scopes_[level].push_back(it->first);
   return out;
 }
 
 void Symbols::bind(std::string_view name, std::shared_ptr<Symbol> symbol) {
-  scopes_.back().insert_or_assign(std::string(name), std::move(symbol));
+  const size_t level = scopes_.size() - 1;
+  auto it = names_.find(name);
+  if (it == names_.end()) it = names_.emplace(std::string(name), std::vector<Binding>{}).first;
+  std::vector<Binding>& stack = it->second;
+  if (!stack.empty() && stack.back().scope == level) {
+    stack.back().symbol = std::move(symbol);
+    return;
+  }
+  stack.push_back(Binding{level, std::move(symbol)});
+  scopes_[level].push_back(it->first);
 }
 
 bool Symbols::undef(std::string_view name) {
-  for (size_t i = scopes_.size(); i-- > 0;) {
-    if (auto it = scopes_[i].find(name); it != scopes_[i].end()) {
-      scopes_[i].erase(it);
-      return true;
-    }
-  }
-  return false;
+  auto it = names_.find(name);
+  if (it == names_.end() || it->second.empty()) return false;
+  it->second.pop_back();  // the entry stays, empty: the scopes hold views of its name
+  return true;
 }
 
 std::string Symbols::nearest(std::string_view name) const {
   std::vector<std::string> visible = order_;
-  for (size_t i = 1; i < scopes_.size(); ++i) {
-    for (const auto& [n, s] : scopes_[i]) visible.push_back(n);
+  for (const auto& [n, stack] : names_) {
+    if (!stack.empty() && stack.back().scope > 0) visible.push_back(n);
   }
   return nearest_name(name, visible);
 }

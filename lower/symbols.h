@@ -55,9 +55,20 @@ class Symbols {
     using is_transparent = void;
     size_t operator()(std::string_view s) const { return std::hash<std::string_view>{}(s); }
   };
-  using Table = std::unordered_map<std::string, std::shared_ptr<Symbol>, NameHash, std::equal_to<>>;
-  std::vector<Table> scopes_;       // scopes_[0] is the main file's
-  std::vector<std::string> order_;  // names in first-declaration order, for stable suggestions
+  // Each name's declarations, innermost last, each with the scope it is in: a lookup is one
+  // hash whatever the depth of macros and include files. An entry is never erased (the scopes
+  // hold views of its name); an undeclared name's stack is empty.
+  struct Binding {
+    size_t scope;
+    std::shared_ptr<Symbol> symbol;
+  };
+  using Table = std::unordered_map<std::string, std::vector<Binding>, NameHash, std::equal_to<>>;
+  Binding* top(std::string_view name);
+  Table names_;
+  // The names bound in each open scope (views of names_' keys), to unbind when it closes;
+  // scopes_[0] is the main file's.
+  std::vector<std::vector<std::string_view>> scopes_;
+  std::vector<std::string> order_;  // global names in first-declaration order, for stable suggestions
   struct Use {
     SourceRange range;
     size_t diagnostic;

@@ -190,12 +190,26 @@ inline Kind kind_of(const Value& v) {
   return Kind::Float;
 }
 
+// A large value kept out of line in a Symbol (a symbol is copied and moved at every
+// declaration and every macro argument; most are numbers): read as the value itself.
+template <class T>
+class Boxed {
+ public:
+  Boxed(T value) : p_(std::make_shared<const T>(std::move(value))) {}  // NOLINT: stores any T
+  operator const T&() const { return *p_; }                             // NOLINT: reads as a T
+  const T& get() const { return *p_; }
+
+ private:
+  std::shared_ptr<const T> p_;
+};
+
 struct Symbol {
   Kind kind = Kind::Invalid;
   SourceRange declared;  // the name in its (latest) declaration
-  std::variant<std::monostate, Value, std::string, std::shared_ptr<ArrayValue>, PigmentValue, FinishValue,
-               TextureValue, InteriorValue, std::shared_ptr<const ObjectValue>, LightValue, CameraSpec, Xform,
-               std::shared_ptr<const MacroDef>, std::shared_ptr<FileHandle>, Unsupported>
+  std::variant<std::monostate, Value, std::string, std::shared_ptr<ArrayValue>, PigmentValue, Boxed<FinishValue>,
+               Boxed<TextureValue>, InteriorValue, std::shared_ptr<const ObjectValue>, Boxed<LightValue>,
+               Boxed<CameraSpec>, Boxed<Xform>, std::shared_ptr<const MacroDef>, std::shared_ptr<FileHandle>,
+               Boxed<Unsupported>>
       value;
 };
 
