@@ -9,6 +9,7 @@ add_library(povc_lower
   files.cpp
   functions.cpp
   interp.cpp
+  expr_cache.cpp
   objects.cpp
   scene.cpp
   scene_builder.cpp

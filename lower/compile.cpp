@@ -47,6 +47,7 @@ CompileResult run(std::shared_ptr<const SourceFile> file, const CompileOptions& 
   interpret += seconds_since(t1);
   result.read_seconds += seconds_since(t0) - interpret;
   result.interpret_seconds = interpret;
+  result.expressions_replayed = interp.expressions_replayed();
   for (const auto& p : interp.inputs()) result.inputs.push_back(p);
   ir::Scene scene = builder.finish();
   if (lexed && !diags.has_errors()) result.scene = std::move(scene);

@@ -48,6 +48,9 @@ struct CompileOptions {
   unsigned threads = 1;
   std::function<void(int n, const std::function<void(int)>& task)> run_on_threads;
   size_t run_bytes = size_t{128} << 10;  // about how much text each lexed run holds
+  // Expressions read again (in loops and macros) replay what they computed the first time
+  // (lower/expr_trace.h); off, every one is read from its tokens (the tests compare the two).
+  bool expression_cache = true;
 };
 
 struct CompileResult {
@@ -55,6 +58,7 @@ struct CompileResult {
   bool unreadable = false;         // the scene file itself could not be read
   double read_seconds = 0;         // reading and lexing the files
   double interpret_seconds = 0;    // running the scene's statements into the IR
+  uint64_t expressions_replayed = 0;  // by the expression cache
   // Every file the scene read (the scene, its includes, files it #read): an output image must
   // never replace one of them.
   std::vector<std::filesystem::path> inputs;

@@ -308,6 +308,45 @@ Colour Interpreter::read_colour(What what, bool float_is_grey) {
   return c;
 }
 
+namespace {
+
+// The channels `rgb`, `rgbf` ... fill, and whether they are sRGB.
+std::span<const int> colour_slots(uint16_t id, bool& srgb) {
+  static constexpr int kRgb[] = {0, 1, 2}, kRgbf[] = {0, 1, 2, 3}, kRgbt[] = {0, 1, 2, 4},
+                       kRgbft[] = {0, 1, 2, 3, 4};
+  srgb = id == kw("srgb") || id == kw("srgbf") || id == kw("srgbt") || id == kw("srgbft");
+  if (id == kw("rgb") || id == kw("srgb")) return kRgb;
+  if (id == kw("rgbf") || id == kw("srgbf")) return kRgbf;
+  if (id == kw("rgbt") || id == kw("srgbt")) return kRgbt;
+  return kRgbft;
+}
+
+}  // namespace
+
+Value Interpreter::colour_keyword_value(uint16_t id, const Value& v) {
+  bool srgb = false;
+  const std::span<const int> slots = colour_slots(id, srgb);
+  Value out;
+  out.kind = NumKind::Colour;
+  out.size = 5;
+  if (v.size == 1) {
+    for (int s : slots) out.c[static_cast<size_t>(s)] = v.c[0];
+  } else if (v.kind == NumKind::Colour || v.size > static_cast<int>(slots.size())) {
+    out.c = promote(v, 5, NumKind::Colour).c;  // every component as it is
+  } else {
+    for (int i = 0; i < v.size; ++i)
+      out.c[static_cast<size_t>(slots[static_cast<size_t>(i)])] = v.c[static_cast<size_t>(i)];
+  }
+  if (srgb) {
+    // POV-Ray 3.7 decodes sRGB to its linear working space.
+    for (int i = 0; i < 3; ++i) {
+      double& c = out.c[static_cast<size_t>(i)];
+      c = c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
+    }
+  }
+  return out;
+}
+
 // `rgb e`, `rgbf e`, `rgbt e`, `rgbft e`, `srgb...`: the whole (additive) expression after the
 // keyword fills the channels.
 Interpreter::Expr Interpreter::colour_keyword_form(const Tok& k) {
@@ -316,29 +355,11 @@ Interpreter::Expr Interpreter::colour_keyword_form(const Tok& k) {
   Expr operand = additive();
   if (operand.other) fail_other(operand, "a colour value");
   if (operand.is_string) fail(operand.range, fmt::format("expected a colour value after '{}'", k.text));
-  static constexpr int kRgb[] = {0, 1, 2}, kRgbf[] = {0, 1, 2, 3}, kRgbt[] = {0, 1, 2, 4},
-                       kRgbft[] = {0, 1, 2, 3, 4};
-  std::span<const int> slots;
   bool srgb = false;
-  switch (k.id) {
-    case kw("srgb"): srgb = true; [[fallthrough]];
-    case kw("rgb"): slots = kRgb; break;
-    case kw("srgbf"): srgb = true; [[fallthrough]];
-    case kw("rgbf"): slots = kRgbf; break;
-    case kw("srgbt"): srgb = true; [[fallthrough]];
-    case kw("rgbt"): slots = kRgbt; break;
-    case kw("srgbft"): srgb = true; [[fallthrough]];
-    default: slots = kRgbft; break;
-  }
+  const std::span<const int> slots = colour_slots(k.id, srgb);
   const Value& v = operand.num;
   const int want = static_cast<int>(slots.size());
-  Expr out;
-  out.range = span(k.range, operand.range);
-  out.num.kind = NumKind::Colour;
-  out.num.size = 5;
-  if (v.size == 1) {
-    for (int s : slots) out.num.c[static_cast<size_t>(s)] = v.c[0];
-  } else if (v.kind == NumKind::Colour || v.size > want) {
+  if (v.size > 1 && (v.kind == NumKind::Colour || v.size > want)) {
     // POV-Ray warns and keeps every component as it is.
     warning(operand.range,
             fmt::format(
@@ -347,28 +368,20 @@ Interpreter::Expr Interpreter::colour_keyword_form(const Tok& k) {
                 k.text,
                 v.kind == NumKind::Colour ? std::string("a colour") : fmt::format("{} components", v.size),
                 want));
-    out.num.c = promote(v, 5, NumKind::Colour).c;
-  } else {
-    for (int i = 0; i < v.size; ++i)
-      out.num.c[static_cast<size_t>(slots[static_cast<size_t>(i)])] = v.c[static_cast<size_t>(i)];
-    if (v.size < want) {
-      static constexpr const char* kChannel[] = {"red", "green", "blue", "filter", "transmit"};
-      std::string missing;
-      for (int i = v.size; i < want; ++i) {
-        if (!missing.empty()) missing += i + 1 == want ? " and " : ", ";
-        missing += kChannel[slots[static_cast<size_t>(i)]];
-      }
-      warning(operand.range, fmt::format("'{}' expects {} components but this vector has {}; {} {} 0", k.text,
-                                         want, v.size, missing, want - v.size == 1 ? "is" : "are"));
+  } else if (v.size > 1 && v.size < want) {
+    static constexpr const char* kChannel[] = {"red", "green", "blue", "filter", "transmit"};
+    std::string missing;
+    for (int i = v.size; i < want; ++i) {
+      if (!missing.empty()) missing += i + 1 == want ? " and " : ", ";
+      missing += kChannel[slots[static_cast<size_t>(i)]];
     }
+    warning(operand.range, fmt::format("'{}' expects {} components but this vector has {}; {} {} 0", k.text,
+                                       want, v.size, missing, want - v.size == 1 ? "is" : "are"));
   }
-  if (srgb) {
-    // POV-Ray 3.7 decodes sRGB to its linear working space.
-    for (int i = 0; i < 3; ++i) {
-      double& c = out.num.c[static_cast<size_t>(i)];
-      c = c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
-    }
-  }
+  Expr out;
+  out.range = span(k.range, operand.range);
+  out.num = colour_keyword_value(k.id, v);
+  record_step(ExprTrace::Op::ColourForm, k.id);
   return out;
 }
 
@@ -385,7 +398,7 @@ bool is_relational(uint16_t op) {
 
 // Inside parentheses: comparisons over sums, & and | over them, then ?:. The common case, a sum
 // alone, costs one look at the token after it.
-Interpreter::Expr Interpreter::full_expression() {
+Interpreter::Expr Interpreter::full_expression_read() {
   Expr e = additive();
   const Tok t = peek();
   if (t.kind != ast::TokenKind::Punct || !(is_relational(t.id) || t.id == '&' || t.id == '|' || t.id == '?'))
@@ -393,6 +406,7 @@ Interpreter::Expr Interpreter::full_expression() {
   Expr cond = logical(relational(std::move(e)));
   if (!at_punct('?')) return cond;
   skip();
+  record_unusable();  // one branch is read, the other passed over
   const bool pick = to_bool(number_of(cond, "a condition before '?'"));
   Expr a = full_expression();
   expect_punct(':', "expected ':' in the conditional expression (C ? A : B)");
@@ -411,6 +425,7 @@ Interpreter::Expr Interpreter::logical(Expr l) {
     Expr out;
     out.num = Value::of_float(op.id == '&' ? (a && b) : (a || b));
     out.range = span(l.range, r.range);
+    record_step(ExprTrace::Op::Logical, op.id);
     l = out;
   }
   return l;
@@ -426,7 +441,7 @@ Interpreter::Expr Interpreter::relational(Expr l) {
   }
 }
 
-Interpreter::Expr Interpreter::additive() {
+Interpreter::Expr Interpreter::additive_read() {
   Expr l = term();
   // A string has no arithmetic: nothing after it is looked at, as in POV-Ray (looking would run
   // the directives that follow `#debug "..."` before it prints).
@@ -464,9 +479,11 @@ Interpreter::Expr Interpreter::unary() {
     if (e.is_string) fail(e.range, fmt::format("'{}' cannot apply to a string", t.text));
     if (t.id == '-') {
       for (int i = 0; i < e.num.size; ++i) e.num.c[static_cast<size_t>(i)] = -e.num.c[static_cast<size_t>(i)];
+      record_step(ExprTrace::Op::Negate);
     } else if (t.id == '!') {
       for (int i = 0; i < e.num.size; ++i)
         e.num.c[static_cast<size_t>(i)] = to_bool(e.num.c[static_cast<size_t>(i)]) ? 0.0 : 1.0;
+      record_step(ExprTrace::Op::Not);
     }
     e.range = span(t.range, e.range);
     return e;
@@ -495,6 +512,7 @@ Interpreter::Expr Interpreter::postfix() {
     }
     Expr out;
     out.range = where;
+    record_step(ExprTrace::Op::Member, 0, *index < 0 ? ExprTrace::kGrey : static_cast<uint32_t>(*index));
     if (*index < 0) {
       out.num = Value::of_float(0.297 * e.num.c[0] + 0.589 * e.num.c[1] + 0.114 * e.num.c[2]);
     } else if (*index >= e.num.size) {
@@ -521,8 +539,12 @@ Interpreter::Expr Interpreter::primary() {
   Expr e;
   e.range = t.range;
   switch (t.kind) {
-    case ast::TokenKind::Number: e.num = Value::of_float(t.number); return e;
+    case ast::TokenKind::Number:
+      e.num = Value::of_float(t.number);
+      record_constant(e.num);
+      return e;
     case ast::TokenKind::String:
+      record_unusable();
       e.is_string = true;
       e.str = *t.str;
       return e;
@@ -541,6 +563,11 @@ Interpreter::Expr Interpreter::primary() {
       }
       if (auto v = builtin_constant(t)) {
         e.num = *v;
+        if (t.id == kw("now") || t.id == kw("version")) {
+          record_unusable();  // they change as the scene runs
+        } else {
+          record_constant(e.num);
+        }
         return e;
       }
       return builtin_call(t);
@@ -596,6 +623,7 @@ Interpreter::Expr Interpreter::vector_literal(const Tok& open) {
     }
   }
   if (out.num.size < 2) fail(out.range, "a vector has 2 to 5 components but this one has 1");
+  record_step(ExprTrace::Op::Vector, 0, static_cast<uint32_t>(out.num.size));
   return out;
 }
 
@@ -606,6 +634,7 @@ Interpreter::Expr Interpreter::binary(const Expr& l, uint16_t op, const Expr& r,
   if (l.other) fail_other(l, "a float, a vector or a colour");
   if (r.other) fail_other(r, "a float, a vector or a colour");
   if (l.is_string || r.is_string) {
+    record_unusable();
     if (!(l.is_string && r.is_string) || !relational) {
       fail(where,
            l.is_string && r.is_string ? "strings cannot be combined with arithmetic operators"
@@ -625,37 +654,50 @@ Interpreter::Expr Interpreter::binary(const Expr& l, uint16_t op, const Expr& r,
     out.num = Value::of_float(v);
     return out;
   }
-  const NumKind kind = std::max(l.num.kind, r.num.kind);
-  const int size = kind == NumKind::Colour ? 5 : std::max(l.num.size, r.num.size);
-  const Value a = promote(l.num, size, kind);
-  const Value c = promote(r.num, size, kind);
-  out.num = a;
-  bool warned = false;
-  for (size_t i = 0; i < static_cast<size_t>(size); ++i) {
-    const double x = a.c[i], y = c.c[i];
-    double v = 0;
-    switch (op) {
-      case '+': v = x + y; break;
-      case '-': v = x - y; break;
-      case '*': v = x * y; break;
-      case '/': {
-        const auto q = builtins::divide(x, y);
-        if (!q.warning.empty() && !warned) {
-          warning(where, "division by zero: the result is infinite, as in POV-Ray");
-          warned = true;
-        }
-        v = q.value;
-        break;
-      }
-      case '<': v = builtins::less(x, y); break;
-      case '>': v = builtins::greater(x, y); break;
-      case '=': v = builtins::equal(x, y); break;
-      case ast::kLessEqual: v = builtins::less_equal(x, y); break;
-      case ast::kGreaterEqual: v = builtins::greater_equal(x, y); break;
-      default: v = builtins::not_equal(x, y); break;
+  out.num = arithmetic(l.num, op, r.num, where);
+  record_step(ExprTrace::Op::Arith, op, where.begin, where.end);
+  return out;
+}
+
+namespace {
+
+// One component of `x op y`; `divided_by_zero` is set when the quotient is one by zero.
+double apply_operator(uint16_t op, double x, double y, bool& divided_by_zero) {
+  switch (op) {
+    case '+': return x + y;
+    case '-': return x - y;
+    case '*': return x * y;
+    case '/': {
+      const auto q = builtins::divide(x, y);
+      divided_by_zero = divided_by_zero || !q.warning.empty();
+      return q.value;
     }
-    out.num.c[i] = v;
+    case '<': return builtins::less(x, y);
+    case '>': return builtins::greater(x, y);
+    case '=': return builtins::equal(x, y);
+    case ast::kLessEqual: return builtins::less_equal(x, y);
+    case ast::kGreaterEqual: return builtins::greater_equal(x, y);
+    default: return builtins::not_equal(x, y);
   }
+}
+
+}  // namespace
+
+Value Interpreter::arithmetic(const Value& l, uint16_t op, const Value& r, SourceRange where) {
+  bool divided_by_zero = false;
+  Value out;
+  if (l.size == 1 && r.size == 1 && l.kind == NumKind::Float && r.kind == NumKind::Float) {
+    out.c[0] = apply_operator(op, l.c[0], r.c[0], divided_by_zero);  // the commonest case
+  } else {
+    const NumKind kind = std::max(l.kind, r.kind);
+    const int size = kind == NumKind::Colour ? 5 : std::max(l.size, r.size);
+    const Value a = promote(l, size, kind);
+    const Value c = promote(r, size, kind);
+    out = a;
+    for (size_t i = 0; i < static_cast<size_t>(size); ++i)
+      out.c[i] = apply_operator(op, a.c[i], c.c[i], divided_by_zero);
+  }
+  if (divided_by_zero) warning(where, "division by zero: the result is infinite, as in POV-Ray");
   return out;
 }
 
@@ -686,6 +728,7 @@ std::optional<Value> Interpreter::builtin_constant(const Tok& t) {
 
 Interpreter::Expr Interpreter::identifier_value(const Tok& name) {
   Symbol* s = symbols_.find(name.text);
+  if (!s || (s->kind != Kind::Float && s->kind != Kind::Vector && s->kind != Kind::Colour)) record_unusable();
   Expr e;
   e.range = name.range;
   if (!s) {
@@ -733,6 +776,7 @@ Interpreter::Expr Interpreter::identifier_value(const Tok& name) {
     case Kind::Colour:
       e.num = std::get<Value>(s->value);
       e.range = {name.range.file, name.range.begin, last_range_.end};
+      record_name(name, e.num);
       return e;
     case Kind::String:
       e.is_string = true;

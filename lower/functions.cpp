@@ -127,11 +127,6 @@ Interpreter::Expr Interpreter::builtin_call(const Tok& name) {
   skip();
 
   // The arguments, each read as its kind wants.
-  struct ArgValue {
-    Expr e;
-    std::string name;  // Arg::Name: the name as written
-    Symbol* symbol = nullptr;
-  };
   std::vector<ArgValue> args;
   args.reserve(4);
   const std::vector<Arg>& kinds = sig->args;
@@ -204,6 +199,20 @@ Interpreter::Expr Interpreter::builtin_call(const Tok& name) {
                             sig->variadic ? "at least " : "", min_args, min_args == 1 ? "" : "s", n,
                             n == 1 ? "was" : "were"));
   }
+  Expr out = apply_builtin(name, args, where);
+  if (recording_) {
+    if (out.is_string) {
+      record_unusable();
+    } else {
+      record_call(name, args, where);
+    }
+  }
+  return out;
+}
+
+Interpreter::Expr Interpreter::apply_builtin(const Tok& name, std::span<const ArgValue> args,
+                                             SourceRange where) {
+  const size_t n = args.size();
 
   auto f = [&](size_t i) { return args[i].e.num.c[0]; };
   auto v3 = [&](size_t i) { return to_vector(args[i].e.num, args[i].e.range); };

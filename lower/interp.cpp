@@ -210,6 +210,7 @@ void Interpreter::skip_balanced() {
 }
 
 void Interpreter::pop_frame() {
+  record_unusable();
   const Frame f = frames_.back();
   while (symbols_.depth() > f.scopes) symbols_.pop_scope();
   controls_.resize(std::min(controls_.size(), f.controls));
@@ -238,6 +239,7 @@ bool Interpreter::feed(std::shared_ptr<const ast::TokenFile> run) {
 // ---- directives ------------------------------------------------------------------------------------
 
 void Interpreter::run_directive() {
+  record_unusable();
   const ast::Token& t = at();
   const uint16_t d = t.id;
   if (d == dir("declare") || d == dir("local")) return run_declare(d == dir("local"));
@@ -323,8 +325,15 @@ bool Interpreter::ifdef_condition() {
 void Interpreter::run_while() {
   const uint32_t opener = frames_.back().pos;
   ++frames_.back().pos;
-  const bool go =
-      to_bool(number_of(read_condition("a condition in parentheses after '#while'"), "a condition"));
+  ++in_while_condition_;  // read again at every iteration
+  bool go = false;
+  try {
+    go = to_bool(number_of(read_condition("a condition in parentheses after '#while'"), "a condition"));
+  } catch (...) {
+    --in_while_condition_;
+    throw;
+  }
+  --in_while_condition_;
   if (!go) {
     jump(frames_.back().file->tokens[opener].link + 1);
     return;
@@ -533,6 +542,7 @@ void Interpreter::run_macro_definition() {
 }
 
 void Interpreter::call_macro(const Tok& name, const MacroDef& macro) {
+  record_unusable();
   expect_punct('(', {"expected '(' after the macro name '{}'", name.text},
                "a macro is called with its arguments in parentheses: Name (...)");
   std::vector<std::shared_ptr<Symbol>> args;

@@ -26,6 +26,7 @@
 #include "ast/token.h"
 #include "lower/builtins.h"
 #include "lower/compile.h"
+#include "lower/expr_trace.h"
 #include "lower/features.h"
 #include "lower/scene_builder.h"
 #include "lower/symbols.h"
@@ -210,6 +211,7 @@ class Interpreter {
   const CompileOptions& options() const { return options_; }
   const std::vector<std::filesystem::path>& inputs() const { return inputs_; }
   double version() const { return version_; }
+  uint64_t expressions_replayed() const { return replayed_; }
 
  private:
   enum class FrameKind { Main, Include, Macro };
@@ -327,10 +329,12 @@ class Interpreter {
   bool starts_colour_item(const Tok& t);
 
   // Expressions (expr.cpp).
-  Expr full_expression();
+  Expr full_expression() { return cached_expression(Reading::Full); }
+  Expr additive() { return cached_expression(Reading::Additive); }
+  Expr full_expression_read();
+  Expr additive_read();
   Expr logical(Expr left);
   Expr relational(Expr left);
-  Expr additive();
   Expr term();
   Expr unary();
   Expr postfix();
@@ -340,10 +344,37 @@ class Interpreter {
   Expr colour_keyword_form(const Tok& kw);
   Expr vector_literal(const Tok& open);
   Expr binary(const Expr& l, uint16_t op, const Expr& r, SourceRange where);
+  Value arithmetic(const Value& l, uint16_t op, const Value& r, SourceRange where);
+  static Value colour_keyword_value(uint16_t id, const Value& v);
+  // A built-in function's argument, read as its kind wants.
+  struct ArgValue {
+    Expr e;
+    std::string name;  // a name argument as written
+    Symbol* symbol = nullptr;
+  };
+  Expr apply_builtin(const Tok& name, std::span<const ArgValue> args, SourceRange where);
   std::optional<Value> builtin_constant(const Tok& t);
   enum class ElementUse { Read, Assign, Test };
   Symbol* array_element(Symbol& array, const Tok& name, ElementUse use);
   double number_of(const Expr& e, What what);
+
+  // The expression cache (expr_cache.cpp): an expression read where tokens are read again (in a
+  // loop or a macro) is recorded as it runs and replayed when it is read again.
+  enum class Reading { Additive, Full };
+  Expr cached_expression(Reading how);
+  bool replay(const ExprTrace& trace, Expr& out);
+  bool reads_repeat() const;
+  void record_step(ExprTrace::Op op, uint16_t code = 0, uint32_t a = 0, uint32_t b = 0, uint32_t c = 0) {
+    if (recording_) recording_->steps.push_back({op, code, a, b, c});
+  }
+  // What is being read cannot be replayed: a directive, a macro, a string, an array ...
+  void record_unusable() {
+    if (recording_) recording_->unusable = true;
+  }
+  void record_constant(const Value& v);
+  void record_name(const Tok& name, const Value& v);
+  void record_call(const Tok& name, std::span<const ArgValue> args, SourceRange where);
+  FileTraces& traces_of(const std::shared_ptr<const ast::TokenFile>& file);
 
   // Notes for the include and macro stack (innermost first).
   void add_context(Diagnostic& d) const;
@@ -375,6 +406,15 @@ class Interpreter {
     }
     ~SinkScope() { in.unsupported_sink_ = saved; }
   };
+  ExprTrace* recording_ = nullptr;
+  std::unordered_map<const ast::TokenFile*, FileTraces> traces_;
+  const ast::TokenFile* last_traced_file_ = nullptr;
+  FileTraces* last_traces_ = nullptr;
+  std::vector<Value> replay_stack_;
+  std::vector<const Value*> replay_names_;
+  std::vector<ArgValue> replay_args_;
+  uint64_t replayed_ = 0;
+  int in_while_condition_ = 0;
   uint64_t loop_steps_ = 0;
   size_t errors_ = 0;
   bool stopped_ = false;

@@ -68,10 +68,8 @@ void Symbols::push_scope() { scopes_.emplace_back(); }
 void Symbols::pop_scope() {
   if (scopes_.size() <= 1) return;
   const size_t level = scopes_.size() - 1;
-  for (std::string_view name : scopes_.back()) {
-    auto it = names_.find(name);
-    if (it == names_.end()) continue;
-    std::vector<Binding>& stack = it->second;
+  for (Slot* slot : scopes_.back()) {
+    std::vector<Binding>& stack = slot->stack;
     while (!stack.empty() && stack.back().scope == level) stack.pop_back();
   }
   scopes_.pop_back();
@@ -79,7 +77,17 @@ void Symbols::pop_scope() {
 
 Symbols::Binding* Symbols::top(std::string_view name) {
   auto it = names_.find(name);
-  return it == names_.end() || it->second.empty() ? nullptr : &it->second.back();
+  return it == names_.end() || it->second.stack.empty() ? nullptr : &it->second.stack.back();
+}
+
+const Symbols::Slot* Symbols::slot(std::string_view name) {
+  auto it = names_.find(name);
+  if (it == names_.end()) it = names_.emplace(std::string(name), Slot{}).first;
+  return &it->second;
+}
+
+Symbol* Symbols::find(const Slot* slot) const {
+  return slot->stack.empty() ? nullptr : slot->stack.back().symbol.get();
 }
 
 std::shared_ptr<Symbol> Symbols::find_shared(std::string_view name) {
@@ -95,51 +103,52 @@ Symbol* Symbols::find(std::string_view name) {
 Symbol& Symbols::declare(std::string_view name, Symbol value, bool local) {
   const size_t level = local ? scopes_.size() - 1 : 0;
   auto it = names_.find(name);
-  if (it != names_.end() && !it->second.empty()) {
-    Binding& innermost = it->second.back();
+  if (it != names_.end() && !it->second.stack.empty()) {
+    Binding& innermost = it->second.stack.back();
     // #declare changes the most local existing name; #local a name of the current scope.
     if (!local || innermost.scope == level) return *innermost.symbol = std::move(value);
   }
-  if (it == names_.end()) it = names_.emplace(std::string(name), std::vector<Binding>{}).first;
-  std::vector<Binding>& stack = it->second;
+  if (it == names_.end()) it = names_.emplace(std::string(name), Slot{}).first;
+  std::vector<Binding>& stack = it->second.stack;
   auto symbol = std::make_shared<Symbol>(std::move(value));
   Symbol& out = *symbol;
   // A global goes under the locals that hide it; a local on top.
   if (level == 0) {
-    if (std::find_if(stack.begin(), stack.end(), [](const Binding& b) { return b.scope == 0; }) == stack.end())
+    if (std::find_if(stack.begin(), stack.end(), [](const Binding& b) { return b.scope == 0; }) ==
+        stack.end())
       order_.emplace_back(name);
     stack.insert(stack.begin(), Binding{0, std::move(symbol)});
   } else {
     stack.push_back(Binding{level, std::move(symbol)});
   }
-  scopes_[level].push_back(it->first);
+  scopes_[level].push_back(&it->second);
   return out;
 }
 
 void Symbols::bind(std::string_view name, std::shared_ptr<Symbol> symbol) {
   const size_t level = scopes_.size() - 1;
   auto it = names_.find(name);
-  if (it == names_.end()) it = names_.emplace(std::string(name), std::vector<Binding>{}).first;
-  std::vector<Binding>& stack = it->second;
+  if (it == names_.end()) it = names_.emplace(std::string(name), Slot{}).first;
+  std::vector<Binding>& stack = it->second.stack;
   if (!stack.empty() && stack.back().scope == level) {
     stack.back().symbol = std::move(symbol);
     return;
   }
   stack.push_back(Binding{level, std::move(symbol)});
-  scopes_[level].push_back(it->first);
+  scopes_[level].push_back(&it->second);
 }
 
 bool Symbols::undef(std::string_view name) {
   auto it = names_.find(name);
-  if (it == names_.end() || it->second.empty()) return false;
-  it->second.pop_back();  // the entry stays, empty: the scopes hold views of its name
+  if (it == names_.end() || it->second.stack.empty()) return false;
+  it->second.stack.pop_back();  // the entry stays, empty: the scopes hold views of its name
   return true;
 }
 
 std::string Symbols::nearest(std::string_view name) const {
   std::vector<std::string> visible = order_;
-  for (const auto& [n, stack] : names_) {
-    if (!stack.empty() && stack.back().scope > 0) visible.push_back(n);
+  for (const auto& [n, slot] : names_) {
+    if (!slot.stack.empty() && slot.stack.back().scope > 0) visible.push_back(n);
   }
   return nearest_name(name, visible);
 }

@@ -33,6 +33,11 @@ class Symbols {
 
   // The symbol a use sees now, or null.
   Symbol* find(std::string_view name);
+  // A name's place in the table, found once for many uses: a use through it hashes nothing. It
+  // stays valid as long as the table.
+  struct Slot;
+  const Slot* slot(std::string_view name);
+  Symbol* find(const Slot* slot) const;
   std::shared_ptr<Symbol> find_shared(std::string_view name);
   // #declare (local = false) or #local (true), by POV-Ray's rules. Returns the symbol set.
   Symbol& declare(std::string_view name, Symbol value, bool local);
@@ -57,17 +62,24 @@ class Symbols {
   };
   // Each name's declarations, innermost last, each with the scope it is in: a lookup is one
   // hash whatever the depth of macros and include files. An entry is never erased (the scopes
-  // hold views of its name); an undeclared name's stack is empty.
+  // and Slot users hold pointers to it); an undeclared name's stack is empty.
   struct Binding {
     size_t scope;
     std::shared_ptr<Symbol> symbol;
   };
-  using Table = std::unordered_map<std::string, std::vector<Binding>, NameHash, std::equal_to<>>;
+
+ public:
+  // One name's bindings (a node of the table, which never moves).
+  struct Slot {
+    std::vector<Binding> stack;
+  };
+
+ private:
+  using Table = std::unordered_map<std::string, Slot, NameHash, std::equal_to<>>;
   Binding* top(std::string_view name);
   Table names_;
-  // The names bound in each open scope (views of names_' keys), to unbind when it closes;
-  // scopes_[0] is the main file's.
-  std::vector<std::vector<std::string_view>> scopes_;
+  // The names bound in each open scope, to unbind when it closes; scopes_[0] is the main file's.
+  std::vector<std::vector<Slot*>> scopes_;
   std::vector<std::string> order_;  // global names in first-declaration order, for stable suggestions
   struct Use {
     SourceRange range;

@@ -45,6 +45,7 @@ struct Args {
   bool werror = false;
   std::vector<std::string> library_paths;
   std::vector<std::string> allow_io;
+  bool no_expression_cache = false;
 };
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
@@ -79,6 +80,7 @@ struct FrontEnd {
   std::optional<povc::ir::Scene> ir;
   double parse_seconds = 0;
   double lower_seconds = 0;  // lowering overlaps parsing: this is the time spent lowering
+  uint64_t expressions_replayed = 0;
 };
 
 constexpr int kContinue = -1;  // read_scene(): the scene is ready to render
@@ -123,6 +125,7 @@ int read_scene(const Args& a, FrontEnd& front, std::optional<povc::trace::Worker
   options.output_folder = std::filesystem::path(out).parent_path();
   if (options.output_folder.empty()) options.output_folder = ".";
   options.image_width = a.width;
+  options.expression_cache = !a.no_expression_cache;
   options.image_height = a.height;
   options.threads = static_cast<unsigned>(workers->size());
   options.run_on_threads = std::bind_front(&povc::trace::Workers::run, &*workers);
@@ -130,13 +133,14 @@ int read_scene(const Args& a, FrontEnd& front, std::optional<povc::trace::Worker
   front.ir = std::move(result.scene);
   front.parse_seconds = result.read_seconds;
   front.lower_seconds = result.interpret_seconds;
+  front.expressions_replayed = result.expressions_replayed;
   report(a, diags);
   if (result.unreadable) return kIoError;
   if (!front.ir || diags.has_errors()) return kSceneError;
   if (a.check) {
     if (a.stats) {
-      std::cerr << fmt::format("povc stats: parse {:.3f} s, lower {:.3f} s\n", front.parse_seconds,
-                               front.lower_seconds);
+      std::cerr << fmt::format("povc stats: parse {:.3f} s, lower {:.3f} s, {} expressions replayed\n",
+                               front.parse_seconds, front.lower_seconds, front.expressions_replayed);
     }
     return kOk;
   }
@@ -209,6 +213,8 @@ int main(int argc, char** argv) {
   app.add_flag("--stats", a.stats, "Print times, ray counts and tests per ray on stderr");
   app.add_flag("-q,--quiet", a.quiet, "No progress line and no warnings");
   app.add_flag("--werror", a.werror, "Treat warnings as errors");
+  // For the tests, which compare the scenes' results with and without it: not in --help.
+  app.add_flag("--no-expression-cache", a.no_expression_cache)->group("");
   app.footer(
       "Exit status: 0 success, 1 error in the scene, 2 bad command line, 3 input/output error, 4 out of\n"
       "memory (or another failure of the system).\n"

@@ -6,3 +6,9 @@ foreach(case help usage_errors render_default_output render_scene_alone render_d
                                     $<TARGET_FILE:imgcompare>)
   set_tests_properties(cli/${case} PROPERTIES LABELS cli TIMEOUT 120)
 endforeach()
+
+# The expression cache against reading every expression from its tokens, over every scene of the
+# tests, of scenes/ and of POV-Ray's sample scenes when installed (about 2 minutes).
+add_test(NAME cli/expression_cache
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/expression_cache_test.sh $<TARGET_FILE:povc> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli/expression_cache PROPERTIES LABELS cli TIMEOUT 900)
