@@ -8,6 +8,7 @@
 #include "grammar/keywords.h"
 #include "lower/files.h"
 #include "lower/interp.h"
+#include "trace/primitive.h"
 
 namespace povc::lower {
 
@@ -87,7 +88,7 @@ const std::vector<Signature>& signatures() {
       {kw("min_extent"), {A::Object}},
       {kw("max_extent"), {A::Object}},
       {kw("inside"), {A::Object, A::Vector}},
-      {kw("trace"), {A::Object, A::Vector, A::Vector}},
+      {kw("trace"), {A::Object, A::Vector, A::Vector, A::Name}},  // the normal's name is optional
   };
   return table;
 }
@@ -100,6 +101,20 @@ const Signature* find_signature(uint16_t id) {
     return table;
   }();
   return id < by_id.size() ? by_id[id] : nullptr;
+}
+
+// trace(Object, A, B): where the ray from A along B first meets the object, and the normal there
+// (outward, not turned to face the ray); <0, 0, 0> and <0, 0, 0> when it misses.
+Vec3 trace_ray(const trace::Primitive& p, const trace::SmoothNormals& smooth, const Vec3& from,
+               const Vec3& along, Vec3& normal) {
+  normal = Vec3(0.0);
+  const double length = glm::length(along);
+  if (!(length > 0) || !std::isfinite(length)) return Vec3(0.0);
+  const trace::Ray ray{from, along / length};
+  trace::ShapeHit hit;
+  if (!trace::intersect(p, ray, trace::kMinHitDistance, trace::kMaxDistance, hit)) return Vec3(0.0);
+  normal = trace::world_normal(p, ray, hit, &smooth);
+  return ray.at(hit.t);
 }
 
 }  // namespace
@@ -189,11 +204,12 @@ Interpreter::Expr Interpreter::builtin_call(const Tok& name) {
   const Tok close = expect_closing(')', open, {"expected ',' or ')' after an argument of '{}'", name.text});
   const SourceRange where{name.range.file, name.range.begin, close.range.end};
   const size_t n = args.size();
-  const bool optional_last = name.id == kw("select") || name.id == kw("datetime") || name.id == kw("trace");
+  const bool optional_last = name.id == kw("select") || name.id == kw("datetime");
   const size_t max_args = sig->variadic ? SIZE_MAX : kinds.size() + (optional_last ? 1 : 0);
   // min, max and concat take one argument too in POV-Ray 3.7.0.10 (its manual says two).
-  const size_t min_args =
-      name.id == kw("max") || name.id == kw("min") || name.id == kw("concat") ? 1 : kinds.size();
+  const size_t min_args = name.id == kw("max") || name.id == kw("min") || name.id == kw("concat") ? 1
+                          : name.id == kw("trace")                                                ? 3
+                                                   : kinds.size();
   if (n < min_args || n > max_args) {
     fail(where, fmt::format("'{}' takes {}{} argument{} but {} {} given", name.text,
                             sig->variadic ? "at least " : "", min_args, min_args == 1 ? "" : "s", n,
@@ -330,7 +346,9 @@ Interpreter::Expr Interpreter::apply_builtin(const Tok& name, std::span<const Ar
       return number(a.sizes[static_cast<size_t>(d - 1)]);
     }
     case kw("min_extent"):
-    case kw("max_extent"): {
+    case kw("max_extent"):
+    case kw("inside"):
+    case kw("trace"): {
       Symbol* s = args[0].symbol;
       if (s->kind == Kind::Unsupported && unsupported_sink_) {
         if (!*unsupported_sink_) {
@@ -338,7 +356,7 @@ Interpreter::Expr Interpreter::apply_builtin(const Tok& name, std::span<const Ar
           (*unsupported_sink_)
               ->trail.push_back({args[0].e.range, fmt::format("'{}' is used here", args[0].name)});
         }
-        return vector(Vec3(0.0));
+        return name.id == kw("inside") ? number(0) : vector(Vec3(0.0));
       }
       if (s->kind != Kind::Object)
         fail(args[0].e.range, fmt::format("'{}' needs an object, and '{}' is {}", name.text, args[0].name,
@@ -347,8 +365,26 @@ Interpreter::Expr Interpreter::apply_builtin(const Tok& name, std::span<const Ar
       ir::Object o;
       o.shape = obj->shape;
       o.transform = ir::Transform{false, obj->transform.to_world, obj->transform.to_local};
-      const ir::Aabb box = ir::world_bounds(o);
-      return vector(name.id == kw("min_extent") ? box.lo : box.hi);
+      if (name.id == kw("min_extent") || name.id == kw("max_extent")) {
+        const ir::Aabb box = ir::world_bounds(o);
+        return vector(name.id == kw("min_extent") ? box.lo : box.hi);
+      }
+      // The tracer's own shapes answer, as POV-Ray's answer with its renderer's.
+      trace::SmoothNormals smooth;
+      const trace::Primitive p = trace::make_primitive(o, 0, &smooth);
+      if (name.id == kw("inside")) return number(trace::inside(p, v3(1)) ? 1 : 0);
+      Vec3 normal(0.0);
+      const Vec3 point = trace_ray(p, smooth, v3(1), v3(2), normal);
+      if (n == 4) {
+        Symbol* target = args[3].symbol;
+        if (!target) {
+          fail(args[3].e.range, fmt::format("undeclared identifier '{}'", args[3].name),
+               "trace(...) stores the normal in a name declared before, such as #declare N = <0, 0, 0>;");
+        }
+        target->kind = Kind::Vector;
+        target->value = Value::of_vec3(normal);
+      }
+      return vector(point);
     }
     default: fail(where, fmt::format("the function '{}' is not supported by povc yet", name.text));
   }
