@@ -622,7 +622,16 @@ Interpreter::Expr Interpreter::vector_literal(const Tok& open) {
       throw StatementFailed{};
     }
   }
-  if (out.num.size < 2) fail(out.range, "a vector has 2 to 5 components but this one has 1");
+  if (out.num.size < 2) {
+    // `<1 -2>` is <1 - 2>, as in POV-Ray: the minus subtracts.
+    const std::string_view text =
+        diags_.file(out.range.file).text().substr(out.range.begin, out.range.end - out.range.begin);
+    fail(out.range, "a vector has 2 to 5 components but this one has 1",
+         text.find('-', 1) != std::string_view::npos ? "a '-' between two components subtracts the second "
+                                                       "from the first, as in POV-Ray; write a comma "
+                                                       "before it: <1, -2>"
+                                                     : "");
+  }
   record_step(ExprTrace::Op::Vector, 0, static_cast<uint32_t>(out.num.size));
   return out;
 }
