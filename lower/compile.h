@@ -54,10 +54,10 @@ struct CompileOptions {
 };
 
 struct CompileResult {
-  std::optional<ir::Scene> scene;  // nothing when an error was reported
-  bool unreadable = false;         // the scene file itself could not be read
-  double read_seconds = 0;         // reading and lexing the files
-  double interpret_seconds = 0;    // running the scene's statements into the IR
+  std::optional<ir::Scene> scene;     // nothing when an error was reported
+  bool unreadable = false;            // the scene file itself could not be read
+  double read_seconds = 0;            // reading and lexing the files
+  double interpret_seconds = 0;       // running the scene's statements into the IR
   uint64_t expressions_replayed = 0;  // by the expression cache
   // Every file the scene read (the scene, its includes, files it #read): an output image must
   // never replace one of them.

@@ -292,6 +292,9 @@ void Interpreter::read_array_items(ArrayValue& array, size_t dim, size_t& index)
 
 void Interpreter::run_declare(bool local) {
   const Tok hash = take_directive();
+  // The scope the name goes in is the directive's, whatever its value runs (`#local V = M()`
+  // where the macro's body ends `Q;`: the ';' is read inside the macro).
+  const size_t depth = symbols_.depth();
   if (accept_kw(kw("deprecated"))) {
     accept_kw(kw("once"));
     if (peek().is(ast::TokenKind::String)) skip();
@@ -324,7 +327,7 @@ void Interpreter::run_declare(bool local) {
     if (target) {
       *target = invalid;
     } else {
-      symbols_.declare(name.text, invalid, local);
+      symbols_.declare(name.text, invalid, local, depth);
     }
     throw;
   }
@@ -334,7 +337,7 @@ void Interpreter::run_declare(bool local) {
   if (target) {
     *target = std::move(value);
   } else {
-    symbols_.declare(name.text, std::move(value), local);
+    symbols_.declare(name.text, std::move(value), local, depth);
   }
   const SourceRange value_end = last_range_;
   if (!accept_punct(';') && numeric && version_ >= 3.5) {

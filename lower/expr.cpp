@@ -794,13 +794,7 @@ Interpreter::Expr Interpreter::identifier_value(const Tok& name) {
     case Kind::Invalid: throw StatementFailed{};  // its declaration was reported
     case Kind::Unsupported: {
       const Unsupported& u = std::get<Boxed<Unsupported>>(s->value);
-      if (!unsupported_sink_) {
-        Diagnostic& d =
-            error(name.range, fmt::format("'{}' cannot be used: it needs {}, which povc does not support yet",
-                                          name.text, u.feature));
-        d.with_note(u.where, "here");
-        throw StatementFailed{};
-      }
+      if (!unsupported_sink_) fail_unsupported_use(name.range, name.text, u);
       if (!*unsupported_sink_) {
         *unsupported_sink_ = u;
         (*unsupported_sink_)->trail.push_back({name.range, fmt::format("'{}' is used here", name.text)});
@@ -816,6 +810,13 @@ Interpreter::Expr Interpreter::identifier_value(const Tok& name) {
       e.range = {name.range.file, name.range.begin, last_range_.end};
       return e;
   }
+}
+
+void Interpreter::fail_unsupported_use(SourceRange use, std::string_view name, const Unsupported& u) {
+  Diagnostic& d = error(
+      use, fmt::format("'{}' cannot be used: it needs {}, which povc does not support yet", name, u.feature));
+  d.with_note(u.where, "here");
+  throw StatementFailed{};
 }
 
 // `A[i][j]`: the element, or null when no '[' follows. An unset element is an error, is made

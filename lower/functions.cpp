@@ -350,13 +350,10 @@ Interpreter::Expr Interpreter::apply_builtin(const Tok& name, std::span<const Ar
     case kw("inside"):
     case kw("trace"): {
       Symbol* s = args[0].symbol;
-      if (s->kind == Kind::Unsupported && unsupported_sink_) {
-        if (!*unsupported_sink_) {
-          *unsupported_sink_ = std::get<Boxed<Unsupported>>(s->value);
-          (*unsupported_sink_)
-              ->trail.push_back({args[0].e.range, fmt::format("'{}' is used here", args[0].name)});
-        }
-        return name.id == kw("inside") ? number(0) : vector(Vec3(0.0));
+      if (s->kind == Kind::Unsupported) {
+        // Not passed on to the declaration: what these give steers the scene's loops and
+        // conditions (and trace sets a normal), so no stand-in value will do.
+        fail_unsupported_use(args[0].e.range, args[0].name, std::get<Boxed<Unsupported>>(s->value));
       }
       if (s->kind != Kind::Object)
         fail(args[0].e.range, fmt::format("'{}' needs an object, and '{}' is {}", name.text, args[0].name,

@@ -323,6 +323,8 @@ class Interpreter {
   Symbol* named(const Tok& name);
   // Reports "expected X but 'NAME' is Y" for an expression that is a name of another kind.
   [[noreturn]] void fail_other(const Expr& e, std::string_view expected);
+  // "'NAME' cannot be used: it needs FEATURE ...", with a note where the feature is.
+  [[noreturn]] void fail_unsupported_use(SourceRange use, std::string_view name, const Unsupported& u);
   bool optional_float_follows();
   bool macro_item(const Tok& t);
   void undeclared_base(const Tok& name, std::span<const std::string_view> items);

@@ -328,7 +328,8 @@ std::optional<CameraSpec> Interpreter::read_camera(std::optional<Unsupported>& u
   const Tok first = peek();
   if (first.is(ast::TokenKind::Identifier) && symbols_.find(first.text)) {
     skip();
-    if (Symbol* base = block_base(first, Kind::Camera, unsupported)) spec = std::get<Boxed<CameraSpec>>(base->value);
+    if (Symbol* base = block_base(first, Kind::Camera, unsupported))
+      spec = std::get<Boxed<CameraSpec>>(base->value);
   }
   bool failed = false;
   for (;;) {

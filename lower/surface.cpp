@@ -164,7 +164,8 @@ void Interpreter::read_finish_body(const Tok& open, FinishValue& target,
       if (first && t.is(ast::TokenKind::Identifier) && symbols_.find(t.text)) {
         first = false;
         skip();
-        if (Symbol* s = block_base(t, Kind::Finish, unsupported)) target = std::get<Boxed<FinishValue>>(s->value);
+        if (Symbol* s = block_base(t, Kind::Finish, unsupported))
+          target = std::get<Boxed<FinishValue>>(s->value);
         continue;
       }
       first = false;
@@ -289,7 +290,8 @@ void Interpreter::read_texture_body(const Tok& open, TextureValue& target,
       if (first && t.is(ast::TokenKind::Identifier) && symbols_.find(t.text)) {
         first = false;
         skip();
-        if (Symbol* s = block_base(t, Kind::Texture, unsupported)) target = std::get<Boxed<TextureValue>>(s->value);
+        if (Symbol* s = block_base(t, Kind::Texture, unsupported))
+          target = std::get<Boxed<TextureValue>>(s->value);
         continue;
       }
       first = false;

@@ -101,26 +101,26 @@ Symbol* Symbols::find(std::string_view name) {
 }
 
 Symbol& Symbols::declare(std::string_view name, Symbol value, bool local) {
-  const size_t level = local ? scopes_.size() - 1 : 0;
+  return declare(name, std::move(value), local, scopes_.size());
+}
+
+Symbol& Symbols::declare(std::string_view name, Symbol value, bool local, size_t depth) {
+  const size_t top = std::clamp<size_t>(depth, 1, scopes_.size()) - 1;
+  const size_t level = local ? top : 0;
   auto it = names_.find(name);
-  if (it != names_.end() && !it->second.stack.empty()) {
-    Binding& innermost = it->second.stack.back();
-    // #declare changes the most local existing name; #local a name of the current scope.
-    if (!local || innermost.scope == level) return *innermost.symbol = std::move(value);
-  }
   if (it == names_.end()) it = names_.emplace(std::string(name), Slot{}).first;
   std::vector<Binding>& stack = it->second.stack;
+  // The innermost binding the directive sees: not one of a scope opened after it began.
+  auto seen = std::find_if(stack.rbegin(), stack.rend(), [&](const Binding& b) { return b.scope <= top; });
+  // #declare changes the most local existing name; #local a name of its own scope.
+  if (seen != stack.rend() && (!local || seen->scope == level)) return *seen->symbol = std::move(value);
+  if (level == 0 && std::none_of(stack.begin(), stack.end(), [](const Binding& b) { return b.scope == 0; }))
+    order_.emplace_back(name);
   auto symbol = std::make_shared<Symbol>(std::move(value));
   Symbol& out = *symbol;
-  // A global goes under the locals that hide it; a local on top.
-  if (level == 0) {
-    if (std::find_if(stack.begin(), stack.end(), [](const Binding& b) { return b.scope == 0; }) ==
-        stack.end())
-      order_.emplace_back(name);
-    stack.insert(stack.begin(), Binding{0, std::move(symbol)});
-  } else {
-    stack.push_back(Binding{level, std::move(symbol)});
-  }
+  // The stack stays ordered by scope: a binding goes under those of deeper scopes.
+  const auto at = std::find_if(stack.begin(), stack.end(), [&](const Binding& b) { return b.scope > level; });
+  stack.insert(at, Binding{level, std::move(symbol)});
   scopes_[level].push_back(&it->second);
   return out;
 }

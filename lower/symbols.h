@@ -41,6 +41,9 @@ class Symbols {
   std::shared_ptr<Symbol> find_shared(std::string_view name);
   // #declare (local = false) or #local (true), by POV-Ray's rules. Returns the symbol set.
   Symbol& declare(std::string_view name, Symbol value, bool local);
+  // The same for a directive that began when `depth` scopes were open: the scopes its value
+  // opened since (a macro it called) are not its own.
+  Symbol& declare(std::string_view name, Symbol value, bool local, size_t depth);
   // Binds `name` in the current scope to `symbol` itself (a macro parameter).
   void bind(std::string_view name, std::shared_ptr<Symbol> symbol);
   // #undef: removes the most local `name`; false if there is none.

@@ -196,7 +196,7 @@ template <class T>
 class Boxed {
  public:
   Boxed(T value) : p_(std::make_shared<const T>(std::move(value))) {}  // NOLINT: stores any T
-  operator const T&() const { return *p_; }                             // NOLINT: reads as a T
+  operator const T&() const { return *p_; }                            // NOLINT: reads as a T
   const T& get() const { return *p_; }
 
  private:
@@ -206,10 +206,10 @@ class Boxed {
 struct Symbol {
   Kind kind = Kind::Invalid;
   SourceRange declared;  // the name in its (latest) declaration
-  std::variant<std::monostate, Value, std::string, std::shared_ptr<ArrayValue>, PigmentValue, Boxed<FinishValue>,
-               Boxed<TextureValue>, InteriorValue, std::shared_ptr<const ObjectValue>, Boxed<LightValue>,
-               Boxed<CameraSpec>, Boxed<Xform>, std::shared_ptr<const MacroDef>, std::shared_ptr<FileHandle>,
-               Boxed<Unsupported>>
+  std::variant<std::monostate, Value, std::string, std::shared_ptr<ArrayValue>, PigmentValue,
+               Boxed<FinishValue>, Boxed<TextureValue>, InteriorValue, std::shared_ptr<const ObjectValue>,
+               Boxed<LightValue>, Boxed<CameraSpec>, Boxed<Xform>, std::shared_ptr<const MacroDef>,
+               std::shared_ptr<FileHandle>, Boxed<Unsupported>>
       value;
 };
 
