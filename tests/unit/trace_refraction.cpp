@@ -79,3 +79,19 @@ TEST_CASE("interior stack: a full stack drops further entries") {
   CHECK(stack.size() == InteriorStack::kCapacity - 1);
   CHECK(stack[3] == 4);
 }
+
+TEST_CASE("an eta too large to compute with is total internal reflection, never a NaN ray") {
+  const Vec3 n(0, 1, 0);
+  Vec3 out;
+  // Out of a medium of ior 1e200 head-on: eta^2 overflows and k = 1 + inf * 0 is NaN.
+  CHECK_FALSE(refract({0, -1, 0}, n, 1e200, out));
+  // From 2^53 on, eta c - sqrt(k) rounds to eta c: the head-on result would be the zero vector.
+  CHECK_FALSE(refract({0, -1, 0}, n, 1e17, out));
+  // At an angle, the critical angle is all but zero: reflected.
+  CHECK_FALSE(refract(glm::normalize(Vec3(1, -1, 0)), n, 1e200, out));
+  // A NaN eta (an ior of NaN) is no refraction either.
+  CHECK_FALSE(refract({0, -1, 0}, n, std::nan(""), out));
+  // Into such a medium the ray goes on along the normal, as Snell's law says.
+  REQUIRE(refract(glm::normalize(Vec3(1, -1, 0)), n, 1e-200, out));
+  check_vec(out, {0, -1, 0});
+}
