@@ -270,7 +270,10 @@ uint32_t collapse(const BinaryNodes& bin, uint32_t b, std::vector<BvhNode>& out)
     }
   }
   for (int c = 0; c < W; ++c) {
-    float lo[3] = {1e30f, 1e30f, 1e30f}, hi[3] = {-1e30f, -1e30f, -1e30f};  // empty
+    // Empty: inverted to infinity, which no ray without a NaN can enter, however far out it
+    // starts (a finite inverted box, such as +-1e30, is entered from beyond it in float).
+    constexpr float kInf = std::numeric_limits<float>::infinity();
+    float lo[3] = {kInf, kInf, kInf}, hi[3] = {-kInf, -kInf, -kInf};
     if (c < n) {
       const BinaryNode& k = bin[kids[c]];
       std::copy_n(k.lo, 3, lo);
@@ -310,9 +313,14 @@ void Bvh::build(const std::function<ir::Aabb(uint32_t)>& box_of, std::span<const
     const ir::Aabb b = box_of(ids[k]);
     const Vec3 pad = 1e-9 * (Vec3(1.0) + glm::abs(b.lo) + glm::abs(b.hi));
     Item& it = items[k];
+    // A bound beyond float's range, or a NaN (an overflow upstream), becomes float's largest
+    // value, on the side that keeps the box around the object: the build orders items by their
+    // boxes' centres, and an infinity or a NaN there (inf - inf) would leave them unordered.
+    constexpr float kMax = std::numeric_limits<float>::max();
     for (int a = 0; a < 3; ++a) {
-      it.lo[a] = float_below(b.lo[a] - pad[a]);
-      it.hi[a] = float_above(b.hi[a] + pad[a]);
+      const float lo = float_below(b.lo[a] - pad[a]), hi = float_above(b.hi[a] + pad[a]);
+      it.lo[a] = lo >= -kMax ? std::min(lo, kMax) : -kMax;
+      it.hi[a] = hi <= kMax ? std::max(hi, -kMax) : kMax;
     }
     std::memcpy(&it.lo[3], &k, sizeof k);
     it.hi[3] = 0;

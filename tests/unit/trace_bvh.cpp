@@ -326,3 +326,51 @@ TEST_CASE(
   check_containing(300);
   check_containing(5096);
 }
+
+TEST_CASE("a walk ends for any ray: NaN in it, or starting far beyond every box") {
+  // Two objects: the root node has six empty slots, whose child number is the root's own.
+  ir::Scene s;
+  s.objects.push_back(object(ir::Sphere{{0, 0, 0}, 1}));
+  s.objects.push_back(object(ir::Sphere{{5, 0, 0}, 1}));
+  const World world(s, 1);
+  RenderStats stats;
+  SurfaceHit found;
+  const double nan = std::nan("");
+  // A NaN enters every slot in the slab test: the walk would go round the root for ever.
+  CHECK_FALSE(world.nearest(Ray{{0, 0, -5}, {nan, 0, 1}}, 1e-4, 1e7, found, stats));
+  CHECK_FALSE(world.nearest(Ray{{nan, 0, -5}, {0, 0, 1}}, 1e-4, 1e7, found, stats));
+  uint32_t blocker = World::kNone;
+  CHECK_FALSE(world.blocked(Ray{{0, 0, nan}, {0, 0, 1}}, 1e-3, 1e7, World::kNone, blocker, stats));
+  // From 1e38 on every axis an empty slot's old +-1e30 box was absorbed by the origin in float,
+  // and entered by a ray with a far enough end (a shadow ray to a light at 1e300).
+  const Ray far{Vec3(1e38), -glm::normalize(Vec3(1.0))};
+  CHECK_FALSE(world.nearest(far, 1e-4, 1e300, found, stats));
+  CHECK_FALSE(world.blocked(far, 1e-3, 1e300, World::kNone, blocker, stats));
+  // Only real children are visited: at most both objects, once each.
+  uint64_t box_tests = 0;
+  int visits = 0;
+  double tmax = 1e300;
+  world.bvh().traverse(far, 1e-4, tmax, box_tests, [&](uint32_t, double&) { return ++visits > 2; });
+  CHECK(visits <= 2);
+}
+
+TEST_CASE("objects with boxes beyond float's range, or NaN, are built into a tree and found") {
+  // A NaN box (an overflow in the scene's values) and boxes reaching past float's largest value
+  // (1e300) sit among ordinary ones: the build must order them all, and the others still be hit.
+  ir::Scene s;
+  const double nan = std::nan("");
+  for (int k = 0; k < 40; ++k) s.objects.push_back(object(ir::Sphere{{3.0 * k, 0, 0}, 1}));
+  s.objects.push_back(object(ir::Sphere{{nan, 0, 0}, 1}));
+  s.objects.push_back(object(ir::Sphere{{0, 0, 0}, 1e300}));
+  s.objects.push_back(object(ir::Sphere{{1e300, 1e300, 0}, 1}));
+  s.objects.push_back(object(ir::Sphere{{-1e300, 0, -1e300}, 1e299}));
+  const World world(s, 1);
+  RenderStats stats;
+  for (int k = 0; k < 40; ++k) {
+    SurfaceHit found;
+    // From inside the sphere of radius 1e300 (whose surface is beyond reach): sphere k's front.
+    REQUIRE(world.nearest(Ray{{3.0 * k, 0, -5}, {0, 0, 1}}, 1e-4, 1e7, found, stats));
+    CHECK(world.primitives()[found.prim].object == static_cast<uint32_t>(k));
+    CHECK(found.local.t == doctest::Approx(4));
+  }
+}
