@@ -1,5 +1,6 @@
 #include "trace/tracer.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "trace/lighting.h"
@@ -12,18 +13,22 @@ bool is_black(const Vec3& c) {
   return std::abs(c.x) <= kEpsilon && std::abs(c.y) <= kEpsilon && std::abs(c.z) <= kEpsilon;
 }
 
+bool is_finite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
 }  // namespace
 
 Tracer::Tracer(const ir::Scene& scene, const World& world)
     : scene_(scene),
       world_(world),
+      max_depth_(std::min(scene.settings.max_depth, kMaxTraceDepth)),
       camera_media_(world.containing(scene.camera.location)),
       last_blocker_(scene.lights.size(), World::kNone) {}
 
 Vec3 Tracer::trace(const Ray& ray, const InteriorStack& media, int parent_level, bool continued,
                    double weight, RayKind kind) {
   const ir::Settings& s = scene_.settings;
-  if (parent_level >= s.max_depth || weight < s.min_weight) return Vec3(0.0);
+  if (parent_level >= max_depth_ || nesting_ >= kMaxRayNesting || weight < s.min_weight) return Vec3(0.0);
+  if (!is_finite(ray.origin) || !is_finite(ray.direction)) return Vec3(0.0);
   switch (kind) {
     case RayKind::Camera: ++stats_.camera_rays; break;
     case RayKind::Reflected: ++stats_.reflected_rays; break;
@@ -32,7 +37,10 @@ Vec3 Tracer::trace(const Ray& ray, const InteriorStack& media, int parent_level,
   SurfaceHit found;
   if (!world_.nearest(ray, kMinHitDistance, kMaxDistance, found, stats_)) return s.background;
   const int level = continued ? parent_level : parent_level + 1;
-  return shade(ray, world_.record(ray, found), media, level, weight);
+  ++nesting_;
+  const Vec3 colour = shade(ray, world_.record(ray, found), media, level, weight);
+  --nesting_;  // shade() throws nothing: it allocates nothing
+  return colour;
 }
 
 Vec3 Tracer::shade(const Ray& ray, const Hit& hit, const InteriorStack& media, int level, double weight) {
@@ -55,7 +63,9 @@ Vec3 Tracer::shade(const Ray& ray, const Hit& hit, const InteriorStack& media, i
       const double distance = glm::length(to_light);
       const Vec3 l = to_light / distance;
       const double n_dot_l = glm::dot(n, l);
-      if (n_dot_l < kEpsilon) continue;  // behind the surface: nothing at all, highlights included
+      // Behind the surface: nothing at all, highlights included. (Written so that a NaN, a light
+      // or a point out of range, counts as behind.)
+      if (!(n_dot_l >= kEpsilon)) continue;
       const Vec3 lc = light_arriving(k, p, l, distance);
       if (is_black(lc)) continue;
       colour += diffuse_term(pigment, finish, n_dot_l, lc) +
@@ -128,7 +138,11 @@ Vec3 Tracer::light_arriving(size_t light_index, const Vec3& point, const Vec3& t
     while (world_.nearest_shadow_caster(ray, kShadowTolerance, remaining - kShadowTolerance, found, stats_)) {
       if (world_.primitives()[found.prim].opaque) return Vec3(0.0);
       light *= filter_of(found.prim);
-      ray.origin = ray.at(found.local.t);
+      // So far out that a step no longer moves the point, the walk would meet the same crossing
+      // for ever: taken as blocked.
+      const Vec3 next = ray.at(found.local.t);
+      if (next == ray.origin) return Vec3(0.0);
+      ray.origin = next;
       remaining -= found.local.t;
     }
     return light;

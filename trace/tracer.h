@@ -15,6 +15,15 @@ namespace povc::trace {
 
 enum class RayKind { Camera, Reflected, Refracted };
 
+// The deepest a ray tree goes, whatever ir::Settings::max_depth says: POV-Ray's own limit on
+// max_trace_level.
+inline constexpr int kMaxTraceDepth = 256;
+// The most rays the tracer follows one inside the other. It recurses once a ray, and a ray
+// straight through a surface (eta = 1) keeps its generation, so the depth alone does not bound
+// the recursion: a ray through 20,000 nested glass spheres of ior 1 is 40,000 rays deep. This
+// bounds the tracer's stack (trace_tracer.cpp measures what it takes).
+inline constexpr int kMaxRayNesting = 1024;
+
 class Tracer {
  public:
   Tracer(const ir::Scene& scene, const World& world);
@@ -25,7 +34,8 @@ class Tracer {
   // A ray spawned from a ray of generation parent_level. A `continued` ray (straight through a
   // surface with eta = 1) keeps its parent's generation, but like POV-Ray it is still not traced
   // once the parent is at the maximum depth. Rays below the weight threshold are not traced
-  // either; both give black.
+  // either, nor a ray kMaxRayNesting deep, nor one whose origin or direction is not finite (an
+  // overflow upstream); all give black.
   Vec3 trace(const Ray& ray, const InteriorStack& media, int parent_level, bool continued, double weight,
              RayKind kind);
 
@@ -46,6 +56,8 @@ class Tracer {
 
   const ir::Scene& scene_;
   const World& world_;
+  const int max_depth_;  // the scene's, at most kMaxTraceDepth
+  int nesting_ = 0;      // rays being traced, one inside the other
   InteriorStack camera_media_;
   std::vector<uint32_t> last_blocker_;  // per light: the object that last shadowed it (a hint only)
   RenderStats stats_;

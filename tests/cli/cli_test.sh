@@ -162,6 +162,31 @@ sys.stdout.write('spher { 0, 1 }\n')" >hundred.pov
     expect_status 1 "$povc" hundred.pov
     expect_stderr "hundred.pov:1048577:1: error: unknown keyword 'spher' at top level"
     ;;
+  extreme_values)
+    # Values at the edge of what a double holds reach the tracer: each renders, and leaves no
+    # temporary file (each once crashed, leaving a 0-byte one).
+    # An ior from about 1.35e154 (eta^2 overflows): a NaN ray made the BVH walk overflow its stack.
+    printf 'camera { location <0,0,-3> look_at 0 }\nlight_source { <3,5,-6> color rgb 1 }\n%s\n' \
+      'sphere { 0, 1 pigment { color rgbf 1 } interior { ior 1e200 } }' >ior.pov
+    expect_status 0 "$povc" ior.pov -W 33 -H 33 -o ior.png -q
+    # max_trace_level 100000 between two mirrors: the recursion overflowed the stack.
+    cat >mirrors.pov <<'POV'
+global_settings { max_trace_level 100000 adc_bailout 0 }
+camera { location <0,0,-3> look_at 0 }
+light_source { <0,0,-2> color rgb 1 }
+plane { z, 1 pigment { rgb 0 } finish { reflection 1 ambient 0 diffuse 0 } }
+plane { z, -5 pigment { rgb 0 } finish { reflection 1 ambient 0 diffuse 0 } }
+POV
+    expect_status 0 "$povc" mirrors.pov -W 16 -H 16 -o mirrors.png -q
+    # 20,000 nested glass spheres of ior 1: straight-through rays keep their generation, and the
+    # 40,000 of them one inside the other overflowed the stack whatever the depth.
+    awk 'BEGIN { print "global_settings { adc_bailout 0 }"; print "camera { location <0,0,-100> look_at 0 }"
+                 for (i = 1; i <= 20000; ++i) printf "sphere { 0, %g pigment { rgbf 1 } }\n", i * 0.004 }' >onion.pov
+    expect_status 0 "$povc" onion.pov -W 8 -H 8 -o onion.png -q
+    for f in ior mirrors onion; do [ -s $f.png ] || fail "$f.pov rendered no image"; done
+    leftovers=$(ls -A | grep '^\.' || true)
+    [ -z "$leftovers" ] || fail "temporary files left: $leftovers"
+    ;;
   out_of_memory)
     # 60,000 spheres (4 MB) need some 100 MB; under a 40 MB address-space limit every stage that
     # runs short gets a message and status 4, never an abort, and no image is left behind.

@@ -1,7 +1,13 @@
 // Whole-ray behaviour: the lighting sum at a hit, shadows, reflection and transmission, weights
 // and depth cut-offs, the camera's starting media. Small scenes whose pixels are worked by hand.
+#include <pthread.h>
+
 #include <algorithm>
+#include <climits>
 #include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <functional>
 #include <vector>
 
 #include "tests/unit/trace_test_util.h"
@@ -39,6 +45,32 @@ Vec3 centre(const ir::Scene& s) {
   const World world(s);
   Tracer tracer(s, world);
   return tracer.camera_ray({{0, 0, 0}, {0, 0, 1}});
+}
+
+// The most stack a call of f takes, in bytes: f runs on a thread of its own, on a stack painted
+// beforehand, and the lowest byte no longer as painted marks how deep it went (the thread's own
+// bookkeeping at the top counts too, so this is an upper bound).
+size_t stack_used(const std::function<void()>& f) {
+  constexpr size_t kSize = size_t{64} << 20;
+  constexpr unsigned char kPaint = 0xA5;
+  auto* stack = static_cast<unsigned char*>(std::aligned_alloc(4096, kSize));
+  REQUIRE(stack);
+  std::memset(stack, kPaint, kSize);
+  pthread_attr_t attr;
+  pthread_attr_init(&attr);
+  pthread_attr_setstack(&attr, stack, kSize);
+  pthread_t thread;
+  auto run = [](void* p) -> void* {
+    (*static_cast<const std::function<void()>*>(p))();
+    return nullptr;
+  };
+  REQUIRE(pthread_create(&thread, &attr, run, const_cast<std::function<void()>*>(&f)) == 0);
+  pthread_join(thread, nullptr);
+  pthread_attr_destroy(&attr);
+  size_t untouched = 0;
+  while (untouched < kSize && stack[untouched] == kPaint) ++untouched;
+  std::free(stack);
+  return kSize - untouched;
 }
 
 }  // namespace
@@ -261,4 +293,63 @@ TEST_CASE("render_rows: every row once, top to bottom, the same pixels as the wh
     REQUIRE(seen.size() == image.pixels.size());
     CHECK(std::equal(seen.begin(), seen.end(), image.pixels.begin()));
   }
+}
+
+// The stack the deepest ray trees take, against a budget of three quarters of the smallest stack
+// a thread gets by default (2 MiB, where the stack size is unlimited; 8 MiB is usual). The
+// sanitizer's frames are larger.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr size_t kTracerStackBudget = size_t{16} << 20;
+#else
+constexpr size_t kTracerStackBudget = size_t{3} << 19;
+#endif
+
+TEST_CASE("between two mirrors the ray tree stops at kMaxTraceDepth, whatever max_depth says") {
+  // Facing mirrors at z = -1 and z = 3, a light between them and a glass sphere off to the side
+  // (so that shadow rays collect transparent casters): every bounce is a new generation.
+  ir::Scene s;
+  s.settings.max_depth = INT_MAX;
+  s.settings.min_weight = 0;
+  s.lights.push_back({{0, 0, 1}, {1, 1, 1}, {}});
+  ir::Material mirror = mirror_material(1);
+  mirror.diffuse = 0.5;
+  add_object(s, ir::Plane{{0, 0, 1}, 3}, mirror);
+  add_object(s, ir::Plane{{0, 0, 1}, -1}, mirror);
+  ir::Material glass;
+  glass.filter = 1;
+  glass.ior = 1.5;
+  add_object(s, ir::Sphere{{5, 5, 1}, 1}, glass);
+  const World world(s, 1);
+  RenderStats stats;
+  const size_t used = stack_used([&] {
+    Tracer tracer(s, world);
+    tracer.camera_ray({{0, 0, 0}, {0, 0, 1}});
+    stats = tracer.stats();
+  });
+  CHECK(stats.camera_rays == 1);
+  CHECK(stats.reflected_rays == kMaxTraceDepth - 1);
+  MESSAGE("stack for ", kMaxTraceDepth, " generations: ", used, " bytes");
+  CHECK(used < kTracerStackBudget);
+}
+
+TEST_CASE("through 2,000 nested glass spheres of ior 1 the rays stop at kMaxRayNesting") {
+  // Every crossing passes the ray straight on at the same generation: only the nesting bound
+  // stops it (4,000 crossings otherwise, and 20,000 spheres overflowed the stack).
+  ir::Scene s;
+  s.settings.min_weight = 0;
+  s.settings.background = {0, 0, 1};
+  ir::Material glass;
+  glass.color = Vec3(1.0);
+  glass.filter = 1;
+  for (int k = 1; k <= 2000; ++k) add_object(s, ir::Sphere{{0, 0, 0}, 0.01 * k}, glass);
+  const World world(s, 1);
+  RenderStats stats;
+  const size_t used = stack_used([&] {
+    Tracer tracer(s, world);
+    tracer.camera_ray({{0, 0, -100}, {0, 0, 1}});
+    stats = tracer.stats();
+  });
+  CHECK(stats.refracted_rays == kMaxRayNesting - 1);
+  MESSAGE("stack for ", kMaxRayNesting, " nested rays: ", used, " bytes");
+  CHECK(used < kTracerStackBudget);
 }
