@@ -47,8 +47,10 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// The default output: the scene's name with .png, in the current folder.
+// The default output: the scene's name with .png, in the current folder (stdin.png for the
+// standard input).
 std::string default_output(const std::string& scene) {
+  if (scene == "-") return "stdin.png";
   return std::filesystem::path(scene).filename().replace_extension(".png").string();
 }
 

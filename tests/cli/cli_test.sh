@@ -162,6 +162,20 @@ sys.stdout.write('spher { 0, 1 }\n')" >hundred.pov
     expect_status 1 "$povc" hundred.pov
     expect_stderr "hundred.pov:1048577:1: error: unknown keyword 'spher' at top level"
     ;;
+  stdin_and_special_files)
+    # '-' is the standard input, named <stdin> in messages; its image is stdin.png by default.
+    "$povc" - -W 8 -H 8 -q <good.pov >out.txt 2>err.txt || fail "'povc -' exited $?: $(head -c 300 err.txt)"
+    [ -s stdin.png ] || fail "'povc -' wrote no stdin.png"
+    printf 'spher { 0, 1 }\n' | "$povc" - --check >out.txt 2>err.txt
+    [ $? -eq 1 ] || fail "'povc -' of a bad scene did not exit 1"
+    expect_stderr "<stdin>:1:1: error: unknown keyword 'spher'"
+    # A pipe (by its /dev/fd name) and a file under /proc (which says it holds 0 bytes) are read
+    # to their end: /proc/self/status is no scene, and its first word is the error.
+    expect_status 0 "$povc" <(cat good.pov) -W 8 -H 8 -o pipe.png -q
+    [ -s pipe.png ] || fail "a scene read from a pipe rendered no image"
+    expect_status 1 "$povc" --check /proc/self/status
+    expect_stderr "/proc/self/status:1:1: error: unexpected name 'Name'"
+    ;;
   extreme_values)
     # Values at the edge of what a double holds reach the tracer: each renders, and leaves no
     # temporary file (each once crashed, leaving a 0-byte one).
