@@ -11,9 +11,12 @@
 #include <zlib.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cerrno>
+#include <climits>
 #include <cmath>
 #include <csetjmp>
+#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <memory>
@@ -51,6 +54,8 @@ void pack_row(const glm::vec3* row, int width, int bit_depth, std::vector<unsign
 
 }  // namespace
 
+// Each step returns an empty string, or the cause of its failure (the system's, where it has
+// one: "No space left on device"), which ImageWriter puts after the file's name.
 class ImageWriter::Encoder {
  public:
   virtual ~Encoder() = default;
@@ -62,17 +67,18 @@ class ImageWriter::Encoder {
 
 namespace {
 
+std::string system_cause(int error) { return error ? std::strerror(error) : "the write failed"; }
+
 class PpmEncoder final : public ImageWriter::Encoder {
  public:
   std::string start(std::FILE* f, int width, int height, int bit_depth) override {
     f_ = f;
     if (std::fprintf(f, "P6\n%d %d\n%u\n", width, height, bit_depth == 16 ? 65535u : 255u) < 0)
-      return "cannot write the PPM header";
+      return system_cause(errno);
     return {};
   }
   std::string row(const std::vector<unsigned char>& samples) override {
-    if (std::fwrite(samples.data(), 1, samples.size(), f_) != samples.size())
-      return "cannot write the PPM data";
+    if (std::fwrite(samples.data(), 1, samples.size(), f_) != samples.size()) return system_cause(errno);
     return {};
   }
   std::string end() override { return {}; }
@@ -81,13 +87,9 @@ class PpmEncoder final : public ImageWriter::Encoder {
   std::FILE* f_ = nullptr;
 };
 
-void png_error_to_message(png_structp png, png_const_charp message) {
-  *static_cast<std::string*>(png_get_error_ptr(png)) = message;
-  png_longjmp(png, 1);
-}
-void png_ignore_warning(png_structp, png_const_charp) {}
-
-// libpng reports errors by longjmp to the last setjmp: each call into it sets its own.
+// libpng reports errors by longjmp to the last setjmp: each call into it sets its own. Its bytes
+// go out through write_bytes(), which keeps the system's cause of a failed write: libpng's own
+// message for it is only "Write Error".
 class PngEncoder final : public ImageWriter::Encoder {
  public:
   ~PngEncoder() override {
@@ -95,13 +97,13 @@ class PngEncoder final : public ImageWriter::Encoder {
   }
 
   std::string start(std::FILE* f, int width, int height, int bit_depth) override {
-    png_ =
-        png_create_write_struct(PNG_LIBPNG_VER_STRING, &message_, png_error_to_message, png_ignore_warning);
+    f_ = f;
+    png_ = png_create_write_struct(PNG_LIBPNG_VER_STRING, this, on_error, on_warning);
     if (!png_) return "cannot initialise libpng";
     info_ = png_create_info_struct(png_);
     if (!info_) return "cannot initialise libpng";
     if (setjmp(png_jmpbuf(png_))) return failure();
-    png_init_io(png_, f);
+    png_set_write_fn(png_, this, write_bytes, flush_bytes);
     // Rendered images compress about as well at zlib's fastest level with one cheap filter, and
     // encoding at the default settings took a fifth of a 1024x1024 sphereflake's whole run.
     // After the SUB filter, flat areas are runs of zeros: run-length matching (Z_RLE) is faster
@@ -126,11 +128,36 @@ class PngEncoder final : public ImageWriter::Encoder {
   }
 
  private:
-  std::string failure() const { return message_.empty() ? "libpng failed" : "libpng: " + message_; }
+  static PngEncoder& of(png_structp png) { return *static_cast<PngEncoder*>(png_get_io_ptr(png)); }
+  static void on_error(png_structp png, png_const_charp message) {
+    static_cast<PngEncoder*>(png_get_error_ptr(png))->message_ = message;
+    png_longjmp(png, 1);
+  }
+  static void on_warning(png_structp, png_const_charp) {}
+  static void write_bytes(png_structp png, png_bytep data, size_t size) {
+    PngEncoder& self = of(png);
+    if (std::fwrite(data, 1, size, self.f_) != size) {
+      self.write_errno_ = errno ? errno : EIO;
+      png_error(png, "write error");
+    }
+  }
+  static void flush_bytes(png_structp png) {
+    PngEncoder& self = of(png);
+    if (std::fflush(self.f_) != 0) {
+      self.write_errno_ = errno ? errno : EIO;
+      png_error(png, "write error");
+    }
+  }
+  std::string failure() const {
+    if (write_errno_) return system_cause(write_errno_);
+    return message_.empty() ? "libpng failed" : "libpng: " + message_;
+  }
 
+  std::FILE* f_ = nullptr;
   png_structp png_ = nullptr;
   png_infop info_ = nullptr;
   std::string message_;
+  int write_errno_ = 0;  // the cause of a failed write, if one failed
 };
 
 std::string directory_of(const std::string& path) {
@@ -144,10 +171,93 @@ std::string base_name(const std::string& path) {
   return slash == std::string::npos ? path : path.substr(slash + 1);
 }
 
+// The file `path` names: its symbolic links followed one by one (a relative target is relative
+// to its link's folder) to a name that is not a link, which may not exist yet. Empty if the
+// links go round in a loop.
+std::string follow_links(const std::string& path) {
+  std::string name = path;
+  for (int links = 0; links < 40; ++links) {
+    struct stat st;
+    if (lstat(name.c_str(), &st) != 0 || !S_ISLNK(st.st_mode)) return name;
+    std::string target(PATH_MAX, '\0');
+    const ssize_t size = readlink(name.c_str(), target.data(), target.size());
+    if (size <= 0) return name;  // not a link after all (replaced meanwhile): as it is
+    target.resize(static_cast<size_t>(size));
+    name = target.front() == '/' ? target : directory_of(name) + "/" + target;
+  }
+  return {};
+}
+
+const char* kind_of(mode_t mode) {
+  if (S_ISCHR(mode)) return "a character device";
+  if (S_ISBLK(mode)) return "a block device";
+  if (S_ISFIFO(mode)) return "a named pipe";
+  if (S_ISSOCK(mode)) return "a socket";
+  if (S_ISDIR(mode)) return "a directory";
+  return "not a regular file";
+}
+
+// The temporary files of the writers open now, where a signal handler can find them: a slot is
+// claimed, filled and released with atomic operations only, which the handler may read.
+constexpr int kFree = 0, kFilling = 1, kHeld = 2;
+struct TempSlot {
+  std::atomic<int> state{kFree};
+  char path[PATH_MAX];
+};
+TempSlot temp_slots[16];
+static_assert(std::atomic<int>::is_always_lock_free, "a signal handler reads the slots' states");
+
+// mkstemp() on a claimed slot's copy of `pattern`, with every signal held off meanwhile on this
+// thread, so that a handler never runs here while the slot is being filled (a handler on
+// another thread waits for it). Returns the file descriptor and sets `slot` (-1 if no slot was
+// free, or the name too long for one: then the file is made unregistered).
+int make_temporary(std::string& pattern, int& slot) {
+  sigset_t all, before;
+  sigfillset(&all);
+  pthread_sigmask(SIG_SETMASK, &all, &before);
+  slot = -1;
+  if (pattern.size() < PATH_MAX) {
+    for (int k = 0; k < static_cast<int>(std::size(temp_slots)) && slot < 0; ++k) {
+      int expected = kFree;
+      if (temp_slots[k].state.compare_exchange_strong(expected, kFilling)) slot = k;
+    }
+  }
+  int fd;
+  if (slot >= 0) {
+    TempSlot& s = temp_slots[slot];
+    std::memcpy(s.path, pattern.c_str(), pattern.size() + 1);
+    fd = mkstemp(s.path);
+    const int saved = errno;
+    pattern = s.path;
+    s.state.store(fd >= 0 ? kHeld : kFree);
+    if (fd < 0) slot = -1;
+    errno = saved;
+  } else {
+    fd = mkstemp(pattern.data());
+  }
+  const int saved = errno;
+  pthread_sigmask(SIG_SETMASK, &before, nullptr);
+  errno = saved;
+  return fd;
+}
+
+void release_temporary(int slot) {
+  if (slot >= 0) temp_slots[slot].state.store(kFree);
+}
+
 }  // namespace
 
+void remove_temporary_images() noexcept {
+  for (TempSlot& s : temp_slots) {
+    int state;
+    while ((state = s.state.load()) == kFilling) {
+    }
+    if (state == kHeld) unlink(s.path);
+  }
+}
+
 std::unique_ptr<ImageWriter> ImageWriter::open(const std::string& path, int width, int height, int bit_depth,
-                                               std::string& error) {
+                                               std::string& error, std::span<const std::string> inputs) {
   if (bit_depth != 8 && bit_depth != 16) {
     error = fmt::format("unsupported bit depth {} (8 or 16)", bit_depth);
     return nullptr;
@@ -160,17 +270,43 @@ std::unique_ptr<ImageWriter> ImageWriter::open(const std::string& path, int widt
     error = fmt::format("'{}' is not a file name", path);
     return nullptr;
   }
-  // Known before any rendering: rename() would refuse it only at the end.
-  struct stat target;
-  if (stat(path.c_str(), &target) == 0 && S_ISDIR(target.st_mode)) {
-    error = fmt::format("'{}' is a directory", path);
+  const std::string target = follow_links(path);
+  if (target.empty()) {
+    error = fmt::format("cannot write '{}': {}", path, std::strerror(ELOOP));
     return nullptr;
   }
+  // Known before any rendering: rename() would refuse a directory only at the end, and would
+  // replace a device or a pipe with a file.
+  struct stat existing;
+  if (stat(target.c_str(), &existing) == 0) {
+    if (S_ISDIR(existing.st_mode)) {
+      error = fmt::format("'{}' is a directory", path);
+      return nullptr;
+    }
+    if (!S_ISREG(existing.st_mode)) {
+      error = fmt::format("'{}' is {}: povc writes an image only to a regular file, new or replaced", path,
+                          kind_of(existing.st_mode));
+      return nullptr;
+    }
+    for (const std::string& input : inputs) {
+      struct stat in;
+      if (stat(input.c_str(), &in) == 0 && in.st_dev == existing.st_dev && in.st_ino == existing.st_ino) {
+        error = input == path
+                    ? fmt::format("'{}' is read by the scene: the image must not replace it", path)
+                    : fmt::format(
+                          "'{}' is the same file as '{}', which the scene reads: the image must not "
+                          "replace it",
+                          path, input);
+        return nullptr;
+      }
+    }
+  }
   // A hidden temporary next to the target, so that rename() stays within one file system.
-  std::string temp = directory_of(path) + "/." + base_name(path) + ".XXXXXX";
-  const int fd = mkstemp(temp.data());
+  std::string temp = directory_of(target) + "/." + base_name(target) + ".XXXXXX";
+  int slot = -1;
+  const int fd = make_temporary(temp, slot);
   if (fd < 0) {
-    error = fmt::format("cannot create a file in '{}': {}", directory_of(path), std::strerror(errno));
+    error = fmt::format("cannot create a file in '{}': {}", directory_of(target), std::strerror(errno));
     return nullptr;
   }
   // mkstemp makes the file private; give it the permissions an ordinary new file would get.
@@ -179,7 +315,9 @@ std::unique_ptr<ImageWriter> ImageWriter::open(const std::string& path, int widt
   fchmod(fd, 0666 & ~mask);
   std::unique_ptr<ImageWriter> w(new ImageWriter());
   w->path_ = path;
+  w->target_ = target;
   w->temp_ = temp;
+  w->temp_slot_ = slot;
   w->file_ = fdopen(fd, "wb");
   if (!w->file_) {
     error = fmt::format("cannot write '{}': {}", temp, std::strerror(errno));
@@ -193,7 +331,7 @@ std::unique_ptr<ImageWriter> ImageWriter::open(const std::string& path, int widt
     w->encoder_ = std::make_unique<PpmEncoder>();
   else
     w->encoder_ = std::make_unique<PngEncoder>();
-  error = w->encoder_->start(w->file_, width, height, bit_depth);
+  error = w->fail(w->encoder_->start(w->file_, width, height, bit_depth));
   if (!error.empty()) return nullptr;
   return w;
 }
@@ -202,6 +340,12 @@ ImageWriter::~ImageWriter() {
   encoder_.reset();
   if (file_) std::fclose(file_);
   if (!temp_.empty()) unlink(temp_.c_str());
+  release_temporary(temp_slot_);
+}
+
+std::string ImageWriter::fail(const std::string& cause) {
+  if (cause.empty()) return {};
+  return error_ = fmt::format("cannot write '{}': {}", path_, cause);
 }
 
 std::string ImageWriter::write_rows(const Rows& rows) {
@@ -212,7 +356,7 @@ std::string ImageWriter::write_rows(const Rows& rows) {
     return error_ = fmt::format("rows {} to {} are out of order", rows.first, rows.first + rows.count - 1);
   for (int j = 0; j < rows.count && error_.empty(); ++j) {
     pack_row(rows.pixels + static_cast<size_t>(j) * width_, width_, bit_depth_, row_);
-    error_ = encoder_->row(row_);
+    fail(encoder_->row(row_));
   }
   rows_done_ += rows.count;
   return error_;
@@ -232,16 +376,23 @@ std::string ImageWriter::finish() {
   if (!error_.empty()) return error_;
   if (rows_done_ != height_)
     return error_ = fmt::format("only {} of {} rows were written", rows_done_, height_);
-  error_ = encoder_->end();
+  fail(encoder_->end());
   encoder_.reset();
-  if (std::fflush(file_) != 0 && error_.empty())
-    error_ = fmt::format("cannot write '{}': {}", path_, std::strerror(errno));
-  if (std::fclose(file_) != 0 && error_.empty())
-    error_ = fmt::format("cannot write '{}': {}", path_, std::strerror(errno));
+  if (std::fflush(file_) != 0 && error_.empty()) fail(std::strerror(errno));
+  if (std::fclose(file_) != 0 && error_.empty()) fail(std::strerror(errno));
   file_ = nullptr;
-  if (error_.empty() && std::rename(temp_.c_str(), path_.c_str()) != 0)
-    error_ = fmt::format("cannot write '{}': {}", path_, std::strerror(errno));
-  if (error_.empty()) temp_.clear();  // renamed: nothing left to remove
+  // The target again, just before it is replaced: a device or a pipe put there since open()
+  // is left alone.
+  struct stat existing;
+  if (error_.empty() && stat(target_.c_str(), &existing) == 0 && !S_ISREG(existing.st_mode))
+    error_ = fmt::format("'{}' became {} while the image was made: it is left as it is", path_,
+                         kind_of(existing.st_mode));
+  if (error_.empty() && std::rename(temp_.c_str(), target_.c_str()) != 0) fail(std::strerror(errno));
+  if (error_.empty()) {
+    temp_.clear();  // renamed: nothing left to remove
+    release_temporary(temp_slot_);
+    temp_slot_ = -1;
+  }
   return error_;
 }
 

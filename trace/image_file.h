@@ -1,9 +1,14 @@
 // Writes an image as PNG (8 or 16 bits) or, for a name ending in .ppm, as binary PPM. The file is
 // written under a temporary name and renamed, so a failed run never leaves a partial image.
+//
+// What an image may replace: a new file, or an existing regular file that is none of the inputs
+// it was made from. A symbolic link is written through: the image replaces the file the link
+// points to (a link to a missing file creates it), and the link stays.
 #pragma once
 
 #include <cstdio>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -15,10 +20,12 @@ namespace povc::trace {
 // rendering, and a target that cannot be written is known before any rendering starts.
 class ImageWriter {
  public:
-  // Creates the temporary file next to `path` and writes the header. Returns null and sets
-  // `error` if that fails or the arguments are bad.
+  // Creates the temporary file next to the file `path` names and writes the header. Returns
+  // null and sets `error` if that fails, if the arguments are bad, or if the file is one the
+  // image must not replace: not a regular file, or the same file as one of `inputs` (the scene,
+  // and whatever it read), under whatever name.
   static std::unique_ptr<ImageWriter> open(const std::string& path, int width, int height, int bit_depth,
-                                           std::string& error);
+                                           std::string& error, std::span<const std::string> inputs = {});
   // Without finish(), the temporary file is removed.
   ~ImageWriter();
   ImageWriter(const ImageWriter&) = delete;
@@ -36,14 +43,23 @@ class ImageWriter {
 
  private:
   ImageWriter() = default;
+  // Sets the error "cannot write PATH: CAUSE" for a cause that is not empty; returns the error.
+  std::string fail(const std::string& cause);
 
-  std::string path_, temp_;
+  std::string path_;    // as given, for messages
+  std::string target_;  // the file replaced: path_, its symbolic links followed
+  std::string temp_;
+  int temp_slot_ = -1;  // where remove_temporary_images() finds temp_, if anywhere
   std::FILE* file_ = nullptr;
   std::unique_ptr<Encoder> encoder_;
   int width_ = 0, height_ = 0, bit_depth_ = 8, rows_done_ = 0;
   std::vector<unsigned char> row_;  // one row packed for the encoder
   std::string error_;
 };
+
+// Removes the temporary file of every ImageWriter open now: for a signal handler, before the
+// process ends. Async-signal-safe.
+void remove_temporary_images() noexcept;
 
 // The whole image at once. Returns an empty string on success, else what went wrong.
 std::string write_image(const Image& image, const std::string& path, int bit_depth = 8);

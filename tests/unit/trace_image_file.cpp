@@ -2,10 +2,15 @@
 // behind and never damages an existing file.
 #include <doctest/doctest.h>
 #include <png.h>
+#include <sys/resource.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -212,4 +217,96 @@ TEST_CASE("ImageWriter: an unwritable target fails at open; rows out of order or
     CHECK(w->write_rows(im, 0, 4) == "");
   }                           // dropped unfinished
   CHECK(dir.entries() == 0);  // no file and no temporary left by any of them
+}
+
+TEST_CASE("ImageWriter: a symbolic link is written through; the link stays") {
+  TempDir dir;
+  const Image im = gradient();
+  { std::ofstream(dir / "real.png") << "old"; }
+  fs::create_symlink("real.png", dir.path / "link.png");  // relative to the link's folder
+  REQUIRE(write_image(im, dir / "link.png") == "");
+  CHECK(fs::is_symlink(dir.path / "link.png"));
+  CHECK(read_all(dir / "real.png").substr(1, 3) == "PNG");
+  // A link to a file not there yet creates it, through a chain of two links.
+  fs::create_directories(dir.path / "sub");
+  fs::create_symlink(dir / "sub/new.png", dir.path / "to_new.png");
+  fs::create_symlink("to_new.png", dir.path / "to_to_new.png");
+  REQUIRE(write_image(im, dir / "to_to_new.png") == "");
+  CHECK(read_all(dir / "sub/new.png").substr(1, 3) == "PNG");
+  CHECK(fs::is_symlink(dir.path / "to_new.png"));
+  // Links in a loop: an error, and nothing written.
+  fs::create_symlink("loop_b.png", dir.path / "loop_a.png");
+  fs::create_symlink("loop_a.png", dir.path / "loop_b.png");
+  CHECK(write_image(im, dir / "loop_a.png").find("symbolic links") != std::string::npos);
+  CHECK(dir.entries() == 7);  // real, link, sub, to_new, to_to_new, loop_a, loop_b
+}
+
+TEST_CASE("ImageWriter: never over a file that is not regular, nor over an input") {
+  TempDir dir;
+  const Image im = gradient();
+  std::string error;
+  // A named pipe (and so any device): refused at open, left as it is.
+  REQUIRE(mkfifo((dir / "pipe.png").c_str(), 0644) == 0);
+  CHECK_FALSE(ImageWriter::open(dir / "pipe.png", im.width, im.height, 8, error));
+  CHECK(error.find("is a named pipe") != std::string::npos);
+  CHECK(fs::is_fifo(dir.path / "pipe.png"));
+  CHECK_FALSE(ImageWriter::open("/dev/null", im.width, im.height, 8, error));
+  CHECK(error.find("'/dev/null' is a character device") != std::string::npos);
+  // The scene, under its own name, under a link, or under another hard link.
+  { std::ofstream(dir / "scene.pov") << "sphere { 0, 1 }"; }
+  fs::create_symlink("scene.pov", dir.path / "scene_link.png");
+  fs::create_hard_link(dir.path / "scene.pov", dir.path / "scene_hard.png");
+  const std::vector<std::string> inputs{dir / "scene.pov"};
+  for (const std::string& name : {dir / "scene.pov", dir / "scene_link.png", dir / "scene_hard.png"}) {
+    CAPTURE(name);
+    CHECK_FALSE(ImageWriter::open(name, im.width, im.height, 8, error, inputs));
+    CHECK(error.find("the image must not replace it") != std::string::npos);
+  }
+  CHECK(read_all(dir / "scene.pov") == "sphere { 0, 1 }");
+  // Another file in the folder is still fine.
+  CHECK(ImageWriter::open(dir / "other.png", im.width, im.height, 8, error, inputs));
+  CHECK(dir.entries() == 4);  // pipe, scene, its two other names; no temporary left
+}
+
+TEST_CASE("ImageWriter: a write that fails names the file and the system's cause") {
+  // A file-size limit makes the write fail as a full disk does, with "File too large" (the
+  // signal it would also raise is ignored here, as povc ignores it).
+  TempDir dir;
+  Image big;
+  big.width = 400;
+  big.height = 300;
+  for (int k = 0; k < big.width * big.height; ++k)
+    big.pixels.push_back({(k * 37 % 101) / 100.0f, (k % 7) / 6.0f, (k * 13 % 29) / 28.0f});
+  rlimit before;
+  REQUIRE(getrlimit(RLIMIT_FSIZE, &before) == 0);
+  const auto old_handler = std::signal(SIGXFSZ, SIG_IGN);
+  rlimit small = before;
+  small.rlim_cur = 4096;
+  REQUIRE(setrlimit(RLIMIT_FSIZE, &small) == 0);
+  const std::string png = write_image(big, dir / "big.png", 16), ppm = write_image(big, dir / "big.ppm");
+  setrlimit(RLIMIT_FSIZE, &before);
+  std::signal(SIGXFSZ, old_handler);
+  CHECK(png == "cannot write '" + dir / "big.png" + "': " + std::strerror(EFBIG));
+  CHECK(ppm == "cannot write '" + dir / "big.ppm" + "': " + std::strerror(EFBIG));
+  CHECK(dir.entries() == 0);
+}
+
+TEST_CASE("remove_temporary_images: the temporary files of the writers open now go") {
+  TempDir dir;
+  const Image im = gradient();
+  std::string error;
+  auto a = ImageWriter::open(dir / "a.png", im.width, im.height, 8, error);
+  auto b = ImageWriter::open(dir / "b.ppm", im.width, im.height, 8, error);
+  REQUIRE(a);
+  REQUIRE(b);
+  CHECK(dir.entries() == 2);
+  remove_temporary_images();
+  CHECK(dir.entries() == 0);
+  // A finished writer's image is no temporary: it stays.
+  auto c = ImageWriter::open(dir / "c.png", im.width, im.height, 8, error);
+  REQUIRE(c);
+  REQUIRE(c->write_rows(im, 0, im.height) == "");
+  REQUIRE(c->finish() == "");
+  remove_temporary_images();
+  CHECK(fs::exists(dir.path / "c.png"));
 }
