@@ -6,6 +6,8 @@
 // thread keeps its own statistics, summed at the end.
 #include "trace/render.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -13,6 +15,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <string>
 
 #include "trace/camera.h"
 #include "trace/parallel.h"
@@ -25,6 +28,13 @@ namespace povc::trace {
 namespace {
 
 constexpr int kTileSize = 32;
+
+// The growth warning: given once the render has run this long, if a pixel takes at least this
+// many rays (a depth-5 scene takes tens), or a tenth as many and the image would take at least
+// this much longer.
+constexpr double kGrowthSeconds = 2;
+constexpr double kGrowthRaysPerPixel = 1e6;
+constexpr double kGrowthRemainingSeconds = 600;
 
 double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -74,13 +84,13 @@ class BandBuffers {
 
 }  // namespace
 
-void render_rows(const ir::Scene& scene, const RenderOptions& options,
+bool render_rows(const ir::Scene& scene, const RenderOptions& options,
                  const std::function<void(const Rows&)>& on_rows, RenderStats* stats) {
   Workers workers(options.threads);
-  render_rows(scene, options, workers, on_rows, stats);
+  return render_rows(scene, options, workers, on_rows, stats);
 }
 
-void render_rows(const ir::Scene& scene, const RenderOptions& options, Workers& workers,
+bool render_rows(const ir::Scene& scene, const RenderOptions& options, Workers& workers,
                  const std::function<void(const Rows&)>& on_rows, RenderStats* stats) {
   const int width = std::max(0, options.width), height = std::max(0, options.height);
 
@@ -108,22 +118,66 @@ void render_rows(const ir::Scene& scene, const RenderOptions& options, Workers& 
     const int x0 = (tile % tiles_x) * kTileSize, y0 = band * kTileSize;
     const int x1 = std::min(x0 + kTileSize, width), y1 = std::min(y0 + kTileSize, height);
     glm::vec3* rows = buffers.take(band);
-    for (int j = y0; j < y1; ++j)
+    for (int j = y0; j < y1; ++j) {
       for (int i = x0; i < x1; ++i)
         rows[static_cast<size_t>(j - y0) * width + i] = glm::vec3(tracer.camera_ray(camera.ray(i, j)));
-    pixels_done.fetch_add(static_cast<uint64_t>(x1 - x0) * (y1 - y0), std::memory_order_relaxed);
+      pixels_done.fetch_add(static_cast<uint64_t>(x1 - x0), std::memory_order_relaxed);
+    }
     // Release: the band's pixels are visible to whoever sees the count complete.
     return band_tiles[band].fetch_add(1, std::memory_order_release) + 1 == tiles_x;
   };
+  auto stopped = [&] { return options.stop && options.stop->load(std::memory_order_relaxed); };
 
   const uint64_t all = static_cast<uint64_t>(width) * height;
   std::optional<ProgressLine> line;
   if (options.progress) line.emplace(all);
+  // The progress line and the growth warning: redrawn, and looked at, as tiles finish and every
+  // TraceWatch::kTickRays rays, by whichever thread gets there first (the others go on tracing).
+  std::atomic<uint64_t> rays_traced{0};
+  std::mutex reporting;
+  bool warned = false;
+  auto report = [&] {
+    if (!line && !options.warn) return;
+    std::unique_lock lock(reporting, std::try_to_lock);
+    if (!lock) return;
+    const uint64_t done = pixels_done.load(std::memory_order_relaxed);
+    const uint64_t rays = rays_traced.load(std::memory_order_relaxed);
+    if (line) line->update(done, rays);
+    const double elapsed = seconds_since(start);
+    if (warned || !options.warn || elapsed < kGrowthSeconds || done >= all) return;
+    // Each thread has a pixel under way: counting them keeps this a lower bound of the rays a
+    // pixel takes, as is the time it gives.
+    const double per_pixel = static_cast<double>(rays) / static_cast<double>(done + threads);
+    const double remaining =
+        per_pixel * static_cast<double>(all - done) / (static_cast<double>(rays) / elapsed);
+    if (per_pixel < kGrowthRaysPerPixel &&
+        (per_pixel < kGrowthRaysPerPixel / 10 || remaining < kGrowthRemainingSeconds))
+      return;
+    warned = true;
+    if (line) line->end_line();
+    options.warn(
+        fmt::format("the ray tree is growing without bound: {:.3g} rays for {} of {} pixels in {:.0f} s "
+                    "(max depth {}); at this rate the image takes at least {} more",
+                    static_cast<double>(rays), done, all, elapsed,
+                    std::min(scene.settings.max_depth, kMaxTraceDepth), rough_duration(remaining)));
+  };
+  auto watch = [&] {
+    TraceWatch w;
+    w.stop = options.stop;
+    if (line || options.warn)
+      w.tick = [&] {
+        rays_traced.fetch_add(TraceWatch::kTickRays, std::memory_order_relaxed);
+        report();
+      };
+    return w;
+  };
   int next_band = 0;
   auto band_done = [&](int band) { return band_tiles[band].load(std::memory_order_acquire) == tiles_x; };
-  // Hands on the complete bands, in order, from the next one due.
+  // Hands on the complete bands, in order, from the next one due; nothing once stopped (the
+  // image is not going to be finished).
   auto deliver = [&] {
-    if (line) line->update(pixels_done.load(std::memory_order_relaxed));
+    report();
+    if (stopped()) return;
     for (; next_band < tiles_y && band_done(next_band); ++next_band) {
       const int first = next_band * kTileSize;
       on_rows(Rows{width, first, std::min(kTileSize, height - first), buffers.take(next_band)});
@@ -134,8 +188,8 @@ void render_rows(const ir::Scene& scene, const RenderOptions& options, Workers& 
   if (threads == 1) {
     // One thread: the calling thread renders, and hands each band on as it completes (tiles go
     // in order).
-    Tracer tracer(scene, world);
-    for (int tile = 0; tile < tile_count; ++tile)
+    Tracer tracer(scene, world, watch());
+    for (int tile = 0; tile < tile_count && !stopped(); ++tile)
       if (render_tile(tracer, tile) || options.progress) deliver();
     thread_stats[0] = tracer.stats();
   } else {
@@ -147,8 +201,9 @@ void render_rows(const ir::Scene& scene, const RenderOptions& options, Workers& 
     std::atomic<bool> failed{false};
     workers.run(threads, [&](int id) {
       try {
-        Tracer tracer(scene, world);
-        for (int tile; !failed.load(std::memory_order_relaxed) && (tile = queue.next(id)) >= 0;) {
+        Tracer tracer(scene, world, watch());
+        for (int tile;
+             !failed.load(std::memory_order_relaxed) && !stopped() && (tile = queue.next(id)) >= 0;) {
           if (render_tile(tracer, tile) || options.progress) {
             std::unique_lock lock(delivering, std::try_to_lock);
             if (lock) deliver();
@@ -162,11 +217,18 @@ void render_rows(const ir::Scene& scene, const RenderOptions& options, Workers& 
     });
     deliver();
   }
-  if (line) line->finish(all);
+  const bool complete = next_band == tiles_y;
+  if (line) {
+    if (complete)
+      line->finish(all, rays_traced.load());
+    else
+      line->end_line();
+  }
 
   total.render_seconds = seconds_since(start);
   for (const RenderStats& s : thread_stats) add(total, s);
   if (stats) *stats = total;
+  return complete;
 }
 
 Image render(const ir::Scene& scene, const RenderOptions& options, RenderStats* stats) {

@@ -1,6 +1,7 @@
 // trace/: renders a render-IR scene into an image, tile by tile on all cores.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -39,7 +40,13 @@ struct RenderOptions {
   int width = 512;
   int height = 512;
   int threads = 0;        // 0: all cores
-  bool progress = false;  // a progress line on stderr
+  bool progress = false;  // a progress line on stderr, redrawn as rays are traced
+  // Once set (by a signal handler, say), every ray is black and no tile starts: the render ends
+  // within moments, incomplete, and render_rows() returns false.
+  const std::atomic<bool>* stop = nullptr;
+  // Told, once, when the ray tree grows so fast that the image would take hours at the rate
+  // seen (at a high max_depth, reflective and transparent surfaces double it at each level).
+  std::function<void(const std::string&)> warn = nullptr;
 };
 
 struct RenderStats {
@@ -57,12 +64,13 @@ struct RenderStats {
 // bottom, one call at a time (from whichever render thread finished the band: the calling
 // thread is one), while the rest is still being rendered (every row once, all of them before
 // render_rows() returns). Only the bands in flight are held: an image file is
-// written as it is made, and the whole image never takes memory.
-void render_rows(const ir::Scene& scene, const RenderOptions& options,
+// written as it is made, and the whole image never takes memory. Returns false if
+// options.stop ended it first (then not every row was handed on).
+bool render_rows(const ir::Scene& scene, const RenderOptions& options,
                  const std::function<void(const Rows&)>& on_rows, RenderStats* stats = nullptr);
 // The same on the threads of `workers` (options.threads is not looked at), which build the
 // scene's BVH and render it: a program that keeps its threads from stage to stage (povc).
-void render_rows(const ir::Scene& scene, const RenderOptions& options, Workers& workers,
+bool render_rows(const ir::Scene& scene, const RenderOptions& options, Workers& workers,
                  const std::function<void(const Rows&)>& on_rows, RenderStats* stats = nullptr);
 
 // The whole image.

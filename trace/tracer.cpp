@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "trace/lighting.h"
 #include "trace/refraction.h"
@@ -17,10 +18,11 @@ bool is_finite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) 
 
 }  // namespace
 
-Tracer::Tracer(const ir::Scene& scene, const World& world)
+Tracer::Tracer(const ir::Scene& scene, const World& world, TraceWatch watch)
     : scene_(scene),
       world_(world),
       max_depth_(std::min(scene.settings.max_depth, kMaxTraceDepth)),
+      watch_(std::move(watch)),
       camera_media_(world.containing(scene.camera.location)),
       last_blocker_(scene.lights.size(), World::kNone) {}
 
@@ -29,6 +31,11 @@ Vec3 Tracer::trace(const Ray& ray, const InteriorStack& media, int parent_level,
   const ir::Settings& s = scene_.settings;
   if (parent_level >= max_depth_ || nesting_ >= kMaxRayNesting || weight < s.min_weight) return Vec3(0.0);
   if (!is_finite(ray.origin) || !is_finite(ray.direction)) return Vec3(0.0);
+  if (watch_.stop && watch_.stop->load(std::memory_order_relaxed)) return Vec3(0.0);
+  if (--until_tick_ == 0) {
+    until_tick_ = TraceWatch::kTickRays;
+    if (watch_.tick) watch_.tick();
+  }
   switch (kind) {
     case RayKind::Camera: ++stats_.camera_rays; break;
     case RayKind::Reflected: ++stats_.reflected_rays; break;

@@ -2,6 +2,9 @@
 // reflection, transmission, recursion). One Tracer per thread; it owns only its statistics.
 #pragma once
 
+#include <atomic>
+#include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "trace/hit.h"
@@ -24,9 +27,16 @@ inline constexpr int kMaxTraceDepth = 256;
 // bounds the tracer's stack (trace_tracer.cpp measures what it takes).
 inline constexpr int kMaxRayNesting = 1024;
 
+// What a render hears from a tracer as it goes.
+struct TraceWatch {
+  static constexpr uint32_t kTickRays = 1u << 16;
+  const std::atomic<bool>* stop = nullptr;  // once set, every ray is black
+  std::function<void()> tick;               // called every kTickRays rays, on the tracing thread
+};
+
 class Tracer {
  public:
-  Tracer(const ir::Scene& scene, const World& world);
+  Tracer(const ir::Scene& scene, const World& world, TraceWatch watch = {});
 
   // A camera ray: generation 1, weight 1, starting inside every object containing the camera.
   Vec3 camera_ray(const Ray& ray) { return trace(ray, camera_media_, 0, false, 1.0, RayKind::Camera); }
@@ -58,6 +68,8 @@ class Tracer {
   const World& world_;
   const int max_depth_;  // the scene's, at most kMaxTraceDepth
   int nesting_ = 0;      // rays being traced, one inside the other
+  TraceWatch watch_;
+  uint32_t until_tick_ = TraceWatch::kTickRays;
   InteriorStack camera_media_;
   std::vector<uint32_t> last_blocker_;  // per light: the object that last shadowed it (a hint only)
   RenderStats stats_;

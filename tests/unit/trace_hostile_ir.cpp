@@ -140,7 +140,7 @@ std::vector<glm::vec3> render_all(const ir::Scene& s, int threads, int& rows_see
   constexpr int kWidth = 7, kHeight = 5;
   std::vector<glm::vec3> pixels;
   rows_seen = 0;
-  RenderOptions options{kWidth, kHeight, threads, false};
+  RenderOptions options{.width = kWidth, .height = kHeight, .threads = threads};
   render_rows(s, options, [&](const Rows& rows) {
     CHECK(rows.first == rows_seen);
     rows_seen += rows.count;
@@ -188,7 +188,7 @@ TEST_CASE("hostile IR: a max_depth of INT_MAX in a scene that reflects and trans
   s.objects.back().finish = 1;
   int rows = 0;
   RenderStats stats;
-  RenderOptions options{7, 5, 2, false};
+  RenderOptions options{.width = 7, .height = 5, .threads = 2};
   render_rows(
       s, options, [&](const Rows& r) { rows += r.count; }, &stats);
   CHECK(rows == 5);

@@ -3,14 +3,18 @@
 #include <pthread.h>
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <climits>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <functional>
+#include <string>
 #include <vector>
 
 #include "tests/unit/trace_test_util.h"
+#include "trace/progress.h"
 #include "trace/render.h"
 #include "trace/tracer.h"
 #include "trace/world.h"
@@ -257,7 +261,7 @@ static ir::Scene sphere_over_plane() {
 
 TEST_CASE("render: the same bytes for any thread count, stats filled") {
   const ir::Scene s = sphere_over_plane();
-  RenderOptions one{70, 50, 1, false}, four{70, 50, 4, false};
+  RenderOptions one{.width = 70, .height = 50, .threads = 1}, four{.width = 70, .height = 50, .threads = 4};
   RenderStats stats1, stats4;
   const Image a = render(s, one, &stats1), b = render(s, four, &stats4);
   REQUIRE(a.pixels.size() == 70u * 50u);
@@ -276,7 +280,8 @@ TEST_CASE("render_rows: every row once, top to bottom, the same pixels as the wh
   const ir::Scene s = sphere_over_plane();
   for (int threads : {1, 3}) {
     CAPTURE(threads);
-    const RenderOptions options{45, 70, threads, false};  // 70 rows: bands of 32, 32 and 6
+    const RenderOptions options{
+        .width = 45, .height = 70, .threads = threads};  // 70 rows: bands of 32, 32 and 6
     std::vector<glm::vec3> seen;
     int next_row = 0, calls = 0;
     render_rows(s, options, [&](const Rows& rows) {
@@ -352,4 +357,71 @@ TEST_CASE("through 2,000 nested glass spheres of ior 1 the rays stop at kMaxRayN
   CHECK(stats.refracted_rays == kMaxRayNesting - 1);
   MESSAGE("stack for ", kMaxRayNesting, " nested rays: ", used, " bytes");
   CHECK(used < kTracerStackBudget);
+}
+
+// Inside a box of six mirrors, a glass sphere that is a mirror too: every hit on it spawns two
+// rays of undiminished weight, and at the depth of 256 the ray tree has no end in sight.
+static ir::Scene runaway() {
+  ir::Scene s;
+  s.settings.max_depth = 256;
+  s.settings.min_weight = 0;
+  s.lights.push_back({{0, 1, -1}, Vec3(1.0), {}});
+  s.camera.location = {0, 0, -1};
+  for (int axis = 0; axis < 3; ++axis)
+    for (double side : {-2.0, 2.0}) {
+      Vec3 n(0.0);
+      n[axis] = 1;
+      add_object(s, ir::Plane{n, side}, mirror_material(1));
+    }
+  ir::Material glass = mirror_material(1);
+  glass.filter = 1;
+  glass.color = Vec3(1.0);
+  glass.ior = 1.5;
+  add_object(s, ir::Sphere{{0, 0, 0}, 0.5}, glass);
+  return s;
+}
+
+TEST_CASE("render_rows: a stop asked for ends the render, unfinished, and hands on nothing more") {
+  const ir::Scene s = sphere_over_plane();
+  std::atomic<bool> stop{true};
+  RenderOptions options{.width = 40, .height = 40, .threads = 2};
+  options.stop = &stop;
+  int rows = 0;
+  CHECK_FALSE(render_rows(s, options, [&](const Rows& r) { rows += r.count; }));
+  CHECK(rows == 0);
+  stop = false;
+  CHECK(render_rows(s, options, [&](const Rows& r) { rows += r.count; }));
+  CHECK(rows == 40);
+}
+
+TEST_CASE("render_rows: a ray tree without end gets one warning, and a stop then ends it in moments") {
+  const ir::Scene s = runaway();
+  std::atomic<bool> stop{false};
+  std::vector<std::string> warnings;
+  RenderOptions options{.width = 16, .height = 16, .threads = 2};
+  options.stop = &stop;
+  options.warn = [&](const std::string& message) {
+    warnings.push_back(message);
+    stop = true;
+  };
+  RenderStats stats;
+  const auto start = std::chrono::steady_clock::now();
+  CHECK_FALSE(render_rows(
+      s, options, [](const Rows&) {}, &stats));
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  REQUIRE(warnings.size() == 1);
+  CHECK(warnings[0].find("the ray tree is growing without bound") != std::string::npos);
+  CHECK(warnings[0].find("(max depth 256)") != std::string::npos);
+  // The warning comes after 2 s of rendering; the stop takes effect at once.
+  CHECK(seconds < 10);
+  CHECK(stats.reflected_rays > 1000000u);
+}
+
+TEST_CASE("rough_duration: a long time, roughly") {
+  CHECK(rough_duration(42) == "42 s");
+  CHECK(rough_duration(600) == "10 minutes");
+  CHECK(rough_duration(3 * 3600) == "3.0 hours");
+  CHECK(rough_duration(10 * 86400) == "10 days");
+  CHECK(rough_duration(3e9) == "95 years");
+  CHECK(rough_duration(1e308 * 10) == "for ever");
 }
