@@ -1,10 +1,13 @@
 // The povc command: options, then the stages in order (parse, lower, render, write), then an
 // exit status. No rendering logic lives here.
 #include <fmt/format.h>
+#include <signal.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <atomic>
 #include <chrono>
+#include <cstring>
 #include <filesystem>
 #include <functional>
 #include <iostream>
@@ -70,6 +73,113 @@ void print_stats(const povc::trace::RenderStats& s, double parse_s, double lower
       s.reflected_rays, s.refracted_rays, s.shadow_rays, rays,
       s.render_seconds > 0 ? rays / s.render_seconds / 1e6 : 0.0, static_cast<double>(s.box_tests) * per_ray,
       static_cast<double>(s.object_tests) * per_ray);
+}
+
+// ---- signals --------------------------------------------------------------------------------
+//
+// SIGINT, SIGTERM, SIGHUP and SIGQUIT end povc with one line on stderr and no temporary image
+// left behind, then by the signal itself (SIGQUIT: by exit status 131, without a core dump of a
+// run that ended cleanly), so that a shell sees status 128 + the signal (130 for Ctrl-C) and a
+// script's loop stops. During the render the first signal stops it: its tiles wind down in
+// moments, --stats still reports what was traced. Any other time, or at a second signal, the
+// handler ends the process at once. A crash (SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT) also
+// removes the temporary image before it ends the process as it would have ended.
+
+constexpr int kStopSignals[] = {SIGINT, SIGTERM, SIGHUP, SIGQUIT};
+constexpr int kCrashSignals[] = {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT};
+
+std::atomic<bool> rendering{false};         // the render is under way: a first signal stops it
+std::atomic<bool> stop_render{false};       // RenderOptions::stop
+std::atomic<int> stopped_by{0};             // the signal that stopped the render
+std::atomic<bool> progress_on_line{false};  // the progress line may be on the screen
+struct sigaction crash_defaults[std::size(kCrashSignals)];
+
+const char* signal_name(int sig) {
+  switch (sig) {
+    case SIGINT: return "SIGINT";
+    case SIGTERM: return "SIGTERM";
+    case SIGHUP: return "SIGHUP";
+    case SIGQUIT: return "SIGQUIT";
+    default: return "a signal";
+  }
+}
+
+// Only async-signal-safe calls from here: write, unlink (remove_temporary_images), sigaction,
+// raise, _exit.
+void write_text(const char* text) {
+  for (size_t left = std::strlen(text); left > 0;) {
+    const ssize_t n = write(STDERR_FILENO, text, left);
+    if (n <= 0) return;
+    text += n;
+    left -= static_cast<size_t>(n);
+  }
+}
+
+// Ends the process as `sig` would, once the temporary image is gone.
+[[noreturn]] void end_by_signal(int sig) {
+  povc::trace::remove_temporary_images();
+  if (sig != SIGQUIT) {
+    struct sigaction dfl {};
+    dfl.sa_handler = SIG_DFL;
+    sigemptyset(&dfl.sa_mask);
+    sigaction(sig, &dfl, nullptr);
+    sigset_t just;
+    sigemptyset(&just);
+    sigaddset(&just, sig);
+    pthread_sigmask(SIG_UNBLOCK, &just, nullptr);
+    raise(sig);
+  }
+  _exit(128 + sig);
+}
+
+void on_stop_signal(int sig) {
+  if (rendering.load() && !stop_render.exchange(true)) {
+    stopped_by.store(sig);
+    return;  // the render winds down; run() reports it and ends the process
+  }
+  if (progress_on_line.load()) write_text("\n");
+  write_text("povc: interrupted by ");
+  write_text(signal_name(sig));
+  write_text(": no image written\n");
+  end_by_signal(sig);
+}
+
+void on_crash_signal(int sig, siginfo_t* info, void*) {
+  povc::trace::remove_temporary_images();
+  // The action povc replaced (the default, or a sanitizer's report) takes over: put back, it
+  // meets the faulting instruction again on return; a signal sent by kill() is raised again.
+  for (size_t k = 0; k < std::size(kCrashSignals); ++k)
+    if (kCrashSignals[k] == sig) sigaction(sig, &crash_defaults[k], nullptr);
+  if (info->si_code <= 0) raise(sig);
+}
+
+void install_signal_handlers() {
+  struct sigaction stop {};
+  stop.sa_handler = on_stop_signal;
+  sigemptyset(&stop.sa_mask);
+  for (int sig : kStopSignals) sigaddset(&stop.sa_mask, sig);
+  // A signal ignored on entry stays ignored: nohup's SIGHUP, and SIGINT and SIGQUIT for a
+  // command a shell started in the background.
+  for (int sig : kStopSignals) {
+    struct sigaction before {};
+    if (sigaction(sig, nullptr, &before) == 0 && before.sa_handler == SIG_IGN) continue;
+    sigaction(sig, &stop, nullptr);
+  }
+  // A stack overflow's SIGSEGV needs a stack to run its handler on (this thread's only).
+  static char crash_stack[64 * 1024];
+  stack_t alternate{};
+  alternate.ss_sp = crash_stack;
+  alternate.ss_size = sizeof crash_stack;
+  sigaltstack(&alternate, nullptr);
+  struct sigaction crash {};
+  crash.sa_sigaction = on_crash_signal;
+  crash.sa_flags = SA_SIGINFO | SA_ONSTACK;
+  sigemptyset(&crash.sa_mask);
+  for (size_t k = 0; k < std::size(kCrashSignals); ++k)
+    sigaction(kCrashSignals[k], &crash, &crash_defaults[k]);
+  // Past a file-size limit (ulimit -f) a write then fails with "File too large", reported with
+  // the file's name, instead of the signal killing povc with the temporary image half written.
+  signal(SIGXFSZ, SIG_IGN);
 }
 
 // What the front end hands on: the IR, and the times of its stages.
@@ -175,7 +285,8 @@ int run(const Args& a);
 int main(int argc, char** argv) {
   Args a;
   CLI::App app{"povc: a compiler-style renderer for the POV-Ray scene language", "povc"};
-  app.add_option("scene", a.scene, "The scene file (.pov) to read")->required();
+  app.add_option("scene", a.scene, "The scene file (.pov) to read; - reads it from the standard input")
+      ->required();
   auto* render_flag = app.add_flag("--render", a.render, "Render the scene to an image (the default action)");
   auto* ast_flag = app.add_flag("--dump-ast", a.dump_ast, "Print the scene as parsed (the AST) and exit");
   auto* ir_flag = app.add_flag("--dump-ir", a.dump_ir, "Print the resolved render IR and exit");
@@ -185,8 +296,11 @@ int main(int argc, char** argv) {
   ast_flag->excludes(ir_flag)->excludes(check_flag);
   ir_flag->excludes(check_flag);
   app.add_flag("--json", a.json, "With --dump-ast: print JSON instead of the indented tree")->needs(ast_flag);
-  app.add_option("-o,--output", a.output,
-                 "Output image (.png, or .ppm); default: SCENE's name with .png here");
+  app.add_option(
+      "-o,--output", a.output,
+      "Output image (.png, or .ppm); default: SCENE's name with .png here (stdin.png for -). It "
+      "replaces a regular file only, never the scene itself; a symbolic link is written through to "
+      "the file it names");
   app.add_option("-W,--width", a.width, "Image width in pixels")
       ->check(CLI::Range(1, 65535))
       ->capture_default_str();
@@ -195,7 +309,8 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option(
          "-d,--max-depth", a.max_depth,
-         "Maximal recursion depth: 1 traces camera rays only (default: the scene's max_trace_level, or 5)")
+         "Maximal recursion depth: 1 traces camera rays only (default: the scene's max_trace_level, at "
+         "most 256, or 5)")
       ->check(CLI::Range(1, 256));
   app.add_option("-w,--min-weight", a.min_weight,
                  "Ray weight threshold in [0, 1]: rays of lower weight are not traced (default: the scene's "
@@ -216,7 +331,10 @@ int main(int argc, char** argv) {
   app.add_flag("--werror", a.werror, "Treat warnings as errors");
   app.footer(
       "Exit status: 0 success, 1 error in the scene, 2 bad command line, 3 input/output error, 4 out of\n"
-      "memory (or another failure of the system).\n"
+      "memory (or another failure of the system). SIGINT, SIGTERM, SIGHUP or SIGQUIT ends povc with one\n"
+      "line and no image or temporary file left, by that signal: status 128 + its number (130 for\n"
+      "Ctrl-C). During the render a first signal stops it in moments (--stats still reports), a\n"
+      "second ends povc at once.\n"
       "Example: povc --render scenes/assignment.pov -o assignment.png --max-depth 5 --min-weight 0.004");
 
   try {
@@ -230,6 +348,7 @@ int main(int argc, char** argv) {
     return kUsageError;
   }
 
+  install_signal_handlers();
   // Out of memory, or no thread to be had where one is needed: a message and a status, not a
   // crash. Nothing is left half written (ImageWriter renames its file only when finished).
   try {
@@ -258,8 +377,10 @@ int run(const Args& a) {
   // The output file is opened before rendering: a target that cannot be written is reported
   // at once, and the image is encoded band by band while the rest of it renders.
   const std::string out = a.output.empty() ? default_output(a.scene) : a.output;
+  // Every file the scene was read from, which the image must not replace.
+  const std::vector<std::string> inputs{a.scene == "-" ? "/dev/stdin" : a.scene};
   std::string error;
-  auto writer = povc::trace::ImageWriter::open(out, a.width, a.height, a.bit_depth, error);
+  auto writer = povc::trace::ImageWriter::open(out, a.width, a.height, a.bit_depth, error, inputs);
   if (!writer) {
     std::cerr << "povc: error: " << error << "\n";
     return kIoError;
@@ -269,9 +390,18 @@ int run(const Args& a) {
   render_options.width = a.width;
   render_options.height = a.height;
   render_options.progress = !a.quiet && isatty(STDERR_FILENO);
+  render_options.stop = &stop_render;
+  if (!a.quiet) {
+    render_options.warn = [](const std::string& message) {
+      std::cerr << "povc: warning: " << message
+                << "\n      = help: a lower --max-depth or a higher --min-weight cuts the ray tree short\n";
+    };
+  }
   povc::trace::RenderStats stats;
+  progress_on_line = render_options.progress;
+  rendering = true;
   // The image goes to the writer band by band; it is never held whole.
-  povc::trace::render_rows(
+  const bool complete = povc::trace::render_rows(
       ir, render_options, *workers,
       [&](const povc::trace::Rows& rows) {
         const auto t = std::chrono::steady_clock::now();
@@ -279,6 +409,17 @@ int run(const Args& a) {
         encode_s += seconds_since(t);
       },
       &stats);
+  rendering = false;
+  progress_on_line = false;
+  if (!complete) {
+    writer.reset();  // removes the temporary image
+    const int sig = stopped_by.load();
+    std::cerr << fmt::format("povc: interrupted by {} after {:.1f} s of rendering: no image written\n",
+                             signal_name(sig), stats.render_seconds);
+    if (a.stats) print_stats(stats, parse_s, lower_s, 0, encode_s, a.width, a.height);
+    std::cerr.flush();
+    end_by_signal(sig);
+  }
   const auto t_finish = std::chrono::steady_clock::now();
   error = writer->finish();
   const double write_s = seconds_since(t_finish);

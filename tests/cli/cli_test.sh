@@ -43,6 +43,48 @@ cat >semantic.pov <<'POV'
 sphere { <0, 0, 0>, Radius pigment { color Undeclared } }
 POV
 
+# A mirror box holding a mirror-glass sphere, at depth 256: the ray tree never ends in practice.
+cat >runaway.pov <<'POV'
+global_settings { max_trace_level 256 adc_bailout 0 }
+camera { location <0,0,-1> look_at 0 }
+light_source { <0,1,-1> color rgb 1 }
+#declare M = finish { reflection 1 }
+plane { x, 2 pigment { rgb 0 } finish { M } }
+plane { x, -2 pigment { rgb 0 } finish { M } }
+plane { y, 2 pigment { rgb 0 } finish { M } }
+plane { y, -2 pigment { rgb 0 } finish { M } }
+plane { z, 2 pigment { rgb 0 } finish { M } }
+plane { z, -2 pigment { rgb 0 } finish { M } }
+sphere { 0, 0.5 pigment { rgbf 1 } finish { reflection 1 } interior { ior 1.5 } }
+POV
+no_temporaries() {  # no_temporaries WHAT: fails if a hidden file (a temporary image) is left
+  local left
+  left=$(ls -A | grep '^\.' || true)
+  [ -z "$left" ] || fail "$1 left temporary files: $left"
+}
+wait_for_temporary() {  # waits (up to 20 s) for the render to have opened its temporary image
+  for _ in $(seq 200); do
+    ls -A | grep -q '^\.run\.png\.' && return 0
+    sleep 0.1
+  done
+  fail "no temporary image appeared"
+}
+wait_for_exit() {  # wait_for_exit PID: its exit status in $got, after at most 20 s (then killed)
+  for _ in $(seq 200); do
+    kill -0 "$1" 2>/dev/null || break
+    sleep 0.1
+  done
+  if kill -0 "$1" 2>/dev/null; then
+    kill -s KILL "$1"
+    fail "process $1 did not end within 20 s of its signal"
+  fi
+  wait "$1"
+  got=$?
+}
+# A shell starts a background command with SIGINT and SIGQUIT ignored, which povc keeps
+# ignoring (as it keeps nohup's SIGHUP ignored): these start with every signal at its default.
+background() { env --default-signal "$@" & }
+
 case "$case_name" in
   help)
     expect_status 0 "$povc" --help
@@ -51,6 +93,8 @@ case "$case_name" in
       grep -qF -- "$opt" out.txt || fail "--help does not document $opt"
     done
     grep -qF "Exit status" out.txt || fail "--help does not state the exit statuses"
+    grep -qF "128 + its number" out.txt || fail "--help does not state the status after a signal"
+    grep -qF "standard input" out.txt || fail "--help does not say that - is the standard input"
     ;;
   usage_errors)
     expect_status 2 "$povc"
@@ -200,6 +244,92 @@ POV
     for f in ior mirrors onion; do [ -s $f.png ] || fail "$f.pov rendered no image"; done
     leftovers=$(ls -A | grep '^\.' || true)
     [ -z "$leftovers" ] || fail "temporary files left: $leftovers"
+    ;;
+  signals)
+    # A signal mid-render: one line, no temporary image and no image left, and the process ends
+    # by the signal, so the shell sees 128 + its number.
+    for sig in INT TERM HUP QUIT; do
+      background "$povc" runaway.pov -W 64 -H 64 -o run.png >out.txt 2>err.txt
+      pid=$!
+      wait_for_temporary
+      kill -s $sig $pid
+      wait_for_exit $pid
+      want=$((128 + $(kill -l $sig)))
+      [ "$got" -eq "$want" ] || fail "SIG$sig mid-render: exit $got, expected $want; stderr: $(head -c 300 err.txt)"
+      expect_stderr "povc: interrupted by SIG$sig after"
+      [ "$(grep -c 'interrupted' err.txt)" -eq 1 ] || fail "SIG$sig: not one line: $(cat err.txt)"
+      [ ! -e run.png ] || fail "SIG$sig left an image"
+      no_temporaries "SIG$sig"
+    done
+    # --stats still reports what was traced; and a second SIGINT, at once, ends it all the same.
+    background "$povc" runaway.pov -W 64 -H 64 -o run.png --stats >out.txt 2>err.txt
+    pid=$!
+    wait_for_temporary
+    kill -s INT $pid
+    kill -s INT $pid
+    wait_for_exit $pid
+    [ "$got" -eq 130 ] || fail "two SIGINTs: exit $got, expected 130"
+    expect_stderr "interrupted by SIGINT"
+    no_temporaries "two SIGINTs"
+    # Outside the render (here: waiting for the scene on the standard input) it ends at once.
+    mkfifo scene_pipe
+    background "$povc" scene_pipe -o stdin.png >out.txt 2>err.txt
+    pid=$!
+    exec 3>scene_pipe  # povc now waits for the scene's first byte
+    sleep 0.5
+    kill -s TERM $pid
+    wait_for_exit $pid
+    exec 3>&-
+    [ "$got" -eq 143 ] || fail "SIGTERM while reading: exit $got, expected 143"
+    expect_stderr "povc: interrupted by SIGTERM: no image written"
+    # A signal ignored on entry stays ignored (nohup): the render goes on, and ends by another.
+    (trap '' HUP && exec "$povc" runaway.pov -W 64 -H 64 -o run.png >out.txt 2>err.txt) &
+    pid=$!
+    wait_for_temporary
+    kill -s HUP $pid
+    sleep 0.5
+    kill -0 $pid 2>/dev/null || fail "an ignored SIGHUP ended the render"
+    kill -s TERM $pid
+    wait_for_exit $pid
+    [ "$got" -eq 143 ] || fail "SIGTERM after an ignored SIGHUP: exit $got, expected 143"
+    no_temporaries "an ignored SIGHUP"
+    ;;
+  output_rules)
+    # The scene is never the output, under its own name or another: not by -o, not by default.
+    cp good.pov scene.pov
+    expect_status 3 "$povc" scene.pov -o scene.pov -W 8 -H 8 -q
+    expect_stderr "'scene.pov' is read by the scene: the image must not replace it"
+    ln scene.pov hard.png
+    ln -s scene.pov soft.png
+    expect_status 3 "$povc" scene.pov -o hard.png -W 8 -H 8 -q
+    expect_status 3 "$povc" scene.pov -o soft.png -W 8 -H 8 -q
+    expect_stderr "the same file as 'scene.pov'"
+    cp good.pov named.png
+    expect_status 3 "$povc" named.png -W 8 -H 8 -q  # its default output is named.png
+    cmp -s scene.pov good.pov && cmp -s named.png good.pov || fail "a scene file was replaced"
+    # Nor a file that is not regular (a named pipe here; a device alike).
+    mkfifo fifo.png
+    expect_status 3 "$povc" good.pov -o fifo.png -W 8 -H 8 -q
+    expect_stderr "'fifo.png' is a named pipe"
+    [ -p fifo.png ] || fail "the named pipe was replaced"
+    # A symbolic link is written through to its target; the link stays.
+    printf 'old' >target.png
+    ln -s target.png link.png
+    expect_status 0 "$povc" good.pov -o link.png -W 8 -H 8 -q
+    [ -L link.png ] || fail "the symbolic link was replaced"
+    [ "$(head -c 4 target.png | tail -c 3)" = "PNG" ] || fail "the link's target is not the new image"
+    no_temporaries "the output rules"
+    ;;
+  full_disk)
+    # A write that fails (here past a file-size limit; a full disk alike) names the file and the
+    # cause, leaves nothing behind, and keeps an image that was there.
+    printf 'precious' >big.png
+    (ulimit -f 8 && exec "$povc" good.pov -W 256 -H 256 -o big.png) >out.txt 2>err.txt
+    got=$?
+    [ "$got" -eq 3 ] || fail "past the file-size limit: exit $got, expected 3; stderr: $(head -c 300 err.txt)"
+    expect_stderr "povc: error: cannot write 'big.png': File too large"
+    [ "$(cat big.png)" = "precious" ] || fail "a failed write clobbered big.png"
+    no_temporaries "a failed write"
     ;;
   out_of_memory)
     # 60,000 spheres (4 MB) need some 100 MB; under a 40 MB address-space limit every stage that
