@@ -282,6 +282,18 @@ POV
     exec 3>&-
     [ "$got" -eq 143 ] || fail "SIGTERM while reading: exit $got, expected 143"
     expect_stderr "povc: interrupted by SIGTERM: no image written"
+    # A crash's signal (here sent, as a crash would raise it) ends povc as it would have, but
+    # without the temporary image.
+    for sig in SEGV ABRT; do
+      background "$povc" runaway.pov -W 64 -H 64 -o run.png >out.txt 2>err.txt
+      pid=$!
+      wait_for_temporary
+      kill -s $sig $pid
+      wait_for_exit $pid
+      want=$((128 + $(kill -l $sig)))
+      [ "$got" -eq "$want" ] || fail "SIG$sig: exit $got, expected $want"
+      no_temporaries "SIG$sig"
+    done
     # A signal ignored on entry stays ignored (nohup): the render goes on, and ends by another.
     (trap '' HUP && exec "$povc" runaway.pov -W 64 -H 64 -o run.png >out.txt 2>err.txt) &
     pid=$!
