@@ -2,7 +2,10 @@
 
 #include <pthread.h>
 #include <sched.h>
+#include <sys/resource.h>
+#include <unistd.h>
 
+#include <cstdio>
 #include <system_error>
 
 namespace povc::trace {
@@ -18,6 +21,32 @@ void bind(pthread_t thread, int core) {
 }
 #endif
 
+// How many of `wanted` threads have room for their stacks under an address-space limit
+// (ulimit -v): a thread's whole stack is reserved when it starts (8 MiB by default), and 1,023
+// threads that took all the room (there are threads enough for that under 100 MB) left the work
+// itself out of memory. They get at most a quarter of what the process has left; no limit, no
+// cap.
+int threads_with_room(int wanted) {
+  rlimit limit{};
+  if (getrlimit(RLIMIT_AS, &limit) != 0 || limit.rlim_cur == RLIM_INFINITY) return wanted;
+  size_t stack = size_t{8} << 20;
+  pthread_attr_t attr;
+  if (pthread_getattr_default_np(&attr) == 0) {
+    pthread_attr_getstacksize(&attr, &stack);
+    pthread_attr_destroy(&attr);
+  }
+  unsigned long pages = 0;  // the process's address space now: the first field of statm
+  if (std::FILE* statm = std::fopen("/proc/self/statm", "r")) {
+    if (std::fscanf(statm, "%lu", &pages) != 1) pages = 0;
+    std::fclose(statm);
+  }
+  const uint64_t page = static_cast<uint64_t>(sysconf(_SC_PAGESIZE));
+  const uint64_t used = pages * page, most = static_cast<uint64_t>(limit.rlim_cur);
+  if (used >= most) return 0;
+  const uint64_t room = (most - used) / 4 / (stack + page);  // a guard page each
+  return static_cast<int>(std::min<uint64_t>(static_cast<uint64_t>(wanted), room));
+}
+
 }  // namespace
 
 // While there are kept threads, the caller stays on the core it is on and each kept thread has
@@ -26,7 +55,7 @@ void bind(pthread_t thread, int core) {
 // idled, 4-16 ms at a time (perf sched): a loop of a few ms gained nothing from a second thread,
 // and a render could start with both its threads on one core.
 Workers::Workers(int threads) {
-  const int others = thread_count(threads) - 1;
+  const int others = threads_with_room(thread_count(threads) - 1);
   if (others <= 0) return;
   threads_.reserve(static_cast<size_t>(others));
   std::vector<int> cores;  // those the process may run on, the caller's first

@@ -32,7 +32,8 @@ inline int thread_count(int threads) {
 class Workers {
  public:
   // thread_count(threads) threads in all: the caller, and the others kept here (fewer if the
-  // system has no more to give). While they live, the caller is bound to the core it is on
+  // system has no more to give, or an address-space limit leaves no room for their stacks,
+  // parallel.cpp). While they live, the caller is bound to the core it is on
   // and each kept thread to another (while there are cores), so a thread the caller starts
   // meanwhile shares its core.
   explicit Workers(int threads);

@@ -344,20 +344,25 @@ POV
     no_temporaries "a failed write"
     ;;
   out_of_memory)
-    # 60,000 spheres (4 MB) need some 100 MB; under a 40 MB address-space limit every stage that
-    # runs short gets a message and status 4, never an abort, and no image is left behind.
+    # 60,000 spheres (4 MB) need some 100 MB to render; under an address-space limit every stage
+    # that runs short gets a message and status 4, never an abort, and no image is left behind.
     awk 'BEGIN { print "camera { location <0, 0, -30> look_at 0 }"
                  print "light_source { <10, 10, -10> color rgb 1 }"
                  for (i = 0; i < 60000; ++i)
                    printf "sphere { <%.3f, %.3f, %.3f>, 0.1 pigment { rgb <0.5, 0.2, 0.9> } }\n",
                           (i % 40) - 20, (int(i / 40) % 40) - 20, int(i / 1600) }' >many.pov
-    for mode in "--render -W 64 -H 64 -o many.png" "--check" "--dump-ast" "--render --threads 8 -W 64 -H 64 -o many.png"; do
+    # --check needs some 26 MB on one thread (a limit this low leaves room for no other thread),
+    # so it runs short under 20 MB.
+    for mode in "40000 --render -W 64 -H 64 -o many.png" "20000 --check" "40000 --dump-ast" \
+      "40000 --render --threads 8 -W 64 -H 64 -o many.png"; do
+      limit=${mode%% *}
+      mode=${mode#* }
       # shellcheck disable=SC2086
-      (ulimit -v 40000 && exec "$povc" $mode many.pov) >out.txt 2>err.txt
+      (ulimit -v $limit && exec "$povc" $mode many.pov) >out.txt 2>err.txt
       got=$?
-      [ "$got" -eq 4 ] || fail "'$mode' under 40 MB exited $got, expected 4; stderr: $(head -c 300 err.txt)"
+      [ "$got" -eq 4 ] || fail "'$mode' under $limit KB exited $got, expected 4; stderr: $(head -c 300 err.txt)"
       expect_stderr "povc: error: out of memory"
-      [ ! -e many.png ] || fail "'$mode' under 40 MB left an image"
+      [ ! -e many.png ] || fail "'$mode' under $limit KB left an image"
     done
     # The same scene renders with the memory it needs.
     expect_status 0 "$povc" --render -W 64 -H 64 -o many.png many.pov
@@ -368,6 +373,13 @@ POV
     got=$?
     [ "$got" -eq 0 ] || fail "a render under 20 MB exited $got, expected 0; stderr: $(head -c 300 err.txt)"
     [ -s good.png ] || fail "a render under 20 MB left no image"
+    # 1,024 threads asked for under 100 MB: as many start as have room for their stacks, and the
+    # render runs on those (it once started as many as fit, then ran out of memory).
+    rm -f good.png
+    (ulimit -v 100000 && exec "$povc" --render --threads 1024 -W 64 -H 64 -o good.png good.pov) >out.txt 2>err.txt
+    got=$?
+    [ "$got" -eq 0 ] || fail "1,024 threads under 100 MB: exit $got, expected 0; stderr: $(head -c 300 err.txt)"
+    [ -s good.png ] || fail "1,024 threads under 100 MB: no image"
     ;;
   *)
     echo "unknown case $case_name"
