@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <ostream>
+#include <string_view>
 #include <vector>
 
 namespace povc {
@@ -96,17 +97,43 @@ std::string printable(std::string_view s, std::vector<uint8_t>& columns) {
   return out;
 }
 
+// A word (a run of bytes between spaces) this long is shortened when printed: an identifier of
+// 10 MB is echoed by several messages, and printed whole each would bury the others.
+constexpr size_t kLongWord = 120, kWordHead = 48, kWordTail = 16;
+
+// `text` with each overly long word cut to its head and tail around "...", its length after it;
+// the cuts fall between UTF-8 characters.
+std::string shortened(std::string_view text) {
+  std::string out;
+  for (size_t at = 0; at < text.size();) {
+    const size_t space = std::min(text.find(' ', at), text.size());
+    const std::string_view word = text.substr(at, space - at);
+    if (word.size() <= kLongWord) {
+      out += word;
+    } else {
+      auto continuation = [&](size_t i) { return (static_cast<unsigned char>(word[i]) & 0xc0) == 0x80; };
+      size_t head = kWordHead, tail = word.size() - kWordTail;
+      while (head > 0 && continuation(head)) --head;
+      while (tail < word.size() && continuation(tail)) ++tail;
+      out += fmt::format("{}...{} ({} bytes)", word.substr(0, head), word.substr(tail), word.size());
+    }
+    if (space < text.size()) out += ' ';
+    at = space + 1;
+  }
+  return out;
+}
+
 }  // namespace
 
 void Diagnostics::format_located(std::string& out, Severity sev, SourceRange range,
                                  const std::string& message, bool located) const {
   if (!located || range.file >= files_.size()) {
-    out += fmt::format("povc: {}: {}\n", severity_word(sev), message);
+    out += fmt::format("povc: {}: {}\n", severity_word(sev), shortened(message));
     return;
   }
   const SourceFile& f = *files_[range.file];
   const LineCol lc = f.locate(range.begin);
-  out += fmt::format("{}:{}:{}: {}: {}\n", f.path(), lc.line, lc.col, severity_word(sev), message);
+  out += fmt::format("{}:{}:{}: {}: {}\n", f.path(), lc.line, lc.col, severity_word(sev), shortened(message));
   const std::string_view full = f.line_text(lc.line);
   std::string_view line = full;
   uint32_t col0 = lc.col - 1;
@@ -140,7 +167,7 @@ std::string Diagnostics::format(const Diagnostic& d) const {
   if (werror_ && sev == Severity::Warning) sev = Severity::Error;
   std::string out;
   format_located(out, sev, d.range, d.message, d.located);
-  for (const auto& h : d.help) out += fmt::format("      = help: {}\n", h);
+  for (const auto& h : d.help) out += fmt::format("      = help: {}\n", shortened(h));
   for (const auto& n : d.notes) format_located(out, Severity::Note, n.range, n.message, true);
   return out;
 }

@@ -194,6 +194,11 @@ case "$case_name" in
     printf '/* /* nested */ still open\n' >comment.pov
     expect_status 1 "$povc" comment.pov
     expect_stderr "unterminated comment"
+    # An undeclared name of 10 MB: named in a few hundred bytes, not echoed whole.
+    python3 -c "print('#declare X = ' + 'a' * 10000000 + ';')" >longname.pov
+    expect_status 1 "$povc" --check longname.pov
+    expect_stderr "undeclared identifier 'aaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaa...aaaaaaaaaaaaaaa' (10000002 bytes)"
+    [ "$(wc -c <err.txt)" -lt 2000 ] || fail "a 10 MB name took $(wc -c <err.txt) bytes of messages"
     printf '#declare X = 1e999;\n' >huge.pov
     expect_status 1 "$povc" huge.pov
     expect_stderr "does not fit in a double"

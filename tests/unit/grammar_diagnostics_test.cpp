@@ -231,3 +231,28 @@ TEST_CASE("Diagnostics: invalid UTF-8 and control bytes print as '?'") {
         "    1 | a ?? b? c\n"
         "      |         ^\n");
 }
+
+TEST_CASE("Diagnostics: an overly long word of a message or help is printed cut, with its length") {
+  // A 10 MB name would be echoed whole by each message that names it.
+  const std::string name(10'000'000, 'a');
+  Fixture f("#declare X = " + name + ";\n");
+  f.diags.error(f.at(13, 13 + 10'000'000), "undeclared identifier '" + name + "'")
+      .with_help("declare it: #declare " + name + " = ...");
+  f.diags.error_unlocated("cannot open '" + name + "'");
+  std::ostringstream out;
+  f.diags.print(out);
+  const std::string cut = std::string(47, 'a') + "..." + std::string(15, 'a') + "' (10000002 bytes)";
+  CHECK(out.str().find("t.pov:1:14: error: undeclared identifier '" + cut + "\n") != std::string::npos);
+  CHECK(out.str().find("= help: declare it: #declare " + std::string(48, 'a') + "..." + std::string(16, 'a') +
+                       " (10000000 bytes) = ...\n") != std::string::npos);
+  CHECK(out.str().find("povc: error: cannot open '" + cut + "\n") != std::string::npos);
+  CHECK(out.str().size() < 1000);
+  // Words up to 120 bytes are kept whole; a cut never splits a UTF-8 character.
+  Fixture g("x\n");
+  const std::string kept(120, 'k');
+  std::string wide = "'";
+  wide.append(47, 'e').append("\xc3\xa9").append(200, 'e').append("'");
+  g.diags.error(g.at(0, 1), kept + " " + wide);
+  const std::string printed = g.diags.format(g.diags.all()[0]);
+  CHECK(printed.find(kept + " '" + std::string(47, 'e') + "...") != std::string::npos);
+}
