@@ -18,6 +18,7 @@
 #include "ast/printer.h"
 #include "grammar/parser.h"
 #include "lower/lower.h"
+#include "trace/camera.h"
 #include "trace/image_file.h"
 #include "trace/parallel.h"
 #include "trace/render.h"
@@ -263,6 +264,10 @@ int read_scene(const Args& a, FrontEnd& front, std::optional<povc::trace::Worker
   front.parse_seconds = seconds_since(t_parse) - front.lower_seconds;
   report(a, diags);
   if (!front.ir || diags.has_errors()) return kSceneError;
+  if (const std::string problem = povc::trace::camera_problem(front.ir->camera); !problem.empty()) {
+    std::cerr << "povc: error: " << problem << "\n";
+    return kSceneError;
+  }
   if (a.check) {
     if (a.stats) {
       std::cerr << fmt::format("povc stats: parse {:.3f} s, lower {:.3f} s\n", front.parse_seconds,

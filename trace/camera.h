@@ -1,10 +1,26 @@
 // Camera rays (SEMANTICS.md, Camera): through pixel centres, no aspect correction.
 #pragma once
 
+#include <cmath>
+#include <string>
+
 #include "trace/ir.h"
 #include "trace/ray.h"
 
 namespace povc::trace {
+
+// Why no picture can come of this camera, or an empty string: a vector that is not finite, or
+// a direction of zero length (what normalising look_at - location gives when that distance
+// overflows a double: a location at 1e308). Every ray would be NaN, or the same.
+inline std::string camera_problem(const ir::Camera& c) {
+  auto finite = [](const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); };
+  if (!finite(c.location)) return "the camera's location is not finite";
+  if (!finite(c.direction) || !finite(c.up) || !finite(c.right)) return "the camera's vectors are not finite";
+  if (c.direction == Vec3(0.0))
+    return "the camera has no direction: the distance from its location to its look_at point overflows a "
+           "double (coordinates beyond about 1e154)";
+  return {};
+}
 
 class CameraRays {
  public:

@@ -1,5 +1,7 @@
 // Camera rays for the default camera, computed by hand from SEMANTICS.md's formula.
 #include <cmath>
+#include <limits>
+#include <string>
 
 #include "tests/unit/trace_test_util.h"
 #include "trace/camera.h"
@@ -40,4 +42,19 @@ TEST_CASE("camera: location and vectors are used as given") {
   const Ray r = cam.ray(1, 0);
   check_vec(r.origin, {1, 2, 3});
   check_vec(r.direction, Vec3(1, 0.75, 2) / std::sqrt(1 + 0.5625 + 4));
+}
+
+TEST_CASE("camera_problem: a camera no picture can come of, and an ordinary one") {
+  ir::Camera c;
+  CHECK(camera_problem(c) == "");
+  c.location = {0, 0, 1e308};
+  CHECK(camera_problem(c) == "");  // far out, but with a direction
+  c.direction = Vec3(0.0);         // as lower/ resolves look_at 0 from there
+  CHECK(camera_problem(c).find("has no direction") != std::string::npos);
+  c = ir::Camera{};
+  c.location.x = std::nan("");
+  CHECK(camera_problem(c).find("location is not finite") != std::string::npos);
+  c = ir::Camera{};
+  c.right.y = std::numeric_limits<double>::infinity();
+  CHECK(camera_problem(c).find("vectors are not finite") != std::string::npos);
 }
