@@ -1,5 +1,7 @@
 #include "trace/tracer.h"
 
+#include <pthread.h>
+
 #include <algorithm>
 #include <cmath>
 #include <utility>
@@ -16,12 +18,38 @@ bool is_black(const Vec3& c) {
 
 bool is_finite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
+// What a thread keeps free at the bottom of its stack below the last ray: the frames of a ray's
+// leaf calls (the BVH walk takes 7 KB, the shadow walk 2 KB; several times that under the
+// address sanitizer) and of a signal handler.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr uintptr_t kStackReserve = uintptr_t{512} << 10;
+#else
+constexpr uintptr_t kStackReserve = uintptr_t{64} << 10;
+#endif
+
+// The lowest address this thread's stack may reach, plus kStackReserve; 0 if not known.
+uintptr_t stack_floor() {
+  pthread_attr_t attr;
+  if (pthread_getattr_np(pthread_self(), &attr) != 0) return 0;
+  void* low = nullptr;
+  size_t size = 0;
+  const bool known = pthread_attr_getstack(&attr, &low, &size) == 0;
+  pthread_attr_destroy(&attr);
+  return known ? reinterpret_cast<uintptr_t>(low) + kStackReserve : 0;
+}
+
+// Where this call's frame is on the machine's stack (a sanitizer's fake stack not included).
+[[gnu::always_inline]] inline uintptr_t stack_here() {
+  return reinterpret_cast<uintptr_t>(__builtin_frame_address(0));
+}
+
 }  // namespace
 
 Tracer::Tracer(const ir::Scene& scene, const World& world, TraceWatch watch)
     : scene_(scene),
       world_(world),
       max_depth_(std::min(scene.settings.max_depth, kMaxTraceDepth)),
+      stack_floor_(stack_floor()),
       watch_(std::move(watch)),
       camera_media_(world.containing(scene.camera.location)),
       last_blocker_(scene.lights.size(), World::kNone) {}
@@ -30,6 +58,7 @@ Vec3 Tracer::trace(const Ray& ray, const InteriorStack& media, int parent_level,
                    double weight, RayKind kind) {
   const ir::Settings& s = scene_.settings;
   if (parent_level >= max_depth_ || nesting_ >= kMaxRayNesting || weight < s.min_weight) return Vec3(0.0);
+  if (stack_here() < stack_floor_) return Vec3(0.0);
   if (!is_finite(ray.origin) || !is_finite(ray.direction)) return Vec3(0.0);
   if (watch_.stop && watch_.stop->load(std::memory_order_relaxed)) return Vec3(0.0);
   if (--until_tick_ == 0) {

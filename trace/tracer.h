@@ -24,7 +24,8 @@ inline constexpr int kMaxTraceDepth = 256;
 // The most rays the tracer follows one inside the other. It recurses once a ray, and a ray
 // straight through a surface (eta = 1) keeps its generation, so the depth alone does not bound
 // the recursion: a ray through 20,000 nested glass spheres of ior 1 is 40,000 rays deep. This
-// bounds the tracer's stack (trace_tracer.cpp measures what it takes).
+// bounds the tracer's stack (trace_tracer.cpp measures what it takes); a thread with a smaller
+// stack stops short of its end instead.
 inline constexpr int kMaxRayNesting = 1024;
 
 // What a render hears from a tracer as it goes.
@@ -68,6 +69,9 @@ class Tracer {
   const World& world_;
   const int max_depth_;  // the scene's, at most kMaxTraceDepth
   int nesting_ = 0;      // rays being traced, one inside the other
+  // No ray is traced with the stack below this address: kMaxRayNesting rays take some 1 MiB,
+  // more than a thread has under a small stack limit (ulimit -s).
+  uintptr_t stack_floor_ = 0;
   TraceWatch watch_;
   uint32_t until_tick_ = TraceWatch::kTickRays;
   InteriorStack camera_media_;

@@ -51,11 +51,11 @@ Vec3 centre(const ir::Scene& s) {
   return tracer.camera_ray({{0, 0, 0}, {0, 0, 1}});
 }
 
-// The most stack a call of f takes, in bytes: f runs on a thread of its own, on a stack painted
+// The most stack a call of f takes, in bytes: f runs on a thread of its own (on a stack of
+// kSize bytes), on a stack painted
 // beforehand, and the lowest byte no longer as painted marks how deep it went (the thread's own
 // bookkeeping at the top counts too, so this is an upper bound).
-size_t stack_used(const std::function<void()>& f) {
-  constexpr size_t kSize = size_t{64} << 20;
+size_t stack_used(const std::function<void()>& f, size_t kSize = size_t{64} << 20) {
   constexpr unsigned char kPaint = 0xA5;
   auto* stack = static_cast<unsigned char*>(std::aligned_alloc(4096, kSize));
   REQUIRE(stack);
@@ -424,4 +424,32 @@ TEST_CASE("rough_duration: a long time, roughly") {
   CHECK(rough_duration(10 * 86400) == "10 days");
   CHECK(rough_duration(3e9) == "95 years");
   CHECK(rough_duration(1e308 * 10) == "for ever");
+}
+
+TEST_CASE("on a thread with a small stack, the rays stop short of its end instead of overflowing it") {
+  // 2,000 nested glass spheres need some 1 MiB of stack for kMaxRayNesting rays; a thread of
+  // 640 KiB (a small ulimit -s) traces as deep as its stack allows, and returns.
+  ir::Scene s;
+  s.settings.min_weight = 0;
+  ir::Material glass;
+  glass.color = Vec3(1.0);
+  glass.filter = 1;
+  for (int k = 1; k <= 2000; ++k) add_object(s, ir::Sphere{{0, 0, 0}, 0.01 * k}, glass);
+  const World world(s, 1);
+  RenderStats stats;
+#if defined(__SANITIZE_ADDRESS__)
+  constexpr size_t kSmall = size_t{3} << 20;  // its frames are larger, and so is the reserve
+#else
+  constexpr size_t kSmall = size_t{640} << 10;
+#endif
+  const size_t used = stack_used(
+      [&] {
+        Tracer tracer(s, world);
+        tracer.camera_ray({{0, 0, -100}, {0, 0, 1}});
+        stats = tracer.stats();
+      },
+      kSmall);
+  CHECK(used < kSmall);
+  CHECK(stats.refracted_rays > 100u);
+  CHECK(stats.refracted_rays < static_cast<uint64_t>(kMaxRayNesting - 1));
 }
