@@ -78,15 +78,16 @@ void print_stats(const povc::trace::RenderStats& s, double parse_s, double lower
 
 // ---- signals --------------------------------------------------------------------------------
 //
-// SIGINT, SIGTERM, SIGHUP and SIGQUIT end povc with one line on stderr and no temporary image
-// left behind, then by the signal itself (SIGQUIT: by exit status 131, without a core dump of a
-// run that ended cleanly), so that a shell sees status 128 + the signal (130 for Ctrl-C) and a
-// script's loop stops. During the render the first signal stops it: its tiles wind down in
-// moments, --stats still reports what was traced. Any other time, or at a second signal, the
-// handler ends the process at once. A crash (SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT) also
-// removes the temporary image before it ends the process as it would have ended.
+// SIGINT, SIGTERM, SIGHUP, SIGQUIT and SIGXCPU end povc with one line on stderr and no temporary
+// image left behind, then by the signal itself (SIGQUIT and SIGXCPU: by exit status 128 + the
+// signal, without a core dump of a run that ended cleanly), so that a shell sees status 128 +
+// the signal (130 for Ctrl-C) and a script's loop stops. During the render the first signal stops it: its
+// tiles wind down in moments, --stats still reports what was traced. Any other time, or at a second signal,
+// the handler ends the process at once. A crash (SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT) also removes the
+// temporary image before it ends the process as it would have ended.
 
-constexpr int kStopSignals[] = {SIGINT, SIGTERM, SIGHUP, SIGQUIT};
+// SIGXCPU too: past a CPU-time limit (ulimit -t) povc ends as if told to stop.
+constexpr int kStopSignals[] = {SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGXCPU};
 constexpr int kCrashSignals[] = {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT};
 
 std::atomic<bool> rendering{false};         // the render is under way: a first signal stops it
@@ -101,6 +102,7 @@ const char* signal_name(int sig) {
     case SIGTERM: return "SIGTERM";
     case SIGHUP: return "SIGHUP";
     case SIGQUIT: return "SIGQUIT";
+    case SIGXCPU: return "SIGXCPU";
     default: return "a signal";
   }
 }
@@ -119,7 +121,7 @@ void write_text(const char* text) {
 // Ends the process as `sig` would, once the temporary image is gone.
 [[noreturn]] void end_by_signal(int sig) {
   povc::trace::remove_temporary_images();
-  if (sig != SIGQUIT) {
+  if (sig != SIGQUIT && sig != SIGXCPU) {  // their default action would dump core
     struct sigaction dfl {};
     dfl.sa_handler = SIG_DFL;
     sigemptyset(&dfl.sa_mask);

@@ -293,6 +293,13 @@ POV
     exec 3>&-
     [ "$got" -eq 143 ] || fail "SIGTERM while reading: exit $got, expected 143"
     expect_stderr "povc: interrupted by SIGTERM: no image written"
+    # Past a soft CPU-time limit, SIGXCPU ends it the same way (a hard limit's SIGKILL cannot be
+    # caught).
+    (ulimit -S -t 2 && exec "$povc" runaway.pov -W 64 -H 64 -o run.png >out.txt 2>err.txt) &
+    wait_for_exit $!
+    [ "$got" -eq 152 ] || fail "past the CPU-time limit: exit $got, expected 152"
+    expect_stderr "povc: interrupted by SIGXCPU"
+    no_temporaries "SIGXCPU"
     # A crash's signal (here sent, as a crash would raise it) ends povc as it would have, but
     # without the temporary image.
     for sig in SEGV ABRT; do
