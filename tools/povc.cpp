@@ -78,13 +78,14 @@ void print_stats(const povc::trace::RenderStats& s, double parse_s, double lower
 
 // ---- signals --------------------------------------------------------------------------------
 //
-// SIGINT, SIGTERM, SIGHUP, SIGQUIT and SIGXCPU end povc with one line on stderr and no temporary
-// image left behind, then by the signal itself (SIGQUIT and SIGXCPU: by exit status 128 + the
-// signal, without a core dump of a run that ended cleanly), so that a shell sees status 128 +
-// the signal (130 for Ctrl-C) and a script's loop stops. During the render the first signal stops it: its
-// tiles wind down in moments, --stats still reports what was traced. Any other time, or at a second signal,
-// the handler ends the process at once. A crash (SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT) also removes the
-// temporary image before it ends the process as it would have ended.
+// SIGINT, SIGTERM, SIGHUP, SIGQUIT and SIGXCPU end povc with one line on stderr and no
+// temporary image left behind, then by the signal itself (SIGQUIT and SIGXCPU: by exit status
+// 128 + the signal, without a core dump of a run that ended cleanly), so that a shell sees
+// status 128 + the signal (130 for Ctrl-C) and a script's loop stops. During the render the
+// first signal stops it: its tiles wind down in moments, and --stats still reports what was
+// traced. Any other time, or at a second signal, the handler ends the process at once. A crash
+// (SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT) also removes the temporary image before it ends
+// the process as it would have ended.
 
 // SIGXCPU too: past a CPU-time limit (ulimit -t) povc ends as if told to stop.
 constexpr int kStopSignals[] = {SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGXCPU};
