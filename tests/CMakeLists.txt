@@ -7,7 +7,7 @@ include(${doctest_DIR}/doctest.cmake)
 doctest_discover_tests(povc_unit)
 
 # Corpora: a new case is a new file pair; each folder's CMakeLists adds its cases.
-foreach(corpus grammar conformance cli)
+foreach(corpus grammar conformance cli hostile)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${corpus}/CMakeLists.txt)
     add_subdirectory(${corpus})
   endif()
