@@ -324,7 +324,9 @@ int main(int argc, char** argv) {
                  "Ray weight threshold in [0, 1]: rays of lower weight are not traced (default: the scene's "
                  "adc_bailout, or 1/255)")
       ->check(CLI::Range(0.0, 1.0));
-  app.add_option("-t,--threads", a.threads, "Threads to parse, build and render with (default: all cores)")
+  app.add_option("-t,--threads", a.threads,
+                 "Threads to parse, build and render with (default: all cores); fewer start where the system "
+                 "has no more, or an address-space limit (ulimit -v) no room for their stacks")
       ->check(CLI::Range(0, 1024));
   app.add_option(
          "--compat", a.compat,
@@ -339,10 +341,10 @@ int main(int argc, char** argv) {
   app.add_flag("--werror", a.werror, "Treat warnings as errors");
   app.footer(
       "Exit status: 0 success, 1 error in the scene, 2 bad command line, 3 input/output error, 4 out of\n"
-      "memory (or another failure of the system). SIGINT, SIGTERM, SIGHUP or SIGQUIT ends povc with one\n"
-      "line and no image or temporary file left, by that signal: status 128 + its number (130 for\n"
-      "Ctrl-C). During the render a first signal stops it in moments (--stats still reports), a\n"
-      "second ends povc at once.\n"
+      "memory (or another failure of the system). SIGINT, SIGTERM, SIGHUP, SIGQUIT, or SIGXCPU past a\n"
+      "soft CPU-time limit, ends povc with one line and no image or temporary file left, by that\n"
+      "signal: status 128 + its number (130 for Ctrl-C). During the render a first signal stops it in\n"
+      "moments (--stats still reports), a second ends povc at once.\n"
       "Example: povc --render scenes/assignment.pov -o assignment.png --max-depth 5 --min-weight 0.004");
 
   try {
