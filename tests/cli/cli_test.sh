@@ -301,8 +301,10 @@ POV
     expect_stderr "povc: interrupted by SIGXCPU"
     no_temporaries "SIGXCPU"
     # A crash's signal (here sent, as a crash would raise it) ends povc as it would have, but
-    # without the temporary image.
-    for sig in SEGV ABRT; do
+    # without the temporary image. (Under AddressSanitizer a SIGSEGV is its report's, status 1.)
+    crash_signals="SEGV ABRT"
+    ldd "$povc" | grep -q libasan && crash_signals=ABRT
+    for sig in $crash_signals; do
       background "$povc" runaway.pov -W 64 -H 64 -o run.png >out.txt 2>err.txt
       pid=$!
       wait_for_temporary

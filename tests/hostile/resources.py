@@ -16,7 +16,10 @@ each of these, one at a time:
 A run fails as in mutate.py (a crash, a status that cannot come of it, no end, a position
 outside the file, something left behind), or if it ends other than its limit allows.
 
-Usage: resources.py POVC [--shard K/N] FILE_OR_DIR...
+Under the sanitizers (their shadow memory fits no address-space limit, and they need file
+descriptors of their own) the threads scenario has no limit, and the files scenario is left out.
+
+Usage: resources.py POVC [--shard K/N] [--every N] FILE_OR_DIR...
 """
 import argparse
 import os
@@ -120,12 +123,13 @@ def main():
     ap.add_argument("povc")
     ap.add_argument("corpus", nargs="+")
     ap.add_argument("--shard", default="1/1")
+    ap.add_argument("--every", type=int, default=1, help="only every N-th scene (for slow builds)")
     a = ap.parse_args()
     povc = os.path.abspath(a.povc)
     k, n = (int(v) for v in a.shard.split("/"))
     scenes = [(os.path.basename(f), open(f, "rb").read()) for f in mutate.corpus_files(a.corpus)]
     scenes += sorted(reproducers().items())
-    scenes = [s for i, s in enumerate(scenes) if i % n == k - 1]
+    scenes = [s for i, s in enumerate(scenes) if i % n == k - 1][::a.every]
     asan = mutate.asan_build(povc)
     scenarios = {
         "stack": [(resource.RLIMIT_STACK, 256 << 10)],
@@ -135,6 +139,10 @@ def main():
         "signal": [],
         "stdin": [],
     }
+    if asan:
+        # The sanitizers need descriptors of their own (UBSan checks that memory is readable
+        # through a pipe, and without one takes every object for a bad one).
+        del scenarios["files"]
     rng = random.Random(22)
     work = tempfile.mkdtemp(prefix="povc_resources_")
     failures = runs = 0

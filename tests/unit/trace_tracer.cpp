@@ -398,7 +398,9 @@ TEST_CASE("render_rows: a ray tree without end gets one warning, and a stop then
   const ir::Scene s = runaway();
   std::atomic<bool> stop{false};
   std::vector<std::string> warnings;
-  RenderOptions options{.width = 16, .height = 16, .threads = 2};
+  // 64x64: the image would take hours at the rate seen even where rays are slow (under the
+  // sanitizers), as the warning wants of a pixel of 100,000 rays.
+  RenderOptions options{.width = 64, .height = 64, .threads = 2};
   options.stop = &stop;
   options.warn = [&](const std::string& message) {
     warnings.push_back(message);
@@ -413,7 +415,7 @@ TEST_CASE("render_rows: a ray tree without end gets one warning, and a stop then
   CHECK(warnings[0].find("the ray tree is growing without bound") != std::string::npos);
   CHECK(warnings[0].find("(max depth 256)") != std::string::npos);
   // The warning comes after 2 s of rendering; the stop takes effect at once.
-  CHECK(seconds < 10);
+  CHECK(seconds < 30);
   CHECK(stats.reflected_rays > 1000000u);
 }
 
