@@ -283,7 +283,7 @@ uint32_t collapse(const BinaryNodes& bin, uint32_t b, std::vector<BvhNode>& out)
       out[index].bounds[a][c] = lo[a];
       out[index].bounds[a + 3][c] = hi[a];
     }
-    uint32_t child = 0, count = 0;
+    uint32_t child = BvhNode::kEmptyChild, count = BvhNode::kEmptyCount;
     if (c < n) {
       const BinaryNode& k = bin[kids[c]];
       if (k.count != 0) {
@@ -291,6 +291,7 @@ uint32_t collapse(const BinaryNodes& bin, uint32_t b, std::vector<BvhNode>& out)
         count = k.count;
       } else {
         child = collapse(bin, kids[c], out);  // may move `out`: index, not a reference
+        count = 0;
       }
     }
     out[index].child[c] = child;

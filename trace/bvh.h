@@ -12,7 +12,6 @@
 // so the caller lays its objects out in that order and a leaf's objects sit together in memory.
 #pragma once
 
-#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <span>
@@ -46,12 +45,10 @@ class Bvh {
   // Calls visit(position, tmax) for every item in a leaf whose box the ray enters within
   // (tmin, tmax); visit may shrink tmax (closest hit) and returns true to stop (any hit).
   // kOrdered: visit nearer boxes first (what a closest-hit search wants). A ray with a NaN in
-  // its origin or direction (or an infinity that makes one) enters no box: its slab test would
-  // enter every slot, the empty ones too, whose child is the root, and the walk would not end.
+  // its origin or direction enters every box, and visits every item once (BvhNode: the walk
+  // ends); none of them can be hit by it.
   template <bool kOrdered = true, class Visit>
   void traverse(const Ray& ray, double tmin, double& tmax, uint64_t& box_tests, Visit&& visit) const {
-    const Vec3 sum = ray.origin + ray.direction;
-    if (std::isnan(sum.x + sum.y + sum.z)) return;
     if (!nodes_.empty()) walk<kOrdered>(nodes_, ray, tmin, tmax, box_tests, visit);
   }
 

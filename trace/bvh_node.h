@@ -20,11 +20,17 @@ namespace povc::trace {
 struct alignas(32) BvhNode {
   static constexpr int kWidth = 8;
   // bounds[0..2]: lo.x, lo.y, lo.z; bounds[3..5]: hi.x, hi.y, hi.z, rounded outwards to float;
-  // lane k is child k. An empty slot has an inverted box (lo > hi) that no ray enters.
+  // lane k is child k. An empty slot has a box inverted to infinity, which no ray enters unless
+  // it holds a NaN (the slab test then enters every slot); so that such a walk still ends, the
+  // slot is also a leaf of no items: positions [kEmptyChild, kEmptyChild + kEmptyCount), a
+  // range that wraps round to empty in 32 bits. (As an inner child it would be the root.)
   float bounds[6][8];
   uint32_t child[8];  // inner child: its node index; leaf child: its first item position
   uint32_t count[8];  // leaf child: number of items (> 0); inner child: 0
+  static constexpr uint32_t kEmptyChild = 1, kEmptyCount = ~uint32_t{0};
 };
+static_assert(BvhNode::kEmptyChild + BvhNode::kEmptyCount == 0,
+              "an empty slot's range of positions is empty");
 
 // The nearest float at or below / at or above x. Bit steps rather than std::nextafter (a library
 // call), and no branches: whether the rounding overshot, and the sign, are as good as random over

@@ -16,7 +16,8 @@ bool is_black(const Vec3& c) {
   return std::abs(c.x) <= kEpsilon && std::abs(c.y) <= kEpsilon && std::abs(c.z) <= kEpsilon;
 }
 
-bool is_finite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+// Below this many nested rays there is room on any stack the tracer runs on.
+constexpr int kStackCheckNesting = 16;
 
 // What a thread keeps free at the bottom of its stack below the last ray: the frames of a ray's
 // leaf calls (the BVH walk takes 7 KB, the shadow walk 2 KB; several times that under the
@@ -54,17 +55,24 @@ Tracer::Tracer(const ir::Scene& scene, const World& world, TraceWatch watch)
       camera_media_(world.containing(scene.camera.location)),
       last_blocker_(scene.lights.size(), World::kNone) {}
 
-Vec3 Tracer::trace(const Ray& ray, const InteriorStack& media, int parent_level, bool continued,
-                   double weight, RayKind kind) {
-  const ir::Settings& s = scene_.settings;
-  if (parent_level >= max_depth_ || nesting_ >= kMaxRayNesting || weight < s.min_weight) return Vec3(0.0);
-  if (stack_here() < stack_floor_) return Vec3(0.0);
-  if (!is_finite(ray.origin) || !is_finite(ray.direction)) return Vec3(0.0);
-  if (watch_.stop && watch_.stop->load(std::memory_order_relaxed)) return Vec3(0.0);
-  if (--until_tick_ == 0) {
-    until_tick_ = TraceWatch::kTickRays;
-    if (watch_.tick) watch_.tick();
+bool Tracer::tick() {
+  until_tick_ = TraceWatch::kTickRays;
+  if (watch_.stop && watch_.stop->load(std::memory_order_relaxed)) {
+    max_depth_ = 0;  // every ray from now on is black
+    return false;
   }
+  if (watch_.tick) watch_.tick();
+  return true;
+}
+
+Vec3 Tracer::trace(const Ray& ray, const InteriorStack& media, int parent_level, bool continued,
+                   double weight, RayKind kind, int nesting) {
+  const ir::Settings& s = scene_.settings;
+  if (parent_level >= max_depth_ || weight < s.min_weight) return Vec3(0.0);
+  // The stack is looked at only once rays are nested a few deep: most never are.
+  if (nesting >= kStackCheckNesting && (nesting >= kMaxRayNesting || stack_here() < stack_floor_))
+    return Vec3(0.0);
+  if (--until_tick_ == 0 && !tick()) return Vec3(0.0);
   switch (kind) {
     case RayKind::Camera: ++stats_.camera_rays; break;
     case RayKind::Reflected: ++stats_.reflected_rays; break;
@@ -73,13 +81,11 @@ Vec3 Tracer::trace(const Ray& ray, const InteriorStack& media, int parent_level,
   SurfaceHit found;
   if (!world_.nearest(ray, kMinHitDistance, kMaxDistance, found, stats_)) return s.background;
   const int level = continued ? parent_level : parent_level + 1;
-  ++nesting_;
-  const Vec3 colour = shade(ray, world_.record(ray, found), media, level, weight);
-  --nesting_;  // shade() throws nothing: it allocates nothing
-  return colour;
+  return shade(ray, world_.record(ray, found), media, level, weight, nesting);
 }
 
-Vec3 Tracer::shade(const Ray& ray, const Hit& hit, const InteriorStack& media, int level, double weight) {
+Vec3 Tracer::shade(const Ray& ray, const Hit& hit, const InteriorStack& media, int level, double weight,
+                   int nesting) {
   const ir::Object& object = scene_.objects[hit.object];
   const ir::Pigment& pigment = object.pigment;
   const ir::Finish& finish = ir::finish_of(scene_, object);
@@ -118,15 +124,16 @@ Vec3 Tracer::shade(const Ray& ray, const Hit& hit, const InteriorStack& media, i
     InteriorStack inner = media;
     const double eta = inner.cross(hit.object, world_.iors());
     if (std::abs(eta - 1.0) < kEpsilon) {
-      colour += fil * trace({p, d}, inner, level, true, w, RayKind::Refracted);
+      colour += fil * trace({p, d}, inner, level, true, w, RayKind::Refracted, nesting + 1);
     } else {
       Vec3 bent;
       if (refract(d, n, eta, bent)) {
-        colour += fil * trace({p, bent}, inner, level, false, w, RayKind::Refracted);
+        colour += fil * trace({p, bent}, inner, level, false, w, RayKind::Refracted, nesting + 1);
       } else {
         // The mirror ray stays in the medium it came from, and is added unfiltered.
         total_internal_reflection = true;
-        colour += trace({p, glm::normalize(mirror(d, n))}, media, level, false, w, RayKind::Reflected);
+        colour +=
+            trace({p, glm::normalize(mirror(d, n))}, media, level, false, w, RayKind::Reflected, nesting + 1);
       }
     }
   }
@@ -134,7 +141,7 @@ Vec3 Tracer::shade(const Ray& ray, const Hit& hit, const InteriorStack& media, i
   // Reflection, unless total internal reflection already traced the mirror ray.
   if (!total_internal_reflection && finish.reflection != Vec3(0.0)) {
     colour += finish.reflection * trace({p, glm::normalize(mirror(d, n))}, media, level, false,
-                                        weight * max3(finish.reflection), RayKind::Reflected);
+                                        weight * max3(finish.reflection), RayKind::Reflected, nesting + 1);
   }
   return colour;
 }

@@ -31,7 +31,7 @@ inline constexpr int kMaxRayNesting = 1024;
 // What a render hears from a tracer as it goes.
 struct TraceWatch {
   static constexpr uint32_t kTickRays = 1u << 16;
-  const std::atomic<bool>* stop = nullptr;  // once set, every ray is black
+  const std::atomic<bool>* stop = nullptr;  // once set, every ray is black (seen within a tick)
   std::function<void()> tick;               // called every kTickRays rays, on the tracing thread
 };
 
@@ -40,18 +40,21 @@ class Tracer {
   Tracer(const ir::Scene& scene, const World& world, TraceWatch watch = {});
 
   // A camera ray: generation 1, weight 1, starting inside every object containing the camera.
-  Vec3 camera_ray(const Ray& ray) { return trace(ray, camera_media_, 0, false, 1.0, RayKind::Camera); }
+  Vec3 camera_ray(const Ray& ray) { return trace(ray, camera_media_, 0, false, 1.0, RayKind::Camera, 0); }
 
   // A ray spawned from a ray of generation parent_level. A `continued` ray (straight through a
   // surface with eta = 1) keeps its parent's generation, but like POV-Ray it is still not traced
   // once the parent is at the maximum depth. Rays below the weight threshold are not traced
-  // either, nor a ray kMaxRayNesting deep, nor one whose origin or direction is not finite (an
-  // overflow upstream); all give black.
+  // either, nor a ray kMaxRayNesting deep or without room on the stack, nor any ray once
+  // TraceWatch::stop is seen (looked at every kTickRays rays); all give black. A ray with a NaN
+  // (an overflow upstream) meets nothing: it sees the background.
+  // `nesting`: how many rays this one is inside of (0 for a camera ray).
   Vec3 trace(const Ray& ray, const InteriorStack& media, int parent_level, bool continued, double weight,
-             RayKind kind);
+             RayKind kind, int nesting);
 
   // The colour at a hit: local lighting plus whatever is transmitted and reflected.
-  Vec3 shade(const Ray& ray, const Hit& hit, const InteriorStack& media, int level, double weight);
+  Vec3 shade(const Ray& ray, const Hit& hit, const InteriorStack& media, int level, double weight,
+             int nesting);
 
   // The colour of light number `light` as it arrives at `point` from `to_light` (unit) at
   // `distance`: black if an opaque object is in the way, else filtered by every transparent
@@ -62,13 +65,14 @@ class Tracer {
   RenderStats& stats() { return stats_; }
 
  private:
+  // Every TraceWatch::kTickRays rays: false once the render is to stop.
+  bool tick();
   // What a primitive's surface lets through (its object's pigment's filter colour).
   Vec3 filter_of(uint32_t prim) const;
 
   const ir::Scene& scene_;
   const World& world_;
-  const int max_depth_;  // the scene's, at most kMaxTraceDepth
-  int nesting_ = 0;      // rays being traced, one inside the other
+  int max_depth_;  // the scene's, at most kMaxTraceDepth; 0 once stopped
   // No ray is traced with the stack below this address: kMaxRayNesting rays take some 1 MiB,
   // more than a thread has under a small stack limit (ulimit -s).
   uintptr_t stack_floor_ = 0;

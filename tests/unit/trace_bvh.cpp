@@ -328,7 +328,7 @@ TEST_CASE(
 }
 
 TEST_CASE("a walk ends for any ray: NaN in it, or starting far beyond every box") {
-  // Two objects: the root node has six empty slots, whose child number is the root's own.
+  // Two objects: the root node has six empty slots (once taken for inner children: the root).
   ir::Scene s;
   s.objects.push_back(object(ir::Sphere{{0, 0, 0}, 1}));
   s.objects.push_back(object(ir::Sphere{{5, 0, 0}, 1}));
