@@ -95,6 +95,7 @@ std::atomic<bool> rendering{false};         // the render is under way: a first 
 std::atomic<bool> stop_render{false};       // RenderOptions::stop
 std::atomic<int> stopped_by{0};             // the signal that stopped the render
 std::atomic<bool> progress_on_line{false};  // the progress line may be on the screen
+std::atomic<bool> makes_image{false};       // the run is to write an image (not --check or a dump)
 struct sigaction crash_defaults[std::size(kCrashSignals)];
 
 const char* signal_name(int sig) {
@@ -144,7 +145,7 @@ void on_stop_signal(int sig) {
   if (progress_on_line.load()) write_text("\n");
   write_text("povc: interrupted by ");
   write_text(signal_name(sig));
-  write_text(": no image written\n");
+  write_text(makes_image.load() ? ": no image written\n" : "\n");
   end_by_signal(sig);
 }
 
@@ -374,6 +375,7 @@ int main(int argc, char** argv) {
 namespace {
 
 int run(const Args& a) {
+  makes_image = !a.dump_ast && !a.dump_ir && !a.check;
   if (a.dump_ast) return dump_ast(a);
   // Deliberately never freed, as --dump-ast's AST: taking the IR apart just before the process
   // exits reads every object again (200,000 objects: 32 MB, some 3 ms).

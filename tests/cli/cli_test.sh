@@ -293,6 +293,16 @@ POV
     exec 3>&-
     [ "$got" -eq 143 ] || fail "SIGTERM while reading: exit $got, expected 143"
     expect_stderr "povc: interrupted by SIGTERM: no image written"
+    # --check writes no image, and does not say it wrote none.
+    background "$povc" --check scene_pipe >out.txt 2>err.txt
+    pid=$!
+    exec 3>scene_pipe
+    sleep 0.5
+    kill -s INT $pid
+    wait_for_exit $pid
+    exec 3>&-
+    [ "$got" -eq 130 ] || fail "SIGINT during --check: exit $got, expected 130"
+    [ "$(cat err.txt)" = "povc: interrupted by SIGINT" ] || fail "SIGINT during --check: $(cat err.txt)"
     # Past a soft CPU-time limit, SIGXCPU ends it the same way (a hard limit's SIGKILL cannot be
     # caught).
     (ulimit -S -t 2 && exec "$povc" runaway.pov -W 64 -H 64 -o run.png >out.txt 2>err.txt) &
