@@ -9,9 +9,9 @@
 
 namespace povc::grammar {
 
-// Reads a scene file, a large one on up to 2 threads (`threads`: 0, one per core). A missing
-// file, a directory or an unreadable file gets an error in diags and a null result.
-std::shared_ptr<const SourceFile> read_source(const std::string& path, Diagnostics& diags,
-                                              unsigned threads = 0);
+// Reads a scene file ("-": the standard input) to its end, whatever size it reports (pipes,
+// /proc). A missing file, a directory or an unreadable file gets an error in diags and a null
+// result.
+std::shared_ptr<const SourceFile> read_source(const std::string& path, Diagnostics& diags);
 
 }  // namespace povc::grammar

@@ -58,13 +58,15 @@ CompileResult run(std::shared_ptr<const SourceFile> file, const CompileOptions& 
 
 CompileResult compile(const std::string& path, const CompileOptions& options, Diagnostics& diags) {
   const auto t0 = std::chrono::steady_clock::now();
-  auto file = grammar::read_source(path, diags, options.threads);
+  auto file = grammar::read_source(path, diags);
   if (!file) {
     CompileResult failed;
     failed.unreadable = true;
     return failed;
   }
-  return run(std::move(file), options, diags, seconds_since(t0));
+  CompileResult result = run(std::move(file), options, diags, seconds_since(t0));
+  result.inputs.front() = path == "-" ? "/dev/stdin" : path;  // as the caller named it
+  return result;
 }
 
 CompileResult compile_text(const std::string& name, std::string_view text, const CompileOptions& options,

@@ -340,7 +340,7 @@ void Interpreter::run_declare(bool local) {
     symbols_.declare(name.text, std::move(value), local, depth);
   }
   const SourceRange value_end = last_range_;
-  if (!accept_punct(';') && numeric && version_ >= 3.5) {
+  if (!accept_punct_here(';') && numeric && version_ >= 3.5) {
     warning(value_end,
             fmt::format("a ';' is needed after the value of '{}' (POV-Ray 3.7 stops here)", name.text))
         .with_help("#declare and #local of a float, a vector or a colour end with ';'");

@@ -473,6 +473,7 @@ Interpreter::Expr Interpreter::unary() {
     skip();
     DepthGuard guard(expr_depth_);
     if (expr_depth_ > kMaxExprDepth) fail(t.range, "this expression has too many signs in a row");
+    check_stack(t.range);
     if (!starts_expression(peek())) fail_expected("expected an expression after the sign");
     Expr e = unary();
     if (e.other) fail_other(e, "a float, a vector or a colour");
@@ -579,6 +580,7 @@ Interpreter::Expr Interpreter::primary() {
     if (expr_depth_ > kMaxExprDepth)
       fail(t.range, "this expression is nested too deeply (more than 300 levels of brackets)",
            "split it into parts with #declare");
+    check_stack(t.range);
     if (at_punct(')')) fail_expected("expected an expression after '('");
     Expr inner = full_expression();
     const Tok close = expect_closing(')', t, "expected ')' to close the '('");
@@ -591,6 +593,7 @@ Interpreter::Expr Interpreter::primary() {
 Interpreter::Expr Interpreter::vector_literal(const Tok& open) {
   DepthGuard guard(expr_depth_);
   if (expr_depth_ > kMaxExprDepth) fail(open.range, "this vector is nested too deeply");
+  check_stack(open.range);
   Expr out;
   out.num.kind = NumKind::Vector;
   out.num.size = 0;

@@ -25,14 +25,27 @@ constexpr size_t kMaxErrors = 1000;
 constexpr size_t kMaxFrames = 1000;
 constexpr size_t kMaxIncludeDepth = 64;
 
+// What the reader keeps free at the end of its stack: the frames of its leaf calls (a
+// diagnostic's formatting, trace() through the tracer's shapes), more under the address sanitizer.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr uintptr_t kStackReserve = uintptr_t{256} << 10;
+#else
+constexpr uintptr_t kStackReserve = uintptr_t{48} << 10;
+#endif
+
 bool is_if_family(uint16_t d) { return d == dir("if") || d == dir("ifdef") || d == dir("ifndef"); }
 
 }  // namespace
 
 Interpreter::Interpreter(const CompileOptions& options, Diagnostics& diags, SceneBuilder& out)
-    : options_(options), diags_(diags), out_(out) {}
+    : options_(options), diags_(diags), out_(out), stack_floor_(stack_floor(kStackReserve)) {}
 
 Interpreter::~Interpreter() = default;
+
+void Interpreter::fail_stack(const SourceRange& where) {
+  fail(where, "the scene nests too deeply here for povc's stack",
+       "nest less, or give povc a larger stack ('ulimit -s')");
+}
 
 // ---- the stream ----------------------------------------------------------------------------------
 
@@ -129,6 +142,17 @@ bool Interpreter::accept_punct(uint16_t c) {
   if (!peek().is_punct(c)) return false;
   skip();
   return true;
+}
+
+bool Interpreter::accept_punct_here(uint16_t c) {
+  for (;;) {
+    Frame& f = frames_.back();
+    const bool ended = f.pos >= f.end || f.file->tokens[f.pos].kind == ast::TokenKind::End;
+    if (!ended || f.kind == FrameKind::Main) break;
+    pop_frame();
+  }
+  if (at().kind == ast::TokenKind::Directive) return false;
+  return accept_punct(c);
 }
 
 bool Interpreter::accept_kw(uint16_t k) {
@@ -241,6 +265,7 @@ bool Interpreter::feed(std::shared_ptr<const ast::TokenFile> run) {
 void Interpreter::run_directive() {
   record_unusable();
   const ast::Token& t = at();
+  check_stack({frames_.back().file->file, t.begin, t.end});
   const uint16_t d = t.id;
   if (d == dir("declare") || d == dir("local")) return run_declare(d == dir("local"));
   if (is_if_family(d)) return run_if(d);
@@ -586,6 +611,7 @@ void Interpreter::call_macro(const Tok& name, const MacroDef& macro) {
     d.with_note(macro.declared, fmt::format("'{}' is declared here", macro.name));
     throw StatementFailed{};
   }
+  check_stack(name.range);
   if (frames_.size() >= kMaxFrames) {
     fail(name.range,
          fmt::format("macros are nested too deeply here (more than {} calls at once)", kMaxFrames),

@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "ast/diagnostics.h"
+#include "ast/stack_limit.h"
 #include "ast/token.h"
 #include "lower/builtins.h"
 #include "lower/compile.h"
@@ -113,6 +114,9 @@ class Interpreter {
   Tok expect_closing(uint16_t c, const Tok& open, What message);
   // "did you mean ..." among the functions and the macros declared, or the list of functions.
   std::string function_suggestion(std::string_view name);
+  // accept_punct without running a directive that comes first: the ';' after a #declare's value
+  // is looked for so, or each of a run of declarations would run the next inside its own.
+  bool accept_punct_here(uint16_t c);
   bool accept_punct(uint16_t c);
   bool accept_kw(uint16_t k);
   // Takes `c` or reports `message` at the next token (and the statement fails).
@@ -145,6 +149,12 @@ class Interpreter {
   Diagnostic& warning(SourceRange where, std::string message);
   // Reports at `where` and fails the statement.
   [[noreturn]] void fail(SourceRange where, std::string message, std::string help = {});
+  // An error at `where` when the stack is nearly used up: every recursion of the reader passes
+  // here, so a scene nested past the stack gets a diagnostic instead of a crash.
+  void check_stack(const SourceRange& where) {
+    if (stack_floor_ != 0 && stack_here() < stack_floor_) fail_stack(where);
+  }
+  [[noreturn]] void fail_stack(const SourceRange& where);
   // "expected X" at the next token, in the language's words, and the statement fails.
   [[noreturn]] void fail_expected(What what, std::string_view help = {});
   // The range of the token before the read position (for "unexpected end of file").
@@ -394,6 +404,7 @@ class Interpreter {
   double version_ = 3.62;                    // POV-Ray 3.7's version before any #version
   bool version_seen_ = false;
   int expr_depth_ = 0;
+  uintptr_t stack_floor_ = 0;  // see check_stack
   // What the value being read is meant to be ("a float", "a colour" ...), for the message when a
   // name of another kind stands there.
   std::string_view expected_ = "a value";

@@ -1,10 +1,13 @@
 // The povc command: options, then the stages in order (parse, lower, render, write), then an
 // exit status. No rendering logic lives here.
 #include <fmt/format.h>
+#include <signal.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <atomic>
 #include <chrono>
+#include <cstring>
 #include <filesystem>
 #include <functional>
 #include <iostream>
@@ -16,6 +19,7 @@
 #include "grammar/lexer.h"
 #include "grammar/parser.h"
 #include "lower/compile.h"
+#include "trace/camera.h"
 #include "trace/image_file.h"
 #include "trace/parallel.h"
 #include "trace/render.h"
@@ -52,8 +56,10 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// The default output: the scene's name with .png, in the current folder.
+// The default output: the scene's name with .png, in the current folder (stdin.png for the
+// standard input).
 std::string default_output(const std::string& scene) {
+  if (scene == "-") return "stdin.png";
   return std::filesystem::path(scene).filename().replace_extension(".png").string();
 }
 
@@ -75,12 +81,124 @@ void print_stats(const povc::trace::RenderStats& s, double parse_s, double lower
       static_cast<double>(s.object_tests) * per_ray);
 }
 
+// ---- signals --------------------------------------------------------------------------------
+//
+// SIGINT, SIGTERM, SIGHUP, SIGQUIT and SIGXCPU end povc with one line on stderr and no
+// temporary image left behind, then by the signal itself (SIGQUIT and SIGXCPU: by exit status
+// 128 + the signal, without a core dump of a run that ended cleanly), so that a shell sees
+// status 128 + the signal (130 for Ctrl-C) and a script's loop stops. During the render the
+// first signal stops it: its tiles wind down in moments, and --stats still reports what was
+// traced. Any other time, or at a second signal, the handler ends the process at once. A crash
+// (SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT) also removes the temporary image before it ends
+// the process as it would have ended.
+
+// SIGXCPU too: past a CPU-time limit (ulimit -t) povc ends as if told to stop.
+constexpr int kStopSignals[] = {SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGXCPU};
+constexpr int kCrashSignals[] = {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT};
+
+std::atomic<bool> rendering{false};         // the render is under way: a first signal stops it
+std::atomic<bool> stop_render{false};       // RenderOptions::stop
+std::atomic<int> stopped_by{0};             // the signal that stopped the render
+std::atomic<bool> progress_on_line{false};  // the progress line may be on the screen
+std::atomic<bool> makes_image{false};       // the run is to write an image (not --check or a dump)
+struct sigaction crash_defaults[std::size(kCrashSignals)];
+
+const char* signal_name(int sig) {
+  switch (sig) {
+    case SIGINT: return "SIGINT";
+    case SIGTERM: return "SIGTERM";
+    case SIGHUP: return "SIGHUP";
+    case SIGQUIT: return "SIGQUIT";
+    case SIGXCPU: return "SIGXCPU";
+    default: return "a signal";
+  }
+}
+
+// Only async-signal-safe calls from here: write, unlink (remove_temporary_images), sigaction,
+// raise, _exit.
+void write_text(const char* text) {
+  for (size_t left = std::strlen(text); left > 0;) {
+    const ssize_t n = write(STDERR_FILENO, text, left);
+    if (n <= 0) return;
+    text += n;
+    left -= static_cast<size_t>(n);
+  }
+}
+
+// Ends the process as `sig` would, once the temporary image is gone.
+[[noreturn]] void end_by_signal(int sig) {
+  povc::trace::remove_temporary_images();
+  if (sig != SIGQUIT && sig != SIGXCPU) {  // their default action would dump core
+    struct sigaction dfl {};
+    dfl.sa_handler = SIG_DFL;
+    sigemptyset(&dfl.sa_mask);
+    sigaction(sig, &dfl, nullptr);
+    sigset_t just;
+    sigemptyset(&just);
+    sigaddset(&just, sig);
+    pthread_sigmask(SIG_UNBLOCK, &just, nullptr);
+    raise(sig);
+  }
+  _exit(128 + sig);
+}
+
+void on_stop_signal(int sig) {
+  if (rendering.load() && !stop_render.exchange(true)) {
+    stopped_by.store(sig);
+    return;  // the render winds down; run() reports it and ends the process
+  }
+  if (progress_on_line.load()) write_text("\n");
+  write_text("povc: interrupted by ");
+  write_text(signal_name(sig));
+  write_text(makes_image.load() ? ": no image written\n" : "\n");
+  end_by_signal(sig);
+}
+
+void on_crash_signal(int sig, siginfo_t* info, void*) {
+  povc::trace::remove_temporary_images();
+  // The action povc replaced (the default, or a sanitizer's report) takes over: put back, it
+  // meets the faulting instruction again on return; a signal sent by kill() is raised again.
+  for (size_t k = 0; k < std::size(kCrashSignals); ++k)
+    if (kCrashSignals[k] == sig) sigaction(sig, &crash_defaults[k], nullptr);
+  if (info->si_code <= 0) raise(sig);
+}
+
+void install_signal_handlers() {
+  struct sigaction stop {};
+  stop.sa_handler = on_stop_signal;
+  sigemptyset(&stop.sa_mask);
+  for (int sig : kStopSignals) sigaddset(&stop.sa_mask, sig);
+  // A signal ignored on entry stays ignored: nohup's SIGHUP, and SIGINT and SIGQUIT for a
+  // command a shell started in the background.
+  for (int sig : kStopSignals) {
+    struct sigaction before {};
+    if (sigaction(sig, nullptr, &before) == 0 && before.sa_handler == SIG_IGN) continue;
+    sigaction(sig, &stop, nullptr);
+  }
+  // A stack overflow's SIGSEGV needs a stack to run its handler on (this thread's only).
+  static char crash_stack[64 * 1024];
+  stack_t alternate{};
+  alternate.ss_sp = crash_stack;
+  alternate.ss_size = sizeof crash_stack;
+  sigaltstack(&alternate, nullptr);
+  struct sigaction crash {};
+  crash.sa_sigaction = on_crash_signal;
+  crash.sa_flags = SA_SIGINFO | SA_ONSTACK;
+  sigemptyset(&crash.sa_mask);
+  for (size_t k = 0; k < std::size(kCrashSignals); ++k)
+    sigaction(kCrashSignals[k], &crash, &crash_defaults[k]);
+  // Past a file-size limit (ulimit -f) a write then fails with "File too large", reported with
+  // the file's name, instead of the signal killing povc with the temporary image half written.
+  signal(SIGXFSZ, SIG_IGN);
+}
+
 // What the front end hands on: the IR, and the times of its stages.
 struct FrontEnd {
   std::optional<povc::ir::Scene> ir;
   double parse_seconds = 0;
   double lower_seconds = 0;  // lowering overlaps parsing: this is the time spent lowering
   uint64_t expressions_replayed = 0;
+  std::vector<std::string> inputs;  // every file the scene read: the image must replace none
 };
 
 constexpr int kContinue = -1;  // read_scene(): the scene is ready to render
@@ -134,9 +252,14 @@ int read_scene(const Args& a, FrontEnd& front, std::optional<povc::trace::Worker
   front.parse_seconds = result.read_seconds;
   front.lower_seconds = result.interpret_seconds;
   front.expressions_replayed = result.expressions_replayed;
+  for (const auto& p : result.inputs) front.inputs.push_back(p.string());
   report(a, diags);
   if (result.unreadable) return kIoError;
   if (!front.ir || diags.has_errors()) return kSceneError;
+  if (const std::string problem = povc::trace::camera_problem(front.ir->camera); !problem.empty()) {
+    std::cerr << "povc: error: " << problem << "\n";
+    return kSceneError;
+  }
   if (a.check) {
     if (a.stats) {
       std::cerr << fmt::format("povc stats: parse {:.3f} s, lower {:.3f} s, {} expressions replayed\n",
@@ -163,7 +286,8 @@ int run(const Args& a);
 int main(int argc, char** argv) {
   Args a;
   CLI::App app{"povc: a compiler-style renderer for the POV-Ray scene language", "povc"};
-  app.add_option("scene", a.scene, "The scene file (.pov) to read")->required();
+  app.add_option("scene", a.scene, "The scene file (.pov) to read; - reads it from the standard input")
+      ->required();
   auto* render_flag = app.add_flag("--render", a.render, "Render the scene to an image (the default action)");
   auto* ast_flag = app.add_flag("--dump-ast", a.dump_ast, "Print the scene as parsed (the AST) and exit");
   auto* ir_flag = app.add_flag("--dump-ir", a.dump_ir, "Print the resolved render IR and exit");
@@ -177,8 +301,11 @@ int main(int argc, char** argv) {
   ir_flag->excludes(check_flag)->excludes(expanded_flag);
   check_flag->excludes(expanded_flag);
   app.add_flag("--json", a.json, "With --dump-ast: print JSON instead of the indented tree")->needs(ast_flag);
-  app.add_option("-o,--output", a.output,
-                 "Output image (.png, or .ppm); default: SCENE's name with .png here");
+  app.add_option(
+      "-o,--output", a.output,
+      "Output image (.png, or .ppm); default: SCENE's name with .png here (stdin.png for -). It "
+      "replaces a regular file only, never the scene itself; a symbolic link is written through to "
+      "the file it names");
   app.add_option("-W,--width", a.width, "Image width in pixels")
       ->check(CLI::Range(1, 65535))
       ->capture_default_str();
@@ -187,13 +314,16 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option(
          "-d,--max-depth", a.max_depth,
-         "Maximal recursion depth: 1 traces camera rays only (default: the scene's max_trace_level, or 5)")
+         "Maximal recursion depth: 1 traces camera rays only (default: the scene's max_trace_level, at "
+         "most 256, or 5)")
       ->check(CLI::Range(1, 256));
   app.add_option("-w,--min-weight", a.min_weight,
                  "Ray weight threshold in [0, 1]: rays of lower weight are not traced (default: the scene's "
                  "adc_bailout, or 1/255)")
       ->check(CLI::Range(0.0, 1.0));
-  app.add_option("-t,--threads", a.threads, "Threads to parse, build and render with (default: all cores)")
+  app.add_option("-t,--threads", a.threads,
+                 "Threads to parse, build and render with (default: all cores); fewer start where the system "
+                 "has no more, or an address-space limit (ulimit -v) no room for their stacks")
       ->check(CLI::Range(0, 1024));
   app.add_option(
          "--compat", a.compat,
@@ -217,7 +347,10 @@ int main(int argc, char** argv) {
   app.add_flag("--no-expression-cache", a.no_expression_cache)->group("");
   app.footer(
       "Exit status: 0 success, 1 error in the scene, 2 bad command line, 3 input/output error, 4 out of\n"
-      "memory (or another failure of the system).\n"
+      "memory (or another failure of the system). SIGINT, SIGTERM, SIGHUP, SIGQUIT, or SIGXCPU past a\n"
+      "soft CPU-time limit, ends povc with one line and no image or temporary file left, by that\n"
+      "signal: status 128 + its number (130 for Ctrl-C). During the render a first signal stops it in\n"
+      "moments (--stats still reports), a second ends povc at once.\n"
       "Example: povc --render scenes/assignment.pov -o assignment.png --max-depth 5 --min-weight 0.004");
 
   try {
@@ -231,6 +364,7 @@ int main(int argc, char** argv) {
     return kUsageError;
   }
 
+  install_signal_handlers();
   // Out of memory, or no thread to be had where one is needed: a message and a status, not a
   // crash. Nothing is left half written (ImageWriter renames its file only when finished).
   try {
@@ -246,6 +380,7 @@ int main(int argc, char** argv) {
 namespace {
 
 int run(const Args& a) {
+  makes_image = !a.dump_ast && !a.dump_ir && !a.check;
   if (a.dump_ast) return dump_ast(a);
   // Deliberately never freed, as --dump-ast's AST: taking the IR apart just before the process
   // exits reads every object again (200,000 objects: 32 MB, some 3 ms).
@@ -259,8 +394,11 @@ int run(const Args& a) {
   // The output file is opened before rendering: a target that cannot be written is reported
   // at once, and the image is encoded band by band while the rest of it renders.
   const std::string out = a.output.empty() ? default_output(a.scene) : a.output;
+  // Every file the scene was read from (itself, its includes, what it #read), which the image
+  // must not replace.
+  const std::vector<std::string>& inputs = front.inputs;
   std::string error;
-  auto writer = povc::trace::ImageWriter::open(out, a.width, a.height, a.bit_depth, error);
+  auto writer = povc::trace::ImageWriter::open(out, a.width, a.height, a.bit_depth, error, inputs);
   if (!writer) {
     std::cerr << "povc: error: " << error << "\n";
     return kIoError;
@@ -270,9 +408,18 @@ int run(const Args& a) {
   render_options.width = a.width;
   render_options.height = a.height;
   render_options.progress = !a.quiet && isatty(STDERR_FILENO);
+  render_options.stop = &stop_render;
+  if (!a.quiet) {
+    render_options.warn = [](const std::string& message) {
+      std::cerr << "povc: warning: " << message
+                << "\n      = help: a lower --max-depth or a higher --min-weight cuts the ray tree short\n";
+    };
+  }
   povc::trace::RenderStats stats;
+  progress_on_line = render_options.progress;
+  rendering = true;
   // The image goes to the writer band by band; it is never held whole.
-  povc::trace::render_rows(
+  const bool complete = povc::trace::render_rows(
       ir, render_options, *workers,
       [&](const povc::trace::Rows& rows) {
         const auto t = std::chrono::steady_clock::now();
@@ -280,6 +427,17 @@ int run(const Args& a) {
         encode_s += seconds_since(t);
       },
       &stats);
+  rendering = false;
+  progress_on_line = false;
+  if (!complete) {
+    writer.reset();  // removes the temporary image
+    const int sig = stopped_by.load();
+    std::cerr << fmt::format("povc: interrupted by {} after {:.1f} s of rendering: no image written\n",
+                             signal_name(sig), stats.render_seconds);
+    if (a.stats) print_stats(stats, parse_s, lower_s, 0, encode_s, a.width, a.height);
+    std::cerr.flush();
+    end_by_signal(sig);
+  }
   const auto t_finish = std::chrono::steady_clock::now();
   error = writer->finish();
   const double write_s = seconds_since(t_finish);

@@ -44,7 +44,9 @@ class Bvh {
 
   // Calls visit(position, tmax) for every item in a leaf whose box the ray enters within
   // (tmin, tmax); visit may shrink tmax (closest hit) and returns true to stop (any hit).
-  // kOrdered: visit nearer boxes first (what a closest-hit search wants).
+  // kOrdered: visit nearer boxes first (what a closest-hit search wants). A ray with a NaN in
+  // its origin or direction enters every box, and visits every item once (BvhNode: the walk
+  // ends); none of them can be hit by it.
   template <bool kOrdered = true, class Visit>
   void traverse(const Ray& ray, double tmin, double& tmax, uint64_t& box_tests, Visit&& visit) const {
     if (!nodes_.empty()) walk<kOrdered>(nodes_, ray, tmin, tmax, box_tests, visit);

@@ -1,7 +1,11 @@
 #include "trace/tracer.h"
 
-#include <cmath>
 
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include "ast/stack_limit.h"
 #include "trace/lighting.h"
 #include "trace/refraction.h"
 
@@ -12,18 +16,47 @@ bool is_black(const Vec3& c) {
   return std::abs(c.x) <= kEpsilon && std::abs(c.y) <= kEpsilon && std::abs(c.z) <= kEpsilon;
 }
 
+// Below this many nested rays there is room on any stack the tracer runs on.
+constexpr int kStackCheckNesting = 16;
+
+// What a thread keeps free at the bottom of its stack below the last ray: the frames of a ray's
+// leaf calls (the BVH walk takes 7 KB, the shadow walk 2 KB; several times that under the
+// address sanitizer) and of a signal handler.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr uintptr_t kStackReserve = uintptr_t{512} << 10;
+#else
+constexpr uintptr_t kStackReserve = uintptr_t{64} << 10;
+#endif
+
 }  // namespace
 
-Tracer::Tracer(const ir::Scene& scene, const World& world)
+Tracer::Tracer(const ir::Scene& scene, const World& world, TraceWatch watch)
     : scene_(scene),
       world_(world),
+      max_depth_(std::min(scene.settings.max_depth, kMaxTraceDepth)),
+      stack_floor_(stack_floor(kStackReserve)),
+      watch_(std::move(watch)),
       camera_media_(world.containing(scene.camera.location)),
       last_blocker_(scene.lights.size(), World::kNone) {}
 
+bool Tracer::tick() {
+  until_tick_ = TraceWatch::kTickRays;
+  if (watch_.stop && watch_.stop->load(std::memory_order_relaxed)) {
+    max_depth_ = 0;  // every ray from now on is black
+    return false;
+  }
+  if (watch_.tick) watch_.tick();
+  return true;
+}
+
 Vec3 Tracer::trace(const Ray& ray, const InteriorStack& media, int parent_level, bool continued,
-                   double weight, RayKind kind) {
+                   double weight, RayKind kind, int nesting) {
   const ir::Settings& s = scene_.settings;
-  if (parent_level >= s.max_depth || weight < s.min_weight) return Vec3(0.0);
+  if (parent_level >= max_depth_ || weight < s.min_weight) return Vec3(0.0);
+  // The stack is looked at only once rays are nested a few deep: most never are.
+  if (nesting >= kStackCheckNesting && (nesting >= kMaxRayNesting || stack_here() < stack_floor_))
+    return Vec3(0.0);
+  if (--until_tick_ == 0 && !tick()) return Vec3(0.0);
   switch (kind) {
     case RayKind::Camera: ++stats_.camera_rays; break;
     case RayKind::Reflected: ++stats_.reflected_rays; break;
@@ -32,10 +65,11 @@ Vec3 Tracer::trace(const Ray& ray, const InteriorStack& media, int parent_level,
   SurfaceHit found;
   if (!world_.nearest(ray, kMinHitDistance, kMaxDistance, found, stats_)) return s.background;
   const int level = continued ? parent_level : parent_level + 1;
-  return shade(ray, world_.record(ray, found), media, level, weight);
+  return shade(ray, world_.record(ray, found), media, level, weight, nesting);
 }
 
-Vec3 Tracer::shade(const Ray& ray, const Hit& hit, const InteriorStack& media, int level, double weight) {
+Vec3 Tracer::shade(const Ray& ray, const Hit& hit, const InteriorStack& media, int level, double weight,
+                   int nesting) {
   const ir::Object& object = scene_.objects[hit.object];
   const ir::Pigment& pigment = object.pigment;
   const ir::Finish& finish = ir::finish_of(scene_, object);
@@ -55,7 +89,9 @@ Vec3 Tracer::shade(const Ray& ray, const Hit& hit, const InteriorStack& media, i
       const double distance = glm::length(to_light);
       const Vec3 l = to_light / distance;
       const double n_dot_l = glm::dot(n, l);
-      if (n_dot_l < kEpsilon) continue;  // behind the surface: nothing at all, highlights included
+      // Behind the surface: nothing at all, highlights included. (Written so that a NaN, a light
+      // or a point out of range, counts as behind.)
+      if (!(n_dot_l >= kEpsilon)) continue;
       const Vec3 lc = light_arriving(k, p, l, distance);
       if (is_black(lc)) continue;
       colour += diffuse_term(pigment, finish, n_dot_l, lc) +
@@ -72,15 +108,16 @@ Vec3 Tracer::shade(const Ray& ray, const Hit& hit, const InteriorStack& media, i
     InteriorStack inner = media;
     const double eta = inner.cross(hit.object, world_.iors());
     if (std::abs(eta - 1.0) < kEpsilon) {
-      colour += fil * trace({p, d}, inner, level, true, w, RayKind::Refracted);
+      colour += fil * trace({p, d}, inner, level, true, w, RayKind::Refracted, nesting + 1);
     } else {
       Vec3 bent;
       if (refract(d, n, eta, bent)) {
-        colour += fil * trace({p, bent}, inner, level, false, w, RayKind::Refracted);
+        colour += fil * trace({p, bent}, inner, level, false, w, RayKind::Refracted, nesting + 1);
       } else {
         // The mirror ray stays in the medium it came from, and is added unfiltered.
         total_internal_reflection = true;
-        colour += trace({p, glm::normalize(mirror(d, n))}, media, level, false, w, RayKind::Reflected);
+        colour +=
+            trace({p, glm::normalize(mirror(d, n))}, media, level, false, w, RayKind::Reflected, nesting + 1);
       }
     }
   }
@@ -88,7 +125,7 @@ Vec3 Tracer::shade(const Ray& ray, const Hit& hit, const InteriorStack& media, i
   // Reflection, unless total internal reflection already traced the mirror ray.
   if (!total_internal_reflection && finish.reflection != Vec3(0.0)) {
     colour += finish.reflection * trace({p, glm::normalize(mirror(d, n))}, media, level, false,
-                                        weight * max3(finish.reflection), RayKind::Reflected);
+                                        weight * max3(finish.reflection), RayKind::Reflected, nesting + 1);
   }
   return colour;
 }
@@ -128,7 +165,11 @@ Vec3 Tracer::light_arriving(size_t light_index, const Vec3& point, const Vec3& t
     while (world_.nearest_shadow_caster(ray, kShadowTolerance, remaining - kShadowTolerance, found, stats_)) {
       if (world_.primitives()[found.prim].opaque) return Vec3(0.0);
       light *= filter_of(found.prim);
-      ray.origin = ray.at(found.local.t);
+      // So far out that a step no longer moves the point, the walk would meet the same crossing
+      // for ever: taken as blocked.
+      const Vec3 next = ray.at(found.local.t);
+      if (next == ray.origin) return Vec3(0.0);
+      ray.origin = next;
       remaining -= found.local.t;
     }
     return light;

@@ -44,6 +44,48 @@ cat >semantic.pov <<'POV'
 sphere { <0, 0, 0>, Radius pigment { color Undeclared } }
 POV
 
+# A mirror box holding a mirror-glass sphere, at depth 256: the ray tree never ends in practice.
+cat >runaway.pov <<'POV'
+global_settings { max_trace_level 256 adc_bailout 0 }
+camera { location <0,0,-1> look_at 0 }
+light_source { <0,1,-1> color rgb 1 }
+#declare M = finish { reflection 1 }
+plane { x, 2 pigment { rgb 0 } finish { M } }
+plane { x, -2 pigment { rgb 0 } finish { M } }
+plane { y, 2 pigment { rgb 0 } finish { M } }
+plane { y, -2 pigment { rgb 0 } finish { M } }
+plane { z, 2 pigment { rgb 0 } finish { M } }
+plane { z, -2 pigment { rgb 0 } finish { M } }
+sphere { 0, 0.5 pigment { rgbf 1 } finish { reflection 1 } interior { ior 1.5 } }
+POV
+no_temporaries() {  # no_temporaries WHAT: fails if a hidden file (a temporary image) is left
+  local left
+  left=$(ls -A | grep '^\.' || true)
+  [ -z "$left" ] || fail "$1 left temporary files: $left"
+}
+wait_for_temporary() {  # waits (up to 20 s) for the render to have opened its temporary image
+  for _ in $(seq 200); do
+    ls -A | grep -q '^\.run\.png\.' && return 0
+    sleep 0.1
+  done
+  fail "no temporary image appeared"
+}
+wait_for_exit() {  # wait_for_exit PID: its exit status in $got, after at most 20 s (then killed)
+  for _ in $(seq 200); do
+    kill -0 "$1" 2>/dev/null || break
+    sleep 0.1
+  done
+  if kill -0 "$1" 2>/dev/null; then
+    kill -s KILL "$1"
+    fail "process $1 did not end within 20 s of its signal"
+  fi
+  wait "$1"
+  got=$?
+}
+# A shell starts a background command with SIGINT and SIGQUIT ignored, which povc keeps
+# ignoring (as it keeps nohup's SIGHUP ignored): these start with every signal at its default.
+background() { env --default-signal "$@" & }
+
 case "$case_name" in
   dump_expanded)
     # The expanded scene renders to the same bytes in povc, and to POV-Ray's picture of the
@@ -103,6 +145,8 @@ POV
       grep -qF -- "$opt" out.txt || fail "--help does not document $opt"
     done
     grep -qF "Exit status" out.txt || fail "--help does not state the exit statuses"
+    grep -qF "128 + its number" out.txt || fail "--help does not state the status after a signal"
+    grep -qF "standard input" out.txt || fail "--help does not say that - is the standard input"
     ;;
   usage_errors)
     expect_status 2 "$povc"
@@ -202,6 +246,11 @@ POV
     printf '/* /* nested */ still open\n' >comment.pov
     expect_status 1 "$povc" comment.pov
     expect_stderr "unterminated comment"
+    # An undeclared name of 10 MB: named in a few hundred bytes, not echoed whole.
+    python3 -c "print('#declare X = ' + 'a' * 10000000 + ';')" >longname.pov
+    expect_status 1 "$povc" --check longname.pov
+    expect_stderr "undeclared identifier 'aaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaa...aaaaaaaaaaaaaaa' (10000002 bytes)"
+    [ "$(wc -c <err.txt)" -lt 2000 ] || fail "a 10 MB name took $(wc -c <err.txt) bytes of messages"
     printf '#declare X = 1e999;\n' >huge.pov
     expect_status 1 "$povc" huge.pov
     expect_stderr "does not fit in a double"
@@ -214,21 +263,190 @@ sys.stdout.write('spher { 0, 1 }\n')" >hundred.pov
     expect_status 1 "$povc" hundred.pov
     expect_stderr "hundred.pov:1048577:1: error: unknown keyword 'spher' at top level"
     ;;
+  stdin_and_special_files)
+    # '-' is the standard input, named <stdin> in messages; its image is stdin.png by default.
+    "$povc" - -W 8 -H 8 -q <good.pov >out.txt 2>err.txt || fail "'povc -' exited $?: $(head -c 300 err.txt)"
+    [ -s stdin.png ] || fail "'povc -' wrote no stdin.png"
+    printf 'spher { 0, 1 }\n' | "$povc" - --check >out.txt 2>err.txt
+    [ $? -eq 1 ] || fail "'povc -' of a bad scene did not exit 1"
+    expect_stderr "<stdin>:1:1: error: unknown keyword 'spher'"
+    # A pipe (by its /dev/fd name) and a file under /proc (which says it holds 0 bytes) are read
+    # to their end: /proc/self/status is no scene, and its text is read (a file read as empty
+    # would be a scene with no error).
+    expect_status 0 "$povc" <(cat good.pov) -W 8 -H 8 -o pipe.png -q
+    [ -s pipe.png ] || fail "a scene read from a pipe rendered no image"
+    expect_status 1 "$povc" --check /proc/self/status
+    grep -qE '^/proc/self/status:[0-9]+:[0-9]+: error: ' err.txt ||
+      fail "/proc/self/status read as no scene without an error: $(head -c 600 err.txt)"
+    ;;
+  extreme_values)
+    # Values at the edge of what a double holds reach the tracer: each renders, and leaves no
+    # temporary file (each once crashed, leaving a 0-byte one).
+    # An ior from about 1.35e154 (eta^2 overflows): a NaN ray made the BVH walk overflow its stack.
+    printf 'camera { location <0,0,-3> look_at 0 }\nlight_source { <3,5,-6> color rgb 1 }\n%s\n' \
+      'sphere { 0, 1 pigment { color rgbf 1 } interior { ior 1e200 } }' >ior.pov
+    expect_status 0 "$povc" ior.pov -W 33 -H 33 -o ior.png -q
+    # max_trace_level 100000 between two mirrors: the recursion overflowed the stack.
+    cat >mirrors.pov <<'POV'
+global_settings { max_trace_level 100000 adc_bailout 0 }
+camera { location <0,0,-3> look_at 0 }
+light_source { <0,0,-2> color rgb 1 }
+plane { z, 1 pigment { rgb 0 } finish { reflection 1 ambient 0 diffuse 0 } }
+plane { z, -5 pigment { rgb 0 } finish { reflection 1 ambient 0 diffuse 0 } }
+POV
+    expect_status 0 "$povc" mirrors.pov -W 16 -H 16 -o mirrors.png -q
+    # 20,000 nested glass spheres of ior 1: straight-through rays keep their generation, and the
+    # 40,000 of them one inside the other overflowed the stack whatever the depth.
+    awk 'BEGIN { print "global_settings { adc_bailout 0 }"; print "camera { location <0,0,-100> look_at 0 }"
+                 for (i = 1; i <= 20000; ++i) printf "sphere { 0, %g pigment { rgbf 1 } }\n", i * 0.004 }' >onion.pov
+    expect_status 0 "$povc" onion.pov -W 8 -H 8 -o onion.png -q
+    for f in ior mirrors onion; do [ -s $f.png ] || fail "$f.pov rendered no image"; done
+    # A camera at 1e308: look_at - location overflows, and the camera has no direction. Said so,
+    # and nothing rendered (it once rendered garbage, told only that it looked along its sky).
+    printf 'camera { location <0,0,1e308> look_at 0 }\nsphere { 0, 1 pigment { rgb 1 } }\n' >far.pov
+    expect_status 1 "$povc" far.pov -W 8 -H 8 -o far.png
+    expect_stderr "povc: error: the camera has no direction"
+    [ ! -e far.png ] || fail "a camera without a direction rendered an image"
+    leftovers=$(ls -A | grep '^\.' || true)
+    [ -z "$leftovers" ] || fail "temporary files left: $leftovers"
+    ;;
+  signals)
+    # A signal mid-render: one line, no temporary image and no image left, and the process ends
+    # by the signal, so the shell sees 128 + its number.
+    for sig in INT TERM HUP QUIT; do
+      background "$povc" runaway.pov -W 64 -H 64 -o run.png >out.txt 2>err.txt
+      pid=$!
+      wait_for_temporary
+      kill -s $sig $pid
+      wait_for_exit $pid
+      want=$((128 + $(kill -l $sig)))
+      [ "$got" -eq "$want" ] || fail "SIG$sig mid-render: exit $got, expected $want; stderr: $(head -c 300 err.txt)"
+      expect_stderr "povc: interrupted by SIG$sig after"
+      [ "$(grep -c 'interrupted' err.txt)" -eq 1 ] || fail "SIG$sig: not one line: $(cat err.txt)"
+      [ ! -e run.png ] || fail "SIG$sig left an image"
+      no_temporaries "SIG$sig"
+    done
+    # --stats still reports what was traced; and a second SIGINT, at once, ends it all the same.
+    background "$povc" runaway.pov -W 64 -H 64 -o run.png --stats >out.txt 2>err.txt
+    pid=$!
+    wait_for_temporary
+    kill -s INT $pid
+    kill -s INT $pid
+    wait_for_exit $pid
+    [ "$got" -eq 130 ] || fail "two SIGINTs: exit $got, expected 130"
+    expect_stderr "interrupted by SIGINT"
+    no_temporaries "two SIGINTs"
+    # Outside the render (here: waiting for the scene on the standard input) it ends at once.
+    mkfifo scene_pipe
+    background "$povc" scene_pipe -o stdin.png >out.txt 2>err.txt
+    pid=$!
+    exec 3>scene_pipe  # povc now waits for the scene's first byte
+    sleep 0.5
+    kill -s TERM $pid
+    wait_for_exit $pid
+    exec 3>&-
+    [ "$got" -eq 143 ] || fail "SIGTERM while reading: exit $got, expected 143"
+    expect_stderr "povc: interrupted by SIGTERM: no image written"
+    # --check writes no image, and does not say it wrote none.
+    background "$povc" --check scene_pipe >out.txt 2>err.txt
+    pid=$!
+    exec 3>scene_pipe
+    sleep 0.5
+    kill -s INT $pid
+    wait_for_exit $pid
+    exec 3>&-
+    [ "$got" -eq 130 ] || fail "SIGINT during --check: exit $got, expected 130"
+    [ "$(cat err.txt)" = "povc: interrupted by SIGINT" ] || fail "SIGINT during --check: $(cat err.txt)"
+    # Past a soft CPU-time limit, SIGXCPU ends it the same way (a hard limit's SIGKILL cannot be
+    # caught).
+    (ulimit -S -t 2 && exec "$povc" runaway.pov -W 64 -H 64 -o run.png >out.txt 2>err.txt) &
+    wait_for_exit $!
+    [ "$got" -eq 152 ] || fail "past the CPU-time limit: exit $got, expected 152"
+    expect_stderr "povc: interrupted by SIGXCPU"
+    no_temporaries "SIGXCPU"
+    # A crash's signal (here sent, as a crash would raise it) ends povc as it would have, but
+    # without the temporary image. (Under AddressSanitizer a SIGSEGV is its report's, status 1.)
+    crash_signals="SEGV ABRT"
+    ldd "$povc" | grep -q libasan && crash_signals=ABRT
+    for sig in $crash_signals; do
+      background "$povc" runaway.pov -W 64 -H 64 -o run.png >out.txt 2>err.txt
+      pid=$!
+      wait_for_temporary
+      kill -s $sig $pid
+      wait_for_exit $pid
+      want=$((128 + $(kill -l $sig)))
+      [ "$got" -eq "$want" ] || fail "SIG$sig: exit $got, expected $want"
+      no_temporaries "SIG$sig"
+    done
+    # A signal ignored on entry stays ignored (nohup): the render goes on, and ends by another.
+    (trap '' HUP && exec "$povc" runaway.pov -W 64 -H 64 -o run.png >out.txt 2>err.txt) &
+    pid=$!
+    wait_for_temporary
+    kill -s HUP $pid
+    sleep 0.5
+    kill -0 $pid 2>/dev/null || fail "an ignored SIGHUP ended the render"
+    kill -s TERM $pid
+    wait_for_exit $pid
+    [ "$got" -eq 143 ] || fail "SIGTERM after an ignored SIGHUP: exit $got, expected 143"
+    no_temporaries "an ignored SIGHUP"
+    ;;
+  output_rules)
+    # The scene is never the output, under its own name or another: not by -o, not by default.
+    cp good.pov scene.pov
+    expect_status 3 "$povc" scene.pov -o scene.pov -W 8 -H 8 -q
+    expect_stderr "'scene.pov' is read by the scene: the image must not replace it"
+    ln scene.pov hard.png
+    ln -s scene.pov soft.png
+    expect_status 3 "$povc" scene.pov -o hard.png -W 8 -H 8 -q
+    expect_status 3 "$povc" scene.pov -o soft.png -W 8 -H 8 -q
+    expect_stderr "the same file as 'scene.pov'"
+    cp good.pov named.png
+    expect_status 3 "$povc" named.png -W 8 -H 8 -q  # its default output is named.png
+    cmp -s scene.pov good.pov && cmp -s named.png good.pov || fail "a scene file was replaced"
+    # Nor a file that is not regular (a named pipe here; a device alike).
+    mkfifo fifo.png
+    expect_status 3 "$povc" good.pov -o fifo.png -W 8 -H 8 -q
+    expect_stderr "'fifo.png' is a named pipe"
+    [ -p fifo.png ] || fail "the named pipe was replaced"
+    # A symbolic link is written through to its target; the link stays.
+    printf 'old' >target.png
+    ln -s target.png link.png
+    expect_status 0 "$povc" good.pov -o link.png -W 8 -H 8 -q
+    [ -L link.png ] || fail "the symbolic link was replaced"
+    [ "$(head -c 4 target.png | tail -c 3)" = "PNG" ] || fail "the link's target is not the new image"
+    no_temporaries "the output rules"
+    ;;
+  full_disk)
+    # A write that fails (here past a file-size limit; a full disk alike) names the file and the
+    # cause, leaves nothing behind, and keeps an image that was there.
+    printf 'precious' >big.png
+    (ulimit -f 8 && exec "$povc" good.pov -W 256 -H 256 -o big.png) >out.txt 2>err.txt
+    got=$?
+    [ "$got" -eq 3 ] || fail "past the file-size limit: exit $got, expected 3; stderr: $(head -c 300 err.txt)"
+    expect_stderr "povc: error: cannot write 'big.png': File too large"
+    [ "$(cat big.png)" = "precious" ] || fail "a failed write clobbered big.png"
+    no_temporaries "a failed write"
+    ;;
   out_of_memory)
-    # 60,000 spheres (4 MB) need some 100 MB; under a 40 MB address-space limit every stage that
-    # runs short gets a message and status 4, never an abort, and no image is left behind.
+    # 60,000 spheres (4 MB) need some 100 MB to render; under an address-space limit every stage
+    # that runs short gets a message and status 4, never an abort, and no image is left behind.
     awk 'BEGIN { print "camera { location <0, 0, -30> look_at 0 }"
                  print "light_source { <10, 10, -10> color rgb 1 }"
                  for (i = 0; i < 60000; ++i)
                    printf "sphere { <%.3f, %.3f, %.3f>, 0.1 pigment { rgb <0.5, 0.2, 0.9> } }\n",
                           (i % 40) - 20, (int(i / 40) % 40) - 20, int(i / 1600) }' >many.pov
-    for mode in "--render -W 64 -H 64 -o many.png" "--check" "--dump-ast" "--render --threads 8 -W 64 -H 64 -o many.png"; do
+    # --check needs some 26 MB on one thread (a limit this low leaves room for no other thread),
+    # so it runs short under 20 MB.
+    for mode in "40000 --render -W 64 -H 64 -o many.png" "20000 --check" "40000 --dump-ast" \
+      "40000 --render --threads 8 -W 64 -H 64 -o many.png"; do
+      limit=${mode%% *}
+      mode=${mode#* }
       # shellcheck disable=SC2086
-      (ulimit -v 40000 && exec "$povc" $mode many.pov) >out.txt 2>err.txt
+      (ulimit -v $limit && exec "$povc" $mode many.pov) >out.txt 2>err.txt
       got=$?
-      [ "$got" -eq 4 ] || fail "'$mode' under 40 MB exited $got, expected 4; stderr: $(head -c 300 err.txt)"
+      [ "$got" -eq 4 ] || fail "'$mode' under $limit KB exited $got, expected 4; stderr: $(head -c 300 err.txt)"
       expect_stderr "povc: error: out of memory"
-      [ ! -e many.png ] || fail "'$mode' under 40 MB left an image"
+      [ ! -e many.png ] || fail "'$mode' under $limit KB left an image"
     done
     # The same scene renders with the memory it needs.
     expect_status 0 "$povc" --render -W 64 -H 64 -o many.png many.pov
@@ -239,6 +457,13 @@ sys.stdout.write('spher { 0, 1 }\n')" >hundred.pov
     got=$?
     [ "$got" -eq 0 ] || fail "a render under 20 MB exited $got, expected 0; stderr: $(head -c 300 err.txt)"
     [ -s good.png ] || fail "a render under 20 MB left no image"
+    # 1,024 threads asked for under 100 MB: as many start as have room for their stacks, and the
+    # render runs on those (it once started as many as fit, then ran out of memory).
+    rm -f good.png
+    (ulimit -v 100000 && exec "$povc" --render --threads 1024 -W 64 -H 64 -o good.png good.pov) >out.txt 2>err.txt
+    got=$?
+    [ "$got" -eq 0 ] || fail "1,024 threads under 100 MB: exit $got, expected 0; stderr: $(head -c 300 err.txt)"
+    [ -s good.png ] || fail "1,024 threads under 100 MB: no image"
     ;;
   *)
     echo "unknown case $case_name"

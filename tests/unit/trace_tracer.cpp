@@ -1,10 +1,20 @@
 // Whole-ray behaviour: the lighting sum at a hit, shadows, reflection and transmission, weights
 // and depth cut-offs, the camera's starting media. Small scenes whose pixels are worked by hand.
+#include <pthread.h>
+
 #include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <climits>
 #include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <functional>
+#include <string>
 #include <vector>
 
 #include "tests/unit/trace_test_util.h"
+#include "trace/progress.h"
 #include "trace/render.h"
 #include "trace/tracer.h"
 #include "trace/world.h"
@@ -39,6 +49,32 @@ Vec3 centre(const ir::Scene& s) {
   const World world(s);
   Tracer tracer(s, world);
   return tracer.camera_ray({{0, 0, 0}, {0, 0, 1}});
+}
+
+// The most stack a call of f takes, in bytes: f runs on a thread of its own (on a stack of
+// kSize bytes), on a stack painted
+// beforehand, and the lowest byte no longer as painted marks how deep it went (the thread's own
+// bookkeeping at the top counts too, so this is an upper bound).
+size_t stack_used(const std::function<void()>& f, size_t kSize = size_t{64} << 20) {
+  constexpr unsigned char kPaint = 0xA5;
+  auto* stack = static_cast<unsigned char*>(std::aligned_alloc(4096, kSize));
+  REQUIRE(stack);
+  std::memset(stack, kPaint, kSize);
+  pthread_attr_t attr;
+  pthread_attr_init(&attr);
+  pthread_attr_setstack(&attr, stack, kSize);
+  pthread_t thread;
+  auto run = [](void* p) -> void* {
+    (*static_cast<const std::function<void()>*>(p))();
+    return nullptr;
+  };
+  REQUIRE(pthread_create(&thread, &attr, run, const_cast<std::function<void()>*>(&f)) == 0);
+  pthread_join(thread, nullptr);
+  pthread_attr_destroy(&attr);
+  size_t untouched = 0;
+  while (untouched < kSize && stack[untouched] == kPaint) ++untouched;
+  std::free(stack);
+  return kSize - untouched;
 }
 
 }  // namespace
@@ -225,7 +261,7 @@ static ir::Scene sphere_over_plane() {
 
 TEST_CASE("render: the same bytes for any thread count, stats filled") {
   const ir::Scene s = sphere_over_plane();
-  RenderOptions one{70, 50, 1, false}, four{70, 50, 4, false};
+  RenderOptions one{.width = 70, .height = 50, .threads = 1}, four{.width = 70, .height = 50, .threads = 4};
   RenderStats stats1, stats4;
   const Image a = render(s, one, &stats1), b = render(s, four, &stats4);
   REQUIRE(a.pixels.size() == 70u * 50u);
@@ -244,7 +280,8 @@ TEST_CASE("render_rows: every row once, top to bottom, the same pixels as the wh
   const ir::Scene s = sphere_over_plane();
   for (int threads : {1, 3}) {
     CAPTURE(threads);
-    const RenderOptions options{45, 70, threads, false};  // 70 rows: bands of 32, 32 and 6
+    const RenderOptions options{
+        .width = 45, .height = 70, .threads = threads};  // 70 rows: bands of 32, 32 and 6
     std::vector<glm::vec3> seen;
     int next_row = 0, calls = 0;
     render_rows(s, options, [&](const Rows& rows) {
@@ -261,4 +298,160 @@ TEST_CASE("render_rows: every row once, top to bottom, the same pixels as the wh
     REQUIRE(seen.size() == image.pixels.size());
     CHECK(std::equal(seen.begin(), seen.end(), image.pixels.begin()));
   }
+}
+
+// The stack the deepest ray trees take, against a budget of three quarters of the smallest stack
+// a thread gets by default (2 MiB, where the stack size is unlimited; 8 MiB is usual). The
+// sanitizer's frames are larger.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr size_t kTracerStackBudget = size_t{16} << 20;
+#else
+constexpr size_t kTracerStackBudget = size_t{3} << 19;
+#endif
+
+TEST_CASE("between two mirrors the ray tree stops at kMaxTraceDepth, whatever max_depth says") {
+  // Facing mirrors at z = -1 and z = 3, a light between them and a glass sphere off to the side
+  // (so that shadow rays collect transparent casters): every bounce is a new generation.
+  ir::Scene s;
+  s.settings.max_depth = INT_MAX;
+  s.settings.min_weight = 0;
+  s.lights.push_back({{0, 0, 1}, {1, 1, 1}, {}});
+  ir::Material mirror = mirror_material(1);
+  mirror.diffuse = 0.5;
+  add_object(s, ir::Plane{{0, 0, 1}, 3}, mirror);
+  add_object(s, ir::Plane{{0, 0, 1}, -1}, mirror);
+  ir::Material glass;
+  glass.filter = 1;
+  glass.ior = 1.5;
+  add_object(s, ir::Sphere{{5, 5, 1}, 1}, glass);
+  const World world(s, 1);
+  RenderStats stats;
+  const size_t used = stack_used([&] {
+    Tracer tracer(s, world);
+    tracer.camera_ray({{0, 0, 0}, {0, 0, 1}});
+    stats = tracer.stats();
+  });
+  CHECK(stats.camera_rays == 1);
+  CHECK(stats.reflected_rays == kMaxTraceDepth - 1);
+  MESSAGE("stack for ", kMaxTraceDepth, " generations: ", used, " bytes");
+  CHECK(used < kTracerStackBudget);
+}
+
+TEST_CASE("through 2,000 nested glass spheres of ior 1 the rays stop at kMaxRayNesting") {
+  // Every crossing passes the ray straight on at the same generation: only the nesting bound
+  // stops it (4,000 crossings otherwise, and 20,000 spheres overflowed the stack).
+  ir::Scene s;
+  s.settings.min_weight = 0;
+  s.settings.background = {0, 0, 1};
+  ir::Material glass;
+  glass.color = Vec3(1.0);
+  glass.filter = 1;
+  for (int k = 1; k <= 2000; ++k) add_object(s, ir::Sphere{{0, 0, 0}, 0.01 * k}, glass);
+  const World world(s, 1);
+  RenderStats stats;
+  const size_t used = stack_used([&] {
+    Tracer tracer(s, world);
+    tracer.camera_ray({{0, 0, -100}, {0, 0, 1}});
+    stats = tracer.stats();
+  });
+  CHECK(stats.refracted_rays == kMaxRayNesting - 1);
+  MESSAGE("stack for ", kMaxRayNesting, " nested rays: ", used, " bytes");
+  CHECK(used < kTracerStackBudget);
+}
+
+// Inside a box of six mirrors, a glass sphere that is a mirror too: every hit on it spawns two
+// rays of undiminished weight, and at the depth of 256 the ray tree has no end in sight.
+static ir::Scene runaway() {
+  ir::Scene s;
+  s.settings.max_depth = 256;
+  s.settings.min_weight = 0;
+  s.lights.push_back({{0, 1, -1}, Vec3(1.0), {}});
+  s.camera.location = {0, 0, -1};
+  for (int axis = 0; axis < 3; ++axis)
+    for (double side : {-2.0, 2.0}) {
+      Vec3 n(0.0);
+      n[axis] = 1;
+      add_object(s, ir::Plane{n, side}, mirror_material(1));
+    }
+  ir::Material glass = mirror_material(1);
+  glass.filter = 1;
+  glass.color = Vec3(1.0);
+  glass.ior = 1.5;
+  add_object(s, ir::Sphere{{0, 0, 0}, 0.5}, glass);
+  return s;
+}
+
+TEST_CASE("render_rows: a stop asked for ends the render, unfinished, and hands on nothing more") {
+  const ir::Scene s = sphere_over_plane();
+  std::atomic<bool> stop{true};
+  RenderOptions options{.width = 40, .height = 40, .threads = 2};
+  options.stop = &stop;
+  int rows = 0;
+  CHECK_FALSE(render_rows(s, options, [&](const Rows& r) { rows += r.count; }));
+  CHECK(rows == 0);
+  stop = false;
+  CHECK(render_rows(s, options, [&](const Rows& r) { rows += r.count; }));
+  CHECK(rows == 40);
+}
+
+TEST_CASE("render_rows: a ray tree without end gets one warning, and a stop then ends it in moments") {
+  const ir::Scene s = runaway();
+  std::atomic<bool> stop{false};
+  std::vector<std::string> warnings;
+  // 64x64: the image would take hours at the rate seen even where rays are slow (under the
+  // sanitizers), as the warning wants of a pixel of 100,000 rays.
+  RenderOptions options{.width = 64, .height = 64, .threads = 2};
+  options.stop = &stop;
+  options.warn = [&](const std::string& message) {
+    warnings.push_back(message);
+    stop = true;
+  };
+  RenderStats stats;
+  const auto start = std::chrono::steady_clock::now();
+  CHECK_FALSE(render_rows(
+      s, options, [](const Rows&) {}, &stats));
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  REQUIRE(warnings.size() == 1);
+  CHECK(warnings[0].find("the ray tree is growing without bound") != std::string::npos);
+  CHECK(warnings[0].find("(max depth 256)") != std::string::npos);
+  // The warning comes after 2 s of rendering; the stop takes effect at once.
+  CHECK(seconds < 30);
+  CHECK(stats.reflected_rays > 1000000u);
+}
+
+TEST_CASE("rough_duration: a long time, roughly") {
+  CHECK(rough_duration(42) == "42 s");
+  CHECK(rough_duration(600) == "10 minutes");
+  CHECK(rough_duration(3 * 3600) == "3.0 hours");
+  CHECK(rough_duration(10 * 86400) == "10 days");
+  CHECK(rough_duration(3e9) == "95 years");
+  CHECK(rough_duration(1e308 * 10) == "for ever");
+}
+
+TEST_CASE("on a thread with a small stack, the rays stop short of its end instead of overflowing it") {
+  // 2,000 nested glass spheres need some 1 MiB of stack for kMaxRayNesting rays; a thread of
+  // 640 KiB (a small ulimit -s) traces as deep as its stack allows, and returns.
+  ir::Scene s;
+  s.settings.min_weight = 0;
+  ir::Material glass;
+  glass.color = Vec3(1.0);
+  glass.filter = 1;
+  for (int k = 1; k <= 2000; ++k) add_object(s, ir::Sphere{{0, 0, 0}, 0.01 * k}, glass);
+  const World world(s, 1);
+  RenderStats stats;
+#if defined(__SANITIZE_ADDRESS__)
+  constexpr size_t kSmall = size_t{3} << 20;  // its frames are larger, and so is the reserve
+#else
+  constexpr size_t kSmall = size_t{640} << 10;
+#endif
+  const size_t used = stack_used(
+      [&] {
+        Tracer tracer(s, world);
+        tracer.camera_ray({{0, 0, -100}, {0, 0, 1}});
+        stats = tracer.stats();
+      },
+      kSmall);
+  CHECK(used < kSmall);
+  CHECK(stats.refracted_rays > 100u);
+  CHECK(stats.refracted_rays < static_cast<uint64_t>(kMaxRayNesting - 1));
 }
