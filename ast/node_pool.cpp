@@ -1,6 +1,8 @@
 #include "ast/node_pool.h"
 
+#include <mutex>
 #include <new>
+#include <vector>
 
 namespace povc::ast {
 
@@ -8,13 +10,56 @@ namespace {
 
 thread_local Arena* scoped = nullptr;
 
-// The thread's own pool for small blocks, outside any scope. Never released: the nodes a thread
-// made may outlive it (the parser's workers make the statements the main thread lowers). A
-// block freed on another thread joins that thread's free list, which is harmless for blocks of
-// one size.
+// The pools of the threads that have ended. A pool is never released, since the nodes a thread
+// made may outlive it (the parser's workers make the statements the main thread lowers), but
+// the next thread takes it over: the process holds one pool per thread running at once, not
+// one per thread it ever started, and each stays reachable, as a leak checker must see it.
+struct IdlePools {
+  std::mutex mutex;
+  std::vector<Arena*> pools;
+};
+
+IdlePools& idle_pools() {
+  static IdlePools* idle = new IdlePools;  // never destroyed: threads end after statics do
+  return *idle;
+}
+
+// Owns the thread's pool while the thread runs, and hands it on when the thread ends.
+struct PoolOwner {
+  Arena* pool = nullptr;
+
+  ~PoolOwner() {
+    if (!pool) return;
+    IdlePools& idle = idle_pools();
+    std::lock_guard lock(idle.mutex);
+    try {
+      idle.pools.push_back(pool);
+    } catch (const std::bad_alloc&) {
+      // No room to list it: it stays allocated, as every pool did before.
+    }
+  }
+};
+
+Arena* take_pool() {
+  IdlePools& idle = idle_pools();
+  {
+    std::lock_guard lock(idle.mutex);
+    if (!idle.pools.empty()) {
+      Arena* pool = idle.pools.back();
+      idle.pools.pop_back();
+      return pool;
+    }
+  }
+  return new Arena;
+}
+
+// The thread's own pool for small blocks, outside any scope. A block freed on another thread
+// joins that thread's free list, which is harmless for blocks of one size; a pool is only ever
+// used by the one thread that owns it.
 Arena& thread_pool() {
-  thread_local Arena* pool = new Arena;
-  return *pool;
+  thread_local PoolOwner owner;
+  if (!owner.pool) owner.pool = take_pool();
+  return *owner.pool;
 }
 
 }  // namespace
