@@ -1,9 +1,19 @@
-# The process's allocation policy (global operator new and delete): an object library, so that
-# the unit tests run on it too.
-add_library(povc_large_pages OBJECT large_pages.cpp)
+# The process's allocation policy (global operator new and delete). Every program povc's way
+# links povc_allocator, so that the unit tests and the sanitizer self-test run on whatever povc
+# runs on; without POVC_USE_LARGE_PAGES it is empty and they all run on the C++ library's own.
+add_library(povc_allocator INTERFACE)
+if(POVC_USE_LARGE_PAGES)
+  add_library(povc_large_pages OBJECT large_pages.cpp)
+  target_sources(povc_allocator INTERFACE $<TARGET_OBJECTS:povc_large_pages>)
+  target_compile_definitions(povc_allocator INTERFACE POVC_LARGE_PAGES=1)
+endif()
 
-add_executable(povc povc.cpp $<TARGET_OBJECTS:povc_large_pages>)
-target_link_libraries(povc PRIVATE povc_grammar povc_lower povc_trace CLI11::CLI11)
+add_executable(povc povc.cpp)
+target_link_libraries(povc PRIVATE povc_grammar povc_lower povc_trace povc_allocator CLI11::CLI11)
+# Under the sanitizers every block is freed before exit, so that the leak check sees real leaks.
+if(POVC_SANITIZED OR POVC_FUZZ)
+  target_compile_definitions(povc PRIVATE POVC_FREE_AT_EXIT=1)
+endif()
 
 # imgcompare: pixel comparison of two PNGs, used by the conformance tests.
 add_executable(imgcompare imgcompare.cpp)

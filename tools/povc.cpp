@@ -21,6 +21,12 @@
 
 namespace {
 
+#ifdef POVC_FREE_AT_EXIT
+constexpr bool kFreeAtExit = true;
+#else
+constexpr bool kFreeAtExit = false;
+#endif
+
 enum Exit { kOk = 0, kSceneError = 1, kUsageError = 2, kIoError = 3, kSystemError = 4 };
 
 struct Args {
@@ -97,10 +103,11 @@ int dump_ast(const Args& a) {
   auto parsed = povc::grammar::parse(file, diags);
   report(a, diags);
   if (!parsed) return kSceneError;
-  // Deliberately never freed: a large scene's AST has millions of nodes, and taking them apart
-  // one by one just before the process exits would cost a noticeable share of the run.
-  const povc::ast::Scene* scene = new povc::ast::Scene(std::move(*parsed));
-  std::cout << (a.json ? povc::ast::print_json(*scene, *file) : povc::ast::print_text(*scene, *file));
+  std::cout << (a.json ? povc::ast::print_json(*parsed, *file) : povc::ast::print_text(*parsed, *file));
+  // Taking a large AST apart node by node costs a tenth of the run, so it is left to the exit
+  // (moved out of `parsed` and leaked on purpose), unless this build is for the sanitizers,
+  // whose leak check must see every block freed.
+  if (!kFreeAtExit) new povc::ast::Scene(std::move(*parsed));
   return diags.has_errors() ? kSceneError : kOk;
 }
 
@@ -244,9 +251,8 @@ namespace {
 
 int run(const Args& a) {
   if (a.dump_ast) return dump_ast(a);
-  // Deliberately never freed, as --dump-ast's AST: taking the IR apart just before the process
-  // exits reads every object again (200,000 objects: 32 MB, some 3 ms).
-  FrontEnd& front = *new FrontEnd;
+  // Freed on the way out like everything else: taking the IR apart costs well under 1% of a run.
+  FrontEnd front;
   std::optional<povc::trace::Workers> workers;
   if (const int status = read_scene(a, front, workers); status != kContinue) return status;
   const double parse_s = front.parse_seconds;

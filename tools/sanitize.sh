@@ -4,10 +4,11 @@
 # anywhere the tests reach stops that test with a report, and it fails. Run after
 # tools/setup.sh (it needs the same packages). About 6 minutes on 2 cores.
 #
-# Two tests are left out, because they measure memory and the sanitizer changes what they
-# measure (its shadow memory and its quarantine of freed blocks): "large pages: a block made
-# after one is freed takes no more memory" (resident set size) and cli/out_of_memory (renders
-# under a 20-40 MB address-space limit). The plain build runs both.
+# One test is left out, because it measures memory and the sanitizer changes what it measures
+# (its shadow memory and its quarantine of freed blocks): cli/out_of_memory (renders under a
+# 20-40 MB address-space limit). The plain build runs it. povc's own operator new
+# (tools/large_pages.cpp) is not linked here (CMake's POVC_LARGE_PAGES=AUTO), and povc frees
+# everything before it exits, so the leak check is on; tests/sanitizer proves both.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -18,15 +19,13 @@ cmake --build build-sanitize -j"$(nproc)"
 # The flags took: a build without them would pass these tests and prove nothing.
 # ldd's output is read whole first: piped into grep -q, which stops at the first match, ldd
 # could be killed by SIGPIPE, and pipefail would count that as the check failing.
-for binary in build-sanitize/tools/povc build-sanitize/tests/povc_unit; do
+for binary in build-sanitize/tools/povc build-sanitize/tests/povc_unit build-sanitize/tests/sanitizer/sanitizer_selftest; do
   libraries="$(ldd "$binary")"
   grep -q 'libasan' <<< "$libraries" || { echo "sanitize: $binary is not built with AddressSanitizer" >&2; exit 1; }
   grep -q 'libubsan' <<< "$libraries" || { echo "sanitize: $binary is not built with UBSan" >&2; exit 1; }
 done
 
-# No leak check: povc deliberately never frees --dump-ast's AST nor the IR it renders (tools/povc.cpp
-# says why).
-export ASAN_OPTIONS=detect_leaks=0
+export ASAN_OPTIONS=detect_leaks=1
 export UBSAN_OPTIONS=print_stacktrace=1
 ctest --test-dir build-sanitize --output-on-failure -j2 \
-  -E '^(large pages: a block made after one is freed takes no more memory|cli/out_of_memory)$'
+  -E '^cli/out_of_memory$'
