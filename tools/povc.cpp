@@ -42,6 +42,7 @@ struct Args {
   std::optional<int> max_depth;
   std::optional<double> min_weight;
   int threads = 0;
+  bool bind_threads = false;
   std::string compat = "assignment";
   int bit_depth = 8;
   bool stats = false;
@@ -61,19 +62,19 @@ std::string default_output(const std::string& scene) {
 // write_s: writing the image after rendering ended; encode_s: all the writing, most of it
 // overlapping the render.
 void print_stats(const povc::trace::RenderStats& s, double parse_s, double lower_s, double write_s,
-                 double encode_s, int width, int height) {
+                 double encode_s, int width, int height, int threads, bool bound) {
   const uint64_t rays = s.camera_rays + s.reflected_rays + s.refracted_rays + s.shadow_rays;
   const double per_ray = rays ? 1.0 / static_cast<double>(rays) : 0.0;
   std::cerr << fmt::format(
-      "povc stats: {}x{}\n"
+      "povc stats: {}x{}, {} thread{}{}\n"
       "  parse   {:8.3f} s\n  lower   {:8.3f} s\n  build   {:8.3f} s\n  render  {:8.3f} s\n  write   {:8.3f} "
       "s after rendering ({:.3f} s in all, overlapping it)\n"
       "  rays: camera {}, reflected {}, refracted {}, shadow {} (total {}, {:.2f} M/s)\n"
       "  per ray: {:.2f} box tests, {:.2f} object tests\n",
-      width, height, parse_s, lower_s, s.build_seconds, s.render_seconds, write_s, encode_s, s.camera_rays,
-      s.reflected_rays, s.refracted_rays, s.shadow_rays, rays,
-      s.render_seconds > 0 ? rays / s.render_seconds / 1e6 : 0.0, static_cast<double>(s.box_tests) * per_ray,
-      static_cast<double>(s.object_tests) * per_ray);
+      width, height, threads, threads == 1 ? "" : "s", bound ? ", bound to cores" : "", parse_s, lower_s,
+      s.build_seconds, s.render_seconds, write_s, encode_s, s.camera_rays, s.reflected_rays, s.refracted_rays,
+      s.shadow_rays, rays, s.render_seconds > 0 ? rays / s.render_seconds / 1e6 : 0.0,
+      static_cast<double>(s.box_tests) * per_ray, static_cast<double>(s.object_tests) * per_ray);
 }
 
 // What the front end hands on: the IR, and the times of its stages.
@@ -100,7 +101,8 @@ int dump_ast(const Args& a) {
     report(a, diags);
     return kIoError;
   }
-  auto parsed = povc::grammar::parse(file, diags);
+  auto parsed =
+      povc::grammar::parse(file, diags, static_cast<unsigned>(povc::trace::thread_count(a.threads)));
   report(a, diags);
   if (!parsed) return kSceneError;
   std::cout << (a.json ? povc::ast::print_json(*parsed, *file) : povc::ast::print_text(*parsed, *file));
@@ -115,12 +117,13 @@ int dump_ast(const Args& a) {
 // here. The scene is lowered run by run as it is parsed, each run's AST freed once lowered:
 // memory holds a few runs' AST, never the whole scene's, and lowering overlaps parsing. The
 // source text and the diagnostics go when this returns: the renderer needs neither. `workers`
-// gets the threads that parse here and later build and render, bound one to a core.
+// gets the threads that parse here and later build and render (bound one to a core on request).
 int read_scene(const Args& a, FrontEnd& front, std::optional<povc::trace::Workers>& workers) {
   povc::Diagnostics diags;
   diags.set_werror(a.werror);
   const auto t_parse = std::chrono::steady_clock::now();
-  auto file = povc::grammar::read_source(a.scene, diags, static_cast<unsigned>(a.threads));
+  auto file =
+      povc::grammar::read_source(a.scene, diags, static_cast<unsigned>(povc::trace::thread_count(a.threads)));
   if (!file) {
     report(a, diags);
     return kIoError;
@@ -133,9 +136,9 @@ int read_scene(const Args& a, FrontEnd& front, std::optional<povc::trace::Worker
   // Sizes the IR's arrays before the objects are counted: an object statement takes more than
   // 64 bytes of text in any scene worth streaming (more objects only cost the arrays a move).
   lowerer.begin(file->text().size() / 64 + 16);
-  // After the threads that begin() and read_source() may start (which keep all the cores): from
-  // here on the calling thread keeps to its core.
-  workers.emplace(a.threads);
+  // After the threads that begin() and read_source() may start, which would inherit the calling
+  // thread's one core if it were bound by then.
+  workers.emplace(a.threads, a.bind_threads ? povc::trace::Binding::Cores : povc::trace::Binding::None);
   double lower_s = 0;
   povc::grammar::StreamOptions stream_options;
   stream_options.threads = static_cast<unsigned>(workers->size());
@@ -206,8 +209,12 @@ int main(int argc, char** argv) {
                  "Ray weight threshold in [0, 1]: rays of lower weight are not traced (default: the scene's "
                  "adc_bailout, or 1/255)")
       ->check(CLI::Range(0.0, 1.0));
-  app.add_option("-t,--threads", a.threads, "Threads to parse, build and render with (default: all cores)")
+  app.add_option("-t,--threads", a.threads,
+                 "Threads to parse, build and render with (default: one per core the process may use)")
       ->check(CLI::Range(0, 1024));
+  app.add_flag("--bind-threads", a.bind_threads,
+               "Pin each thread to a core of the process's affinity mask (for a process that has those cores "
+               "to itself)");
   app.add_option(
          "--compat", a.compat,
          "Rule set: 'assignment' (the assignment's lighting formula) or 'povray37' (POV-Ray 3.7's rules)")
@@ -291,7 +298,9 @@ int run(const Args& a) {
     std::cerr << "povc: error: " << error << "\n";
     return kIoError;
   }
-  if (a.stats) print_stats(stats, parse_s, lower_s, write_s, encode_s, a.width, a.height);
+  if (a.stats)
+    print_stats(stats, parse_s, lower_s, write_s, encode_s, a.width, a.height, workers->size(),
+                a.bind_threads);
   return kOk;
 }
 

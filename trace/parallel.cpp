@@ -20,20 +20,28 @@ void bind(pthread_t thread, int core) {
 
 }  // namespace
 
-// While there are kept threads, the caller stays on the core it is on and each kept thread has
-// another core of its own (while they last). Left to the scheduler on the virtual machine
-// measured, a new or woken thread nearly always joined its waker's busy core while the other
-// idled, 4-16 ms at a time (perf sched): a loop of a few ms gained nothing from a second thread,
-// and a render could start with both its threads on one core.
-Workers::Workers(int threads) {
-  const int others = thread_count(threads) - 1;
-  if (others <= 0) return;
-  threads_.reserve(static_cast<size_t>(others));
-  std::vector<int> cores;  // those the process may run on, the caller's first
+int available_cores() {
 #ifdef __linux__
   cpu_set_t allowed;
   CPU_ZERO(&allowed);
-  const int mine = sched_getcpu();
+  // Fails only on a machine of more than CPU_SETSIZE cores: then the count below is all there is.
+  if (sched_getaffinity(0, sizeof allowed, &allowed) == 0) return std::max(1, CPU_COUNT(&allowed));
+#endif
+  return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+}
+
+// Bound, the caller stays on the core it is on and each kept thread has another core of its
+// own (while they last): on a virtual machine a new or woken thread was seen to join its
+// waker's busy core while the other idled, for milliseconds at a time.
+Workers::Workers(int threads, Binding binding) {
+  const int others = thread_count(threads) - 1;
+  if (others <= 0) return;
+  threads_.reserve(static_cast<size_t>(others));
+  std::vector<int> cores;  // those the process may run on, the caller's first; empty: no binding
+#ifdef __linux__
+  cpu_set_t allowed;
+  CPU_ZERO(&allowed);
+  const int mine = binding == Binding::Cores ? sched_getcpu() : -1;
   if (mine >= 0 && sched_getaffinity(0, sizeof allowed, &allowed) == 0 && CPU_ISSET(mine, &allowed)) {
     cores.push_back(mine);
     for (int c = 0; c < CPU_SETSIZE; ++c)

@@ -1,11 +1,9 @@
 // Workers: threads kept for a stage's parallel loops, and parallel_parts(), a loop over [0, n)
-// cut into one contiguous part per thread (the calling thread takes the first).
+// cut into one contiguous part per thread (the calling thread takes the first). povc's parallel
+// runtime: the BVH's build and the render run on it, and povc lends it to the parse stream.
 //
-// The threads are started once and reused, loop after loop. Started afresh for each loop, a new
-// thread was nearly always placed on its parent's busy core, and waited there for up to a 4 ms
-// scheduler tick before the other core took it: the scene's build runs four loops of a few ms
-// each (200,000 objects: the second part of the BVH's items started 0-4 ms after the first,
-// in six runs).
+// The threads are started once and reused, loop after loop: a thread started afresh for each
+// loop was nearly always placed on its parent's busy core and waited there for a scheduler tick.
 #pragma once
 
 #ifdef __linux__
@@ -24,18 +22,25 @@
 
 namespace povc::trace {
 
-// 0 and below: one thread per core.
-inline int thread_count(int threads) {
-  return threads > 0 ? threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-}
+// How many cores the calling thread may run on (its affinity mask, as taskset, cgroups' cpusets
+// or a batch system set it), at least 1; all the machine's where there is no mask to read.
+int available_cores();
+
+// 0 and below: one thread per core the process may run on.
+inline int thread_count(int threads) { return threads > 0 ? threads : available_cores(); }
+
+// Whether Workers pin their threads to cores. Pinning assumes the process has the cores of its
+// affinity mask to itself, so it is only done on request (povc --bind-threads).
+enum class Binding { None, Cores };
 
 class Workers {
  public:
   // thread_count(threads) threads in all: the caller, and the others kept here (fewer if the
-  // system has no more to give). While they live, the caller is bound to the core it is on
-  // and each kept thread to another (while there are cores), so a thread the caller starts
-  // meanwhile shares its core.
-  explicit Workers(int threads);
+  // system has no more to give). With Binding::Cores, while they live the caller is bound to
+  // the core it is on and each kept thread to another core of the caller's affinity mask (while
+  // there are cores), so a thread the caller starts meanwhile shares its core; with
+  // Binding::None the scheduler places them all.
+  explicit Workers(int threads, Binding binding = Binding::None);
   ~Workers();
   Workers(const Workers&) = delete;
   Workers& operator=(const Workers&) = delete;

@@ -23,6 +23,9 @@ expect_status() {  # expect_status WANT CMD...
 expect_stderr() {  # expect_stderr TEXT
   grep -qF -- "$1" err.txt || fail "stderr lacks '$1'; stderr: $(head -c 600 err.txt)"
 }
+expect_stderr_line() {  # expect_stderr_line LINE: a whole line of stderr
+  grep -qxF -- "$1" err.txt || fail "stderr lacks the line '$1'; stderr: $(head -c 600 err.txt)"
+}
 png_size() {  # prints WIDTHxHEIGHT of a PNG from its IHDR
   od -An -tu1 -j16 -N8 "$1" | awk '{printf "%dx%d", $1*16777216+$2*65536+$3*256+$4, $5*16777216+$6*65536+$7*256+$8}'
 }
@@ -47,7 +50,7 @@ case "$case_name" in
   help)
     expect_status 0 "$povc" --help
     for opt in --render --dump-ast --dump-ir --json --output --width --height --max-depth --min-weight \
-      --threads --compat --bit-depth --stats --quiet --werror; do
+      --threads --bind-threads --compat --bit-depth --stats --quiet --werror; do
       grep -qF -- "$opt" out.txt || fail "--help does not document $opt"
     done
     grep -qF "Exit status" out.txt || fail "--help does not state the exit statuses"
@@ -187,6 +190,30 @@ sys.stdout.write('spher { 0, 1 }\n')" >hundred.pov
     got=$?
     [ "$got" -eq 0 ] || fail "a render under 20 MB exited $got, expected 0; stderr: $(head -c 300 err.txt)"
     [ -s good.png ] || fail "a render under 20 MB left no image"
+    ;;
+  threads)
+    # By default one thread per core of the process's affinity mask (what nproc counts too), so
+    # that povc under taskset or in a cpuset uses the cores it was given and no more.
+    expect_status 0 "$povc" good.pov -W 32 -H 32 -q --stats
+    expect_stderr_line "povc stats: 32x32, $(nproc) thread$( (($(nproc) == 1)) || echo s)"
+    expect_status 0 "$povc" good.pov -W 32 -H 32 -q --stats -t 3
+    expect_stderr_line "povc stats: 32x32, 3 threads"
+    expect_status 0 "$povc" good.pov -W 32 -H 32 -q --stats -t 2 --bind-threads
+    expect_stderr_line "povc stats: 32x32, 2 threads, bound to cores"
+    if command -v taskset >/dev/null; then
+      # One core of those this test may use (it may run under taskset itself).
+      core=$(sed -n 's/^Cpus_allowed_list:[[:space:]]*\([0-9]*\).*/\1/p' /proc/self/status)
+      expect_status 0 taskset -c "$core" "$povc" good.pov -W 32 -H 32 -q --stats
+      expect_stderr_line "povc stats: 32x32, 1 thread"
+      expect_status 0 taskset -c "$core" "$povc" good.pov -W 32 -H 32 -q --stats --bind-threads
+      expect_stderr_line "povc stats: 32x32, 1 thread, bound to cores"
+      # The same picture whatever the threads and their binding.
+      mv good.png one.png
+      expect_status 0 "$povc" good.pov -W 32 -H 32 -q -t 2 --bind-threads
+      cmp -s good.png one.png || fail "the 2-thread bound render differs from the 1-thread one"
+    else
+      echo "taskset is not installed: the affinity mask's part is left out"
+    fi
     ;;
   *)
     echo "unknown case $case_name"

@@ -105,14 +105,84 @@ int first_core(const cpu_set_t& set) {
     if (CPU_ISSET(c, &set)) return c;
   return -1;
 }
+
+// Restricts the calling thread to `cores` while it lives (as taskset does a process), then gives
+// its old mask back.
+class Restrict {
+ public:
+  explicit Restrict(const cpu_set_t& cores) : before_(cores_of_this_thread()) {
+    REQUIRE(pthread_setaffinity_np(pthread_self(), sizeof cores, &cores) == 0);
+  }
+  ~Restrict() { pthread_setaffinity_np(pthread_self(), sizeof before_, &before_); }
+  Restrict(const Restrict&) = delete;
+  Restrict& operator=(const Restrict&) = delete;
+
+ private:
+  cpu_set_t before_;
+};
+
+bool within(const cpu_set_t& inner, const cpu_set_t& outer) {
+  cpu_set_t both;
+  CPU_AND(&both, &inner, &outer);
+  return CPU_EQUAL(&both, &inner);
+}
 }  // namespace
 
+TEST_CASE("thread_count: one thread per core of the affinity mask, not of the machine") {
+  const cpu_set_t all = cores_of_this_thread();
+  CHECK(povc::trace::available_cores() == CPU_COUNT(&all));
+  CHECK(povc::trace::thread_count(0) == CPU_COUNT(&all));
+  CHECK(povc::trace::thread_count(5) == 5);  // as many as asked for, whatever the mask
+  cpu_set_t one;
+  CPU_ZERO(&one);
+  CPU_SET(first_core(all), &one);
+  Restrict narrowed(one);
+  CHECK(povc::trace::available_cores() == 1);
+  CHECK(povc::trace::thread_count(0) == 1);
+  CHECK(povc::trace::thread_count(-1) == 1);
+  Workers workers(0);
+  CHECK(workers.size() == 1);
+}
+
+TEST_CASE("workers: unbound (the default), no thread's cores change") {
+  const cpu_set_t before = cores_of_this_thread();
+  Workers workers(2);
+  const cpu_set_t during = cores_of_this_thread();
+  cpu_set_t kept;
+  CPU_ZERO(&kept);
+  workers.run(2, [&](int k) {
+    if (k == 1) kept = cores_of_this_thread();
+  });
+  CHECK(CPU_EQUAL(&during, &before));
+  CHECK(CPU_EQUAL(&kept, &before));
+}
+
+TEST_CASE("workers: bound, every thread stays within the caller's affinity mask") {
+  // Every core but the first, as `taskset` would give a process; with two cores, one.
+  cpu_set_t mask = cores_of_this_thread();
+  if (CPU_COUNT(&mask) >= 2) CPU_CLR(first_core(mask), &mask);
+  Restrict narrowed(mask);
+  Workers workers(3, povc::trace::Binding::Cores);
+  REQUIRE(workers.size() == 3);
+  std::mutex m;
+  std::vector<cpu_set_t> cores(3);
+  workers.run(3, [&](int k) {
+    std::lock_guard lock(m);
+    cores[static_cast<size_t>(k)] = cores_of_this_thread();
+  });
+  for (const cpu_set_t& c : cores) {
+    CHECK(CPU_COUNT(&c) >= 1);
+    CHECK(within(c, mask));
+  }
+}
+
 TEST_CASE(
-    "workers: the caller keeps one core and the kept thread another while they live, then the caller's cores "
-    "come back") {
+    "workers: bound, the caller keeps one core and the kept thread another while they live, then the "
+    "caller's "
+    "cores come back") {
   const cpu_set_t before = cores_of_this_thread();
   {
-    Workers workers(2);
+    Workers workers(2, povc::trace::Binding::Cores);
     const cpu_set_t during = cores_of_this_thread();
     cpu_set_t kept;
     CPU_ZERO(&kept);
