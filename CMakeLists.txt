@@ -9,17 +9,24 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 add_compile_options(-Wall -Wextra)
 
-# The BVH's slab tests take a node's boxes in one AVX register where the CPU has AVX2 (the same
-# arithmetic as the SSE path, so the same pictures; 8% off field_20000's render, measured when
-# its tree was 4-wide in double). povc is built where it runs, so the build host decides;
-# POVC_AVX2=OFF builds for any x86-64. The whole program gets the flag, so that inline code is
-# the same in every file. FMA stays off: a fused multiply-add rounds differently from POV-Ray's
-# separate ones.
+# POVC_SIMD=OFF builds the tracer's portable scalar code instead of its x86 vector code
+# (trace/simd.h): the same arithmetic, so the same pictures on any target. AVX2 is used where the
+# build host has it, since povc is built where it runs (POVC_AVX2=OFF builds for any x86-64), and
+# for the whole program, so that inline code is the same in every file. No fused multiply-adds
+# anywhere: they round differently from POV-Ray's separate operations.
+option(POVC_SIMD "Use the x86 vector code paths (SSE2, and AVX where POVC_AVX2 is on)" ON)
+add_compile_definitions(POVC_SIMD=$<BOOL:${POVC_SIMD}>)
+add_compile_options(-ffp-contract=off)
 include(CheckCXXSourceRuns)
 check_cxx_source_runs("int main() { return __builtin_cpu_supports(\"avx2\") ? 0 : 1; }" POVC_HOST_HAS_AVX2)
-option(POVC_AVX2 "Use AVX2 (if the build host has it)" ${POVC_HOST_HAS_AVX2})
-if(POVC_AVX2)
+option(POVC_AVX2 "Use AVX2 (if the build host has it); only with POVC_SIMD" ${POVC_HOST_HAS_AVX2})
+if(POVC_SIMD AND POVC_AVX2)
   add_compile_options(-mavx2 -mno-fma)
+  message(STATUS "povc: x86 vector code with AVX2")
+elseif(POVC_SIMD)
+  message(STATUS "povc: x86 vector code with SSE2 (where the target has it)")
+else()
+  message(STATUS "povc: no x86 vector code (POVC_SIMD=OFF)")
 endif()
 
 # povc's own global operator new (tools/large_pages.cpp) hides every large block from a

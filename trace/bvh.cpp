@@ -1,7 +1,5 @@
 #include "trace/bvh.h"
 
-#include <xmmintrin.h>
-
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -9,42 +7,88 @@
 #include <limits>
 
 #include "trace/parallel.h"
+#include "trace/simd.h"
 #include "trace/uninitialised.h"
+
+#if POVC_X86_SIMD
+#include <emmintrin.h>  // SSE2, part of every x86-64
+#endif
 
 namespace povc::trace {
 namespace {
 
-// The build works in single precision, three lanes of an SSE register per box corner: it only
-// chooses the tree's shape and its boxes, and the boxes are rounded outwards, so they still
-// contain every object (the nodes keep these boxes). Half the bytes to move at every partition,
-// and one instruction grows a box.
+// The build works in single precision, three lanes of four per box corner: it only chooses the
+// tree's shape and its boxes, and the boxes are rounded outwards, so they still contain every
+// object (the nodes keep these boxes). Half the bytes to move at every partition, and one
+// instruction grows a box.
 constexpr int kBins = 16;
 constexpr uint32_t kMaxLeafItems = 4;
 
+// Four float lanes: an SSE register, or (POVC_SIMD off) four floats that the functions below
+// treat lane by lane as SSE does, NaNs included.
+#if POVC_X86_SIMD
+using Lanes = __m128;
+Lanes splat(float f) { return _mm_set1_ps(f); }
+Lanes load(const float* p) { return _mm_load_ps(p); }  // p aligned to 16
+// Lanes 0-2 from p; lane 3 is whatever follows p[2] (it takes part in no box operation).
+Lanes load3(const float* p) { return _mm_loadu_ps(p); }
+void store(float* p, Lanes v) { _mm_store_ps(p, v); }  // p aligned to 16
+Lanes min(Lanes a, Lanes b) { return _mm_min_ps(a, b); }
+Lanes max(Lanes a, Lanes b) { return _mm_max_ps(a, b); }
+Lanes add(Lanes a, Lanes b) { return _mm_add_ps(a, b); }
+Lanes sub(Lanes a, Lanes b) { return _mm_sub_ps(a, b); }
+Lanes xyz(Lanes a) { return _mm_and_ps(a, _mm_castsi128_ps(_mm_set_epi32(0, -1, -1, -1))); }  // lane 3: +0
+#else
+struct Lanes {
+  float v[4];
+};
+Lanes splat(float f) { return {{f, f, f, f}}; }
+Lanes load(const float* p) { return {{p[0], p[1], p[2], p[3]}}; }
+Lanes load3(const float* p) { return {{p[0], p[1], p[2], 0.0f}}; }
+void store(float* p, Lanes a) { std::copy_n(a.v, 4, p); }
+template <class Op>
+Lanes each(Lanes a, Lanes b, Op op) {
+  return {{op(a.v[0], b.v[0]), op(a.v[1], b.v[1]), op(a.v[2], b.v[2]), op(a.v[3], b.v[3])}};
+}
+// minps and maxps: the second operand where the first does not win, a NaN in either included.
+Lanes min(Lanes a, Lanes b) {
+  return each(a, b, [](float x, float y) { return x < y ? x : y; });
+}
+Lanes max(Lanes a, Lanes b) {
+  return each(a, b, [](float x, float y) { return x > y ? x : y; });
+}
+Lanes add(Lanes a, Lanes b) {
+  return each(a, b, [](float x, float y) { return x + y; });
+}
+Lanes sub(Lanes a, Lanes b) {
+  return each(a, b, [](float x, float y) { return x - y; });
+}
+Lanes xyz(Lanes a) { return {{a.v[0], a.v[1], a.v[2], 0.0f}}; }
+#endif
+
 struct Box {
-  __m128 lo, hi;  // lanes x, y, z; lane 3 is not part of the box
+  Lanes lo, hi;  // lanes x, y, z; lane 3 is not part of the box
 };
 
 Box empty_box() {
-  return {_mm_set1_ps(std::numeric_limits<float>::infinity()),
-          _mm_set1_ps(-std::numeric_limits<float>::infinity())};
+  return {splat(std::numeric_limits<float>::infinity()), splat(-std::numeric_limits<float>::infinity())};
 }
 void grow(Box& b, const Box& o) {
-  b.lo = _mm_min_ps(b.lo, o.lo);
-  b.hi = _mm_max_ps(b.hi, o.hi);
+  b.lo = min(b.lo, o.lo);
+  b.hi = max(b.hi, o.hi);
 }
-void grow(Box& b, __m128 p) {
-  b.lo = _mm_min_ps(b.lo, p);
-  b.hi = _mm_max_ps(b.hi, p);
+void grow(Box& b, Lanes p) {
+  b.lo = min(b.lo, p);
+  b.hi = max(b.hi, p);
 }
-float lane(__m128 v, int axis) {
+float lane(Lanes v, int axis) {
   alignas(16) float f[4];
-  _mm_store_ps(f, v);
+  store(f, v);
   return f[axis];
 }
 double half_area(const Box& b) {
   alignas(16) float e[4];
-  _mm_store_ps(e, _mm_max_ps(_mm_sub_ps(b.hi, b.lo), _mm_setzero_ps()));
+  store(e, max(sub(b.hi, b.lo), splat(0.0f)));
   return static_cast<double>(e[0]) * e[1] + static_cast<double>(e[1]) * e[2] +
          static_cast<double>(e[2]) * e[0];
 }
@@ -54,13 +98,10 @@ struct Item {
   alignas(16) float lo[4];
   alignas(16) float hi[4];
 
-  Box box() const { return {_mm_load_ps(lo), _mm_load_ps(hi)}; }
+  Box box() const { return {load(lo), load(hi)}; }
   // Twice the centroid (the factor cancels wherever centroids are compared); lane 3 is cleared
   // first, so that the number's bits never take part in arithmetic.
-  __m128 centre2() const {
-    const __m128 xyz = _mm_castsi128_ps(_mm_set_epi32(0, -1, -1, -1));
-    return _mm_add_ps(_mm_and_ps(_mm_load_ps(lo), xyz), _mm_load_ps(hi));
-  }
+  Lanes centre2() const { return add(xyz(load(lo)), load(hi)); }
   uint32_t id() const {
     uint32_t v;
     std::memcpy(&v, &lo[3], sizeof v);
@@ -79,15 +120,15 @@ struct BinaryNode {
 
   void set_box(const Box& b) {
     alignas(16) float l[4], h[4];
-    _mm_store_ps(l, b.lo);
-    _mm_store_ps(h, b.hi);
+    store(l, b.lo);
+    store(h, b.hi);
     for (int a = 0; a < 3; ++a) {
       lo[a] = l[a];
       hi[a] = h[a];
     }
   }
   // Lane 3 of each corner is whatever follows it (hi.x, index): no box operation reads it.
-  Box box() const { return {_mm_loadu_ps(lo), _mm_loadu_ps(hi)}; }
+  Box box() const { return {load3(lo), load3(hi)}; }
 };
 static_assert(sizeof(BinaryNode) == 32);
 
@@ -140,8 +181,8 @@ uint32_t BinaryBuilder::build(uint32_t begin, uint32_t end, const Bounds& bounds
   if (n <= 1) return make_leaf();
 
   alignas(16) float lo[4], extent[4];
-  _mm_store_ps(lo, bounds.centres.lo);
-  _mm_store_ps(extent, _mm_sub_ps(bounds.centres.hi, bounds.centres.lo));
+  store(lo, bounds.centres.lo);
+  store(extent, sub(bounds.centres.hi, bounds.centres.lo));
   const int axis = (extent[0] >= extent[1] && extent[0] >= extent[2]) ? 0 : (extent[1] >= extent[2] ? 1 : 2);
   uint32_t mid = begin + n / 2;
   bool split_found = false;
@@ -158,14 +199,14 @@ uint32_t BinaryBuilder::build(uint32_t begin, uint32_t end, const Bounds& bounds
     const int bin_count = static_cast<int>(std::min<uint32_t>(kBins, n));
     const float origin = lo[axis], scale = bin_count / extent[axis];
     // f >= 1 also sends a NaN (a box reaching infinity) to bin 0 rather than to undefined behaviour.
-    auto bin_at = [&](__m128 c) {
+    auto bin_at = [&](Lanes c) {
       const float f = (lane(c, axis) - origin) * scale;
       return f >= 1 ? static_cast<int>(std::min(f, static_cast<float>(bin_count - 1))) : 0;
     };
     auto bin_of = [&](const Item& it) { return bin_at(it.centre2()); };
     for (uint32_t k = begin; k < end; ++k) {
       const Item& it = items[k];
-      const __m128 c = it.centre2();
+      const Lanes c = it.centre2();
       Bin& b = bins[bin_at(c)];
       grow(b.b.box, it.box());
       grow(b.b.centres, c);

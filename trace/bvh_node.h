@@ -2,18 +2,18 @@
 //
 // 8 children a node in single precision, conservative (it never rejects a box the exact test in
 // double enters): fewer levels for a ray to descend than with 4 children in double, in the same
-// few vector operations a node. Against such a 4-wide tree it measured 5-9% faster on the
-// 20,000- and 200,000-object fields; small scenes kept the 4-wide form until it measured slower
-// there too (2026-12-14: the 2,000-object field's render 12% faster 8-wide, the 500-object glass
-// scene's 8-10%; every picture the same).
+// few vector operations a node.
 #pragma once
-
-#include <immintrin.h>  // SSE2 (part of every x86-64), AVX where the build targets it
 
 #include <bit>
 #include <cstdint>
 
 #include "trace/ray.h"
+#include "trace/simd.h"
+
+#if POVC_X86_SIMD
+#include <immintrin.h>  // SSE2 (part of every x86-64), AVX where the build targets it
+#endif
 
 namespace povc::trace {
 
@@ -97,10 +97,27 @@ inline bool ray_enters_box(const float* b, const RaySlabs& r, double tmin, doubl
 // The slab test on a node's children at once: bit c of the result is set if the ray enters (may
 // enter) child c within (tmin, tmax), at enter[c]. max/min take their second operand when either
 // is a NaN, which leaves the interval as it was, like the scalar test. One AVX register a node
-// where the build targets AVX, else two SSE halves: the same arithmetic either way.
+// where the build targets AVX, else two SSE halves, else (POVC_SIMD off, or not x86) a loop over
+// the lanes: the same arithmetic every way.
 inline unsigned slab_test(const BvhNode& n, const RaySlabs& r, double tmin, double tmax, float enter[8]) {
   const float tmin_f = static_cast<float>(tmin), tmax_f = static_cast<float>(tmax);
-#ifdef __AVX__
+#if !POVC_X86_SIMD
+  unsigned bits = 0;
+  for (int c = 0; c < BvhNode::kWidth; ++c) {
+    float lo = tmin_f, hi = tmax_f;
+    for (int a = 0; a < 3; ++a) {
+      const float tn = (n.bounds[r.near[a]][c] - r.origin_near[a]) * r.inv_dir[a];
+      const float tf = (n.bounds[r.far[a]][c] - r.origin_far[a]) * r.inv_dir[a];
+      lo = tn > lo ? tn : lo;  // maxps(tn, lo)
+      hi = tf < hi ? tf : hi;  // minps(tf, hi)
+    }
+    lo *= RaySlabs::kEarlier;
+    hi *= RaySlabs::kLater;
+    enter[c] = lo;
+    bits |= static_cast<unsigned>(lo <= hi) << c;
+  }
+  return bits;
+#elif defined(__AVX__)
   __m256 lo = _mm256_set1_ps(tmin_f), hi = _mm256_set1_ps(tmax_f);
   for (int a = 0; a < 3; ++a) {
     const __m256 inv = _mm256_set1_ps(r.inv_dir[a]);
