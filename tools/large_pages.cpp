@@ -1,31 +1,20 @@
-// The povc process's allocation policy. Every large block (1 MiB and up) is whole 2 MiB pages of
-// its own mapping. Where 4 KiB page faults are dear, those are asked to be backed by 2 MiB pages
-// (transparent huge pages in "madvise" mode, as on Debian): filling a big array then costs one
-// page fault per 2 MiB, not 512. Which page size pays depends on the host, so the first large
-// block decides, by timing its first 64 faults of 4 KiB (part of its own filling: about 0.1 ms
-// on the Intel host below, 1 ms on the AMD one):
-//  - on one virtual machine (AMD EPYC) a 4 KiB fault cost 16 us against 0.2 ms for a 2 MiB
-//    page; the 200,000-object scene's BVH build went from 0.66 s to 0.22 s with 2 MiB pages,
-//    and its 9,900 faults in all down to 1,300;
-//  - on another (Intel Xeon) a 4 KiB fault costs 1.2-1.6 us, and a 2 MiB page 5 ms whenever the
-//    host must supply its memory again (it takes back what the guest has left free for a
-//    second or two, as in the bench, where povc follows POV-Ray): 2.6 ms per MB filled against
-//    0.6 with 4 KiB pages. field_200000 took 0.739 s with 2 MiB pages and 0.585 s without (5
-//    runs each, each after a POV-Ray run), field_20000 0.384 s and 0.341 s.
-//
-// A freed large block is not given back to the system: its pages stay mapped in a pool, and
-// the next large blocks take them before any fresh memory (mremap moves pages by their page
-// tables, with no copy and no fault). The stages run one after another, so the later ones'
-// arrays (the BVH's, the primitives') take the pages the scene's text and AST held. Fresh memory
-// is what costs here: the kernel must clear it, and on this virtual machine also get it from
-// the host, some 1.6 ms per MB after another program ran (field_200000 touched ~150 MB). Pooled
-// pages are used before any fresh ones, so a scene with large late arrays peaks lower
-// (field_200000: 140 -> 119 MB); one without them keeps its freed blocks to the end (the small
-// bench scenes: 1.3-2.2 MB more at their peak).
-//
-// Smaller blocks keep malloc's usual path, those of 64 KiB and up faulted in as they are handed
-// out. A delete looks up only a pointer aligned to 2 MiB (every large block is) in the table of
-// large blocks, and frees anything else.
+// The povc process's allocation policy: a replaced global operator new, linked only where CMake's
+// POVC_LARGE_PAGES says (never under the sanitizers, which it would blind). Fresh memory is what
+// costs on a virtual machine (the kernel clears it, the host may have to supply it, and each
+// 4 KiB fault traps), so large blocks are made to touch as little of it as they can:
+//  - every large block (1 MiB and up) is whole 2 MiB pages of its own mapping, asked to be
+//    transparent huge pages (one fault per 2 MiB, not 512) only where the first large block's
+//    first 64 faults of 4 KiB show such faults dear: on some hosts a huge page is slower to supply
+//    than the small faults it saves;
+//  - a freed large block's pages stay mapped in a pool, and the next large blocks take them
+//    before any fresh memory (mremap moves pages by their page tables: no copy, no fault), so
+//    the later stages' arrays (the BVH's, the primitives') take the pages that the scene's text
+//    and AST held;
+//  - smaller blocks keep malloc's path, those of 64 KiB and up faulted in by one call as they
+//    are handed out.
+// A delete looks up only a pointer aligned to 2 MiB (every large block is) in the table of
+// large blocks, and frees anything else. The measurements behind all this are in
+// bench/history.md.
 #include <sys/mman.h>
 
 #include <algorithm>
@@ -40,14 +29,12 @@ namespace {
 
 constexpr std::size_t kHugePage = std::size_t{2} << 20;
 // Blocks from this size up are large. Lower saves more faults but costs memory: a block takes
-// whole large pages (256 KiB measured 1-2% faster on the bench scenes, for up to 8 MB more at
-// their peaks).
+// whole large pages.
 constexpr std::size_t kLargeBlock = std::size_t{1} << 20;
 
-// A medium block's whole pages are faulted in by one call as it is handed out: on this virtual
-// machine a page fault costs some 12 us of trapping per 4 KiB page, the same pages faulted in
-// by MADV_POPULATE_WRITE 1 us (pages already there cost only the look). A block this size is
-// nearly always filled (a vector's growth, a band of pixels, the scene's text).
+// A medium block's whole pages are faulted in by one call as it is handed out, far cheaper than
+// a trap per page; a block this size is nearly always filled (a vector's growth, a band of
+// pixels, the scene's text).
 constexpr std::size_t kPopulateFrom = std::size_t{64} << 10;
 
 void populate([[maybe_unused]] void* p, [[maybe_unused]] std::size_t size) noexcept {
@@ -63,7 +50,7 @@ void populate([[maybe_unused]] void* p, [[maybe_unused]] std::size_t size) noexc
 // tells whether that took long enough for 2 MiB pages to pay.
 bool huge_pages_pay(std::uintptr_t begin) noexcept {
   constexpr int kPages = 64;
-  constexpr double kDearFaultUs = 6;  // between the 1.2-1.6 and 16 us measured
+  constexpr double kDearFaultUs = 6;  // between the hosts where huge pages paid and where they did not
   auto* p = reinterpret_cast<volatile char*>(begin);
   const auto start = std::chrono::steady_clock::now();
   for (int k = 0; k < kPages; ++k) p[static_cast<std::size_t>(k) * 4096] = 0;

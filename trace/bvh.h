@@ -104,8 +104,7 @@ void Bvh::walk(const std::vector<BvhNode>& nodes, const Ray& ray, double tmin, d
         }
         if (!kOrdered) {
           // An any-hit search takes the children as they come. Every slot is written and only
-          // the entered ones kept: a loop as long as the number entered mispredicts its end
-          // (measured: 10% of the any-hit search's mispredictions).
+          // the entered ones kept: a loop as long as the number entered mispredicts its end.
           for (int c = 0; c < W; ++c) {
             stack[top] = child(c);
             top += (rest >> c) & 1;

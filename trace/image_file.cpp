@@ -103,9 +103,8 @@ class PngEncoder final : public ImageWriter::Encoder {
     if (setjmp(png_jmpbuf(png_))) return failure();
     png_init_io(png_, f);
     // Rendered images compress about as well at zlib's fastest level with one cheap filter, and
-    // encoding at the default settings took a fifth of a 1024x1024 sphereflake's whole run.
-    // After the SUB filter, flat areas are runs of zeros: run-length matching (Z_RLE) is faster
-    // still and gave smaller files (sphereflake 1024x1024: 24 ms not 29, 708 KB not 750).
+    // the default settings made encoding a large share of a run. After the SUB filter, flat
+    // areas are runs of zeros, which run-length matching (Z_RLE) finds faster, in smaller files.
     png_set_compression_level(png_, 1);
     png_set_compression_strategy(png_, Z_RLE);
     png_set_filter(png_, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);

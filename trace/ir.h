@@ -93,8 +93,8 @@ struct Transform {
   Mat4 to_local{1.0};  // inverse of to_world; normals go to world with transpose(to_local)
 };
 
-// An object's transform, held out of line: most objects have none, and held inline it took 264
-// of an object's 488 bytes (200,000 objects: 53 MB). A value like any other (copies copy it);
+// An object's transform, held out of line: most objects have none, and inline it would take
+// more than half of every object. A value like any other (copies copy it);
 // an identity transform is stored as nothing.
 class ObjectTransform {
  public:
@@ -130,9 +130,8 @@ struct Pigment {
 };
 
 // The rest of an object's surface: its finish, and the ior of its interior. Held once per
-// distinct finish and shared by index: a scene's objects mostly differ in their pigments (the
-// bench's field of 200,000 objects has 2,512 finishes), and a whole material per object
-// took more of the IR's memory than the objects themselves.
+// distinct finish and shared by index: a scene's objects mostly differ in their pigments, and a
+// whole material per object took more of the IR's memory than the objects themselves.
 struct Finish {
   Vec3 ambient{0.1};
   double diffuse = 0.6;

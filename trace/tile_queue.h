@@ -1,11 +1,9 @@
 // The order in which render threads take an image's tiles. Each thread owns a strip of tile
 // columns and walks it band by band, left to right, so the tiles it renders one after another
-// are neighbours, as with one thread. Dealt out in turn instead (tile k to one thread, k + 1 to
-// the other), each core's caches kept less of what its next tile needs: field_20000 took 8%
-// more CPU time on 2 threads than on 1, and 3% more with strips (medians of 20 alternating
-// runs; wall time 0.348 -> 0.330 s). A thread whose strip is done takes the next tile of the
-// strip furthest behind, so bands still complete nearly in order (the image is written as they
-// do) and no thread idles while tiles are left.
+// are neighbours, as with one thread: dealt out in turn instead (tile k to one thread, k + 1 to
+// the other), each core's caches held less of what its next tile needed. A thread whose strip is
+// done takes the next tile of the strip furthest behind, so bands still complete nearly in order
+// (the image is written as they do) and no thread idles while tiles are left.
 #pragma once
 
 #include <algorithm>

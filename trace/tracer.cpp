@@ -103,8 +103,7 @@ Vec3 Tracer::light_arriving(size_t light_index, const Vec3& point, const Vec3& t
   uint32_t& hint = last_blocker_[light_index];
   const Vec3& colour = scene_.lights[light_index].color;
   // The hint is kept only while it keeps shadowing: after a ray that reaches the light, the
-  // next is seldom stopped by the same object (field_20000: 12% of such tries hit), and a
-  // missed try costs a whole object test.
+  // next is seldom stopped by the same object, and a missed try costs a whole object test.
   if (!world_.has_transparent_shadow_casters()) {
     if (world_.blocked(ray, kShadowTolerance, distance - kShadowTolerance, hint, hint, stats_))
       return Vec3(0.0);
