@@ -1,4 +1,4 @@
-// Camera rays (SEMANTICS.md, Camera): through pixel centres, no aspect correction.
+// Camera rays (docs/SEMANTICS.md, Camera): through pixel centres, no aspect correction.
 #pragma once
 
 #include "trace/ir.h"

@@ -1,4 +1,4 @@
-// The one record that crosses from geometry to shading (DESIGN.md): where, which way the surface
+// The one record that crosses from geometry to shading (docs/DESIGN.md): where, which way the surface
 // faces, what was hit and how far along the ray.
 #pragma once
 

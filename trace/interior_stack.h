@@ -1,4 +1,4 @@
-// Which objects a ray is inside, for refraction (SEMANTICS.md, Transmission and refraction). The
+// Which objects a ray is inside, for refraction (docs/SEMANTICS.md, Transmission and refraction). The
 // medium is tracked by the order surfaces are crossed, not by geometry. Fixed capacity, copied by
 // value into each child ray: no allocation per ray.
 #pragma once

@@ -17,7 +17,7 @@ namespace povc::ir {
 using Vec3 = glm::dvec3;
 using Mat4 = glm::dmat4;  // column-major, as GLM: m[col][row]
 
-// The two rule sets of SEMANTICS.md, as data read by the passes and the shader.
+// The two rule sets of docs/SEMANTICS.md, as data read by the passes and the shader.
 enum class Compat { Assignment, Povray37 };
 
 struct Aabb {
@@ -145,7 +145,7 @@ struct Finish {
   double ior = 1;
 };
 
-// Everything the shader needs for a surface, all defaults filled in (SEMANTICS.md, Defaults):
+// Everything the shader needs for a surface, all defaults filled in (docs/SEMANTICS.md, Defaults):
 // an object's pigment with its finish.
 struct Material : Pigment, Finish {};
 
@@ -165,7 +165,8 @@ struct Light {
   SourceRange origin;
 };
 
-// The resolved camera (SEMANTICS.md, Camera): ray = location + t * normalize(direction + x0 right + y0 up).
+// The resolved camera (docs/SEMANTICS.md, Camera):
+// ray = location + t * normalize(direction + x0 right + y0 up).
 struct Camera {
   Vec3 location{0.0};
   Vec3 direction{0.0, 0.0, 1.0};

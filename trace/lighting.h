@@ -1,4 +1,4 @@
-// The local lighting model of SEMANTICS.md ("Local lighting at a hit"), term by term, as POV-Ray's
+// The local lighting model of docs/SEMANTICS.md ("Local lighting at a hit"), term by term, as POV-Ray's
 // ComputeDiffuseColour, ComputePhongColour and ComputeSpecularColour compute them. Each function
 // is one term, so the tests can check them one at a time.
 //
@@ -40,7 +40,7 @@ inline Vec3 diffuse_term(const ir::Pigment& p, const ir::Finish& f, double n_dot
   return intensity * f.diffuse * opacity(p) * p.color * light;
 }
 
-// The colour M that tints highlights (SEMANTICS.md, "the metallic factor").
+// The colour M that tints highlights (docs/SEMANTICS.md, "the metallic factor").
 inline Vec3 metallic_factor(const ir::Pigment& p, const ir::Finish& f, ir::Compat compat, double n_dot_l) {
   if (!(f.metallic > 0)) return Vec3(1.0);
   if (compat == ir::Compat::Assignment) return p.color;

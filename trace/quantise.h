@@ -1,4 +1,4 @@
-// From a linear colour channel to an output sample (SEMANTICS.md, Output).
+// From a linear colour channel to an output sample (docs/SEMANTICS.md, Output).
 #pragma once
 
 namespace povc::trace {

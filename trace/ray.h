@@ -12,7 +12,7 @@ struct Ray {
   Vec3 at(double t) const { return origin + t * direction; }
 };
 
-// Distances a hit must lie between (SEMANTICS.md, Surfaces and Shadows; POV-Ray's MIN_ISECT_DEPTH,
+// Distances a hit must lie between (docs/SEMANTICS.md, Surfaces and Shadows; POV-Ray's MIN_ISECT_DEPTH,
 // SHADOW_TOLERANCE and MAX_DISTANCE).
 inline constexpr double kMinHitDistance = 1e-4;
 inline constexpr double kShadowTolerance = 1e-3;

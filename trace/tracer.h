@@ -1,4 +1,4 @@
-// Recursive ray tracing: the colour seen along a ray (SEMANTICS.md: local lighting, shadows,
+// Recursive ray tracing: the colour seen along a ray (docs/SEMANTICS.md: local lighting, shadows,
 // reflection, transmission, recursion). One Tracer per thread; it owns only its statistics.
 #pragma once
 

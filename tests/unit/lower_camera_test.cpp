@@ -1,4 +1,4 @@
-// lower/: camera resolution (SEMANTICS.md, Camera), with hand-computed vectors.
+// lower/: camera resolution (docs/SEMANTICS.md, Camera), with hand-computed vectors.
 #include <doctest/doctest.h>
 
 #include <cmath>

@@ -60,7 +60,7 @@ TEST_CASE("lower surface: finish {} is exactly the default finish") {
   auto f = eval_finish(env.ev, empty);
   REQUIRE(f);
   CHECK(*f == FinishValue{});
-  // SEMANTICS.md's table.
+  // docs/SEMANTICS.md's table.
   CHECK(f->ambient == Vec3(0.1));
   CHECK(f->diffuse == 0.6);
   CHECK(f->phong == 0);

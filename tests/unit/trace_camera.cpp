@@ -1,4 +1,4 @@
-// Camera rays for the default camera, computed by hand from SEMANTICS.md's formula.
+// Camera rays for the default camera, computed by hand from docs/SEMANTICS.md's formula.
 #include <cmath>
 
 #include "tests/unit/trace_test_util.h"

@@ -1,4 +1,4 @@
-// The local lighting formula of SEMANTICS.md, term by term, in both compat modes.
+// The local lighting formula of docs/SEMANTICS.md, term by term, in both compat modes.
 #include <cmath>
 #include <numbers>
 
