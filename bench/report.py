@@ -217,6 +217,7 @@ def main(argv):
     # 4. Threads.
     rows = []
     thread_speedups = {}
+    bound_speedups = {}
     host_scaling = {}
     for s in scenes:
         name = s["scene"]
@@ -225,6 +226,9 @@ def main(argv):
         w1, w2 = med("threads", name, "povc", 1, "wall"), med("threads", name, "povc", 2, "wall")
         r1, r2 = med("threads", name, "povc", 1, "render"), med("threads", name, "povc", 2, "render")
         thread_speedups[name] = w1 / w2
+        wb, rb = med("bound", name, "povc", 2, "wall"), med("bound", name, "povc", 2, "render")
+        if wb:
+            bound_speedups[name] = w1 / wb
         used = med("threads", name, "povc", 2, "cpu") / w2
         # Each round's 1-thread run over the 2-thread run that followed it: how far one pair
         # strays shows how much of the machine's drift a median of them still carries.
@@ -241,20 +245,23 @@ def main(argv):
             host_scaling[name] = ceiling
         rows.append([name, f(w1, "{:.3f}"), f(w2, "{:.3f}"), f(w1 / w2, "{:.2f}x"),
                      f"{min(pairs):.2f}-{max(pairs):.2f}x", f(r1, "{:.3f}"), f(r2, "{:.3f}"),
-                     f(r1 / r2, "{:.2f}x"), f(used), f(ceiling, "{:.2f}x"),
+                     f(r1 / r2, "{:.2f}x"), f(wb, "{:.3f}"), f(w1 / wb if wb else None, "{:.2f}x"),
+                     f(r1 / rb if rb else None, "{:.2f}x"), f(used), f(ceiling, "{:.2f}x"),
                      f"{min(ceilings):.2f}-{max(ceilings):.2f}x" if ceilings else "–"])
     say("## povc with 1 thread against 2\n")
     say("Separate runs from the comparison above, 1 thread and 2 alternately. *Cores used* is the "
         "2-thread run's CPU time over its wall time: well under 2 means that the machine did not give "
         "povc two cores (other load), and the speed-up then says little. *Speed-up per round* is the "
         "lowest and highest of the rounds' own ratios (each 1-thread run over the 2-thread run right "
-        "after it). *Host's scaling* is what the host gives two 1-thread povc runs made at once, as "
+        "after it). *Bound* is the same 2-thread run with `--bind-threads` (each thread pinned to a "
+        "core of the process's affinity mask), against the same 1-thread runs. *Host's scaling* is what the host gives two 1-thread povc runs made at once, as "
         "separate processes that share nothing: twice the 1-thread run's wall time over the later of "
         "the two to finish, median and range of the rounds. It is the ceiling of any program's "
         "2-thread speed-up on this host at the time; 2.00x on a machine whose two cores do not slow "
         "each other down.\n")
     say(table(["scene", "wall s, 1 thread", "wall s, 2 threads", "speed-up", "speed-up per round", "render s, 1 thread",
-               "render s, 2 threads", "render speed-up", "cores used, 2 threads", "host's scaling",
+               "render s, 2 threads", "render speed-up", "wall s, 2 threads bound", "speed-up bound",
+               "render speed-up bound", "cores used, 2 threads", "host's scaling",
                "host's scaling per round"], rows))
     say("")
 
@@ -301,7 +308,9 @@ def main(argv):
          "; ".join(g.split(" (")[0] for g in growth), verdict(log_ok and bool(growth))],
         ["2 threads >= 1.8x over 1 (whole process)",
          ", ".join(f"{k} {v:.2f}x" + (f" (host's own {host_scaling[k]:.2f}x)" if k in host_scaling else "")
-                   for k, v in thread_speedups.items()),
+                   for k, v in thread_speedups.items())
+         + ("; bound with --bind-threads: " + ", ".join(f"{k} {v:.2f}x" for k, v in bound_speedups.items())
+            if bound_speedups else ""),
          verdict(bool(thread_speedups) and all(v >= THREADS_TARGET for v in thread_speedups.values()))],
         ["peak memory below POV-Ray's, every scene",
          ", ".join(f"{k} {'below' if v else 'above'}" for k, v in mem_ok.items()), verdict(all(mem_ok.values()))],

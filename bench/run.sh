@@ -13,7 +13,8 @@
 #     2 threads, each run timed by bench/measure.cpp (wall, CPU, peak memory, to the
 #     microsecond), povc with --stats;
 #  4. checks povc's image against POV-Ray's with imgcompare (the conformance bounds);
-#  5. povc with 1 thread against 2, and two 1-thread runs at once (the host's own scaling); the
+#  5. povc with 1 thread against 2 (unbound, and bound with --bind-threads), and two 1-thread
+#     runs at once (the host's own scaling); the
 #     three fields' time per ray, in runs of their own taken in turn; povc --check (parse +
 #     lower) against POV-Ray's own Parse Time on the 200,000-object scene;
 #  6. prints the tables (bench/report.py) and writes them to bench/results.md.
@@ -137,16 +138,19 @@ run() {
   echo -e "$kind\t$scene\t$tool\t$threads\t$rep\t$base.time\t$base.log" >> "$manifest"
 }
 
-povc_render() { # SCENE THREADS REP [KIND]
-  local w h kind=${4:-render}
-  read -r w h < <(size_of "$1")
+povc_render() { # SCENE THREADS REP [KIND [OPTION...]]
+  local scene=$1 threads=$2 rep=$3 kind=${4:-render} w h
+  shift $(($# < 4 ? $# : 4))
+  read -r w h < <(size_of "$scene")
   # The comparison reads the plain render's image; the other kinds write their own.
-  local image="img/$1.povc.t$2.png"
-  [ "$kind" = render ] || image="img/$1.povc.$kind.t$2.png"
-  run "$kind" "$1" povc "$2" "$3" "$POVC" --render "$1.pov" -o "$image" -W "$w" -H "$h" \
-    --threads "$2" --compat povray37 --quiet --stats
+  local image="img/$scene.povc.t$threads.png"
+  [ "$kind" = render ] || image="img/$scene.povc.$kind.t$threads.png"
+  run "$kind" "$scene" povc "$threads" "$rep" "$POVC" --render "$scene.pov" -o "$image" -W "$w" -H "$h" \
+    --threads "$threads" --compat povray37 --quiet --stats "$@"
 }
 povc_threads() { povc_render "$1" "$2" "$3" threads; }
+# The same 2-thread run with each thread pinned to a core (--bind-threads).
+povc_bound() { povc_render "$1" 2 "$2" bound --bind-threads; }
 # povc_pair SCENE REP: two 1-thread runs at once, as separate processes. What they take over one
 # alone is what the host gives two cores' worth of work that shares nothing: the ceiling of any
 # program's 2-thread speed-up there.
@@ -195,10 +199,12 @@ for name in "${thread_scenes[@]}"; do
     povc_threads "$name" 1 "$r"
     progress "$name: threads, run $r of $thread_reps, 2 threads"
     povc_threads "$name" 2 "$r"
+    progress "$name: threads, run $r of $thread_reps, 2 threads bound to cores"
+    povc_bound "$name" "$r"
     progress "$name: threads, run $r of $thread_reps, two 1-thread runs at once"
     povc_pair "$name" "$r"
   done
-  done_line "$name: $thread_reps runs with 1 thread, with 2, and two 1-thread runs at once"
+  done_line "$name: $thread_reps runs with 1 thread, with 2, with 2 bound, and two 1-thread runs at once"
 done
 
 # --- 3. time per ray: the three fields in turn, 2 threads and 1 -------------------------------
