@@ -1,11 +1,10 @@
-# The process's allocation policy (global operator new and delete). Every program povc's way
-# links povc_allocator, so that the unit tests and the sanitizer self-test run on whatever povc
-# runs on; without POVC_USE_LARGE_PAGES it is empty and they all run on the C++ library's own.
+# The process's allocation policy (global operator new and delete). povc, the unit tests and
+# the sanitizer self-test all link povc_allocator, so that they run on whatever povc runs on;
+# without POVC_USE_LARGE_PAGES it is empty and they run on the C++ library's own.
 add_library(povc_allocator INTERFACE)
 if(POVC_USE_LARGE_PAGES)
   add_library(povc_large_pages OBJECT large_pages.cpp)
   target_sources(povc_allocator INTERFACE $<TARGET_OBJECTS:povc_large_pages>)
-  target_compile_definitions(povc_allocator INTERFACE POVC_LARGE_PAGES=1)
 endif()
 
 add_executable(povc povc.cpp)
