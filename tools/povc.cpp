@@ -26,6 +26,12 @@
 
 namespace {
 
+#ifdef POVC_FREE_AT_EXIT
+constexpr bool kFreeAtExit = true;
+#else
+constexpr bool kFreeAtExit = false;
+#endif
+
 enum Exit { kOk = 0, kSceneError = 1, kUsageError = 2, kIoError = 3, kSystemError = 4 };
 
 struct Args {
@@ -42,6 +48,7 @@ struct Args {
   std::optional<int> max_depth;
   std::optional<double> min_weight;
   int threads = 0;
+  bool bind_threads = false;
   std::string compat = "assignment";
   int bit_depth = 8;
   bool stats = false;
@@ -66,19 +73,19 @@ std::string default_output(const std::string& scene) {
 // write_s: writing the image after rendering ended; encode_s: all the writing, most of it
 // overlapping the render.
 void print_stats(const povc::trace::RenderStats& s, double parse_s, double lower_s, double write_s,
-                 double encode_s, int width, int height) {
+                 double encode_s, int width, int height, int threads, bool bound) {
   const uint64_t rays = s.camera_rays + s.reflected_rays + s.refracted_rays + s.shadow_rays;
   const double per_ray = rays ? 1.0 / static_cast<double>(rays) : 0.0;
   std::cerr << fmt::format(
-      "povc stats: {}x{}\n"
+      "povc stats: {}x{}, {} thread{}{}\n"
       "  parse   {:8.3f} s\n  lower   {:8.3f} s\n  build   {:8.3f} s\n  render  {:8.3f} s\n  write   {:8.3f} "
       "s after rendering ({:.3f} s in all, overlapping it)\n"
       "  rays: camera {}, reflected {}, refracted {}, shadow {} (total {}, {:.2f} M/s)\n"
       "  per ray: {:.2f} box tests, {:.2f} object tests\n",
-      width, height, parse_s, lower_s, s.build_seconds, s.render_seconds, write_s, encode_s, s.camera_rays,
-      s.reflected_rays, s.refracted_rays, s.shadow_rays, rays,
-      s.render_seconds > 0 ? rays / s.render_seconds / 1e6 : 0.0, static_cast<double>(s.box_tests) * per_ray,
-      static_cast<double>(s.object_tests) * per_ray);
+      width, height, threads, threads == 1 ? "" : "s", bound ? ", bound to cores" : "", parse_s, lower_s,
+      s.build_seconds, s.render_seconds, write_s, encode_s, s.camera_rays, s.reflected_rays, s.refracted_rays,
+      s.shadow_rays, rays, s.render_seconds > 0 ? rays / s.render_seconds / 1e6 : 0.0,
+      static_cast<double>(s.box_tests) * per_ray, static_cast<double>(s.object_tests) * per_ray);
 }
 
 // ---- signals --------------------------------------------------------------------------------
@@ -232,7 +239,7 @@ int dump_ast(const Args& a) {
 int read_scene(const Args& a, FrontEnd& front, std::optional<povc::trace::Workers>& workers) {
   povc::Diagnostics diags;
   diags.set_werror(a.werror);
-  workers.emplace(a.threads);
+  workers.emplace(a.threads, a.bind_threads ? povc::trace::Binding::Cores : povc::trace::Binding::None);
   povc::lower::CompileOptions options;
   options.compat = a.compat == "povray37" ? povc::ir::Compat::Povray37 : povc::ir::Compat::Assignment;
   options.max_depth = a.max_depth;
@@ -322,9 +329,13 @@ int main(int argc, char** argv) {
                  "adc_bailout, or 1/255)")
       ->check(CLI::Range(0.0, 1.0));
   app.add_option("-t,--threads", a.threads,
-                 "Threads to parse, build and render with (default: all cores); fewer start where the system "
-                 "has no more, or an address-space limit (ulimit -v) no room for their stacks")
+                 "Threads to parse, build and render with (default: one per core the process may use); fewer "
+                 "start where the system has no more, or an address-space limit (ulimit -v) no room for their "
+                 "stacks")
       ->check(CLI::Range(0, 1024));
+  app.add_flag("--bind-threads", a.bind_threads,
+               "Pin each thread to a core of the process's affinity mask (for a process that has those cores "
+               "to itself)");
   app.add_option(
          "--compat", a.compat,
          "Rule set: 'assignment' (the assignment's lighting formula) or 'povray37' (POV-Ray 3.7's rules)")
@@ -382,9 +393,8 @@ namespace {
 int run(const Args& a) {
   makes_image = !a.dump_ast && !a.dump_ir && !a.check;
   if (a.dump_ast) return dump_ast(a);
-  // Deliberately never freed, as --dump-ast's AST: taking the IR apart just before the process
-  // exits reads every object again (200,000 objects: 32 MB, some 3 ms).
-  FrontEnd& front = *new FrontEnd;
+  // Freed on the way out like everything else: taking the IR apart costs well under 1% of a run.
+  FrontEnd front;
   std::optional<povc::trace::Workers> workers;
   if (const int status = read_scene(a, front, workers); status != kContinue) return status;
   const double parse_s = front.parse_seconds;
@@ -434,7 +444,8 @@ int run(const Args& a) {
     const int sig = stopped_by.load();
     std::cerr << fmt::format("povc: interrupted by {} after {:.1f} s of rendering: no image written\n",
                              signal_name(sig), stats.render_seconds);
-    if (a.stats) print_stats(stats, parse_s, lower_s, 0, encode_s, a.width, a.height);
+    if (a.stats) print_stats(stats, parse_s, lower_s, 0, encode_s, a.width, a.height, workers->size(),
+                             a.bind_threads);
     std::cerr.flush();
     end_by_signal(sig);
   }
@@ -446,7 +457,9 @@ int run(const Args& a) {
     std::cerr << "povc: error: " << error << "\n";
     return kIoError;
   }
-  if (a.stats) print_stats(stats, parse_s, lower_s, write_s, encode_s, a.width, a.height);
+  if (a.stats)
+    print_stats(stats, parse_s, lower_s, write_s, encode_s, a.width, a.height, workers->size(),
+                a.bind_threads);
   return kOk;
 }
 

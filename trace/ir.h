@@ -17,7 +17,7 @@ namespace povc::ir {
 using Vec3 = glm::dvec3;
 using Mat4 = glm::dmat4;  // column-major, as GLM: m[col][row]
 
-// The two rule sets of SEMANTICS.md, as data read by the passes and the shader.
+// The two rule sets of docs/SEMANTICS.md, as data read by the passes and the shader.
 enum class Compat { Assignment, Povray37 };
 
 struct Aabb {
@@ -93,8 +93,8 @@ struct Transform {
   Mat4 to_local{1.0};  // inverse of to_world; normals go to world with transpose(to_local)
 };
 
-// An object's transform, held out of line: most objects have none, and held inline it took 264
-// of an object's 488 bytes (200,000 objects: 53 MB). A value like any other (copies copy it);
+// An object's transform, held out of line: most objects have none, and inline it would take
+// more than half of every object. A value like any other (copies copy it);
 // an identity transform is stored as nothing.
 class ObjectTransform {
  public:
@@ -129,7 +129,7 @@ struct Pigment {
   double transmit = 0;  // pigment t
 };
 
-// A finish's items, at POV-Ray's defaults (SEMANTICS.md, Defaults): the one table of them.
+// A finish's items, at POV-Ray's defaults (docs/SEMANTICS.md, Defaults): the one table of them.
 struct FinishItems {
   Vec3 ambient{0.1};
   double diffuse = 0.6;
@@ -149,7 +149,7 @@ struct Finish : FinishItems {
   double ior = 1;
 };
 
-// Everything the shader needs for a surface, all defaults filled in (SEMANTICS.md, Defaults):
+// Everything the shader needs for a surface, all defaults filled in (docs/SEMANTICS.md, Defaults):
 // an object's pigment with its finish.
 struct Material : Pigment, Finish {};
 
@@ -169,7 +169,8 @@ struct Light {
   SourceRange origin;
 };
 
-// The resolved camera (SEMANTICS.md, Camera): ray = location + t * normalize(direction + x0 right + y0 up).
+// The resolved camera (docs/SEMANTICS.md, Camera):
+// ray = location + t * normalize(direction + x0 right + y0 up).
 struct Camera {
   Vec3 location{0.0};
   Vec3 direction{0.0, 0.0, 1.0};
