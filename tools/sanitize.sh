@@ -13,10 +13,10 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
-# The hostile suite (tests/hostile) runs a smaller sample here: a sanitized povc takes some
+# The hostile suite (tests/hostile) and cli/expression_cache run a smaller sample here: a sanitized povc takes some
 # 0.3 s a run, ten times the plain one's.
 cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS="$flags" \
-  -DCMAKE_EXE_LINKER_FLAGS="$flags" -DPOVC_HOSTILE_MUTANTS=2 -DPOVC_HOSTILE_EVERY=3 > /dev/null
+  -DCMAKE_EXE_LINKER_FLAGS="$flags" -DPOVC_HOSTILE_MUTANTS=2 -DPOVC_HOSTILE_EVERY=3 -DPOVC_EXPR_CACHE_EVERY=12 > /dev/null
 cmake --build build-sanitize -j"$(nproc)"
 # The flags took: a build without them would pass these tests and prove nothing.
 # ldd's output is read whole first: piped into grep -q, which stops at the first match, ldd

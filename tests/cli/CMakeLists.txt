@@ -10,6 +10,8 @@ endforeach()
 
 # The expression cache against reading every expression from its tokens, over every scene of the
 # tests, of scenes/ and of POV-Ray's sample scenes when installed (about 2 minutes).
+set(POVC_EXPR_CACHE_EVERY 1 CACHE STRING "cli/expression_cache compares every N-th scene")
 add_test(NAME cli/expression_cache
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/expression_cache_test.sh $<TARGET_FILE:povc> ${PROJECT_SOURCE_DIR})
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/expression_cache_test.sh $<TARGET_FILE:povc> ${PROJECT_SOURCE_DIR}
+          ${POVC_EXPR_CACHE_EVERY})
 set_tests_properties(cli/expression_cache PROPERTIES LABELS cli TIMEOUT 900)

@@ -2,10 +2,12 @@
 # The expression cache changes nothing: every scene of the tests, of scenes/ and (when installed)
 # POV-Ray's sample scenes gives the same IR, the same diagnostics and the same exit status with
 # the cache (loops and macros replaying their expressions) as without it (every expression read
-# from its tokens). Usage: expression_cache_test.sh POVC SOURCE_DIR
+# from its tokens). Usage: expression_cache_test.sh POVC SOURCE_DIR [EVERY]: with EVERY, only
+# every EVERY-th of the found scenes (for the sanitizer build, ten times slower).
 set -u
 povc=$1
 source_dir=$2
+every=${3:-1}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 failures=0
@@ -59,8 +61,10 @@ for scene in kinds strings; do
   "$povc" --check --stats "$work/$scene.pov" 2>"$work/stats.err" >/dev/null
   grep -qE "[1-9][0-9]* expressions replayed" "$work/stats.err" || { echo "FAIL: $scene.pov replays nothing: $(tail -1 "$work/stats.err")"; failures=$((failures + 1)); }
 done
+found=0
 while IFS= read -r -d '' scene; do
-  compare "$scene"
+  found=$((found + 1))
+  [ $(((found - 1) % every)) -eq 0 ] && compare "$scene"
 done < <(find "$source_dir/tests" "$source_dir/scenes" /usr/share/doc/povray/examples -name '*.pov' -print0 2>/dev/null | sort -z)
 echo "$count scenes compared, $failures differ"
 [ "$failures" -eq 0 ]
