@@ -10,15 +10,20 @@
 
 namespace povc {
 
-// The lowest address this thread's stack may reach, plus `reserve`; 0 if it is not known.
+// The lowest address the calling thread's stack may reach, plus `reserve`; 0 if it is not known.
+// Looked up once per thread (for the main thread glibc reads /proc/self/maps): a reader may be
+// handed on from one thread to another between its runs of input.
 inline uintptr_t stack_floor(uintptr_t reserve) {
-  pthread_attr_t attr;
-  if (pthread_getattr_np(pthread_self(), &attr) != 0) return 0;
-  void* low = nullptr;
-  size_t size = 0;
-  const bool known = pthread_attr_getstack(&attr, &low, &size) == 0;
-  pthread_attr_destroy(&attr);
-  return known ? reinterpret_cast<uintptr_t>(low) + reserve : 0;
+  thread_local const uintptr_t low = [] {
+    pthread_attr_t attr;
+    if (pthread_getattr_np(pthread_self(), &attr) != 0) return uintptr_t{0};
+    void* bottom = nullptr;
+    size_t size = 0;
+    const bool known = pthread_attr_getstack(&attr, &bottom, &size) == 0;
+    pthread_attr_destroy(&attr);
+    return known ? reinterpret_cast<uintptr_t>(bottom) : uintptr_t{0};
+  }();
+  return low ? low + reserve : 0;
 }
 
 // Where this call's frame is on the machine's stack (a sanitizer's fake stack not included).

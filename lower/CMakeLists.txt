@@ -11,6 +11,7 @@ add_library(povc_lower
   interp.cpp
   expr_cache.cpp
   objects.cpp
+  ranges.cpp
   scene.cpp
   scene_builder.cpp
   surface.cpp

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "lower/transform.h"
@@ -23,6 +24,20 @@ std::optional<ir::Camera> resolve_camera(const CameraSpec& spec, Diagnostics& di
   ir::Camera cam;  // location 0, direction z, up y, right 1.33 x
   Vec3 sky(0, 1, 0);
   bool ok = true;
+  // A vector past the square root of the largest double overflows the camera's own arithmetic
+  // (lower/ranges.cpp's bound).
+  for (const auto* item : {&spec.location, &spec.look_at, &spec.up, &spec.right, &spec.direction, &spec.sky}) {
+    if (!*item) continue;
+    const Vec3& v = (*item)->value;
+    const double m = std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
+    if (!(m <= 1e150)) {
+      diags.error((*item)->range, fmt::format("this camera vector has a component of {:g}, beyond the 1e+150 "
+                                              "povc can trace",
+                                              m));
+      ok = false;
+    }
+  }
+  if (!ok) return std::nullopt;
 
   if (spec.right) {
     cam.right = spec.right->value;

@@ -25,20 +25,12 @@ constexpr size_t kMaxErrors = 1000;
 constexpr size_t kMaxFrames = 1000;
 constexpr size_t kMaxIncludeDepth = 64;
 
-// What the reader keeps free at the end of its stack: the frames of its leaf calls (a
-// diagnostic's formatting, trace() through the tracer's shapes), more under the address sanitizer.
-#if defined(__SANITIZE_ADDRESS__)
-constexpr uintptr_t kStackReserve = uintptr_t{256} << 10;
-#else
-constexpr uintptr_t kStackReserve = uintptr_t{48} << 10;
-#endif
-
 bool is_if_family(uint16_t d) { return d == dir("if") || d == dir("ifdef") || d == dir("ifndef"); }
 
 }  // namespace
 
 Interpreter::Interpreter(const CompileOptions& options, Diagnostics& diags, SceneBuilder& out)
-    : options_(options), diags_(diags), out_(out), stack_floor_(stack_floor(kStackReserve)) {}
+    : options_(options), diags_(diags), out_(out) {}
 
 Interpreter::~Interpreter() = default;
 

@@ -152,9 +152,18 @@ class Interpreter {
   // An error at `where` when the stack is nearly used up: every recursion of the reader passes
   // here, so a scene nested past the stack gets a diagnostic instead of a crash.
   void check_stack(const SourceRange& where) {
-    if (stack_floor_ != 0 && stack_here() < stack_floor_) fail_stack(where);
+    const uintptr_t floor = stack_floor(kStackReserve);
+    if (floor != 0 && stack_here() < floor) fail_stack(where);
   }
   [[noreturn]] void fail_stack(const SourceRange& where);
+  // What the reader keeps free at the end of its stack: the frames of its leaf calls (a
+  // diagnostic's formatting, trace() through the tracer's shapes), more under the address
+  // sanitizer.
+#if defined(__SANITIZE_ADDRESS__)
+  static constexpr uintptr_t kStackReserve = uintptr_t{256} << 10;
+#else
+  static constexpr uintptr_t kStackReserve = uintptr_t{48} << 10;
+#endif
   // "expected X" at the next token, in the language's words, and the statement fails.
   [[noreturn]] void fail_expected(What what, std::string_view help = {});
   // The range of the token before the read position (for "unexpected end of file").
@@ -311,6 +320,10 @@ class Interpreter {
   void recover(size_t frames, size_t scopes, size_t controls, uint32_t start, uint32_t unused);
   void report_unsupported(const Unsupported& u);
   void add_light(const LightValue& light);
+  // The range checks of what reaches the tracer (ranges.cpp): an object too large to trace is
+  // left out with a warning; a surface value too large is held within range with a warning.
+  bool object_in_range(const ObjectValue& o);
+  void clamp_surface(TextureValue& texture, InteriorValue& interior, const SourceRange& where);
   void read_global_settings(std::optional<Unsupported>& unsupported);
   void read_background(std::optional<Unsupported>& unsupported);
 
@@ -404,7 +417,6 @@ class Interpreter {
   double version_ = 3.62;                    // POV-Ray 3.7's version before any #version
   bool version_seen_ = false;
   int expr_depth_ = 0;
-  uintptr_t stack_floor_ = 0;  // see check_stack
   // What the value being read is meant to be ("a float", "a colour" ...), for the message when a
   // name of another kind stands there.
   std::string_view expected_ = "a value";

@@ -212,6 +212,8 @@ void Interpreter::object_statement(std::optional<Unsupported>& unsupported) {
   if (!obj->has_texture) {
     obj->texture = default_texture_;  // the default texture is attached where the object is placed
   }
+  if (!object_in_range(*obj)) return;
+  clamp_surface(obj->texture, obj->interior, obj->origin);
   out_.add_object(*obj);
 }
 
@@ -316,6 +318,22 @@ void Interpreter::add_light(const LightValue& light) {
     error(light.origin, "the position of this light_source is not finite");
     return;
   }
+  constexpr double kLargest = 1e150;  // as ranges.cpp
+  const double far = std::max({std::abs(out.position.x), std::abs(out.position.y), std::abs(out.position.z)});
+  if (far > kLargest) {
+    warning(light.origin, fmt::format("this light_source is {:g} from the origin, beyond the {:g} povc can "
+                                      "trace: it is left out",
+                                      far, kLargest))
+        .with_help("a double squares values up to about 1.3e154; scale the scene down");
+    return;
+  }
+  for (double* c : {&out.color.x, &out.color.y, &out.color.z}) {
+    if (std::abs(*c) > kLargest) {
+      *c = std::copysign(kLargest, *c);
+      warning(light.origin, fmt::format("a colour channel of this light_source is beyond {:g}: it is held at that",
+                                        kLargest));
+    }
+  }
   out_.add_light(out);
 }
 
@@ -413,13 +431,29 @@ void Interpreter::read_global_settings(std::optional<Unsupported>& unsupported) 
               warning(v.range, fmt::format("max_trace_level {} is less than 1; 1 is used", d));
               n = 1;
             }
+            // POV-Ray 3.7 caps it so too (its statistics print "Max Level: 1/256").
+            if (n > 256) {
+              warning(v.range, fmt::format("max_trace_level {} is more than 256; 256 is used, as in POV-Ray 3.7", d));
+              n = 256;
+            }
             out_.set_max_trace_level(n);
             continue;
           }
-          case kw("adc_bailout"):
+          case kw("adc_bailout"): {
             skip();
-            out_.set_adc_bailout(read_float("a value after 'adc_bailout'"));
+            const Tok v = peek();
+            double d = read_float("a value after 'adc_bailout'");
+            if (!(d >= 0)) {
+              warning(v.range, fmt::format("adc_bailout {} is less than 0; 0 is used (every ray is followed)", d));
+              d = 0;
+            } else if (d > 1) {
+              warning(v.range, fmt::format("adc_bailout {} is more than 1: no reflected or refracted ray is "
+                                           "followed", d))
+                  .with_help("a ray is followed while its weight, at most 1, is at least adc_bailout");
+            }
+            out_.set_adc_bailout(d);
             continue;
+          }
           case kw("assumed_gamma"): {
             skip();
             const Tok v = peek();

@@ -304,11 +304,11 @@ POV
                  for (i = 1; i <= 20000; ++i) printf "sphere { 0, %g pigment { rgbf 1 } }\n", i * 0.004 }' >onion.pov
     expect_status 0 "$povc" onion.pov -W 8 -H 8 -o onion.png -q
     for f in ior mirrors onion; do [ -s $f.png ] || fail "$f.pov rendered no image"; done
-    # A camera at 1e308: look_at - location overflows, and the camera has no direction. Said so,
-    # and nothing rendered (it once rendered garbage, told only that it looked along its sky).
+    # A camera at 1e308: look_at - location would overflow. An error at the location, and nothing
+    # rendered (it once rendered garbage, told only that it looked along its sky).
     printf 'camera { location <0,0,1e308> look_at 0 }\nsphere { 0, 1 pigment { rgb 1 } }\n' >far.pov
     expect_status 1 "$povc" far.pov -W 8 -H 8 -o far.png
-    expect_stderr "povc: error: the camera has no direction"
+    expect_stderr "far.pov:1:10: error: this camera vector has a component of 1e+308"
     [ ! -e far.png ] || fail "a camera without a direction rendered an image"
     leftovers=$(ls -A | grep '^\.' || true)
     [ -z "$leftovers" ] || fail "temporary files left: $leftovers"

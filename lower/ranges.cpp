@@ -1,0 +1,109 @@
+// The range checks of what reaches the tracer: a value past the square root of the largest
+// double (about 1.3e154) overflows when the tracer squares it, so a scene's coordinates, sizes
+// and surface values are held within kLargest here, each refusal or clamp a warning with its
+// place. POV-Ray has no such checks; its pictures of such scenes are no better than noise.
+#include <cmath>
+#include <variant>
+
+#include <fmt/format.h>
+
+#include "lower/interp.h"
+
+namespace povc::lower {
+
+namespace {
+
+// The largest magnitude povc traces; its square, 1e300, is still a double.
+constexpr double kLargest = 1e150;
+
+// The largest magnitude among `values`; infinity for a NaN.
+double largest(std::initializer_list<double> values) {
+  double m = 0;
+  for (double v : values) m = std::isnan(v) ? INFINITY : std::max(m, std::abs(v));
+  return m;
+}
+double largest(const Vec3& v) { return largest({v.x, v.y, v.z}); }
+
+double largest(const Mat4& m) {
+  double out = 0;
+  for (int c = 0; c < 4; ++c) out = std::max(out, largest({m[c][0], m[c][1], m[c][2], m[c][3]}));
+  return out;
+}
+
+struct ShapeMagnitude {
+  double operator()(const ir::Sphere& s) const { return std::max(largest(s.center), largest({s.radius})); }
+  double operator()(const ir::Box& b) const { return std::max(largest(b.lo), largest(b.hi)); }
+  double operator()(const ir::Cylinder& c) const {
+    return std::max({largest(c.base), largest(c.cap), largest({c.radius})});
+  }
+  double operator()(const ir::Cone& c) const {
+    return std::max({largest(c.base), largest(c.cap), largest({c.base_radius, c.cap_radius})});
+  }
+  double operator()(const ir::Plane& p) const { return std::max(largest(p.normal), largest({p.distance})); }
+  double operator()(const ir::Quadric& q) const {
+    return largest({q.a, q.b, q.c, q.d, q.e, q.f, q.g, q.h, q.i, q.j});
+  }
+  double operator()(const ir::Triangle& t) const {
+    return std::max({largest(t.p[0]), largest(t.p[1]), largest(t.p[2])});
+  }
+  double operator()(const ir::SmoothTriangle& t) const {
+    return std::max({largest(t.p[0]), largest(t.p[1]), largest(t.p[2]), largest(t.n[0]), largest(t.n[1]),
+                     largest(t.n[2])});
+  }
+};
+
+std::string magnitude_text(double m) { return std::isinf(m) ? "not finite" : fmt::format("{:g}", m); }
+
+// Holds `v` within kLargest; true if it had to.
+bool clamp_value(double& v) {
+  if (std::isnan(v)) {
+    v = 0;
+    return true;
+  }
+  if (std::abs(v) <= kLargest) return false;
+  v = std::copysign(kLargest, v);
+  return true;
+}
+
+}  // namespace
+
+bool Interpreter::object_in_range(const ObjectValue& o) {
+  const double shape = std::visit(ShapeMagnitude{}, o.shape);
+  const double transform = std::max(largest(o.transform.to_world), largest(o.transform.to_local));
+  const double m = std::max(shape, transform);
+  if (m <= kLargest) return true;
+  warning(o.origin, fmt::format("this object has a {} of magnitude {}, beyond the {:g} povc can trace: "
+                                "it is left out",
+                                shape >= transform ? "size or coordinate" : "transform", magnitude_text(m),
+                                kLargest))
+      .with_help("a double squares values up to about 1.3e154; scale the scene down");
+  return false;
+}
+
+void Interpreter::clamp_surface(TextureValue& t, InteriorValue& interior, const SourceRange& where) {
+  Colour& c = t.pigment.colour;
+  FinishValue& f = t.finish;
+  bool clamped = false;
+  for (double* v : {&c.r, &c.g, &c.b, &c.f, &c.t, &f.ambient.x, &f.ambient.y, &f.ambient.z, &f.diffuse,
+                    &f.brilliance, &f.phong, &f.phong_size, &f.specular, &f.roughness, &f.metallic,
+                    &f.reflection.x, &f.reflection.y, &f.reflection.z, &f.refraction})
+    clamped |= clamp_value(*v);
+  // An ior divides and is squared: it is held within [1/kLargest, kLargest].
+  for (std::optional<double>* ior : {&f.ior3_1, &interior.ior}) {
+    if (!*ior) continue;
+    double& v = **ior;
+    if (std::isnan(v) || std::abs(v) > kLargest) {
+      clamped = true;
+      v = std::isnan(v) ? 1 : std::copysign(kLargest, v);
+    } else if (v != 0 && std::abs(v) < 1 / kLargest) {
+      clamped = true;
+      v = std::copysign(1 / kLargest, v);
+    }
+  }
+  if (clamped)
+    warning(where, fmt::format("a pigment, finish or interior value of this object is beyond the {:g} povc "
+                               "can trace: it is held at that",
+                               kLargest));
+}
+
+}  // namespace povc::lower
