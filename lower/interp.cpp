@@ -541,6 +541,9 @@ void Interpreter::run_macro_definition() {
     const Tok p = next();
     if (!p.is(ast::TokenKind::Identifier))
       fail(p.range, fmt::format("expected the name of a parameter but found {}", describe(p)));
+    if (p.text == name.text)  // reported, and the macro defined still, so that its uses say no more
+      error(p.range, fmt::format("a parameter of macro '{}' cannot have the macro's own name", name.text))
+          .with_help("POV-Ray 3.7 stops at such a macro ('Cannot parse input'); rename the parameter");
     def->params.emplace_back(p.text);
     accept_punct(',');
   }
