@@ -9,10 +9,6 @@ endif()
 
 add_executable(povc povc.cpp)
 target_link_libraries(povc PRIVATE povc_grammar povc_lower povc_trace povc_allocator CLI11::CLI11)
-# Under the sanitizers every block is freed before exit, so that the leak check sees real leaks.
-if(POVC_SANITIZED OR POVC_FUZZ)
-  target_compile_definitions(povc PRIVATE POVC_FREE_AT_EXIT=1)
-endif()
 
 # imgcompare: pixel comparison of two PNGs, used by the conformance tests.
 add_executable(imgcompare imgcompare.cpp)

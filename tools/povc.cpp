@@ -26,12 +26,6 @@
 
 namespace {
 
-#ifdef POVC_FREE_AT_EXIT
-constexpr bool kFreeAtExit = true;
-#else
-constexpr bool kFreeAtExit = false;
-#endif
-
 enum Exit { kOk = 0, kSceneError = 1, kUsageError = 2, kIoError = 3, kSystemError = 4 };
 
 struct Args {
