@@ -562,6 +562,36 @@ consteval uint16_t kw(std::string_view word) { return detail::index_of(detail::k
 // The id of a directive word (`dir("if")`).
 consteval uint16_t dir(std::string_view word) { return detail::index_of(detail::kDirectives, word); }
 
+// The colour forms: rgb, rgbf, rgbt, rgbft and their srgb versions.
+constexpr bool is_colour_form_keyword(uint16_t id) {
+  switch (id) {
+    case kw("rgb"):
+    case kw("rgbf"):
+    case kw("rgbt"):
+    case kw("rgbft"):
+    case kw("srgb"):
+    case kw("srgbf"):
+    case kw("srgbt"):
+    case kw("srgbft"): return true;
+    default: return false;
+  }
+}
+
+// A keyword that can start a colour: `color`/`colour`, a colour form, or a channel item
+// (`red`, `green`, `blue`, `filter`, `transmit`).
+constexpr bool is_colour_keyword(uint16_t id) {
+  switch (id) {
+    case kw("color"):
+    case kw("colour"):
+    case kw("red"):
+    case kw("green"):
+    case kw("blue"):
+    case kw("filter"):
+    case kw("transmit"): return true;
+    default: return is_colour_form_keyword(id);
+  }
+}
+
 // The id of `word` if it is reserved.
 std::optional<uint16_t> find_keyword(std::string_view word);
 // The id of a directive's word (after '#') if it is one.

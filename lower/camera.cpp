@@ -26,7 +26,8 @@ std::optional<ir::Camera> resolve_camera(const CameraSpec& spec, Diagnostics& di
   bool ok = true;
   // A vector past the square root of the largest double overflows the camera's own arithmetic
   // (lower/ranges.cpp's bound).
-  for (const auto* item : {&spec.location, &spec.look_at, &spec.up, &spec.right, &spec.direction, &spec.sky}) {
+  for (const auto* item :
+       {&spec.location, &spec.look_at, &spec.up, &spec.right, &spec.direction, &spec.sky}) {
     if (!*item) continue;
     const Vec3& v = (*item)->value;
     const double m = std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});

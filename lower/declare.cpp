@@ -47,18 +47,10 @@ std::shared_ptr<ArrayValue> copy_array(const ArrayValue& a) {
   return out;
 }
 
+// A colour keyword other than the colour forms (rgb, ...), which start an expression.
 bool is_colour_start(const Tok& t) {
-  if (t.kind != ast::TokenKind::Keyword) return false;
-  switch (t.id) {
-    case kw("color"):
-    case kw("colour"):
-    case kw("red"):
-    case kw("green"):
-    case kw("blue"):
-    case kw("filter"):
-    case kw("transmit"): return true;
-    default: return false;
-  }
+  return t.kind == ast::TokenKind::Keyword && grammar::is_colour_keyword(t.id) &&
+         !grammar::is_colour_form_keyword(t.id);
 }
 
 }  // namespace

@@ -84,18 +84,8 @@ bool Interpreter::starts_expression(const Tok& t) const {
     case ast::TokenKind::Punct:
       return t.id == '(' || t.id == '<' || t.id == '-' || t.id == '+' || t.id == '!';
     case ast::TokenKind::Keyword:
-      switch (t.id) {
-        case kw("rgb"):
-        case kw("rgbf"):
-        case kw("rgbt"):
-        case kw("rgbft"):
-        case kw("srgb"):
-        case kw("srgbf"):
-        case kw("srgbt"):
-        case kw("srgbft"): return true;
-        default:
-          return is_function_keyword(t.id) || const_cast<Interpreter*>(this)->builtin_constant(t).has_value();
-      }
+      return grammar::is_colour_form_keyword(t.id) || is_function_keyword(t.id) ||
+             const_cast<Interpreter*>(this)->builtin_constant(t).has_value();
     default: return false;
   }
 }
@@ -551,17 +541,7 @@ Interpreter::Expr Interpreter::primary() {
       return e;
     case ast::TokenKind::Identifier: return identifier_value(t);
     case ast::TokenKind::Keyword: {
-      switch (t.id) {
-        case kw("rgb"):
-        case kw("rgbf"):
-        case kw("rgbt"):
-        case kw("rgbft"):
-        case kw("srgb"):
-        case kw("srgbf"):
-        case kw("srgbt"):
-        case kw("srgbft"): return colour_keyword_form(t);
-        default: break;
-      }
+      if (grammar::is_colour_form_keyword(t.id)) return colour_keyword_form(t);
       if (auto v = builtin_constant(t)) {
         e.num = *v;
         if (t.id == kw("now") || t.id == kw("version")) {
@@ -768,11 +748,7 @@ Interpreter::Expr Interpreter::identifier_value(const Tok& name) {
       fail(name.range, fmt::format("unknown function '{}'", name.text),
            macro.empty() ? function_suggestion(name.text) : fmt::format("did you mean '{}'?", macro));
     }
-    Diagnostic& d = error(name.range, fmt::format("undeclared identifier '{}'", name.text));
-    const std::string suggestion = symbols_.nearest(name.text);
-    if (!suggestion.empty()) d.with_help(fmt::format("did you mean '{}'?", suggestion));
-    symbols_.remember_undeclared(name.text, name.range, diags_.all().size() - 1);
-    throw StatementFailed{};
+    fail_undeclared(name);
   }
   if (s->kind == Kind::Macro) {
     const auto macro = std::get<std::shared_ptr<const MacroDef>>(s->value);

@@ -34,6 +34,15 @@ Interpreter::Interpreter(const CompileOptions& options, Diagnostics& diags, Scen
 
 Interpreter::~Interpreter() = default;
 
+void Interpreter::fail_undeclared(const Tok& name) {
+  Diagnostic& d = error(name.range, fmt::format("undeclared identifier '{}'", name.text));
+  const std::string suggestion = symbols_.nearest(name.text);
+  if (!suggestion.empty()) d.with_help(fmt::format("did you mean '{}'?", suggestion));
+  // Remembered, so that a later #declare of the name can add a note to this error.
+  symbols_.remember_undeclared(name.text, name.range, diags_.all().size() - 1);
+  throw StatementFailed{};
+}
+
 void Interpreter::fail_stack(const SourceRange& where) {
   fail(where, "the scene nests too deeply here for povc's stack",
        "nest less, or give povc a larger stack ('ulimit -s')");

@@ -142,6 +142,33 @@ class Interpreter {
     }
   }
   void skip_to_item(std::span<const std::string_view> items);
+  // Reads the items of a block whose '{' has been read through its '}': `read_item(t)` reads
+  // the item that starts at `t` (false: the block is given up, as an unsupported item leaves
+  // the rest unreadable). A macro call among the items is run; a failed item is passed over as
+  // item() does, and the block fails at its '}'.
+  template <class F>
+  void read_block_items(const Tok& open, std::string_view block, std::span<const std::string_view> items,
+                        F&& read_item) {
+    bool failed = false;
+    for (;;) {
+      const Tok t = peek();
+      if (t.is_punct('}')) {
+        skip();
+        if (failed) throw StatementFailed{};  // its errors are reported
+        return;
+      }
+      if (t.is_end()) fail_unclosed(open, block);
+      bool go_on = true;
+      item(failed, items, [&] { go_on = macro_item(t) || read_item(t); });
+      if (!go_on) return;
+    }
+  }
+  // The declared name a block may begin with (`finish { F phong 1 }`), looked for while `first`
+  // (then cleared): nothing if `t` is not one; else it is read, and the symbol whose value the
+  // block starts from is given (null if that value cannot be used).
+  std::optional<Symbol*> leading_base(const Tok& t, bool& first, Kind kind,
+                                      std::span<const std::string_view> items,
+                                      std::optional<Unsupported>& unsupported);
 
   // ---- diagnostics -------------------------------------------------------------------------------
   // An error or warning with the include and macro stack as notes.
@@ -156,6 +183,8 @@ class Interpreter {
     if (floor != 0 && stack_here() < floor) fail_stack(where);
   }
   [[noreturn]] void fail_stack(const SourceRange& where);
+  // "undeclared identifier 'NAME'", with the nearest declared name as a help.
+  [[noreturn]] void fail_undeclared(const Tok& name);
   // What the reader keeps free at the end of its stack: the frames of its leaf calls (a
   // diagnostic's formatting, trace() through the tracer's shapes), more under the address
   // sanitizer.

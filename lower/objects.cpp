@@ -334,11 +334,7 @@ std::optional<ObjectValue> Interpreter::read_object_reference_or_inline(
     throw StatementFailed{};
   }
   if (!s) {
-    Diagnostic& d = error(name.range, fmt::format("undeclared identifier '{}'", name.text));
-    const std::string suggestion = symbols_.nearest(name.text);
-    if (!suggestion.empty()) d.with_help(fmt::format("did you mean '{}'?", suggestion));
-    symbols_.remember_undeclared(name.text, name.range, diags_.all().size() - 1);
-    throw StatementFailed{};
+    fail_undeclared(name);
   }
   if (s->kind == Kind::Invalid) throw StatementFailed{};
   if (s->kind == Kind::Unsupported) {

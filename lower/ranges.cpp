@@ -2,10 +2,10 @@
 // double (about 1.3e154) overflows when the tracer squares it, so a scene's coordinates, sizes
 // and surface values are held within kLargest here, each refusal or clamp a warning with its
 // place. POV-Ray has no such checks; its pictures of such scenes are no better than noise.
+#include <fmt/format.h>
+
 #include <cmath>
 #include <variant>
-
-#include <fmt/format.h>
 
 #include "lower/interp.h"
 
@@ -72,10 +72,10 @@ bool Interpreter::object_in_range(const ObjectValue& o) {
   const double transform = std::max(largest(o.transform.to_world), largest(o.transform.to_local));
   const double m = std::max(shape, transform);
   if (m <= kLargest) return true;
-  warning(o.origin, fmt::format("this object has a {} of magnitude {}, beyond the {:g} povc can trace: "
-                                "it is left out",
-                                shape >= transform ? "size or coordinate" : "transform", magnitude_text(m),
-                                kLargest))
+  warning(o.origin,
+          fmt::format("this object has a {} of magnitude {}, beyond the {:g} povc can trace: "
+                      "it is left out",
+                      shape >= transform ? "size or coordinate" : "transform", magnitude_text(m), kLargest))
       .with_help("a double squares values up to about 1.3e154; scale the scene down");
   return false;
 }

@@ -244,32 +244,18 @@ std::optional<LightValue> Interpreter::read_light(std::optional<Unsupported>& un
     accept_punct(',');
   }
   Xform x;
-  bool failed = false;
-  for (;;) {
-    const Tok t = peek();
-    if (t.is_punct('}')) {
-      skip();
-      if (failed) throw StatementFailed{};  // its errors are reported
-      break;
+  read_block_items(open, "light_source", kLightItems, [&](const Tok& t) {
+    if (auto item = read_transform_item()) {
+      x = then(x, *item);
+      return true;
     }
-    if (t.is_end()) fail_unclosed(open, "light_source");
-    try {
-      if (macro_item(t)) continue;
-      if (auto item = read_transform_item()) {
-        x = then(x, *item);
-        continue;
-      }
-      if (starts_colour_item(t)) {
-        light.colour = read_colour("the colour of the light");
-        light.coloured = true;
-        continue;
-      }
-      if (other_item(Context::Light, "light_source", kLightItems, unsupported, &open)) break;
-    } catch (const StatementFailed&) {
-      failed = true;
-      skip_to_item(kLightItems);
+    if (starts_colour_item(t)) {
+      light.colour = read_colour("the colour of the light");
+      light.coloured = true;
+      return true;
     }
-  }
+    return !other_item(Context::Light, "light_source", kLightItems, unsupported, &open);
+  });
   light.position = transform_point(x.to_world, light.position);
   return light;
 }
@@ -280,25 +266,7 @@ bool Interpreter::starts_colour_item(const Tok& t) {
     const Symbol* s = symbols_.find(t.text);
     return s && kind_is_numeric(s->kind);  // an undeclared one is reported as a misspelled keyword
   }
-  if (!t.is(ast::TokenKind::Keyword)) return false;
-  switch (t.id) {
-    case kw("color"):
-    case kw("colour"):
-    case kw("rgb"):
-    case kw("rgbf"):
-    case kw("rgbt"):
-    case kw("rgbft"):
-    case kw("srgb"):
-    case kw("srgbf"):
-    case kw("srgbt"):
-    case kw("srgbft"):
-    case kw("red"):
-    case kw("green"):
-    case kw("blue"):
-    case kw("filter"):
-    case kw("transmit"): return true;
-    default: return false;
-  }
+  return t.is(ast::TokenKind::Keyword) && grammar::is_colour_keyword(t.id);
 }
 
 void Interpreter::add_light(const LightValue& light) {
@@ -330,8 +298,9 @@ void Interpreter::add_light(const LightValue& light) {
   for (double* c : {&out.color.x, &out.color.y, &out.color.z}) {
     if (std::abs(*c) > kLargest) {
       *c = std::copysign(kLargest, *c);
-      warning(light.origin, fmt::format("a colour channel of this light_source is beyond {:g}: it is held at that",
-                                        kLargest));
+      warning(
+          light.origin,
+          fmt::format("a colour channel of this light_source is beyond {:g}: it is held at that", kLargest));
     }
   }
   out_.add_light(out);
@@ -349,52 +318,37 @@ std::optional<CameraSpec> Interpreter::read_camera(std::optional<Unsupported>& u
     if (Symbol* base = block_base(first, Kind::Camera, unsupported))
       spec = std::get<Boxed<CameraSpec>>(base->value);
   }
-  bool failed = false;
-  for (;;) {
-    const Tok t = peek();
-    if (t.is_punct('}')) {
+  read_block_items(open, "camera", kCameraItems, [&](const Tok& t) {
+    if (auto x = read_transform_item()) {
+      spec.transforms.push_back(*x);
+      return true;
+    }
+    auto vec_item = [&](std::optional<Located<Vec3>>& slot) {
       skip();
-      if (failed) throw StatementFailed{};  // its errors are reported
-      break;
-    }
-    if (t.is_end()) fail_unclosed(open, "camera");
-    try {
-      if (macro_item(t)) continue;
-      if (auto x = read_transform_item()) {
-        spec.transforms.push_back(*x);
-        continue;
-      }
-      auto vec_item = [&](std::optional<Located<Vec3>>& slot) {
-        skip();
-        const Tok v = peek();
-        const Vec3 value = read_vector({"a value after '{}'", t.text});
-        slot = Located<Vec3>{value, {t.range.file, t.range.begin, last_range_.end}};
-        (void)v;
-      };
-      if (t.is(ast::TokenKind::Keyword)) {
-        switch (t.id) {
-          case kw("location"): vec_item(spec.location); continue;
-          case kw("look_at"): vec_item(spec.look_at); continue;
-          case kw("up"): vec_item(spec.up); continue;
-          case kw("right"): vec_item(spec.right); continue;
-          case kw("direction"): vec_item(spec.direction); continue;
-          case kw("sky"): vec_item(spec.sky); continue;
-          case kw("angle"): {
-            skip();
-            const double a = read_float("a value after 'angle'");
-            spec.angle = Located<double>{a, {t.range.file, t.range.begin, last_range_.end}};
-            continue;
-          }
-          case kw("perspective"): skip(); continue;
-          default: break;
+      const Vec3 value = read_vector({"a value after '{}'", t.text});
+      slot = Located<Vec3>{value, {t.range.file, t.range.begin, last_range_.end}};
+      return true;
+    };
+    if (t.is(ast::TokenKind::Keyword)) {
+      switch (t.id) {
+        case kw("location"): return vec_item(spec.location);
+        case kw("look_at"): return vec_item(spec.look_at);
+        case kw("up"): return vec_item(spec.up);
+        case kw("right"): return vec_item(spec.right);
+        case kw("direction"): return vec_item(spec.direction);
+        case kw("sky"): return vec_item(spec.sky);
+        case kw("angle"): {
+          skip();
+          const double a = read_float("a value after 'angle'");
+          spec.angle = Located<double>{a, {t.range.file, t.range.begin, last_range_.end}};
+          return true;
         }
+        case kw("perspective"): skip(); return true;
+        default: break;
       }
-      if (other_item(Context::Camera, "camera", kCameraItems, unsupported, &open)) break;
-    } catch (const StatementFailed&) {
-      failed = true;
-      skip_to_item(kCameraItems);
     }
-  }
+    return !other_item(Context::Camera, "camera", kCameraItems, unsupported, &open);
+  });
   spec.range = {k.range.file, k.range.begin, last_range_.end};
   return spec;
 }
@@ -404,77 +358,66 @@ std::optional<CameraSpec> Interpreter::read_camera(std::optional<Unsupported>& u
 void Interpreter::read_global_settings(std::optional<Unsupported>& unsupported) {
   next();
   const Tok open = open_block("global_settings");
-  bool failed = false;
-  for (;;) {
-    const Tok t = peek();
-    if (t.is_punct('}')) {
-      skip();
-      if (failed) throw StatementFailed{};  // its errors are reported
-      return;
-    }
-    if (t.is_end()) fail_unclosed(open, "global_settings");
-    try {
-      if (macro_item(t)) continue;
-      if (t.is(ast::TokenKind::Keyword)) {
-        switch (t.id) {
-          case kw("ambient_light"): {
-            skip();
-            out_.set_ambient_light(read_colour("a colour or a float after 'ambient_light'", true).rgb());
-            continue;
-          }
-          case kw("max_trace_level"): {
-            skip();
-            const Tok v = peek();
-            const double d = read_float("a value after 'max_trace_level'");
-            int n = static_cast<int>(std::clamp(d, -1e9, 1e9));
-            if (n < 1) {
-              warning(v.range, fmt::format("max_trace_level {} is less than 1; 1 is used", d));
-              n = 1;
-            }
-            // POV-Ray 3.7 caps it so too (its statistics print "Max Level: 1/256").
-            if (n > 256) {
-              warning(v.range, fmt::format("max_trace_level {} is more than 256; 256 is used, as in POV-Ray 3.7", d));
-              n = 256;
-            }
-            out_.set_max_trace_level(n);
-            continue;
-          }
-          case kw("adc_bailout"): {
-            skip();
-            const Tok v = peek();
-            double d = read_float("a value after 'adc_bailout'");
-            if (!(d >= 0)) {
-              warning(v.range, fmt::format("adc_bailout {} is less than 0; 0 is used (every ray is followed)", d));
-              d = 0;
-            } else if (d > 1) {
-              warning(v.range, fmt::format("adc_bailout {} is more than 1: no reflected or refracted ray is "
-                                           "followed", d))
-                  .with_help("a ray is followed while its weight, at most 1, is at least adc_bailout");
-            }
-            out_.set_adc_bailout(d);
-            continue;
-          }
-          case kw("assumed_gamma"): {
-            skip();
-            const Tok v = peek();
-            const double g = read_float("a value after 'assumed_gamma'");
-            if (g != 1) {
-              warning({t.range.file, t.range.begin, last_range_.end},
-                      fmt::format("povc renders in linear colour: assumed_gamma {} is treated as 1", g))
-                  .with_help("write 'assumed_gamma 1' to compare with POV-Ray");
-            }
-            (void)v;
-            continue;
-          }
-          default: break;
+  read_block_items(open, "global_settings", kGlobalItems, [&](const Tok& t) {
+    if (t.is(ast::TokenKind::Keyword)) {
+      switch (t.id) {
+        case kw("ambient_light"): {
+          skip();
+          out_.set_ambient_light(read_colour("a colour or a float after 'ambient_light'", true).rgb());
+          return true;
         }
+        case kw("max_trace_level"): {
+          skip();
+          const Tok v = peek();
+          const double d = read_float("a value after 'max_trace_level'");
+          int n = static_cast<int>(std::clamp(d, -1e9, 1e9));
+          if (n < 1) {
+            warning(v.range, fmt::format("max_trace_level {} is less than 1; 1 is used", d));
+            n = 1;
+          }
+          // POV-Ray 3.7 caps it so too (its statistics print "Max Level: 1/256").
+          if (n > 256) {
+            warning(v.range,
+                    fmt::format("max_trace_level {} is more than 256; 256 is used, as in POV-Ray 3.7", d));
+            n = 256;
+          }
+          out_.set_max_trace_level(n);
+          return true;
+        }
+        case kw("adc_bailout"): {
+          skip();
+          const Tok v = peek();
+          double d = read_float("a value after 'adc_bailout'");
+          if (!(d >= 0)) {
+            warning(v.range,
+                    fmt::format("adc_bailout {} is less than 0; 0 is used (every ray is followed)", d));
+            d = 0;
+          } else if (d > 1) {
+            warning(v.range, fmt::format("adc_bailout {} is more than 1: no reflected or refracted ray is "
+                                         "followed",
+                                         d))
+                .with_help("a ray is followed while its weight, at most 1, is at least adc_bailout");
+          }
+          out_.set_adc_bailout(d);
+          return true;
+        }
+        case kw("assumed_gamma"): {
+          skip();
+          const Tok v = peek();
+          const double g = read_float("a value after 'assumed_gamma'");
+          if (g != 1) {
+            warning({t.range.file, t.range.begin, last_range_.end},
+                    fmt::format("povc renders in linear colour: assumed_gamma {} is treated as 1", g))
+                .with_help("write 'assumed_gamma 1' to compare with POV-Ray");
+          }
+          (void)v;
+          return true;
+        }
+        default: break;
       }
-      if (other_item(Context::Global, "global_settings", kGlobalItems, unsupported, &open)) return;
-    } catch (const StatementFailed&) {
-      failed = true;
-      skip_to_item(kGlobalItems);
     }
-  }
+    return !other_item(Context::Global, "global_settings", kGlobalItems, unsupported, &open);
+  });
 }
 
 void Interpreter::read_background(std::optional<Unsupported>& unsupported) {

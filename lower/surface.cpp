@@ -27,25 +27,7 @@ bool starts_colour_expression(const Tok& t) {
   if (t.is(ast::TokenKind::Number) || t.is_punct('<') || t.is_punct('(') || t.is_punct('-') ||
       t.is_punct('+'))
     return true;
-  if (!t.is(ast::TokenKind::Keyword)) return false;
-  switch (t.id) {
-    case kw("color"):
-    case kw("colour"):
-    case kw("rgb"):
-    case kw("rgbf"):
-    case kw("rgbt"):
-    case kw("rgbft"):
-    case kw("srgb"):
-    case kw("srgbf"):
-    case kw("srgbt"):
-    case kw("srgbft"):
-    case kw("red"):
-    case kw("green"):
-    case kw("blue"):
-    case kw("filter"):
-    case kw("transmit"): return true;
-    default: return false;
-  }
+  return t.is(ast::TokenKind::Keyword) && grammar::is_colour_keyword(t.id);
 }
 
 }  // namespace
@@ -61,11 +43,7 @@ Symbol* Interpreter::named(const Tok& name) {
 Symbol* Interpreter::block_base(const Tok& name, Kind kind, std::optional<Unsupported>& unsupported) {
   Symbol* s = named(name);
   if (!s) {
-    Diagnostic& d = error(name.range, fmt::format("undeclared identifier '{}'", name.text));
-    const std::string suggestion = symbols_.nearest(name.text);
-    if (!suggestion.empty()) d.with_help(fmt::format("did you mean '{}'?", suggestion));
-    symbols_.remember_undeclared(name.text, name.range, diags_.all().size() - 1);
-    throw StatementFailed{};
+    fail_undeclared(name);
   }
   if (s->kind == Kind::Invalid) throw StatementFailed{};
   if (s->kind == Kind::Unsupported) {
@@ -90,11 +68,7 @@ void Interpreter::undeclared_base(const Tok& name, std::span<const std::string_v
   if (!name.is(ast::TokenKind::Identifier) || symbols_.find(name.text) ||
       grammar::nearest_keyword(name.text, items))
     return;
-  Diagnostic& d = error(name.range, fmt::format("undeclared identifier '{}'", name.text));
-  const std::string suggestion = symbols_.nearest(name.text);
-  if (!suggestion.empty()) d.with_help(fmt::format("did you mean '{}'?", suggestion));
-  symbols_.remember_undeclared(name.text, name.range, diags_.all().size() - 1);
-  throw StatementFailed{};
+  fail_undeclared(name);
 }
 
 // A macro called where a block's items are read: its body is read as if written here.
@@ -107,252 +81,192 @@ bool Interpreter::macro_item(const Tok& t) {
   return true;
 }
 
+std::optional<Symbol*> Interpreter::leading_base(const Tok& t, bool& first, Kind kind,
+                                                 std::span<const std::string_view> items,
+                                                 std::optional<Unsupported>& unsupported) {
+  if (!first) return std::nullopt;
+  undeclared_base(t, items);
+  first = false;
+  if (!t.is(ast::TokenKind::Identifier) || !symbols_.find(t.text)) return std::nullopt;
+  skip();
+  return block_base(t, kind, unsupported);
+}
+
 void Interpreter::read_pigment_body(const Tok& open, PigmentValue& target,
                                     std::optional<Unsupported>& unsupported) {
-  bool failed = false;
-  for (;;) {
-    const Tok t = peek();
-    if (t.is_punct('}')) {
-      skip();
-      if (failed) throw StatementFailed{};  // its errors are reported
-      return;
-    }
-    if (t.is_end()) fail_unclosed(open, "pigment");
-    try {
-      if (macro_item(t)) continue;
-      if (t.is(ast::TokenKind::Identifier)) {
-        // A declared pigment, or a colour expression (which may go on: `Red * 0.5`).
-        const Expr e = read_expression("a colour or a pigment");
-        if (e.other && e.other->kind == Kind::Pigment) {
-          target = std::get<PigmentValue>(e.other->value);
-          continue;
-        }
-        if (e.other) fail_other(e, "a colour or a pigment");
-        if (e.is_string) fail(e.range, "expected a colour or a pigment but this is a string");
-        target.colour = to_colour(e.num);
-        continue;
+  read_block_items(open, "pigment", kPigmentItems, [&](const Tok& t) {
+    if (t.is(ast::TokenKind::Identifier)) {
+      // A declared pigment, or a colour expression (which may go on: `Red * 0.5`).
+      const Expr e = read_expression("a colour or a pigment");
+      if (e.other && e.other->kind == Kind::Pigment) {
+        target = std::get<PigmentValue>(e.other->value);
+        return true;
       }
-      if (starts_colour_expression(t)) {
-        target.colour = read_colour("a colour");
-        continue;
-      }
-      if (read_transform_item()) continue;  // a plain colour is the same wherever it is moved
-      if (other_item(Context::Pigment, "pigment", kPigmentItems, unsupported, &open)) return;
-    } catch (const StatementFailed&) {
-      failed = true;
-      skip_to_item(kPigmentItems);
+      if (e.other) fail_other(e, "a colour or a pigment");
+      if (e.is_string) fail(e.range, "expected a colour or a pigment but this is a string");
+      target.colour = to_colour(e.num);
+      return true;
     }
-  }
+    if (starts_colour_expression(t)) {
+      target.colour = read_colour("a colour");
+      return true;
+    }
+    if (read_transform_item()) return true;  // a plain colour is the same wherever it is moved
+    return !other_item(Context::Pigment, "pigment", kPigmentItems, unsupported, &open);
+  });
 }
 
 void Interpreter::read_finish_body(const Tok& open, FinishValue& target,
                                    std::optional<Unsupported>& unsupported) {
   auto grey_or_colour = [&](What what) { return read_colour(what, true).rgb(); };
   bool first = true;
-  bool failed = false;
-  for (;;) {
-    const Tok t = peek();
-    if (t.is_punct('}')) {
-      skip();
-      if (failed) throw StatementFailed{};  // its errors are reported
-      return;
+  read_block_items(open, "finish", kFinishItems, [&](const Tok& t) {
+    if (auto base = leading_base(t, first, Kind::Finish, kFinishItems, unsupported)) {
+      if (*base) target = std::get<Boxed<FinishValue>>((*base)->value);
+      return true;
     }
-    if (t.is_end()) fail_unclosed(open, "finish");
-    try {
-      if (macro_item(t)) continue;
-      if (first) undeclared_base(t, kFinishItems);
-      if (first && t.is(ast::TokenKind::Identifier) && symbols_.find(t.text)) {
-        first = false;
+    if (!t.is(ast::TokenKind::Keyword)) {
+      if (t.is(ast::TokenKind::Identifier))
+        other_item(Context::Finish, "finish", kFinishItems, unsupported, &open);
+      fail(t.range, fmt::format("unexpected {} in finish: expected '}}' to close the finish", describe(t)));
+    }
+    const What name{"a value after '{}'", t.text};
+    switch (t.id) {
+      case kw("ambient"):
         skip();
-        if (Symbol* s = block_base(t, Kind::Finish, unsupported))
-          target = std::get<Boxed<FinishValue>>(s->value);
-        continue;
+        target.ambient = grey_or_colour({"a colour or a float after '{}'", t.text});
+        return true;
+      case kw("diffuse"):
+        skip();
+        target.diffuse = read_float(name);
+        return true;
+      case kw("brilliance"):
+        skip();
+        target.brilliance = read_float(name);
+        return true;
+      case kw("phong"):
+        skip();
+        target.phong = read_float(name);
+        return true;
+      case kw("phong_size"):
+        skip();
+        target.phong_size = read_float(name);
+        return true;
+      case kw("specular"):
+        skip();
+        target.specular = read_float(name);
+        return true;
+      case kw("roughness"): {
+        skip();
+        const Tok v = peek();
+        target.roughness = read_float(name);
+        if (target.roughness == 0) warning(v.range, "zero roughness used");
+        return true;
       }
-      first = false;
-      if (!t.is(ast::TokenKind::Keyword)) {
-        if (t.is(ast::TokenKind::Identifier))
-          other_item(Context::Finish, "finish", kFinishItems, unsupported, &open);
-        fail(t.range, fmt::format("unexpected {} in finish: expected '}}' to close the finish", describe(t)));
+      case kw("metallic"): {
+        skip();
+        target.metallic = optional_float_follows() ? read_float("the metallic amount (a float)") : 1;
+        return true;
       }
-      const What name{"a value after '{}'", t.text};
-      switch (t.id) {
-        case kw("ambient"):
-          skip();
-          target.ambient = grey_or_colour({"a colour or a float after '{}'", t.text});
-          continue;
-        case kw("diffuse"):
-          skip();
-          target.diffuse = read_float(name);
-          continue;
-        case kw("brilliance"):
-          skip();
-          target.brilliance = read_float(name);
-          continue;
-        case kw("phong"):
-          skip();
-          target.phong = read_float(name);
-          continue;
-        case kw("phong_size"):
-          skip();
-          target.phong_size = read_float(name);
-          continue;
-        case kw("specular"):
-          skip();
-          target.specular = read_float(name);
-          continue;
-        case kw("roughness"): {
-          skip();
-          const Tok v = peek();
-          target.roughness = read_float(name);
-          if (target.roughness == 0) warning(v.range, "zero roughness used");
-          continue;
-        }
-        case kw("metallic"): {
-          skip();
-          target.metallic = optional_float_follows() ? read_float("the metallic amount (a float)") : 1;
-          continue;
-        }
-        case kw("reflection"): {
-          skip();
-          if (at_punct('{')) {
-            // 3.7's block form: only `reflection { C }` (one colour, no modifier) means the plain one.
-            const Tok open = next();
-            const Vec3 c = grey_or_colour("the reflection colour");
-            accept_punct(',');
-            if (!at_punct('}')) {
-              if (!unsupported)
-                unsupported =
-                    Unsupported{"'reflection { ... }' with a range, fresnel, falloff, exponent or metallic",
-                                open.range,
-                                {}};
-              skip_block_rest();
-              continue;
-            }
-            skip();
-            target.reflection = c;
-            continue;
+      case kw("reflection"): {
+        skip();
+        if (at_punct('{')) {
+          // 3.7's block form: only `reflection { C }` (one colour, no modifier) means the plain one.
+          const Tok open = next();
+          const Vec3 c = grey_or_colour("the reflection colour");
+          accept_punct(',');
+          if (!at_punct('}')) {
+            if (!unsupported)
+              unsupported =
+                  Unsupported{"'reflection { ... }' with a range, fresnel, falloff, exponent or metallic",
+                              open.range,
+                              {}};
+            skip_block_rest();
+            return true;
           }
-          target.reflection = grey_or_colour("a colour or a float after 'reflection'");
-          continue;
-        }
-        case kw("refraction"): {
           skip();
-          const double v = read_float(name);
-          target.refraction = v;
-          if (v == 1) {
-            warning(t.range, "'refraction' in a finish is POV-Ray 3.1 syntax, not needed any more")
-                .with_help("a transparent pigment and 'interior { ior F }' are enough for refraction");
-          } else {
-            warning(
-                t.range,
-                fmt::format("povc ignores 'refraction {}' (POV-Ray 3.1 syntax); POV-Ray 3.7 scales the light "
-                            "passing through the surface by it",
-                            v))
-                .with_help("use the pigment's filter and transmit to control how much light passes through");
-          }
-          continue;
+          target.reflection = c;
+          return true;
         }
-        case kw("ior"): {
-          skip();
-          const Tok v = peek();
-          const double ior = read_float(name);
-          if (!(ior > 0)) fail(v.range, fmt::format("the ior must be positive, not {}", ior));
-          target.ior3_1 = ior;
-          warning(t.range, "'ior' in a finish is POV-Ray 3.1 syntax; it sets the object's interior ior")
-              .with_help(fmt::format("write 'interior {{ ior {} }}'", ior));
-          continue;
-        }
-        default: break;
+        target.reflection = grey_or_colour("a colour or a float after 'reflection'");
+        return true;
       }
-      if (other_item(Context::Finish, "finish", kFinishItems, unsupported, &open)) return;
-    } catch (const StatementFailed&) {
-      failed = true;
-      skip_to_item(kFinishItems);
+      case kw("refraction"): {
+        skip();
+        const double v = read_float(name);
+        target.refraction = v;
+        if (v == 1) {
+          warning(t.range, "'refraction' in a finish is POV-Ray 3.1 syntax, not needed any more")
+              .with_help("a transparent pigment and 'interior { ior F }' are enough for refraction");
+        } else {
+          warning(
+              t.range,
+              fmt::format("povc ignores 'refraction {}' (POV-Ray 3.1 syntax); POV-Ray 3.7 scales the light "
+                          "passing through the surface by it",
+                          v))
+              .with_help("use the pigment's filter and transmit to control how much light passes through");
+        }
+        return true;
+      }
+      case kw("ior"): {
+        skip();
+        const Tok v = peek();
+        const double ior = read_float(name);
+        if (!(ior > 0)) fail(v.range, fmt::format("the ior must be positive, not {}", ior));
+        target.ior3_1 = ior;
+        warning(t.range, "'ior' in a finish is POV-Ray 3.1 syntax; it sets the object's interior ior")
+            .with_help(fmt::format("write 'interior {{ ior {} }}'", ior));
+        return true;
+      }
+      default: break;
     }
-  }
+    return !other_item(Context::Finish, "finish", kFinishItems, unsupported, &open);
+  });
 }
 
 void Interpreter::read_texture_body(const Tok& open, TextureValue& target,
                                     std::optional<Unsupported>& unsupported) {
   bool first = true;
-  bool failed = false;
-  for (;;) {
-    const Tok t = peek();
-    if (t.is_punct('}')) {
+  read_block_items(open, "texture", kTextureItems, [&](const Tok& t) {
+    if (auto base = leading_base(t, first, Kind::Texture, kTextureItems, unsupported)) {
+      if (*base) target = std::get<Boxed<TextureValue>>((*base)->value);
+      return true;
+    }
+    if (t.is_kw(kw("pigment"))) {
       skip();
-      if (failed) throw StatementFailed{};  // its errors are reported
-      return;
+      const Tok inner = open_block("pigment");
+      read_pigment_body(inner, target.pigment, unsupported);
+      return true;
     }
-    if (t.is_end()) fail_unclosed(open, "texture");
-    try {
-      if (macro_item(t)) continue;
-      if (first) undeclared_base(t, kTextureItems);
-      if (first && t.is(ast::TokenKind::Identifier) && symbols_.find(t.text)) {
-        first = false;
-        skip();
-        if (Symbol* s = block_base(t, Kind::Texture, unsupported))
-          target = std::get<Boxed<TextureValue>>(s->value);
-        continue;
-      }
-      first = false;
-      if (t.is_kw(kw("pigment"))) {
-        skip();
-        const Tok inner = open_block("pigment");
-        read_pigment_body(inner, target.pigment, unsupported);
-        continue;
-      }
-      if (t.is_kw(kw("finish"))) {
-        skip();
-        const Tok inner = open_block("finish");
-        read_finish_body(inner, target.finish, unsupported);
-        continue;
-      }
-      if (read_transform_item()) continue;  // plain colours look the same however moved
-      if (other_item(Context::Texture, "texture", kTextureItems, unsupported, &open)) return;
-    } catch (const StatementFailed&) {
-      failed = true;
-      skip_to_item(kTextureItems);
+    if (t.is_kw(kw("finish"))) {
+      skip();
+      const Tok inner = open_block("finish");
+      read_finish_body(inner, target.finish, unsupported);
+      return true;
     }
-  }
+    if (read_transform_item()) return true;  // plain colours look the same however moved
+    return !other_item(Context::Texture, "texture", kTextureItems, unsupported, &open);
+  });
 }
 
 void Interpreter::read_interior_body(const Tok& open, InteriorValue& target,
                                      std::optional<Unsupported>& unsupported) {
   bool first = true;
-  bool failed = false;
-  for (;;) {
-    const Tok t = peek();
-    if (t.is_punct('}')) {
+  read_block_items(open, "interior", kInteriorItems, [&](const Tok& t) {
+    if (auto base = leading_base(t, first, Kind::Interior, kInteriorItems, unsupported)) {
+      if (*base) target = std::get<InteriorValue>((*base)->value);
+      return true;
+    }
+    if (t.is_kw(kw("ior"))) {
       skip();
-      if (failed) throw StatementFailed{};  // its errors are reported
-      return;
+      const Tok v = peek();
+      const double ior = read_float("a value after 'ior'");
+      if (!(ior > 0)) fail(v.range, fmt::format("the ior must be positive, not {}", ior));
+      target.ior = ior;
+      return true;
     }
-    if (t.is_end()) fail_unclosed(open, "interior");
-    try {
-      if (macro_item(t)) continue;
-      if (first) undeclared_base(t, kInteriorItems);
-      if (first && t.is(ast::TokenKind::Identifier) && symbols_.find(t.text)) {
-        first = false;
-        skip();
-        if (Symbol* s = block_base(t, Kind::Interior, unsupported))
-          target = std::get<InteriorValue>(s->value);
-        continue;
-      }
-      first = false;
-      if (t.is_kw(kw("ior"))) {
-        skip();
-        const Tok v = peek();
-        const double ior = read_float("a value after 'ior'");
-        if (!(ior > 0)) fail(v.range, fmt::format("the ior must be positive, not {}", ior));
-        target.ior = ior;
-        continue;
-      }
-      if (other_item(Context::Interior, "interior", kInteriorItems, unsupported, &open)) return;
-    } catch (const StatementFailed&) {
-      failed = true;
-      skip_to_item(kInteriorItems);
-    }
-  }
+    return !other_item(Context::Interior, "interior", kInteriorItems, unsupported, &open);
+  });
 }
 
 }  // namespace povc::lower

@@ -1,6 +1,5 @@
 #include "trace/tracer.h"
 
-
 #include <algorithm>
 #include <cmath>
 #include <utility>
