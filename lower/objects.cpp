@@ -23,11 +23,15 @@ bool is_degenerate_triangle(const Vec3& a, const Vec3& b, const Vec3& c) {
   return !(area2 > 1e-12 * glm::length(e1) * glm::length(e2));
 }
 
-const char* shape_name(const ir::Shape& s) {
-  static constexpr const char* kNames[] = {"sphere", "box",     "cylinder", "cone",
-                                           "plane",  "quadric", "triangle", "smooth_triangle"};
-  return kNames[s.index()];
-}
+// The object keywords, the shapes first in the order of ir::Shape's alternatives.
+constexpr std::string_view kObjectWords[] = {"sphere",   "box",      "cylinder",        "cone",  "plane",
+                                             "quadric",  "triangle", "smooth_triangle", "object"};
+// The keywords that start a statement of their own.
+constexpr std::string_view kStatementStarts[] = {
+    "sphere",          "box",    "cylinder", "cone",         "plane",           "quadric",   "triangle",
+    "smooth_triangle", "object", "camera",   "light_source", "global_settings", "background"};
+
+std::string_view shape_name(const ir::Shape& s) { return kObjectWords[s.index()]; }
 
 constexpr const char* kSphereHelp = "a sphere needs a center and a radius: sphere { <x, y, z>, radius }";
 constexpr const char* kBoxHelp = "a box is given by two opposite corners: box { <x1, y1, z1>, <x2, y2, z2> }";
@@ -290,12 +294,9 @@ std::optional<ObjectValue> Interpreter::read_object(std::optional<Unsupported>& 
                fail(inner.range,
                     "povc places a light_source written in object { } as a light only at top level");
              } else {
-               std::vector<std::string_view> shapes{"sphere", "box",     "cylinder", "cone",
-                                                    "plane",  "quadric", "triangle", "smooth_triangle",
-                                                    "object"};
                std::string help = "write object { sphere { ... } } or object { Declared_Name }";
                if (inner.is(ast::TokenKind::Keyword)) {
-                 if (auto near = grammar::nearest_keyword(inner.text, shapes))
+                 if (auto near = grammar::nearest_keyword(inner.text, kObjectWords))
                    help = fmt::format("did you mean '{}'?", *near);
                }
                fail(inner.range,
@@ -325,10 +326,8 @@ std::optional<ObjectValue> Interpreter::read_object_reference_or_inline(
   Symbol* s = named(name);
   if (!s && at_punct('{')) {
     // `object { sphre { ... } }`: a misspelled object keyword.
-    std::vector<std::string_view> shapes{"sphere",  "box",      "cylinder",        "cone",  "plane",
-                                         "quadric", "triangle", "smooth_triangle", "object"};
     Diagnostic& d = error(name.range, fmt::format("unknown keyword '{}' in object", name.text));
-    if (auto near = grammar::nearest_keyword(name.text, shapes))
+    if (auto near = grammar::nearest_keyword(name.text, kObjectWords))
       d.with_help(fmt::format("did you mean '{}'?", *near));
     d.with_help("write object { sphere { ... } } or object { Declared_Name }");
     throw StatementFailed{};
@@ -524,11 +523,8 @@ bool Interpreter::other_item(Context context, std::string_view block,
   Diagnostic& d = error(t.range, message);
   if (!help.empty()) d.with_help(help);
   // A statement's keyword inside a block: most likely the block's '}' is missing.
-  constexpr std::string_view kStarts[] = {
-      "sphere",          "box",    "cylinder", "cone",         "plane",           "quadric",   "triangle",
-      "smooth_triangle", "object", "camera",   "light_source", "global_settings", "background"};
   if (open && t.is(ast::TokenKind::Keyword) &&
-      std::find(std::begin(kStarts), std::end(kStarts), t.text) != std::end(kStarts)) {
+      std::find(std::begin(kStatementStarts), std::end(kStatementStarts), t.text) != std::end(kStatementStarts)) {
     d.with_note(open->range, fmt::format("the {} was opened here", block));
     throw BlockLeftOpen{};
   }
@@ -545,10 +541,7 @@ std::string Interpreter::belongs_hint(std::string_view w) {
   if (in(kColour)) return "colours go inside pigment { ... }, as in pigment { color rgb <1, 0, 0> }";
   if (in(kModifiers)) return fmt::format("'{}' modifies an object: write it inside the object's braces", w);
   if (w == "open") return "'open' applies only to a cylinder or a cone";
-  constexpr std::string_view kStarts[] = {
-      "sphere",          "box",    "cylinder", "cone",         "plane",           "quadric",   "triangle",
-      "smooth_triangle", "object", "camera",   "light_source", "global_settings", "background"};
-  if (in(kStarts)) return fmt::format("'{}' starts a statement of its own: close this block first", w);
+  if (in(kStatementStarts)) return fmt::format("'{}' starts a statement of its own: close this block first", w);
   return {};
 }
 

@@ -94,10 +94,22 @@ std::optional<Symbol*> Interpreter::leading_base(const Tok& t, bool& first, Kind
 
 void Interpreter::read_pigment_body(const Tok& open, PigmentValue& target,
                                     std::optional<Unsupported>& unsupported) {
+  // A pigment holds one colour, after a declared pigment or alone: POV-Ray 3.7 stops at a
+  // second one ("Cannot parse input").
+  std::optional<SourceRange> colour_at;
+  auto one_colour = [&](const SourceRange& here) {
+    if (colour_at) {
+      error(here, "a pigment holds one colour: this one follows another")
+          .with_note(*colour_at, "the pigment's colour is here")
+          .with_help("POV-Ray 3.7 stops at a second colour in a pigment; keep one");
+      throw StatementFailed{};
+    }
+  };
   read_block_items(open, "pigment", kPigmentItems, [&](const Tok& t) {
     if (t.is(ast::TokenKind::Identifier)) {
       // A declared pigment, or a colour expression (which may go on: `Red * 0.5`).
       const Expr e = read_expression("a colour or a pigment");
+      one_colour(e.range);
       if (e.other && e.other->kind == Kind::Pigment) {
         target = std::get<PigmentValue>(e.other->value);
         return true;
@@ -105,10 +117,14 @@ void Interpreter::read_pigment_body(const Tok& open, PigmentValue& target,
       if (e.other) fail_other(e, "a colour or a pigment");
       if (e.is_string) fail(e.range, "expected a colour or a pigment but this is a string");
       target.colour = to_colour(e.num);
+      colour_at = e.range;
       return true;
     }
     if (starts_colour_expression(t)) {
       target.colour = read_colour("a colour");
+      const SourceRange here{t.range.file, t.range.begin, last_range_.end};
+      one_colour(here);
+      colour_at = here;
       return true;
     }
     if (read_transform_item()) return true;  // a plain colour is the same wherever it is moved

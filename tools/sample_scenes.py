@@ -128,6 +128,8 @@ PROCESSES = Processes()
 ERROR_LINE = re.compile(r"^(?P<file>.+?):(?P<line>\d+):(?P<col>\d+): error: (?P<message>.*)$")
 SYSTEM_ERROR_LINE = re.compile(r"^povc: error: (?P<message>.*)$")
 NOT_SUPPORTED = re.compile(r"^(?P<subject>.+?) (?:is|are) not (?:yet )?supported\b")
+# A declared value used where its missing feature matters ('Object' cannot be used: it needs ...).
+NEEDS_UNSUPPORTED = re.compile(r"\bit needs (?P<subject>.+?), which povc does not support yet")
 
 
 def first_error(stderr):
@@ -144,7 +146,7 @@ def first_error(stderr):
 def missing_feature(message):
     """The feature that a 'X is not supported' message names ('torus', "pattern 'bozo'"), or
     None when the message is another error."""
-    m = NOT_SUPPORTED.match(message)
+    m = NOT_SUPPORTED.match(message) or NEEDS_UNSUPPORTED.search(message)
     if not m:
         return None
     subject = m["subject"]
