@@ -426,7 +426,8 @@ void Interpreter::run_end() {
   if (opener == dir("while")) {
     controls_.pop_back();
     if (options_.max_loop_steps && ++loop_steps_ > options_.max_loop_steps) {
-      error(frames_.back().file->range(t), "too many loop iterations: stopping (--max-loop-steps)");
+      error(frames_.back().file->range(t),
+            fmt::format("more than {} loop iterations: stopping", options_.max_loop_steps));
       throw ReadingStopped{};
     }
     jump(t.link);  // the #while, which tests its condition again
@@ -435,7 +436,8 @@ void Interpreter::run_end() {
   if (opener == dir("for")) {
     Control& c = controls_.back();
     if (options_.max_loop_steps && ++loop_steps_ > options_.max_loop_steps) {
-      error(frames_.back().file->range(t), "too many loop iterations: stopping (--max-loop-steps)");
+      error(frames_.back().file->range(t),
+            fmt::format("more than {} loop iterations: stopping", options_.max_loop_steps));
       throw ReadingStopped{};
     }
     Symbol* var = symbols_.find(c.var);

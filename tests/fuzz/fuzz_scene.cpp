@@ -41,7 +41,11 @@ void check_and_render(std::string_view text, povc::ir::Compat compat) {
   options.compat = compat;
   options.threads = 2;
   options.run_bytes = 256;  // many runs even in a small input: their seams are tested too
-  options.max_loop_steps = 100000;
+  // Loops stop after 10,000 steps in all: a sample scene's loop over image_width x image_height
+  // (as big as the render's image, below) runs well under the fuzzer's timeout at that.
+  options.max_loop_steps = 10000;
+  options.image_width = 12;
+  options.image_height = 9;
   // Whatever a mutated #fopen writes goes nowhere: no folder is writable.
   options.output_folder = "/nonexistent-povc-fuzz-output";
   std::ostringstream debug;
