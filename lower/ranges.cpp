@@ -22,7 +22,6 @@ double largest(std::initializer_list<double> values) {
   for (double v : values) m = std::isnan(v) ? INFINITY : std::max(m, std::abs(v));
   return m;
 }
-double largest(const Vec3& v) { return largest({v.x, v.y, v.z}); }
 
 double largest(const Mat4& m) {
   double out = 0;
@@ -30,27 +29,73 @@ double largest(const Mat4& m) {
   return out;
 }
 
-struct ShapeMagnitude {
-  double operator()(const ir::Sphere& s) const { return std::max(largest(s.center), largest({s.radius})); }
-  double operator()(const ir::Box& b) const { return std::max(largest(b.lo), largest(b.hi)); }
-  double operator()(const ir::Cylinder& c) const {
-    return std::max({largest(c.base), largest(c.cap), largest({c.radius})});
+// Calls `f` on every coordinate and size of a shape.
+template <class F>
+struct ShapeValues {
+  F& f;
+  void each(const Vec3& v) const {
+    f(v.x);
+    f(v.y);
+    f(v.z);
   }
-  double operator()(const ir::Cone& c) const {
-    return std::max({largest(c.base), largest(c.cap), largest({c.base_radius, c.cap_radius})});
+  void operator()(const ir::Sphere& s) const {
+    each(s.center);
+    f(s.radius);
   }
-  double operator()(const ir::Plane& p) const { return std::max(largest(p.normal), largest({p.distance})); }
-  double operator()(const ir::Quadric& q) const {
-    return largest({q.a, q.b, q.c, q.d, q.e, q.f, q.g, q.h, q.i, q.j});
+  void operator()(const ir::Box& b) const {
+    each(b.lo);
+    each(b.hi);
   }
-  double operator()(const ir::Triangle& t) const {
-    return std::max({largest(t.p[0]), largest(t.p[1]), largest(t.p[2])});
+  void operator()(const ir::Cylinder& c) const {
+    each(c.base);
+    each(c.cap);
+    f(c.radius);
   }
-  double operator()(const ir::SmoothTriangle& t) const {
-    return std::max({largest(t.p[0]), largest(t.p[1]), largest(t.p[2]), largest(t.n[0]), largest(t.n[1]),
-                     largest(t.n[2])});
+  void operator()(const ir::Cone& c) const {
+    each(c.base);
+    each(c.cap);
+    f(c.base_radius);
+    f(c.cap_radius);
+  }
+  void operator()(const ir::Plane& p) const {
+    each(p.normal);
+    f(p.distance);
+  }
+  void operator()(const ir::Quadric& q) const {
+    for (double v : {q.a, q.b, q.c, q.d, q.e, q.f, q.g, q.h, q.i, q.j}) f(v);
+  }
+  void operator()(const ir::Triangle& t) const {
+    for (const Vec3& p : t.p) each(p);
+  }
+  void operator()(const ir::SmoothTriangle& t) const {
+    for (const Vec3& p : t.p) each(p);
+    for (int k = 0; k < 3; ++k) each(t.n[k]);
   }
 };
+
+template <class F>
+void for_each_value(const ObjectValue& o, F&& f) {
+  std::visit(ShapeValues<F>{f}, o.shape);
+}
+
+// The largest magnitude of a shape's values; infinity for a NaN.
+double shape_magnitude(const ObjectValue& o) {
+  double m = 0;
+  for_each_value(o, [&](double v) { m = std::isnan(v) ? INFINITY : std::max(m, std::abs(v)); });
+  return m;
+}
+
+// Whether every value is within kLargest (a NaN is not), in one pass without branches: the check
+// runs for every object and nearly always holds.
+bool all_within(const ObjectValue& o) {
+  bool ok = true;
+  auto check = [&](double v) { ok &= std::abs(v) <= kLargest; };
+  for_each_value(o, check);
+  for (const Mat4* m : {&o.transform.to_world, &o.transform.to_local})
+    for (int c = 0; c < 4; ++c)
+      for (int r = 0; r < 4; ++r) check((*m)[c][r]);
+  return ok;
+}
 
 std::string magnitude_text(double m) { return std::isinf(m) ? "not finite" : fmt::format("{:g}", m); }
 
@@ -68,7 +113,8 @@ bool clamp_value(double& v) {
 }  // namespace
 
 bool Interpreter::object_in_range(const ObjectValue& o) {
-  const double shape = std::visit(ShapeMagnitude{}, o.shape);
+  if (all_within(o)) return true;
+  const double shape = shape_magnitude(o);
   const double transform = std::max(largest(o.transform.to_world), largest(o.transform.to_local));
   const double m = std::max(shape, transform);
   if (m <= kLargest) return true;
@@ -83,6 +129,15 @@ bool Interpreter::object_in_range(const ObjectValue& o) {
 void Interpreter::clamp_surface(TextureValue& t, InteriorValue& interior, const SourceRange& where) {
   Colour& c = t.pigment.colour;
   FinishValue& f = t.finish;
+  // Nearly always every value is within range: one pass without branches says so.
+  bool ok = true;
+  for (double v : {c.r, c.g, c.b, c.f, c.t, f.ambient.x, f.ambient.y, f.ambient.z, f.diffuse, f.brilliance,
+                   f.phong, f.phong_size, f.specular, f.roughness, f.metallic, f.reflection.x, f.reflection.y,
+                   f.reflection.z, f.refraction})
+    ok &= std::abs(v) <= kLargest;
+  for (const std::optional<double>* ior : {&f.ior3_1, &interior.ior})
+    ok &= !*ior || (std::abs(**ior) <= kLargest && (**ior == 0 || std::abs(**ior) >= 1 / kLargest));
+  if (ok) return;
   bool clamped = false;
   for (double* v : {&c.r, &c.g, &c.b, &c.f, &c.t, &f.ambient.x, &f.ambient.y, &f.ambient.z, &f.diffuse,
                     &f.brilliance, &f.phong, &f.phong_size, &f.specular, &f.roughness, &f.metallic,
