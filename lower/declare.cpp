@@ -291,6 +291,9 @@ void Interpreter::run_declare(bool local) {
     accept_kw(kw("once"));
     if (peek().is(ast::TokenKind::String)) skip();
   }
+  // The name's slot, cached by the name's token when it is read as written.
+  Symbols::Slot** cached = nullptr;
+  if (plain()) cached = &declared_slot(frames_.back().file, frames_.back().pos);
   const Tok name = next();
   if (!name.is(ast::TokenKind::Identifier)) {
     fail(name.range,
@@ -319,7 +322,7 @@ void Interpreter::run_declare(bool local) {
     if (target) {
       *target = invalid;
     } else {
-      symbols_.declare(name.text, invalid, local, depth);
+      symbols_.declare(slot_of(cached, name.text), name.text, invalid, local, depth);
     }
     throw;
   }
@@ -329,7 +332,7 @@ void Interpreter::run_declare(bool local) {
   if (target) {
     *target = std::move(value);
   } else {
-    symbols_.declare(name.text, std::move(value), local, depth);
+    symbols_.declare(slot_of(cached, name.text), name.text, std::move(value), local, depth);
   }
   const SourceRange value_end = last_range_;
   if (!accept_punct_here(';') && numeric && version_ >= 3.5) {

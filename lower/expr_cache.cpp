@@ -24,6 +24,13 @@ FileTraces& Interpreter::traces_of(const std::shared_ptr<const ast::TokenFile>& 
   return t;
 }
 
+Symbols::Slot*& Interpreter::declared_slot(const std::shared_ptr<const ast::TokenFile>& file,
+                                           uint32_t index) {
+  FileTraces& t = traces_of(file);
+  if (t.declared.empty()) t.declared.assign(file->tokens.size(), nullptr);
+  return t.declared[index];
+}
+
 Interpreter::Expr Interpreter::cached_expression(Reading how) {
   auto read = [&] { return how == Reading::Full ? full_expression_read() : additive_read(); };
   // Only where the same tokens are likely read again: elsewhere a recording is wasted work.

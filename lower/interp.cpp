@@ -236,7 +236,7 @@ void Interpreter::skip_balanced() {
 
 void Interpreter::pop_frame() {
   record_unusable();
-  const Frame f = frames_.back();
+  const Frame& f = frames_.back();
   while (symbols_.depth() > f.scopes) symbols_.pop_scope();
   controls_.resize(std::min(controls_.size(), f.controls));
   frames_.pop_back();
@@ -575,7 +575,6 @@ void Interpreter::call_macro(const Tok& name, const MacroDef& macro) {
   expect_punct('(', {"expected '(' after the macro name '{}'", name.text},
                "a macro is called with its arguments in parentheses: Name (...)");
   std::vector<std::shared_ptr<Symbol>> args;
-  std::vector<SourceRange> arg_ranges;
   if (!at_punct(')')) {
     for (;;) {
       const Tok first = peek();
@@ -600,7 +599,6 @@ void Interpreter::call_macro(const Tok& name, const MacroDef& macro) {
       } else {
         args.push_back(std::make_shared<Symbol>(read_rvalue()));
       }
-      arg_ranges.push_back({first.range.file, first.range.begin, last_range_.end});
       // The commas between arguments are optional, as in POV-Ray.
       if (!accept_punct(',') && at_punct(')')) break;
       if (at_punct(')')) break;
@@ -630,7 +628,11 @@ void Interpreter::call_macro(const Tok& name, const MacroDef& macro) {
   f.site = {name.range.file, name.range.begin, close.range.end};
   f.macro = &macro;
   symbols_.push_scope();
-  for (size_t i = 0; i < args.size(); ++i) symbols_.bind(macro.params[i], std::move(args[i]));
+  if (macro.param_slots.size() != macro.params.size()) {
+    macro.param_slots.clear();
+    for (const std::string& p : macro.params) macro.param_slots.push_back(symbols_.slot_of(p));
+  }
+  for (size_t i = 0; i < args.size(); ++i) symbols_.bind(*macro.param_slots[i], std::move(args[i]));
   frames_.push_back(std::move(f));
   Control c;
   c.kind = Control::Macro;

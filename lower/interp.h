@@ -429,6 +429,16 @@ class Interpreter {
   void record_name(const Tok& name, const Value& v);
   void record_call(const Tok& name, std::span<const ArgValue> args, SourceRange where);
   FileTraces& traces_of(const std::shared_ptr<const ast::TokenFile>& file);
+  // The cached slot of the name a declaration at token `index` of `file` declares (null until
+  // its first run).
+  Symbols::Slot*& declared_slot(const std::shared_ptr<const ast::TokenFile>& file, uint32_t index);
+  // `*cached` if set, else the name's slot (then kept in `*cached`, if there is one).
+  Symbols::Slot& slot_of(Symbols::Slot** cached, std::string_view name) {
+    if (cached && *cached) return **cached;
+    Symbols::Slot* slot = symbols_.slot_of(name);
+    if (cached) *cached = slot;
+    return *slot;
+  }
 
   // Notes for the include and macro stack (innermost first).
   void add_context(Diagnostic& d) const;

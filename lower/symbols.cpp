@@ -61,6 +61,11 @@ std::string nearest_name(std::string_view name, const std::vector<std::string>& 
   return best;
 }
 
+namespace {
+// Enough spare symbols for the locals of a few nested macro calls.
+constexpr size_t kSpares = 64;
+}  // namespace
+
 Symbols::Symbols() { scopes_.emplace_back(); }
 
 void Symbols::push_scope() { scopes_.emplace_back(); }
@@ -70,9 +75,24 @@ void Symbols::pop_scope() {
   const size_t level = scopes_.size() - 1;
   for (Slot* slot : scopes_.back()) {
     std::vector<Binding>& stack = slot->stack;
-    while (!stack.empty() && stack.back().scope == level) stack.pop_back();
+    while (!stack.empty() && stack.back().scope == level) {
+      std::shared_ptr<Symbol>& symbol = stack.back().symbol;
+      if (symbol && symbol.use_count() == 1 && spare_.size() < kSpares) {
+        symbol->value = std::monostate{};
+        spare_.push_back(std::move(symbol));
+      }
+      stack.pop_back();
+    }
   }
   scopes_.pop_back();
+}
+
+std::shared_ptr<Symbol> Symbols::make_symbol(Symbol value) {
+  if (spare_.empty()) return std::make_shared<Symbol>(std::move(value));
+  std::shared_ptr<Symbol> symbol = std::move(spare_.back());
+  spare_.pop_back();
+  *symbol = std::move(value);
+  return symbol;
 }
 
 Symbols::Binding* Symbols::top(std::string_view name) {
@@ -80,7 +100,9 @@ Symbols::Binding* Symbols::top(std::string_view name) {
   return it == names_.end() || it->second.stack.empty() ? nullptr : &it->second.stack.back();
 }
 
-const Symbols::Slot* Symbols::slot(std::string_view name) {
+const Symbols::Slot* Symbols::slot(std::string_view name) { return slot_of(name); }
+
+Symbols::Slot* Symbols::slot_of(std::string_view name) {
   auto it = names_.find(name);
   if (it == names_.end()) it = names_.emplace(std::string(name), Slot{}).first;
   return &it->second;
@@ -105,37 +127,41 @@ Symbol& Symbols::declare(std::string_view name, Symbol value, bool local) {
 }
 
 Symbol& Symbols::declare(std::string_view name, Symbol value, bool local, size_t depth) {
+  return declare(*slot_of(name), name, std::move(value), local, depth);
+}
+
+Symbol& Symbols::declare(Slot& slot, std::string_view name, Symbol value, bool local, size_t depth) {
   const size_t top = std::clamp<size_t>(depth, 1, scopes_.size()) - 1;
   const size_t level = local ? top : 0;
-  auto it = names_.find(name);
-  if (it == names_.end()) it = names_.emplace(std::string(name), Slot{}).first;
-  std::vector<Binding>& stack = it->second.stack;
+  std::vector<Binding>& stack = slot.stack;
   // The innermost binding the directive sees: not one of a scope opened after it began.
   auto seen = std::find_if(stack.rbegin(), stack.rend(), [&](const Binding& b) { return b.scope <= top; });
   // #declare changes the most local existing name; #local a name of its own scope.
   if (seen != stack.rend() && (!local || seen->scope == level)) return *seen->symbol = std::move(value);
   if (level == 0 && std::none_of(stack.begin(), stack.end(), [](const Binding& b) { return b.scope == 0; }))
     order_.emplace_back(name);
-  auto symbol = std::make_shared<Symbol>(std::move(value));
+  auto symbol = make_symbol(std::move(value));
   Symbol& out = *symbol;
   // The stack stays ordered by scope: a binding goes under those of deeper scopes.
   const auto at = std::find_if(stack.begin(), stack.end(), [&](const Binding& b) { return b.scope > level; });
   stack.insert(at, Binding{level, std::move(symbol)});
-  scopes_[level].push_back(&it->second);
+  scopes_[level].push_back(&slot);
   return out;
 }
 
 void Symbols::bind(std::string_view name, std::shared_ptr<Symbol> symbol) {
+  bind(*slot_of(name), std::move(symbol));
+}
+
+void Symbols::bind(Slot& slot, std::shared_ptr<Symbol> symbol) {
   const size_t level = scopes_.size() - 1;
-  auto it = names_.find(name);
-  if (it == names_.end()) it = names_.emplace(std::string(name), Slot{}).first;
-  std::vector<Binding>& stack = it->second.stack;
+  std::vector<Binding>& stack = slot.stack;
   if (!stack.empty() && stack.back().scope == level) {
     stack.back().symbol = std::move(symbol);
     return;
   }
   stack.push_back(Binding{level, std::move(symbol)});
-  scopes_[level].push_back(&it->second);
+  scopes_[level].push_back(&slot);
 }
 
 bool Symbols::undef(std::string_view name) {

@@ -23,6 +23,18 @@ size_t name_distance(std::string_view a, std::string_view b);
 // The nearest of `candidates` to `name`, or "" when none is close enough to suggest.
 std::string nearest_name(std::string_view name, const std::vector<std::string>& candidates);
 
+// One name's declarations, innermost last, each with the scope it is in: a lookup is one hash
+// whatever the depth of macros and include files. A slot is a node of the table, which never
+// moves, and is never erased (the scopes and the slots' users hold pointers to it); an undeclared
+// name's stack is empty.
+struct SymbolSlot {
+  struct Binding {
+    size_t scope;
+    std::shared_ptr<Symbol> symbol;
+  };
+  std::vector<Binding> stack;
+};
+
 class Symbols {
  public:
   Symbols();
@@ -35,8 +47,9 @@ class Symbols {
   Symbol* find(std::string_view name);
   // A name's place in the table, found once for many uses: a use through it hashes nothing. It
   // stays valid as long as the table.
-  struct Slot;
+  using Slot = SymbolSlot;
   const Slot* slot(std::string_view name);
+  Slot* slot_of(std::string_view name);
   Symbol* find(const Slot* slot) const;
   std::shared_ptr<Symbol> find_shared(std::string_view name);
   // #declare (local = false) or #local (true), by POV-Ray's rules. Returns the symbol set.
@@ -44,8 +57,11 @@ class Symbols {
   // The same for a directive that began when `depth` scopes were open: the scopes its value
   // opened since (a macro it called) are not its own.
   Symbol& declare(std::string_view name, Symbol value, bool local, size_t depth);
+  // The same through the name's slot (slot_of(name)), found once for a declaration read again.
+  Symbol& declare(Slot& slot, std::string_view name, Symbol value, bool local, size_t depth);
   // Binds `name` in the current scope to `symbol` itself (a macro parameter).
   void bind(std::string_view name, std::shared_ptr<Symbol> symbol);
+  void bind(Slot& slot, std::shared_ptr<Symbol> symbol);
   // #undef: removes the most local `name`; false if there is none.
   bool undef(std::string_view name);
 
@@ -63,24 +79,14 @@ class Symbols {
     using is_transparent = void;
     size_t operator()(std::string_view s) const { return std::hash<std::string_view>{}(s); }
   };
-  // Each name's declarations, innermost last, each with the scope it is in: a lookup is one
-  // hash whatever the depth of macros and include files. An entry is never erased (the scopes
-  // and Slot users hold pointers to it); an undeclared name's stack is empty.
-  struct Binding {
-    size_t scope;
-    std::shared_ptr<Symbol> symbol;
-  };
-
- public:
-  // One name's bindings (a node of the table, which never moves).
-  struct Slot {
-    std::vector<Binding> stack;
-  };
-
- private:
+  using Binding = SymbolSlot::Binding;
   using Table = std::unordered_map<std::string, Slot, NameHash, std::equal_to<>>;
   Binding* top(std::string_view name);
   Table names_;
+  // A symbol of a closed scope that nothing else holds, kept for the next declaration: a macro's
+  // #local makes a symbol at every call. Its value is cleared when kept (it may hold a file).
+  std::vector<std::shared_ptr<Symbol>> spare_;
+  std::shared_ptr<Symbol> make_symbol(Symbol value);
   // The names bound in each open scope, to unbind when it closes; scopes_[0] is the main file's.
   std::vector<std::vector<Slot*>> scopes_;
   std::vector<std::string> order_;  // global names in first-declaration order, for stable suggestions

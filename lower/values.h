@@ -147,6 +147,7 @@ struct Unsupported {
 // ---- names -----------------------------------------------------------------------------------
 
 struct Symbol;
+struct SymbolSlot;
 struct MacroDef;
 struct FileHandle;
 
@@ -218,6 +219,9 @@ struct Symbol {
 struct MacroDef {
   std::string name;
   std::vector<std::string> params;
+  // The parameters' slots in the symbol table, found at the first call (as the binding of that
+  // call makes them) and kept for the next.
+  mutable std::vector<SymbolSlot*> param_slots;
   std::shared_ptr<const ast::TokenFile> file;
   uint32_t body_begin = 0;
   uint32_t body_end = 0;  // the macro's #end
