@@ -675,7 +675,7 @@ double apply_operator(uint16_t op, double x, double y, bool& divided_by_zero) {
 
 }  // namespace
 
-Value Interpreter::arithmetic(const Value& l, uint16_t op, const Value& r, SourceRange where) {
+Value Interpreter::arithmetic_general(const Value& l, uint16_t op, const Value& r, SourceRange where) {
   bool divided_by_zero = false;
   Value out;
   if (l.size == 1 && r.size == 1 && l.kind == NumKind::Float && r.kind == NumKind::Float) {

@@ -12,8 +12,7 @@ bool Interpreter::reads_repeat() const {
   return false;
 }
 
-FileTraces& Interpreter::traces_of(const std::shared_ptr<const ast::TokenFile>& file) {
-  if (file.get() == last_traced_file_) return *last_traces_;
+FileTraces& Interpreter::new_traces_of(const std::shared_ptr<const ast::TokenFile>& file) {
   FileTraces& t = traces_[file.get()];  // references into the map stay valid as it grows
   if (!t.file) {
     t.file = file;

@@ -237,20 +237,21 @@ Interpreter::Expr Interpreter::apply_builtin(const Tok& name, std::span<const Ar
     for (const ArgValue& a : args) out.push_back(a.e.num.c[0]);
     return out;
   };
+  // Each result below is returned moved: an Expr holds a string.
   Expr out;
   out.range = where;
   auto number = [&](double v) {
     out.num = Value::of_float(v);
-    return out;
+    return std::move(out);
   };
   auto vector = [&](const Vec3& v) {
     out.num = Value::of_vec3(v);
-    return out;
+    return std::move(out);
   };
   auto text = [&](std::string s) {
     out.is_string = true;
     out.str = std::move(s);
-    return out;
+    return std::move(out);
   };
   // A result with POV-Ray's error or warning, reported at the call.
   auto checked = [&](auto result) {

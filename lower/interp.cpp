@@ -60,7 +60,7 @@ Tok Interpreter::make_tok(const Frame& f, const ast::Token& t) {
   out.kind = t.kind;
   out.id = t.id;
   out.number = t.number;
-  out.range = {f.file->file, t.begin, t.end};
+  out.range = {f.file_id, t.begin, t.end};
   out.text = std::string_view(f.text + t.begin, t.end - t.begin);
   if (t.kind == ast::TokenKind::String) out.str = &f.file->strings[t.link];
   return out;
@@ -136,7 +136,7 @@ bool Interpreter::accept_punct(uint16_t c) {
   if (const ast::Token* t = plain()) {
     if (t->kind != ast::TokenKind::Punct || t->id != c) return false;
     Frame& f = frames_.back();
-    last_range_ = {f.file->file, t->begin, t->end};
+    last_range_ = {f.file_id, t->begin, t->end};
     ++f.pos;
     return true;
   }

@@ -268,6 +268,7 @@ class Interpreter {
     // The file's tokens and text, read at every token (file keeps them alive).
     const ast::Token* tokens = nullptr;
     const char* text = nullptr;
+    uint32_t file_id = 0;  // the file's Diagnostics id
     uint32_t pos = 0;
     uint32_t end = 0;  // where the frame ends: its End token, or the macro's #end
     FrameKind kind = FrameKind::Main;
@@ -299,6 +300,7 @@ class Interpreter {
     Frame f;
     f.tokens = file->tokens.data();
     f.text = file->source->text().data();
+    f.file_id = file->file;
     f.file = std::move(file);
     return f;
   }
@@ -398,7 +400,16 @@ class Interpreter {
   Expr colour_keyword_form(const Tok& kw);
   Expr vector_literal(const Tok& open);
   Expr binary(const Expr& l, uint16_t op, const Expr& r, SourceRange where);
-  Value arithmetic(const Value& l, uint16_t op, const Value& r, SourceRange where);
+  Value arithmetic(const Value& l, uint16_t op, const Value& r, SourceRange where) {
+    // The commonest case, inline: a sum, difference or product of two floats (it cannot warn).
+    if (l.size == 1 && r.size == 1 && l.kind == NumKind::Float && r.kind == NumKind::Float) {
+      if (op == '+') return Value::of_float(l.c[0] + r.c[0]);
+      if (op == '-') return Value::of_float(l.c[0] - r.c[0]);
+      if (op == '*') return Value::of_float(l.c[0] * r.c[0]);
+    }
+    return arithmetic_general(l, op, r, where);
+  }
+  Value arithmetic_general(const Value& l, uint16_t op, const Value& r, SourceRange where);
   static Value colour_keyword_value(uint16_t id, const Value& v);
   // A built-in function's argument, read as its kind wants.
   struct ArgValue {
@@ -428,7 +439,11 @@ class Interpreter {
   void record_constant(const Value& v);
   void record_name(const Tok& name, const Value& v);
   void record_call(const Tok& name, std::span<const ArgValue> args, SourceRange where);
-  FileTraces& traces_of(const std::shared_ptr<const ast::TokenFile>& file);
+  FileTraces& traces_of(const std::shared_ptr<const ast::TokenFile>& file) {
+    if (file.get() == last_traced_file_) return *last_traces_;
+    return new_traces_of(file);
+  }
+  FileTraces& new_traces_of(const std::shared_ptr<const ast::TokenFile>& file);
   // The cached slot of the name a declaration at token `index` of `file` declares (null until
   // its first run).
   Symbols::Slot*& declared_slot(const std::shared_ptr<const ast::TokenFile>& file, uint32_t index);

@@ -68,12 +68,15 @@ constexpr size_t kSpares = 64;
 
 Symbols::Symbols() { scopes_.emplace_back(); }
 
-void Symbols::push_scope() { scopes_.emplace_back(); }
+void Symbols::push_scope() {
+  if (depth_ == scopes_.size()) scopes_.emplace_back();
+  ++depth_;
+}
 
 void Symbols::pop_scope() {
-  if (scopes_.size() <= 1) return;
-  const size_t level = scopes_.size() - 1;
-  for (Slot* slot : scopes_.back()) {
+  if (depth_ <= 1) return;
+  const size_t level = depth_ - 1;
+  for (Slot* slot : scopes_[level]) {
     std::vector<Binding>& stack = slot->stack;
     while (!stack.empty() && stack.back().scope == level) {
       std::shared_ptr<Symbol>& symbol = stack.back().symbol;
@@ -84,7 +87,8 @@ void Symbols::pop_scope() {
       stack.pop_back();
     }
   }
-  scopes_.pop_back();
+  scopes_[level].clear();
+  --depth_;
 }
 
 std::shared_ptr<Symbol> Symbols::make_symbol(Symbol value) {
@@ -123,7 +127,7 @@ Symbol* Symbols::find(std::string_view name) {
 }
 
 Symbol& Symbols::declare(std::string_view name, Symbol value, bool local) {
-  return declare(name, std::move(value), local, scopes_.size());
+  return declare(name, std::move(value), local, depth_);
 }
 
 Symbol& Symbols::declare(std::string_view name, Symbol value, bool local, size_t depth) {
@@ -131,7 +135,7 @@ Symbol& Symbols::declare(std::string_view name, Symbol value, bool local, size_t
 }
 
 Symbol& Symbols::declare(Slot& slot, std::string_view name, Symbol value, bool local, size_t depth) {
-  const size_t top = std::clamp<size_t>(depth, 1, scopes_.size()) - 1;
+  const size_t top = std::clamp<size_t>(depth, 1, depth_) - 1;
   const size_t level = local ? top : 0;
   std::vector<Binding>& stack = slot.stack;
   // The innermost binding the directive sees: not one of a scope opened after it began.
@@ -154,7 +158,7 @@ void Symbols::bind(std::string_view name, std::shared_ptr<Symbol> symbol) {
 }
 
 void Symbols::bind(Slot& slot, std::shared_ptr<Symbol> symbol) {
-  const size_t level = scopes_.size() - 1;
+  const size_t level = depth_ - 1;
   std::vector<Binding>& stack = slot.stack;
   if (!stack.empty() && stack.back().scope == level) {
     stack.back().symbol = std::move(symbol);

@@ -41,7 +41,7 @@ class Symbols {
 
   void push_scope();
   void pop_scope();
-  size_t depth() const { return scopes_.size(); }
+  size_t depth() const { return depth_; }
 
   // The symbol a use sees now, or null.
   Symbol* find(std::string_view name);
@@ -88,7 +88,10 @@ class Symbols {
   std::vector<std::shared_ptr<Symbol>> spare_;
   std::shared_ptr<Symbol> make_symbol(Symbol value);
   // The names bound in each open scope, to unbind when it closes; scopes_[0] is the main file's.
+  // Only the first depth_ are open: a closed scope's list is kept for the next, so that a macro
+  // call allocates no list.
   std::vector<std::vector<Slot*>> scopes_;
+  size_t depth_ = 1;
   std::vector<std::string> order_;  // global names in first-declaration order, for stable suggestions
   struct Use {
     SourceRange range;
