@@ -56,14 +56,13 @@ const ast::Token& Interpreter::at() const {
 }
 
 Tok Interpreter::make_tok(const Frame& f, const ast::Token& t) {
-  Tok out;
-  out.kind = t.kind;
-  out.id = t.id;
-  out.number = t.number;
-  out.range = {f.file_id, t.begin, t.end};
-  out.text = std::string_view(f.text + t.begin, t.end - t.begin);
-  if (t.kind == ast::TokenKind::String) out.str = &f.file->strings[t.link];
-  return out;
+  // Each member written once: a token is made at every step of the reader.
+  return Tok{t.kind,
+             t.id,
+             t.number,
+             {f.file_id, t.begin, t.end},
+             std::string_view(f.text + t.begin, t.end - t.begin),
+             t.kind == ast::TokenKind::String ? &f.file->strings[t.link] : nullptr};
 }
 
 Tok Interpreter::peek() {
@@ -97,6 +96,10 @@ Tok Interpreter::next() {
     last_range_ = t.range;
     return t;
   }
+  return next_after_directives();
+}
+
+Tok Interpreter::next_after_directives() {
   Tok t = peek();
   if (!t.is_end()) {
     ++frames_.back().pos;

@@ -96,6 +96,8 @@ class Interpreter {
   // The next token, after running every directive at the read position.
   Tok peek();
   Tok next();
+  // next() when a directive or a frame's end comes first.
+  Tok next_after_directives();
   void skip() { next(); }
   bool at_punct(uint16_t c) {
     if (const ast::Token* t = plain()) return t->kind == ast::TokenKind::Punct && t->id == c;
