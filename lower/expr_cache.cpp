@@ -12,8 +12,7 @@ bool Interpreter::reads_repeat() const {
   return false;
 }
 
-FileTraces& Interpreter::traces_of(const std::shared_ptr<const ast::TokenFile>& file) {
-  if (file.get() == last_traced_file_) return *last_traces_;
+FileTraces& Interpreter::new_traces_of(const std::shared_ptr<const ast::TokenFile>& file) {
   FileTraces& t = traces_[file.get()];  // references into the map stay valid as it grows
   if (!t.file) {
     t.file = file;
@@ -22,6 +21,13 @@ FileTraces& Interpreter::traces_of(const std::shared_ptr<const ast::TokenFile>& 
   last_traced_file_ = file.get();
   last_traces_ = &t;
   return t;
+}
+
+Symbols::Slot*& Interpreter::declared_slot(const std::shared_ptr<const ast::TokenFile>& file,
+                                           uint32_t index) {
+  FileTraces& t = traces_of(file);
+  if (t.declared.empty()) t.declared.assign(file->tokens.size(), nullptr);
+  return t.declared[index];
 }
 
 Interpreter::Expr Interpreter::cached_expression(Reading how) {

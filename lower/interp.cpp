@@ -56,14 +56,13 @@ const ast::Token& Interpreter::at() const {
 }
 
 Tok Interpreter::make_tok(const Frame& f, const ast::Token& t) {
-  Tok out;
-  out.kind = t.kind;
-  out.id = t.id;
-  out.number = t.number;
-  out.range = {f.file->file, t.begin, t.end};
-  out.text = std::string_view(f.text + t.begin, t.end - t.begin);
-  if (t.kind == ast::TokenKind::String) out.str = &f.file->strings[t.link];
-  return out;
+  // Each member written once: a token is made at every step of the reader.
+  return Tok{t.kind,
+             t.id,
+             t.number,
+             {f.file_id, t.begin, t.end},
+             std::string_view(f.text + t.begin, t.end - t.begin),
+             t.kind == ast::TokenKind::String ? &f.file->strings[t.link] : nullptr};
 }
 
 Tok Interpreter::peek() {
@@ -97,6 +96,10 @@ Tok Interpreter::next() {
     last_range_ = t.range;
     return t;
   }
+  return next_after_directives();
+}
+
+Tok Interpreter::next_after_directives() {
   Tok t = peek();
   if (!t.is_end()) {
     ++frames_.back().pos;
@@ -136,7 +139,7 @@ bool Interpreter::accept_punct(uint16_t c) {
   if (const ast::Token* t = plain()) {
     if (t->kind != ast::TokenKind::Punct || t->id != c) return false;
     Frame& f = frames_.back();
-    last_range_ = {f.file->file, t->begin, t->end};
+    last_range_ = {f.file_id, t->begin, t->end};
     ++f.pos;
     return true;
   }
@@ -236,7 +239,7 @@ void Interpreter::skip_balanced() {
 
 void Interpreter::pop_frame() {
   record_unusable();
-  const Frame f = frames_.back();
+  const Frame& f = frames_.back();
   while (symbols_.depth() > f.scopes) symbols_.pop_scope();
   controls_.resize(std::min(controls_.size(), f.controls));
   frames_.pop_back();
@@ -577,7 +580,6 @@ void Interpreter::call_macro(const Tok& name, const MacroDef& macro) {
   expect_punct('(', {"expected '(' after the macro name '{}'", name.text},
                "a macro is called with its arguments in parentheses: Name (...)");
   std::vector<std::shared_ptr<Symbol>> args;
-  std::vector<SourceRange> arg_ranges;
   if (!at_punct(')')) {
     for (;;) {
       const Tok first = peek();
@@ -602,7 +604,6 @@ void Interpreter::call_macro(const Tok& name, const MacroDef& macro) {
       } else {
         args.push_back(std::make_shared<Symbol>(read_rvalue()));
       }
-      arg_ranges.push_back({first.range.file, first.range.begin, last_range_.end});
       // The commas between arguments are optional, as in POV-Ray.
       if (!accept_punct(',') && at_punct(')')) break;
       if (at_punct(')')) break;
@@ -632,7 +633,11 @@ void Interpreter::call_macro(const Tok& name, const MacroDef& macro) {
   f.site = {name.range.file, name.range.begin, close.range.end};
   f.macro = &macro;
   symbols_.push_scope();
-  for (size_t i = 0; i < args.size(); ++i) symbols_.bind(macro.params[i], std::move(args[i]));
+  if (macro.param_slots.size() != macro.params.size()) {
+    macro.param_slots.clear();
+    for (const std::string& p : macro.params) macro.param_slots.push_back(symbols_.slot_of(p));
+  }
+  for (size_t i = 0; i < args.size(); ++i) symbols_.bind(*macro.param_slots[i], std::move(args[i]));
   frames_.push_back(std::move(f));
   Control c;
   c.kind = Control::Macro;
