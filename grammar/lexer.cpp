@@ -55,27 +55,6 @@ const char* word_end(const char* p, const char* end) {
   return p;
 }
 
-// The end of the block comment opening at `p` ("/*"), or null if it is never closed. Comments
-// nest (POV-Ray allows `/* /* */ */`); scanned in a loop, so deep nesting cannot exhaust the
-// stack. `nested` tells whether a "/*" was inside.
-const char* block_comment_end(const char* p, const char* end, bool& nested) {
-  size_t depth = 1;
-  p += 2;
-  while (p < end && depth > 0) {
-    if (p + 1 < end && p[0] == '/' && p[1] == '*') {
-      ++depth;
-      nested = true;
-      p += 2;
-    } else if (p + 1 < end && p[0] == '*' && p[1] == '/') {
-      --depth;
-      p += 2;
-    } else {
-      ++p;
-    }
-  }
-  return depth > 0 ? nullptr : p;
-}
-
 // ---- rules ------------------------------------------------------------------------------------
 
 // White space, `// ...` to the end of the line and `/* ... */` comments, any number of them.
@@ -95,7 +74,7 @@ struct sep {
         while (p < end && *p != '\n') ++p;
       } else if (*p == '/' && p + 1 < end && p[1] == '*') {
         bool nested = false;
-        const char* after = block_comment_end(p, end, nested);
+        const char* after = detail::block_comment_end(p, end, nested);
         if (!after) {
           throw LexError{p, "unterminated comment: this '/*' is never closed by '*/'",
                          nested ? "comments nest: each '/*' inside a comment needs its own '*/'" : "", 2};
@@ -428,5 +407,27 @@ std::shared_ptr<const ast::TokenFile> lex_file(std::shared_ptr<const SourceFile>
   const char* end = begin + source->text().size();
   return lex(std::move(source), file_id, begin, end, diags);
 }
+
+namespace detail {
+
+const char* block_comment_end(const char* p, const char* end, bool& nested) {
+  size_t depth = 1;
+  p += 2;
+  while (p < end && depth > 0) {
+    if (p + 1 < end && p[0] == '/' && p[1] == '*') {
+      ++depth;
+      nested = true;
+      p += 2;
+    } else if (p + 1 < end && p[0] == '*' && p[1] == '/') {
+      --depth;
+      p += 2;
+    } else {
+      ++p;
+    }
+  }
+  return depth > 0 ? nullptr : p;
+}
+
+}  // namespace detail
 
 }  // namespace povc::grammar

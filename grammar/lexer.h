@@ -58,6 +58,10 @@ namespace detail {
 // on after it. `end` when there is no such '}'; null when the text does not balance before it
 // (the rest is then lexed in one piece, which reports the error properly).
 const char* run_end(const char* from, const char* target, const char* end);
+// The end of the block comment opening at `p` ("/*"), or null if it is never closed. Comments
+// nest (POV-Ray allows `/* /* */ */`); scanned in a loop, so deep nesting cannot exhaust the
+// stack. `nested` tells whether a "/*" was inside.
+const char* block_comment_end(const char* p, const char* end, bool& nested);
 }  // namespace detail
 
 }  // namespace povc::grammar

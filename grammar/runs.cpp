@@ -22,19 +22,9 @@ const char* skip_blank(const char* p, const char* end) {
     } else if (p + 1 < end && p[0] == '/' && p[1] == '/') {
       while (p < end && *p != '\n') ++p;
     } else if (p + 1 < end && p[0] == '/' && p[1] == '*') {
-      int depth = 1;
-      p += 2;
-      while (p < end && depth > 0) {
-        if (p + 1 < end && p[0] == '/' && p[1] == '*') {
-          ++depth;
-          p += 2;
-        } else if (p + 1 < end && p[0] == '*' && p[1] == '/') {
-          --depth;
-          p += 2;
-        } else {
-          ++p;
-        }
-      }
+      bool nested = false;
+      const char* after = block_comment_end(p, end, nested);
+      p = after ? after : end;
     } else {
       break;
     }

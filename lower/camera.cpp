@@ -24,17 +24,16 @@ std::optional<ir::Camera> resolve_camera(const CameraSpec& spec, Diagnostics& di
   ir::Camera cam;  // location 0, direction z, up y, right 1.33 x
   Vec3 sky(0, 1, 0);
   bool ok = true;
-  // A vector past the square root of the largest double overflows the camera's own arithmetic
-  // (lower/ranges.cpp's bound).
+  // A vector past the square root of the largest double overflows the camera's own arithmetic.
   for (const auto* item :
        {&spec.location, &spec.look_at, &spec.up, &spec.right, &spec.direction, &spec.sky}) {
     if (!*item) continue;
     const Vec3& v = (*item)->value;
     const double m = std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
-    if (!(m <= 1e150)) {
-      diags.error((*item)->range, fmt::format("this camera vector has a component of {:g}, beyond the 1e+150 "
+    if (!(m <= kLargestTraced)) {
+      diags.error((*item)->range, fmt::format("this camera vector has a component of {:g}, beyond the {:g} "
                                               "povc can trace",
-                                              m));
+                                              m, kLargestTraced));
       ok = false;
     }
   }

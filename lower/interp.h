@@ -356,6 +356,8 @@ class Interpreter {
   // The range checks of what reaches the tracer (ranges.cpp): an object too large to trace is
   // left out with a warning; a surface value too large is held within range with a warning.
   bool object_in_range(const ObjectValue& o);
+  // A light past the bound is left out (false); a colour channel past it is held at it.
+  bool light_in_range(ir::Light& light);
   void clamp_surface(TextureValue& texture, InteriorValue& interior, const SourceRange& where);
   void read_global_settings(std::optional<Unsupported>& unsupported);
   void read_background(std::optional<Unsupported>& unsupported);

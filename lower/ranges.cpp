@@ -1,9 +1,10 @@
 // The range checks of what reaches the tracer: a value past the square root of the largest
 // double (about 1.3e154) overflows when the tracer squares it, so a scene's coordinates, sizes
-// and surface values are held within kLargest here, each refusal or clamp a warning with its
+// and surface values are held within kLargestTraced here, each refusal or clamp a warning with its
 // place. POV-Ray has no such checks; its pictures of such scenes are no better than noise.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <variant>
 
@@ -12,9 +13,6 @@
 namespace povc::lower {
 
 namespace {
-
-// The largest magnitude povc traces; its square, 1e300, is still a double.
-constexpr double kLargest = 1e150;
 
 // The largest magnitude among `values`; infinity for a NaN.
 double largest(std::initializer_list<double> values) {
@@ -85,11 +83,11 @@ double shape_magnitude(const ObjectValue& o) {
   return m;
 }
 
-// Whether every value is within kLargest (a NaN is not), in one pass without branches: the check
+// Whether every value is within kLargestTraced (a NaN is not), in one pass without branches: the check
 // runs for every object and nearly always holds.
 bool all_within(const ObjectValue& o) {
   bool ok = true;
-  auto check = [&](double v) { ok &= std::abs(v) <= kLargest; };
+  auto check = [&](double v) { ok &= std::abs(v) <= kLargestTraced; };
   for_each_value(o, check);
   for (const Mat4* m : {&o.transform.to_world, &o.transform.to_local})
     for (int c = 0; c < 4; ++c)
@@ -99,14 +97,14 @@ bool all_within(const ObjectValue& o) {
 
 std::string magnitude_text(double m) { return std::isinf(m) ? "not finite" : fmt::format("{:g}", m); }
 
-// Holds `v` within kLargest; true if it had to.
+// Holds `v` within kLargestTraced; true if it had to.
 bool clamp_value(double& v) {
   if (std::isnan(v)) {
     v = 0;
     return true;
   }
-  if (std::abs(v) <= kLargest) return false;
-  v = std::copysign(kLargest, v);
+  if (std::abs(v) <= kLargestTraced) return false;
+  v = std::copysign(kLargestTraced, v);
   return true;
 }
 
@@ -117,13 +115,34 @@ bool Interpreter::object_in_range(const ObjectValue& o) {
   const double shape = shape_magnitude(o);
   const double transform = std::max(largest(o.transform.to_world), largest(o.transform.to_local));
   const double m = std::max(shape, transform);
-  if (m <= kLargest) return true;
-  warning(o.origin,
-          fmt::format("this object has a {} of magnitude {}, beyond the {:g} povc can trace: "
-                      "it is left out",
-                      shape >= transform ? "size or coordinate" : "transform", magnitude_text(m), kLargest))
+  if (m <= kLargestTraced) return true;
+  warning(o.origin, fmt::format("this object has a {} of magnitude {}, beyond the {:g} povc can trace: "
+                                "it is left out",
+                                shape >= transform ? "size or coordinate" : "transform", magnitude_text(m),
+                                kLargestTraced))
       .with_help("a double squares values up to about 1.3e154; scale the scene down");
   return false;
+}
+
+bool Interpreter::light_in_range(ir::Light& light) {
+  const Vec3& p = light.position;
+  const double far = std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)});
+  if (far > kLargestTraced) {
+    warning(light.origin, fmt::format("this light_source is {:g} from the origin, beyond the {:g} povc can "
+                                      "trace: it is left out",
+                                      far, kLargestTraced))
+        .with_help("a double squares values up to about 1.3e154; scale the scene down");
+    return false;
+  }
+  for (double* c : {&light.color.x, &light.color.y, &light.color.z}) {
+    if (std::abs(*c) > kLargestTraced) {
+      *c = std::copysign(kLargestTraced, *c);
+      warning(light.origin,
+              fmt::format("a colour channel of this light_source is beyond {:g}: it is held at that",
+                          kLargestTraced));
+    }
+  }
+  return true;
 }
 
 void Interpreter::clamp_surface(TextureValue& t, InteriorValue& interior, const SourceRange& where) {
@@ -134,31 +153,32 @@ void Interpreter::clamp_surface(TextureValue& t, InteriorValue& interior, const 
   for (double v : {c.r, c.g, c.b, c.f, c.t, f.ambient.x, f.ambient.y, f.ambient.z, f.diffuse, f.brilliance,
                    f.phong, f.phong_size, f.specular, f.roughness, f.metallic, f.reflection.x, f.reflection.y,
                    f.reflection.z, f.refraction})
-    ok &= std::abs(v) <= kLargest;
+    ok &= std::abs(v) <= kLargestTraced;
   for (const std::optional<double>* ior : {&f.ior3_1, &interior.ior})
-    ok &= !*ior || (std::abs(**ior) <= kLargest && (**ior == 0 || std::abs(**ior) >= 1 / kLargest));
+    ok &=
+        !*ior || (std::abs(**ior) <= kLargestTraced && (**ior == 0 || std::abs(**ior) >= 1 / kLargestTraced));
   if (ok) return;
   bool clamped = false;
   for (double* v : {&c.r, &c.g, &c.b, &c.f, &c.t, &f.ambient.x, &f.ambient.y, &f.ambient.z, &f.diffuse,
                     &f.brilliance, &f.phong, &f.phong_size, &f.specular, &f.roughness, &f.metallic,
                     &f.reflection.x, &f.reflection.y, &f.reflection.z, &f.refraction})
     clamped |= clamp_value(*v);
-  // An ior divides and is squared: it is held within [1/kLargest, kLargest].
+  // An ior divides and is squared: it is held within [1/kLargestTraced, kLargestTraced].
   for (std::optional<double>* ior : {&f.ior3_1, &interior.ior}) {
     if (!*ior) continue;
     double& v = **ior;
-    if (std::isnan(v) || std::abs(v) > kLargest) {
+    if (std::isnan(v) || std::abs(v) > kLargestTraced) {
       clamped = true;
-      v = std::isnan(v) ? 1 : std::copysign(kLargest, v);
-    } else if (v != 0 && std::abs(v) < 1 / kLargest) {
+      v = std::isnan(v) ? 1 : std::copysign(kLargestTraced, v);
+    } else if (v != 0 && std::abs(v) < 1 / kLargestTraced) {
       clamped = true;
-      v = std::copysign(1 / kLargest, v);
+      v = std::copysign(1 / kLargestTraced, v);
     }
   }
   if (clamped)
     warning(where, fmt::format("a pigment, finish or interior value of this object is beyond the {:g} povc "
                                "can trace: it is held at that",
-                               kLargest));
+                               kLargestTraced));
 }
 
 }  // namespace povc::lower

@@ -286,23 +286,7 @@ void Interpreter::add_light(const LightValue& light) {
     error(light.origin, "the position of this light_source is not finite");
     return;
   }
-  constexpr double kLargest = 1e150;  // as ranges.cpp
-  const double far = std::max({std::abs(out.position.x), std::abs(out.position.y), std::abs(out.position.z)});
-  if (far > kLargest) {
-    warning(light.origin, fmt::format("this light_source is {:g} from the origin, beyond the {:g} povc can "
-                                      "trace: it is left out",
-                                      far, kLargest))
-        .with_help("a double squares values up to about 1.3e154; scale the scene down");
-    return;
-  }
-  for (double* c : {&out.color.x, &out.color.y, &out.color.z}) {
-    if (std::abs(*c) > kLargest) {
-      *c = std::copysign(kLargest, *c);
-      warning(
-          light.origin,
-          fmt::format("a colour channel of this light_source is beyond {:g}: it is held at that", kLargest));
-    }
-  }
+  if (!light_in_range(out)) return;
   out_.add_light(out);
 }
 

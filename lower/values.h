@@ -23,6 +23,9 @@ namespace povc::lower {
 using Vec3 = glm::dvec3;
 using Mat4 = glm::dmat4;  // column-major, as GLM: m[col][row]
 
+// The largest magnitude povc traces (lower/ranges.cpp): its square, 1e300, is still a double.
+inline constexpr double kLargestTraced = 1e150;
+
 // A colour's five channels: red, green, blue, filter, transmit.
 struct Colour {
   double r = 0, g = 0, b = 0, f = 0, t = 0;
