@@ -2,6 +2,7 @@ add_library(povc_lower
   builtins.cpp
   camera.cpp
   compile.cpp
+  csg.cpp
   declare.cpp
   expr.cpp
   features.cpp

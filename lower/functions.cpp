@@ -8,7 +8,9 @@
 #include "grammar/keywords.h"
 #include "lower/files.h"
 #include "lower/interp.h"
+#include "lower/scene_builder.h"
 #include "trace/primitive.h"
+#include "trace/world.h"
 
 namespace povc::lower {
 
@@ -360,6 +362,11 @@ Interpreter::Expr Interpreter::apply_builtin(const Tok& name, std::span<const Ar
         fail(args[0].e.range, fmt::format("'{}' needs an object, and '{}' is {}", name.text, args[0].name,
                                           kind_phrase(s->kind)));
       const auto& obj = std::get<std::shared_ptr<const ObjectValue>>(s->value);
+      if (obj->csg || obj->clips) {
+        out.num = csg_query(name, *object_world(obj), n >= 2 ? v3(1) : Vec3(0.0), n >= 3 ? v3(2) : Vec3(0.0),
+                            n == 4 ? &args[3] : nullptr);
+        return out;
+      }
       ir::Object o;
       o.shape = obj->shape;
       o.transform = ir::Transform{false, obj->transform.to_world, obj->transform.to_local};
@@ -386,6 +393,64 @@ Interpreter::Expr Interpreter::apply_builtin(const Tok& name, std::span<const Ar
     }
     default: fail(where, fmt::format("the function '{}' is not supported by povc yet", name.text));
   }
+}
+
+// A CSG object in a scene of its own, as the tracer holds it; the last one asked for is kept,
+// as scenes ask about one object many times in a loop.
+struct Interpreter::ObjectWorld {
+  std::shared_ptr<const ObjectValue> object;
+  ir::Scene scene;
+  std::unique_ptr<trace::World> world;
+};
+
+std::shared_ptr<Interpreter::ObjectWorld> Interpreter::object_world(const std::shared_ptr<const ObjectValue>& obj) {
+  if (object_world_ && object_world_->object == obj) return object_world_;
+  auto w = std::make_shared<ObjectWorld>();
+  w->object = obj;
+  SceneBuilder builder(options_);
+  const InteriorValue none;
+  place(builder, *obj, Xform{}, Inherited{&default_texture_, &none}, false, false, 0, false);
+  w->scene = builder.finish();
+  w->world = std::make_unique<trace::World>(w->scene, 1);
+  object_world_ = w;
+  return w;
+}
+
+Value Interpreter::csg_query(const Tok& name, const ObjectWorld& w, const Vec3& a, const Vec3& b,
+                             const ArgValue* normal_target) {
+  if (name.id == kw("min_extent") || name.id == kw("max_extent")) {
+    ir::Aabb box{Vec3(INFINITY), Vec3(-INFINITY)};
+    for (uint32_t k = 0; k < w.scene.objects.size(); ++k) {
+      if (w.scene.objects[k].part) continue;
+      const ir::Aabb b = ir::world_bounds(w.scene, k);
+      box = {glm::min(box.lo, b.lo), glm::max(box.hi, b.hi)};
+    }
+    if (w.scene.objects.empty()) box = {Vec3(0.0), Vec3(0.0)};
+    return Value::of_vec3(name.id == kw("min_extent") ? box.lo : box.hi);
+  }
+  if (name.id == kw("inside")) return Value::of_float(w.world->containing(a).empty() ? 0 : 1);
+  Vec3 point(0.0), normal(0.0);
+  const double length = glm::length(b);
+  if (length > 0 && std::isfinite(length)) {
+    const trace::Ray ray{a, b / length};
+    trace::SurfaceHit hit;
+    trace::RenderStats stats;
+    if (w.world->nearest(ray, trace::kMinHitDistance, trace::kMaxDistance, hit, stats)) {
+      const trace::Hit h = w.world->record(ray, hit);
+      point = h.point;
+      normal = h.normal;
+    }
+  }
+  if (normal_target) {
+    Symbol* target = normal_target->symbol;
+    if (!target) {
+      fail(normal_target->e.range, fmt::format("undeclared identifier '{}'", normal_target->name),
+           "trace(...) stores the normal in a name declared before, such as #declare N = <0, 0, 0>;");
+    }
+    target->kind = Kind::Vector;
+    target->value = Value::of_vec3(normal);
+  }
+  return Value::of_vec3(point);
 }
 
 }  // namespace povc::lower

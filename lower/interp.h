@@ -78,6 +78,8 @@ struct ReadingStopped {};
 
 // Whether a keyword is one of the built-in functions (functions.cpp).
 bool is_function_keyword(uint16_t id);
+// union, merge, intersection, difference (csg.cpp).
+bool is_csg_keyword(uint16_t id);
 
 class Interpreter {
  public:
@@ -350,6 +352,30 @@ class Interpreter {
   // Reads one statement (and the directives before it); false at the end of the input.
   bool statement();
   void object_statement(std::optional<Unsupported>& unsupported);
+  // CSG (csg.cpp): a union, merge, intersection or difference after its '{'; clipped_by's block.
+  std::optional<ObjectValue> read_csg(const Tok& keyword, const Tok& open, std::optional<Unsupported>& unsupported);
+  void read_clipped_by(ObjectValue& o, std::optional<Unsupported>& unsupported);
+  // What a CSG object's children take from it when they have none of their own.
+  struct Inherited {
+    const TextureValue* texture = nullptr;
+    const InteriorValue* interior = nullptr;
+    bool no_shadow = false;
+    // A top-level union's interior: the first child placed with it, whose medium the others
+    // share (as POV-Ray's children share their union's interior); null where none is shared.
+    std::optional<uint32_t>* medium = nullptr;
+  };
+  struct Placed {
+    uint32_t index;  // in the IR's objects
+    double ior;      // of its medium
+  };
+  // Places an object (a tree of them, for CSG) in `to`, under `parent`'s transform; `part`: a
+  // CSG node's child, `flip`: inverted by a difference. Its lights too, if `with_lights`.
+  std::optional<Placed> place(SceneBuilder& to, const ObjectValue& v, const Xform& parent, const Inherited& from,
+                              bool part, bool flip, int depth, bool with_lights);
+  // Records that the object placed at `index` takes its union's medium, if it does.
+  void share_medium(SceneBuilder& to, uint32_t index, const ObjectValue& v, const Inherited& from);
+  // A top-level object, with the default texture where it has none.
+  void place_object(const ObjectValue& v);
   void recover(size_t frames, size_t scopes, size_t controls, uint32_t start, uint32_t unused);
   void report_unsupported(const Unsupported& u);
   void add_light(const LightValue& light);
@@ -422,6 +448,12 @@ class Interpreter {
     Symbol* symbol = nullptr;
   };
   Expr apply_builtin(const Tok& name, std::span<const ArgValue> args, SourceRange where);
+  // min_extent, max_extent, inside and trace of a CSG (or clipped) object, by the tracer.
+  struct ObjectWorld;
+  std::shared_ptr<ObjectWorld> object_world(const std::shared_ptr<const ObjectValue>& obj);
+  Value csg_query(const Tok& name, const ObjectWorld& w, const Vec3& a, const Vec3& b,
+                  const ArgValue* normal_target);
+  std::shared_ptr<ObjectWorld> object_world_;
   std::optional<Value> builtin_constant(const Tok& t);
   enum class ElementUse { Read, Assign, Test };
   Symbol* array_element(Symbol& array, const Tok& name, ElementUse use);

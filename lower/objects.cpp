@@ -28,10 +28,13 @@ constexpr std::string_view kObjectWords[] = {"sphere",   "box",      "cylinder",
                                              "quadric",  "triangle", "smooth_triangle", "object"};
 // The keywords that start a statement of their own.
 constexpr std::string_view kStatementStarts[] = {
-    "sphere",          "box",    "cylinder", "cone",         "plane",           "quadric",   "triangle",
-    "smooth_triangle", "object", "camera",   "light_source", "global_settings", "background"};
+    "sphere", "box",   "cylinder",     "cone",       "plane",  "quadric",      "triangle",        "smooth_triangle",
+    "object", "union", "intersection", "difference", "merge",  "light_source", "global_settings", "background",
+    "camera"};
 
-std::string_view shape_name(const ir::Shape& s) { return kObjectWords[s.index()]; }
+std::string_view shape_name(const ir::Shape& s) {
+  return std::holds_alternative<ir::Csg>(s) ? "CSG object" : kObjectWords[s.index()];
+}
 
 constexpr const char* kSphereHelp = "a sphere needs a center and a radius: sphere { <x, y, z>, radius }";
 constexpr const char* kBoxHelp = "a box is given by two opposite corners: box { <x1, y1, z1>, <x2, y2, z2> }";
@@ -48,11 +51,12 @@ constexpr const char* kSmoothHelp =
     "<nb>, "
     "<c>, <nc> }";
 
-constexpr std::string_view kModifiers[] = {"pigment", "finish", "texture", "interior",  "translate",
-                                           "rotate",  "scale",  "matrix",  "transform", "no_shadow"};
-constexpr std::string_view kCylinderModifiers[] = {"pigment",   "finish",    "texture", "interior",
-                                                   "translate", "rotate",    "scale",   "matrix",
-                                                   "transform", "no_shadow", "open"};
+constexpr std::string_view kModifiers[] = {"pigment",   "finish",    "texture", "interior", "translate", "rotate",
+                                           "scale",     "matrix",    "transform", "no_shadow", "inverse",
+                                           "clipped_by"};
+constexpr std::string_view kCylinderModifiers[] = {"pigment", "finish",    "texture",   "interior", "translate",
+                                                   "rotate",  "scale",     "matrix",    "transform", "no_shadow",
+                                                   "inverse", "clipped_by", "open"};
 
 bool finite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
@@ -73,7 +77,11 @@ bool Interpreter::starts_object(const Tok& t) const {
     case kw("quadric"):
     case kw("triangle"):
     case kw("smooth_triangle"):
-    case kw("object"): return true;
+    case kw("object"):
+    case kw("union"):
+    case kw("merge"):
+    case kw("intersection"):
+    case kw("difference"): return true;
     default:
       return find_feature(Context::Statement, t.id) != nullptr && t.id != kw("sky_sphere") &&
              t.id != kw("fog") && t.id != kw("rainbow") && t.id != kw("media");
@@ -113,6 +121,7 @@ std::optional<ObjectValue> Interpreter::read_object(std::optional<Unsupported>& 
     return std::nullopt;
   }
   const Tok open = expect_punct('{', {"expected '{{' after '{}'", word});
+  if (is_csg_keyword(k.id)) return read_csg(k, open, unsupported);
   ObjectValue o;
   bool dropped = false;  // a degenerate triangle, dropped with a warning as POV-Ray does
   bool ok = true;
@@ -424,6 +433,14 @@ bool Interpreter::object_modifier(ObjectValue& o, const Tok& keyword, const Tok&
         case kw("no_shadow"):
           skip();
           o.no_shadow = true;
+          return false;
+        case kw("inverse"):
+          skip();
+          o.inverse = !o.inverse;
+          return false;
+        case kw("clipped_by"):
+          skip();
+          read_clipped_by(o, unsupported);
           return false;
         case kw("open"): {
           if (!has_open_modifiers(keyword)) break;  // not allowed here: reported below

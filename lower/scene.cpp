@@ -209,6 +209,10 @@ void Interpreter::recover(size_t frames, size_t scopes, size_t controls, uint32_
 void Interpreter::object_statement(std::optional<Unsupported>& unsupported) {
   auto obj = read_object(unsupported);
   if (!obj || unsupported) return;
+  if (obj->csg || obj->clips) {
+    place_object(*obj);
+    return;
+  }
   if (!obj->has_texture) {
     obj->texture = default_texture_;  // the default texture is attached where the object is placed
   }

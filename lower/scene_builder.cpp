@@ -125,7 +125,8 @@ SceneBuilder::~SceneBuilder() = default;
 
 void SceneBuilder::reserve(size_t objects) { scene_.objects.reserve(objects); }
 
-void SceneBuilder::add_object(const ObjectValue& v) {
+uint32_t SceneBuilder::add_object(const ObjectValue& v, bool part) {
+  const auto index = static_cast<uint32_t>(scene_.objects.size());
   ir::Object& out = scene_.objects.emplace_back();
   out.shape = v.shape;
   out.transform = to_ir(v.transform);
@@ -134,8 +135,30 @@ void SceneBuilder::add_object(const ObjectValue& v) {
   pending_.push_back(m);  // out.finish is set by intern_pending()
   if (pending_.size() == kPendingBatch) intern_pending();
   out.no_shadow = v.no_shadow;
-  out.finite = is_finite(out.shape);
+  out.inverse = v.inverse;
+  out.part = part;
+  out.finite = is_finite(out.shape) && !v.inverse;
   out.origin = v.origin;
+  return index;
+}
+
+uint32_t SceneBuilder::add_csg(ir::Csg node, const TextureValue& texture, double ior, bool no_shadow, bool inverse,
+                               bool part, const SourceRange& origin) {
+  const auto index = static_cast<uint32_t>(scene_.objects.size());
+  ir::Object& out = scene_.objects.emplace_back();
+  out.shape = std::move(node);
+  ir::Material m = make_material(texture, InteriorValue{});
+  m.ior = ior;
+  out.pigment = m;
+  pending_.push_back(m);
+  if (pending_.size() == kPendingBatch) intern_pending();
+  out.no_shadow = no_shadow;
+  out.inverse = inverse;
+  out.part = part;
+  out.origin = origin;
+  // Reads the children's objects, which are all in place.
+  out.finite = ir::is_bounded(ir::world_bounds(scene_, index));
+  return index;
 }
 
 // The pending objects' finishes, shared: each is looked up in the table by its hash, in a batch,
@@ -184,7 +207,8 @@ ir::Material make_material(const TextureValue& texture, const InteriorValue& int
 }
 
 bool is_finite(const ir::Shape& shape) {
-  return !std::holds_alternative<ir::Plane>(shape) && !std::holds_alternative<ir::Quadric>(shape);
+  return !std::holds_alternative<ir::Plane>(shape) && !std::holds_alternative<ir::Quadric>(shape) &&
+         !std::holds_alternative<ir::Csg>(shape);
 }
 
 }  // namespace povc::lower

@@ -21,7 +21,13 @@ class SceneBuilder {
 
   // About how many objects will come: sizes the IR's array (more only cost a move).
   void reserve(size_t objects);
-  void add_object(const ObjectValue& object);
+  // Returns the object's index; a `part` is a CSG node's child, traced only through the node.
+  uint32_t add_object(const ObjectValue& object, bool part = false);
+  // A CSG node over objects added before; `ior` is its medium's.
+  uint32_t add_csg(ir::Csg node, const TextureValue& texture, double ior, bool no_shadow, bool inverse, bool part,
+                   const SourceRange& origin);
+  // `object` is in the medium of `medium` (an object added before it).
+  void share_medium(uint32_t object, uint32_t medium) { scene_.shared_media.emplace_back(object, medium); }
   void add_light(const ir::Light& light) { scene_.lights.push_back(light); }
   void set_camera(const ir::Camera& camera) { scene_.camera = camera; }
   void set_background(const Vec3& colour) { scene_.settings.background = colour; }

@@ -104,22 +104,38 @@ struct Xform {
   Mat4 to_local{1.0};
 };
 
+struct CsgValue;
+
 // An object as declared or written: its shape in object space, its transform and its surface.
 struct ObjectValue {
-  ir::Shape shape;
+  ir::Shape shape;  // a CSG object's is an ir::Csg with no children: they are in `csg`
+  std::shared_ptr<const CsgValue> csg;
+  // clipped_by, each in this object's space (transforms written before it do not move it).
+  std::shared_ptr<const std::vector<ObjectValue>> clips;
   Xform transform;
   TextureValue texture;
   bool has_texture = false;  // a texture (or a pigment, finish) was applied
   InteriorValue interior;
   bool no_shadow = false;
+  bool inverse = false;
   SourceRange origin;  // where the object was written (for `object { NAME }`, that use)
 };
+
 
 struct LightValue {
   Vec3 position{0.0};
   Colour colour{1, 1, 1, 0, 0};
   bool coloured = false;  // a colour was written (POV-Ray 3.7 makes a light without one black)
   SourceRange origin;
+};
+
+// union, merge, intersection, difference: the children in their CSG's space, as written.
+// Shared by every copy of the object (`object { NAME }`), never changed once read.
+enum class CsgKind : uint8_t { Union, Merge, Intersection, Difference };
+struct CsgValue {
+  CsgKind kind = CsgKind::Union;
+  std::vector<ObjectValue> children;
+  std::vector<LightValue> lights;  // a light_source among the children moves with them
 };
 
 template <class T>

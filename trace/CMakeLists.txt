@@ -1,6 +1,7 @@
 add_library(povc_trace
   bounds.cpp
   bvh.cpp
+  csg.cpp
   noise.cpp
   image_file.cpp
   ir_dump.cpp

@@ -52,7 +52,14 @@ struct LocalBounds {
     return b;
   }
   Aabb operator()(const SmoothTriangle& t) const { return (*this)(Triangle{{t.p[0], t.p[1], t.p[2]}}); }
+  Aabb operator()(const Csg&) const { return {Vec3(-kInf), Vec3(kInf)}; }  // see world_bounds(scene, k)
 };
+
+Aabb overlap(const Aabb& a, const Aabb& b) {
+  Aabb o{glm::max(a.lo, b.lo), glm::min(a.hi, b.hi)};
+  o.hi = glm::max(o.hi, o.lo);  // no overlap: an empty box at a corner, never hit
+  return o;
+}
 
 }  // namespace
 
@@ -68,6 +75,34 @@ Aabb world_bounds(const Object& object) {
                  (corner & 4) ? local.hi.z : local.lo.z);
     grow(b, Vec3(m * glm::dvec4(p, 1.0)));
   }
+  return b;
+}
+
+}  // namespace povc::ir
+
+namespace povc::ir {
+
+Aabb world_bounds(const Scene& scene, uint32_t k) {
+  const Object& o = scene.objects[k];
+  const Aabb unbounded{Vec3(-kInf), Vec3(kInf)};
+  // An inverted object holds all of space but its shape.
+  if (o.inverse) return unbounded;
+  const auto* csg = std::get_if<Csg>(&o.shape);
+  if (!csg) return world_bounds(o);
+  Aabb b = unbounded;
+  if (csg->op == CsgOp::Intersection) {
+    for (uint32_t c : csg->children)
+      if (const Aabb cb = world_bounds(scene, c); is_bounded(cb)) b = overlap(b, cb);
+  } else if (!csg->children.empty()) {
+    // A union or merge is as large as all of its children.
+    b = world_bounds(scene, csg->children[0]);
+    for (size_t i = 1; i < csg->children.size() && is_bounded(b); ++i) {
+      const Aabb cb = world_bounds(scene, csg->children[i]);
+      b = is_bounded(cb) ? Aabb{glm::min(b.lo, cb.lo), glm::max(b.hi, cb.hi)} : unbounded;
+    }
+  }
+  for (uint32_t c : csg->clips)
+    if (const Aabb cb = world_bounds(scene, c); is_bounded(cb)) b = overlap(b, cb);
   return b;
 }
 

@@ -12,6 +12,7 @@ struct Hit {
   Vec3 point{0.0};
   Vec3 normal{0.0, 1.0, 0.0};  // unit, world space, as the shape defines it (not yet facing the ray)
   uint32_t object = 0;         // index into ir::Scene::objects (its pigment and finish)
+  uint32_t medium = 0;         // the object whose interior the surface bounds (a CSG node's)
   double distance = 0;         // along the (unit) ray direction
 };
 

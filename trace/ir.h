@@ -3,10 +3,12 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <glm/glm.hpp>
 #include <memory>
 #include <string>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -84,7 +86,18 @@ struct SmoothTriangle {
   VertexNormals n;
 };
 
-using Shape = std::variant<Sphere, Box, Cylinder, Cone, Plane, Quadric, Triangle, SmoothTriangle>;
+// A CSG node: its children (and clipped_by shapes) are objects of their own in Scene::objects,
+// marked Object::part so that they are traced only through the node. A difference is an
+// intersection with its later children inverted; a union at the top of a scene is never a node
+// (lower/ places its children as objects of their own, so the BVH reaches into it).
+enum class CsgOp : uint8_t { Union, Intersection, Merge };
+struct Csg {
+  CsgOp op = CsgOp::Union;
+  std::vector<uint32_t> children;  // a crossing of one counts where the op's inside rule allows
+  std::vector<uint32_t> clips;     // clipped_by: a crossing counts only inside all of them
+};
+
+using Shape = std::variant<Sphere, Box, Cylinder, Cone, Plane, Quadric, Triangle, SmoothTriangle, Csg>;
 
 // An affine map from object space to world space and back. `identity` lets the tracer skip it.
 struct Transform {
@@ -159,8 +172,10 @@ struct Object {
   Pigment pigment;
   uint32_t finish = 0;  // index into Scene::finishes
   bool no_shadow = false;
-  bool finite = true;  // false for plane and quadric: no bounding box, tested on every ray
-  SourceRange origin;  // where the object was written (its world box: world_bounds())
+  bool finite = true;    // false for plane and quadric: no bounding box, tested on every ray
+  bool inverse = false;  // `inverse`: inside and outside swapped (a difference's later children)
+  bool part = false;     // a child or clip of a CSG node: traced only through it
+  SourceRange origin;    // where the object was written (its world box: world_bounds())
 };
 
 struct Light {
@@ -188,6 +203,10 @@ struct Settings {
 
 struct Scene {
   std::vector<Object> objects;
+  // (object, medium): objects whose interior is another object's, so that a ray crossing from
+  // one into the other stays in the same medium. POV-Ray's union shares its interior with the
+  // children that have none this way.
+  std::vector<std::pair<uint32_t, uint32_t>> shared_media;
   std::vector<Finish> finishes;
   std::vector<Light> lights;
   Camera camera;
@@ -209,6 +228,11 @@ std::string print_sdl(const Scene& scene, const std::string& source);
 // The box of a shape in its own space; unbounded (+-infinity) for planes and quadrics.
 Aabb local_bounds(const Shape& shape);
 // An object's box in world space: the 8 corners of its local box through to_world (trace/bounds.cpp).
+// A CSG node has no box of its own: unbounded here, and the scene's form below is the one to ask.
 Aabb world_bounds(const Object& object);
+// The world box of scene.objects[k], CSG nodes' from their children (an intersection's is the
+// overlap of its children's boxes); unbounded (+-infinity) where no box holds it.
+Aabb world_bounds(const Scene& scene, uint32_t k);
+inline bool is_bounded(const Aabb& b) { return std::isfinite(b.lo.x) && std::isfinite(b.hi.x); }
 
 }  // namespace povc::ir

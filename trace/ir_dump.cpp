@@ -41,6 +41,14 @@ struct ShapeText {
     return fmt::format("smooth_triangle {} {} {} normals {} {} {}", vec(t.p[0]), vec(t.p[1]), vec(t.p[2]),
                        vec(t.n[0]), vec(t.n[1]), vec(t.n[2]));
   }
+  std::string operator()(const Csg& c) const {
+    static constexpr const char* kOp[] = {"union", "intersection", "merge"};
+    std::string out = fmt::format("{} of", kOp[static_cast<int>(c.op)]);
+    for (uint32_t k : c.children) out += fmt::format(" {}", k);
+    if (!c.clips.empty()) out += " clipped_by";
+    for (uint32_t k : c.clips) out += fmt::format(" {}", k);
+    return out;
+  }
 };
 
 // The affine part as three rows: x' = m00 x + m01 y + m02 z + m03, and so on.
@@ -100,12 +108,12 @@ std::string dump(const Scene& scene) {
     const Object& o = scene.objects[k];
     line(fmt::format("  object {} {}", k, std::visit(ShapeText{}, o.shape)));
     const Pigment& p = o.pigment;
-    line(fmt::format("    color {} filter {} transmit {} finish {}{}{}", vec(p.color), num(p.filter),
+    line(fmt::format("    color {} filter {} transmit {} finish {}{}{}{}{}", vec(p.color), num(p.filter),
                      num(p.transmit), o.finish, o.no_shadow ? " no_shadow" : "",
-                     o.finite ? "" : " infinite"));
+                     o.finite ? "" : " infinite", o.inverse ? " inverse" : "", o.part ? " part" : ""));
     if (!o.transform->identity) line(fmt::format("    to_world {}", matrix(o.transform->to_world)));
     if (o.finite) {
-      const Aabb box = world_bounds(o);
+      const Aabb box = world_bounds(scene, static_cast<uint32_t>(k));
       line(fmt::format("    world_box {} {}", vec(box.lo), vec(box.hi)));
     }
   }

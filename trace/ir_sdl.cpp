@@ -38,6 +38,10 @@ struct ShapeSdl {
     return fmt::format("smooth_triangle {{ {}, {}, {}, {}, {}, {}", vec(t.p[0]), vec(t.n[0]), vec(t.p[1]), vec(t.n[1]),
                        vec(t.p[2]), vec(t.n[2]));
   }
+  std::string operator()(const Csg& c) const {
+    static constexpr const char* kOp[] = {"union", "intersection", "merge"};
+    return fmt::format("{} {{", kOp[static_cast<int>(c.op)]);
+  }
 };
 
 // POV-Ray's `matrix <m00, m01, m02, m10, ..., m32>`: x' = x m00 + y m10 + z m20 + m30.
@@ -47,6 +51,36 @@ std::string matrix(const Mat4& m) {
     for (int col = 0; col < 3; ++col) out += fmt::format("{}{}", row || col ? ", " : "", num(m[row][col]));
   }
   return out + ">";
+}
+
+// One object, a CSG node with its children and clips inside it (their transforms are whole, so
+// the node has none); a child's surface is its own, so the node's is not written.
+void object_sdl(const Scene& scene, const Object& o, std::string& out) {
+  out += std::visit(ShapeSdl{}, o.shape);
+  if (const auto* csg = std::get_if<Csg>(&o.shape)) {
+    out += "\n";
+    for (uint32_t k : csg->children) object_sdl(scene, scene.objects[k], out);
+    if (!csg->clips.empty()) {
+      out += "clipped_by {\n";
+      for (uint32_t k : csg->clips) object_sdl(scene, scene.objects[k], out);
+      out += "}\n";
+    }
+  } else {
+    const Finish& f = finish_of(scene, o);
+    out += fmt::format("\n  pigment {{ rgbft <{}, {}, {}, {}, {}> }}\n", num(o.pigment.color.x), num(o.pigment.color.y),
+                       num(o.pigment.color.z), num(o.pigment.filter), num(o.pigment.transmit));
+    out += fmt::format(
+        "  finish {{ ambient rgb {} diffuse {} brilliance {} phong {} phong_size {} specular {} roughness {}",
+        vec(f.ambient), num(f.diffuse), num(f.brilliance), num(f.phong), num(f.phong_size), num(f.specular),
+        num(f.roughness));
+    if (f.metallic != 0) out += fmt::format(" metallic {}", num(f.metallic));
+    out += fmt::format(" reflection rgb {} }}\n", vec(f.reflection));
+    if (f.ior != 1) out += fmt::format("  interior {{ ior {} }}\n", num(f.ior));
+    if (!o.transform->identity) out += "  " + matrix(o.transform->to_world) + "\n";
+  }
+  if (o.inverse) out += "  inverse\n";
+  if (o.no_shadow) out += "  no_shadow\n";
+  out += "}\n";
 }
 
 }  // namespace
@@ -66,22 +100,8 @@ std::string print_sdl(const Scene& scene, const std::string& source) {
   for (const Light& l : scene.lights) {
     out += fmt::format("light_source {{ {} color rgb {} }}\n", vec(l.position), vec(l.color));
   }
-  for (const Object& o : scene.objects) {
-    const Finish& f = finish_of(scene, o);
-    out += std::visit(ShapeSdl{}, o.shape);
-    out += fmt::format("\n  pigment {{ rgbft <{}, {}, {}, {}, {}> }}\n", num(o.pigment.color.x), num(o.pigment.color.y),
-                       num(o.pigment.color.z), num(o.pigment.filter), num(o.pigment.transmit));
-    out += fmt::format(
-        "  finish {{ ambient rgb {} diffuse {} brilliance {} phong {} phong_size {} specular {} roughness {}",
-        vec(f.ambient), num(f.diffuse), num(f.brilliance), num(f.phong), num(f.phong_size), num(f.specular),
-        num(f.roughness));
-    if (f.metallic != 0) out += fmt::format(" metallic {}", num(f.metallic));
-    out += fmt::format(" reflection rgb {} }}\n", vec(f.reflection));
-    if (f.ior != 1) out += fmt::format("  interior {{ ior {} }}\n", num(f.ior));
-    if (!o.transform->identity) out += "  " + matrix(o.transform->to_world) + "\n";
-    if (o.no_shadow) out += "  no_shadow\n";
-    out += "}\n";
-  }
+  for (const Object& o : scene.objects)
+    if (!o.part) object_sdl(scene, o, out);
   return out;
 }
 

@@ -101,6 +101,11 @@ struct Builder {
     p.triangle = s.flat;
     if (smooth) *smooth = s.normals;
   }
+  void operator()(const ir::Csg&) {
+    // Its children carry the whole transforms; World links the node (and decides its opacity).
+    p.kind = ShapeKind::Csg;
+    p.csg = CsgShape{};
+  }
 };
 
 }  // namespace
@@ -110,6 +115,7 @@ Primitive make_primitive(const ir::Object& object, uint32_t index, SmoothNormals
   p.object = index;
   p.casts_shadow = !object.no_shadow;
   p.opaque = filter_colour(object.pigment) == Vec3(0.0);
+  p.inverted = object.inverse;
   std::visit(Builder{p, object.transform.get(), smooth}, object.shape);
   return p;
 }

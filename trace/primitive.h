@@ -18,7 +18,21 @@
 
 namespace povc::trace {
 
-enum class ShapeKind : uint8_t { Sphere, Box, Cylinder, Cone, Plane, Quadric, Triangle, SmoothTriangle };
+enum class ShapeKind : uint8_t { Sphere, Box, Cylinder, Cone, Plane, Quadric, Triangle, SmoothTriangle, Csg };
+
+// A CSG node as the tracer holds it: its children's primitives, out of the hierarchy
+// (trace/csg.h). A node's crossings are its children's, each kept where the node's rule allows;
+// it lives in world space, as its children carry their whole transforms.
+struct CsgNode;
+struct CsgShape {
+  const CsgNode* node = nullptr;  // World's, set once every primitive is in place
+};
+// In trace/csg.cpp. The hit's `leaf` names the child primitive crossed.
+bool intersect(const CsgShape& s, const Vec3& o, const Vec3& d, double tmin, double tmax, ShapeHit& hit);
+bool inside(const CsgShape& s, const Vec3& p);
+inline Vec3 normal(const CsgShape&, const Vec3&, const ShapeHit&) {
+  return Vec3(0, 1, 0);  // never asked: a node's hit is recorded as its leaf's
+}
 
 // Laid out for the intersection loop: the flags, then the map and the shape's data, so a test
 // touches few cache lines. Planes and triangles live in world space and need no map: their data
@@ -33,6 +47,7 @@ struct Primitive {
   bool opaque = true;        // its filter colour is black: it blocks light outright
   bool finite = true;        // has a bounding box (all but plane and quadric)
   bool degenerate = false;   // can never be hit (zero size)
+  bool inverted = false;     // `inverse`: its inside test gives the opposite
   uint32_t object = 0;       // index into ir::Scene::objects
   // A smooth triangle's vertex normals, in a table beside the primitives (World's): kept out
   // of the union, which they would make 104 bytes larger for every primitive.
@@ -53,6 +68,7 @@ struct Primitive {
     Local local;
     PlaneShape plane;        // world space
     TriangleShape triangle;  // world space; also a smooth triangle's face
+    CsgShape csg;            // world space
   };
 };
 
@@ -70,6 +86,7 @@ template <class F>
     case ShapeKind::Cone: return f(p.local.cone);
     case ShapeKind::Plane: return f(p.plane);
     case ShapeKind::Quadric: return f(p.local.quadric);
+    case ShapeKind::Csg: return f(p.csg);
     default: return f(p.triangle);  // Triangle and SmoothTriangle: the same face
   }
 }
@@ -119,9 +136,9 @@ inline Vec3 world_normal(const Primitive& p, const Ray& ray, const ShapeHit& hit
 }
 
 inline bool inside(const Primitive& p, const Vec3& world_point) {
-  if (p.degenerate) return false;
+  if (p.degenerate) return p.inverted;
   const Vec3 q = p.transformed ? p.local.to_shape.point(world_point) : world_point;
-  return with_shape(p, [&](const auto& s) { return inside(s, q); });
+  return p.inverted != with_shape(p, [&](const auto& s) { return inside(s, q); });
 }
 
 }  // namespace povc::trace

@@ -105,7 +105,7 @@ Vec3 Tracer::shade(const Ray& ray, const Hit& hit, const InteriorStack& media, i
   if (std::min(1.0, std::abs(grey(fil))) > s.min_weight) {
     const double w = weight * max3(glm::abs(fil));
     InteriorStack inner = media;
-    const double eta = inner.cross(hit.object, world_.iors());
+    const double eta = inner.cross(hit.medium, world_.iors());
     if (std::abs(eta - 1.0) < kEpsilon) {
       colour += fil * trace({p, d}, inner, level, true, w, RayKind::Refracted, nesting + 1);
     } else {
@@ -179,10 +179,11 @@ Vec3 Tracer::light_arriving(size_t light_index, const Vec3& point, const Vec3& t
     double next;
     int listed;  // how many crossings `t` lists, or -1: search each time
     int taken;   // how many of them the walk has passed
+    uint32_t leaf;  // the primitive of the next crossing (a CSG node's child, or the candidate)
     double t[kMaxListedCrossings];
   } cand[World::ShadowCandidates::kMax];
   auto next_after = [&](Candidate& c, uint32_t prim, double from) {
-    if (c.listed < 0) return world_.first_crossing(prim, ray, from, end, stats_);
+    if (c.listed < 0) return world_.first_crossing(prim, ray, from, end, c.leaf, stats_);
     while (c.taken < c.listed && !(c.t[c.taken] > from)) ++c.taken;
     return c.taken < c.listed && c.t[c.taken] < end ? c.t[c.taken] : kNoCrossing;
   };
@@ -192,6 +193,7 @@ Vec3 Tracer::light_arriving(size_t light_index, const Vec3& point, const Vec3& t
     c.listed = world_.listed_crossings(candidates.prim[k], ray, listed, stats_);
     for (int j = 0; j < c.listed; ++j) c.t[j] = listed[j].t;
     c.taken = 0;
+    c.leaf = candidates.prim[k];
     c.next = next_after(c, candidates.prim[k], kShadowTolerance);
   }
   for (;;) {
@@ -200,7 +202,7 @@ Vec3 Tracer::light_arriving(size_t light_index, const Vec3& point, const Vec3& t
       if (cand[c].next < kNoCrossing && (nearest < 0 || cand[c].next < cand[nearest].next)) nearest = c;
     if (nearest < 0) break;
     const double at = cand[nearest].next;
-    light *= filter_of(candidates.prim[nearest]);
+    light *= filter_of(cand[nearest].leaf);
     for (int c = 0; c < candidates.count; ++c)
       if (cand[c].next <= at + kShadowTolerance)
         cand[c].next = next_after(cand[c], candidates.prim[c], at + kShadowTolerance);

@@ -28,7 +28,7 @@ void World::build(const ir::Scene& scene, Workers& workers) {
   // First pass: where each object goes (the hierarchy, the infinite list, or nowhere). The
   // primitives are made again afterwards, straight into their final order, so no second copy
   // of them is ever held; the hierarchy's build asks for each object's box as it needs it.
-  enum Place : uint8_t { kInHierarchy, kInfinite, kDegenerate };
+  enum Place : uint8_t { kInHierarchy, kInfinite, kDegenerate, kPart };
   std::vector<uint8_t> place(n);
   iors_.resize(n);
   std::vector<uint32_t> finite, infinite, degenerate;
@@ -38,6 +38,11 @@ void World::build(const ir::Scene& scene, Workers& workers) {
       for (uint32_t k = begin; k < end; ++k) {
         const Primitive p = primitive(k);
         iors_[k] = ir::finish_of(scene, scene.objects[k]).ior;
+        if (scene.objects[k].part) {
+          place[k] = kPart;
+          if (p.casts_shadow && !p.opaque) transparent[part] = 1;  // a node it belongs to may cast
+          continue;
+        }
         if (p.degenerate) {
           place[k] = kDegenerate;
           continue;
@@ -54,12 +59,13 @@ void World::build(const ir::Scene& scene, Workers& workers) {
     for (uint32_t k = 0; k < n; ++k)
       (place[k] == kInHierarchy ? finite : place[k] == kInfinite ? infinite : degenerate).push_back(k);
     // The box is ours, not lower/'s copy, so the hierarchy always matches the intersection code.
-    bvh_.build([&](uint32_t k) { return ir::world_bounds(scene.objects[k]); }, finite, workers);
+    bvh_.build([&](uint32_t k) { return ir::world_bounds(scene, k); }, finite, workers);
   }
 
   // Second pass: the primitives in their final order, the finite ones in the hierarchy's item
-  // order (a leaf's objects sit together), then the infinite ones, then the degenerate ones
-  // (never hit; kept so every object has one). Each thread makes its own part in place.
+  // order (a leaf's objects sit together), then the infinite ones, then the CSG parts and the
+  // degenerate ones (never hit alone; kept so every object has one). Each thread makes its own
+  // part in place.
   std::vector<uint32_t> object_at;  // the object behind each primitive
   object_at.reserve(n);
   for (uint32_t item : bvh_.order()) object_at.push_back(finite[item]);
@@ -85,6 +91,46 @@ void World::build(const ir::Scene& scene, Workers& workers) {
       prims_[i].smooth = static_cast<uint32_t>(smooth_.size());
       smooth_.push_back(sn);
     }
+  link_csg(scene, object_at);
+}
+
+void World::link_csg(const ir::Scene& scene, const std::vector<uint32_t>& object_at) {
+  const auto n = static_cast<uint32_t>(object_at.size());
+  medium_.resize(n);
+  for (uint32_t k = 0; k < n; ++k) medium_[k] = k;
+  for (const auto& [object, medium] : scene.shared_media) medium_[object] = medium_[medium];
+  size_t nodes = 0;
+  for (const Primitive& p : prims_) nodes += p.kind == ShapeKind::Csg;
+  if (nodes == 0) return;
+  std::vector<uint32_t> prim_of(n);
+  for (uint32_t i = 0; i < n; ++i) prim_of[object_at[i]] = i;
+  csg_nodes_.reserve(nodes);
+  for (uint32_t i = 0; i < n; ++i) {
+    Primitive& p = prims_[i];
+    if (p.kind != ShapeKind::Csg) continue;
+    const auto& csg = std::get<ir::Csg>(scene.objects[p.object].shape);
+    CsgNode& node = csg_nodes_.emplace_back();
+    node.op = csg.op;
+    node.prims = prims_.data();
+    for (uint32_t c : csg.children) node.children.push_back(prim_of[c]);
+    for (uint32_t c : csg.clips) node.clips.push_back(prim_of[c]);
+    p.csg.node = &node;
+  }
+  // A node blocks light outright only if every child does; its children's medium is the
+  // topmost node's. Both walk down from each top-level node.
+  auto walk = [&](auto& self, uint32_t prim, uint32_t medium) -> bool {
+    Primitive& p = prims_[prim];
+    medium_[p.object] = medium;
+    if (p.kind != ShapeKind::Csg) return p.opaque;
+    bool opaque = true;
+    for (uint32_t c : p.csg.node->children) opaque &= self(self, c, medium);
+    for (uint32_t c : p.csg.node->clips) self(self, c, medium);
+    p.opaque = opaque;
+    return opaque;
+  };
+  for (uint32_t i = 0; i < n; ++i)
+    if (prims_[i].kind == ShapeKind::Csg && !scene.objects[prims_[i].object].part)
+      walk(walk, i, medium_[prims_[i].object]);
 }
 
 template <class Test>
@@ -137,7 +183,8 @@ bool World::blocked_collecting(const Ray& ray, double tmin, double tmax, uint32_
 
 Hit World::record(const Ray& ray, const SurfaceHit& hit) const {
   const Primitive& p = prims_[hit.prim];
-  return {ray.at(hit.local.t), world_normal(p, ray, hit.local, smooth_.data()), p.object, hit.local.t};
+  return {ray.at(hit.local.t), world_normal(p, ray, hit.local, smooth_.data()), p.object,
+          medium_[p.object], hit.local.t};
 }
 
 InteriorStack World::containing(const Vec3& point) const {

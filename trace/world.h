@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "trace/bvh.h"
+#include "trace/csg.h"
 #include "trace/hit.h"
 #include "trace/interior_stack.h"
 #include "trace/ir.h"
@@ -31,6 +32,9 @@ class World {
   explicit World(const ir::Scene& scene, int threads = 0);
   // Built on the threads of `workers`.
   World(const ir::Scene& scene, Workers& workers);
+  // CSG nodes point into the primitives: a World stays where it was built.
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
 
   std::span<const Primitive> primitives() const { return prims_; }
   const std::vector<double>& iors() const { return iors_; }
@@ -66,11 +70,15 @@ class World {
   // As blocked(), and fills `candidates` in the same traversal.
   bool blocked_collecting(const Ray& ray, double tmin, double tmax, uint32_t hint, uint32_t& blocker,
                           ShadowCandidates& candidates, RenderStats& stats) const;
-  // The distance of primitive k's nearest crossing with tmin < t < tmax, or kNoCrossing.
-  double first_crossing(uint32_t k, const Ray& ray, double tmin, double tmax, RenderStats& stats) const {
+  // The distance of primitive k's nearest crossing with tmin < t < tmax, or kNoCrossing; `leaf`
+  // is the primitive crossed (k, or a CSG node's child).
+  double first_crossing(uint32_t k, const Ray& ray, double tmin, double tmax, uint32_t& leaf,
+                        RenderStats& stats) const {
     ++stats.object_tests;
     ShapeHit h;
-    return intersect(prims_[k], ray, tmin, tmax, h) ? h.t : kNoCrossing;
+    if (!intersect(prims_[k], ray, tmin, tmax, h)) return kNoCrossing;
+    leaf = leaf_of(k, h);
+    return h.t;
   }
 
   // Every crossing of primitive k along the ray, nearest first, if its shape lists them all at
@@ -89,6 +97,11 @@ class World {
 
  private:
   void build(const ir::Scene& scene, Workers& workers);
+  // The CSG nodes linked to their children's primitives, their opacity and the objects' media.
+  void link_csg(const ir::Scene& scene, const std::vector<uint32_t>& object_at);
+  uint32_t leaf_of(uint32_t k, const ShapeHit& h) const {
+    return prims_[k].kind == ShapeKind::Csg ? h.leaf : k;
+  }
   template <bool kShadow>
   bool nearest_if(const Ray& ray, double tmin, double tmax, SurfaceHit& hit, RenderStats& stats) const;
   // The any-hit search both blocked() forms share: the hint first, then the infinite objects,
@@ -102,6 +115,10 @@ class World {
   std::vector<Primitive, UninitialisedAllocator<Primitive>> prims_;
   std::vector<SmoothNormals> smooth_;  // smooth triangles' normals (Primitive::smooth)
   std::vector<double> iors_;           // per object, for the interior stack
+  // Per object, the object whose medium a ray crossing it enters or leaves: a CSG node's
+  // children's is the topmost node's (the whole node is one interior), any other's its own.
+  std::vector<uint32_t> medium_;
+  std::vector<CsgNode> csg_nodes_;  // sized once: primitives point at them
   std::vector<uint32_t> unbounded_;    // infinite primitives
   Bvh bvh_;
   bool transparent_casters_ = false;
@@ -117,7 +134,7 @@ bool World::nearest_if(const Ray& ray, double tmin, double tmax, SurfaceHit& hit
     ++stats.object_tests;
     if (intersect(p, ray, tmin, best, h)) {
       best = h.t;
-      hit = {k, h};
+      hit = {leaf_of(k, h), h};
       found = true;
     }
     return false;

@@ -6,11 +6,14 @@
 // crossing with tmin < t < tmax.
 #pragma once
 
+#include <cstdint>
+
 namespace povc::trace {
 
 struct ShapeHit {
   double t = 0;
   int part = 0;  // box: side 0..5 (axis = part / 2); cylinder, cone: kBase, kCap or kSide
+  uint32_t leaf = 0;  // a CSG node's: which of World's primitives (a child's, at any depth) was hit
 };
 
 // Convex shapes whose routine finds every crossing at once (sphere, box) list them, nearest

@@ -1,4 +1,4 @@
 union {
   sphere { 0, 1 }
-  box { 0, 1 }
+  torus { 1, 0.25 }
 }
