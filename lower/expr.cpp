@@ -497,6 +497,9 @@ Interpreter::Expr Interpreter::postfix() {
            "components are .x .y .z .t (.u .v) of a vector, .red .green .blue .filter .transmit .gray of a "
            "colour");
     }
+    if (!e.is_string && e.num.kind == NumKind::Float && unsupported_sink_ && *unsupported_sink_) {
+      continue;  // the float stands in for a value povc cannot make yet: the statement is reported so
+    }
     if (e.is_string || e.num.kind == NumKind::Float) {
       fail(where, fmt::format("'.{}' needs a vector or a colour but this is {}", m.text,
                               e.is_string ? "a string" : "a float"));

@@ -140,13 +140,16 @@ std::optional<ObjectValue> Interpreter::read_object(std::optional<Unsupported>& 
        has_open_modifiers(k) ? std::span<const std::string_view>(kCylinderModifiers)
                              : std::span<const std::string_view>(kModifiers),
        [&] {
+         // A parameter that used a value povc cannot make yet (which stands in as 1): the object
+         // is reported as unsupported, so its values are not checked.
+         auto standin = [&] { return unsupported || (unsupported_sink_ && *unsupported_sink_); };
          switch (k.id) {
            case kw("sphere"): {
              ParamReader p = with_help(kSphereHelp);
              const Vec3 c = vec(p, "the center of the sphere (a vector such as <0, 1, 0>)");
              const Tok r_tok = peek();
              const double r = flt(p, "the radius of the sphere (a float)");
-             if (r <= 0) {
+             if (r <= 0 && !standin()) {
                error(r_tok.range, fmt::format("the radius of a sphere must be positive, not {}", r));
                ok = false;
              }
@@ -167,11 +170,11 @@ std::optional<ObjectValue> Interpreter::read_object(std::optional<Unsupported>& 
              const Vec3 cap = vec(p, "the cap point of the cylinder (a vector)");
              const Tok r_tok = peek();
              const double r = flt(p, "the radius of the cylinder (a float)");
-             if (r <= 0) {
+             if (r <= 0 && !standin()) {
                error(r_tok.range, fmt::format("the radius of a cylinder must be positive, not {}", r));
                ok = false;
              }
-             if (base == cap) {
+             if (base == cap && !standin()) {
                error(k.range, "the base and the cap of this cylinder are the same point")
                    .with_note(cap_tok.range, "the cap is here");
                ok = false;
@@ -189,16 +192,16 @@ std::optional<ObjectValue> Interpreter::read_object(std::optional<Unsupported>& 
              const Tok r1_tok = peek();
              const double r1 = flt(p, "the cap radius of the cone (a float)");
              for (const auto& [r, t] : {std::pair{r0, r0_tok}, std::pair{r1, r1_tok}}) {
-               if (r < 0) {
+               if (r < 0 && !standin()) {
                  error(t.range, fmt::format("the radius of a cone must not be negative, not {}", r));
                  ok = false;
                }
              }
-             if (r0 == 0 && r1 == 0) {
+             if (r0 == 0 && r1 == 0 && !standin()) {
                error(k.range, "both radii of this cone are zero");
                ok = false;
              }
-             if (base == cap) {
+             if (base == cap && !standin()) {
                error(k.range, "the base and the cap of this cone are the same point")
                    .with_note(cap_tok.range, "the cap is here");
                ok = false;
@@ -215,7 +218,7 @@ std::optional<ObjectValue> Interpreter::read_object(std::optional<Unsupported>& 
              const Tok n_tok = peek();
              const Vec3 n = vec(p, "the normal of the plane (a vector)");
              const double d = flt(p, "the distance of the plane (a float)");
-             if (n == Vec3(0.0)) {
+             if (n == Vec3(0.0) && !standin()) {
                error(n_tok.range, "the normal of a plane must not be zero");
                ok = false;
              }
@@ -236,7 +239,7 @@ std::optional<ObjectValue> Interpreter::read_object(std::optional<Unsupported>& 
              const Vec3 a = vec(p, "the first corner of the triangle (a vector)");
              const Vec3 b = vec(p, "the second corner of the triangle (a vector)");
              const Vec3 c = vec(p, "the third corner of the triangle (a vector)");
-             if (is_degenerate_triangle(a, b, c)) {
+             if (is_degenerate_triangle(a, b, c) && !standin()) {
                warning(k.range, "degenerate triangle: its corners are on one line; it is dropped");
                dropped = true;
              }
@@ -252,12 +255,12 @@ std::optional<ObjectValue> Interpreter::read_object(std::optional<Unsupported>& 
                const Tok n_tok = peek();
                normals[i] =
                    vec(p, {"the normal at the {} corner of the smooth_triangle (a vector)", kOrdinal[i]});
-               if (normals[i] == Vec3(0.0)) {
+               if (normals[i] == Vec3(0.0) && !standin()) {
                  error(n_tok.range, "the normal of a smooth_triangle corner must not be zero");
                  ok = false;
                }
              }
-             if (ok && is_degenerate_triangle(pts[0], pts[1], pts[2])) {
+             if (ok && !standin() && is_degenerate_triangle(pts[0], pts[1], pts[2])) {
                warning(k.range, "degenerate triangle: its corners are on one line; it is dropped");
                dropped = true;
              }
