@@ -4,8 +4,9 @@
     gen_scenes.py sphereflake          # 7,381 reflective metallic spheres over a mirror plane
     gen_scenes.py field COUNT          # COUNT spheres, boxes, cylinders, cones on a mirror floor
     gen_scenes.py glass COUNT          # COUNT glass spheres and boxes, ior 1.5
+    gen_scenes.py csg COUNT            # COUNT differences (a box minus a sphere) on a mirror floor
 
-Only the language povc reads (no loops or macros: every object is written out), so that povc
+Plain SDL (no loops or macros: every object is written out), so that povc
 and POV-Ray 3.7 read the same file. Objects never overlap and never share a face with the
 floor or with each other, so the two renderers' images can be compared pixel by pixel.
 Python 3 standard library only.
@@ -187,8 +188,48 @@ def glass(out, count):
                 n += 1
 
 
+# --- (e) csg --------------------------------------------------------------------------------
+
+def csg(out, count):
+    """COUNT differences on the field's jittered grid: a box with a sphere taken out of its top
+    corner, turned about y, so that camera and shadow rays meet the cut surfaces. Two lines per
+    object."""
+    rng = random.Random(20261220)
+    cols = max(1, math.ceil(math.sqrt(count)))
+    rows = math.ceil(count / cols)
+    cell = 1.2
+    side = cols * cell
+    out.write(HEADER)
+    out.write("global_settings { assumed_gamma 1.0 max_trace_level 5 }\n")
+    out.write(f"camera {{ location {vec(0, side * 0.35, -side * 0.62)} "
+              f"look_at {vec(0, 0, side * 0.02)} angle 62 right x*4/3 up y }}\n")
+    out.write(f"light_source {{ {vec(side * 0.8, side * 1.2, -side * 0.9)} color rgb <1, 1, 0.95> }}\n")
+    out.write(f"light_source {{ {vec(-side, side * 0.7, -side * 0.4)} color rgb <0.35, 0.35, 0.45> }}\n")
+    out.write("background { color rgb <0.3, 0.4, 0.6> }\n")
+    out.write("plane { y, 0 pigment { color rgb <0.2, 0.2, 0.22> } finish { reflection 0.3 } }\n")
+    x0 = -side / 2
+    z0 = -rows * cell / 2
+    n = 0
+    for row in range(rows):
+        for col in range(cols):
+            if n == count:
+                break
+            s = rng.uniform(0.2, 0.36)           # half-size: the turned box stays in its cell
+            j = cell / 2 - 1.42 * s - 0.02
+            x = x0 + (col + 0.5) * cell + rng.uniform(-j, j)
+            z = z0 + (row + 0.5) * cell + rng.uniform(-j, j)
+            rgb = ",".join(num(rng.random(), 2) for _ in range(3))
+            cut = ",".join(num(rng.random(), 2) for _ in range(3))
+            r = num(s * rng.uniform(0.8, 1.2))
+            out.write(f"difference {{ box {{ {cvec(-s, 0, -s)}, {cvec(s, 2 * s, s)} pigment {{ rgb <{rgb}> }} }} "
+                      f"sphere {{ {cvec(s, 2 * s, -s)}, {r} pigment {{ rgb <{cut}> }} }}\n"
+                      f"  finish {{ phong 0.5 }} rotate {num(rng.uniform(0, 90), 1)}*y "
+                      f"translate {cvec(x, 0.003, z)} }}\n")
+            n += 1
+
+
 def main(argv):
-    if len(argv) < 2 or argv[1] not in ("sphereflake", "field", "glass"):
+    if len(argv) < 2 or argv[1] not in ("sphereflake", "field", "glass", "csg"):
         sys.exit(__doc__)
     out = sys.stdout
     if argv[1] == "sphereflake":
@@ -196,7 +237,7 @@ def main(argv):
     else:
         if len(argv) != 3 or not argv[2].isdigit() or int(argv[2]) < 1:
             sys.exit(f"usage: gen_scenes.py {argv[1]} COUNT")
-        (field if argv[1] == "field" else glass)(out, int(argv[2]))
+        {"field": field, "glass": glass, "csg": csg}[argv[1]](out, int(argv[2]))
 
 
 if __name__ == "__main__":

@@ -107,6 +107,7 @@ scenes=(
   "field_20000|field 20000|1024|768"
   "field_200000|field 200000|1024|768"
   "glass_500|glass 500|1024|768"
+  "csg_10000|csg 10000|1024|768"
 )
 thread_scenes=(sphereflake field_20000 glass_500)   # povc with 1 thread against 2
 field_scenes=(field_2000 field_20000 field_200000)  # time per ray against object count
@@ -117,7 +118,7 @@ for s in "${scenes[@]}"; do
   IFS='|' read -r name gen w h <<< "$s"
   # shellcheck disable=SC2086  # gen is the generator's arguments, split on purpose
   python3 "$bench/gen_scenes.py" $gen > "$name.pov"
-  objects=$(grep -c -E '^(sphere|box|cylinder|cone|plane) ' "$name.pov")
+  objects=$(grep -c -E '^(sphere|box|cylinder|cone|plane|difference) ' "$name.pov")
   echo -e "$name\t$objects\t$(stat -c %s "$name.pov")\t$((w / div))\t$((h / div))" >> "$work/scenes.tsv"
 done
 echo "bench: scenes in $work" >&2
