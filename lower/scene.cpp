@@ -393,12 +393,19 @@ void Interpreter::read_global_settings(std::optional<Unsupported>& unsupported) 
           skip();
           const Tok v = peek();
           const double g = read_float("a value after 'assumed_gamma'");
-          if (g != 1) {
-            warning({t.range.file, t.range.begin, last_range_.end},
-                    fmt::format("povc renders in linear colour: assumed_gamma {} is treated as 1", g))
-                .with_help("write 'assumed_gamma 1' to compare with POV-Ray");
+          const SourceRange where{t.range.file, t.range.begin, last_range_.end};
+          if (!(g > 0) || !std::isfinite(g)) {
+            error(v.range, fmt::format("assumed_gamma must be a positive number, not {}", g));
+          } else if (options_.compat == ir::Compat::Povray37) {
+            // POV-Ray 3.7 renders in linear colour and writes each channel raised to the power
+            // assumed_gamma / File_Gamma; povc's files have the gamma 1.
+            out_.set_output_gamma(g);
+          } else if (g != 1) {
+            warning(where, fmt::format("the assignment's rules render in linear colour: assumed_gamma {} is "
+                                       "treated as 1",
+                                       g))
+                .with_help("--compat povray37 writes the picture POV-Ray would");
           }
-          (void)v;
           return true;
         }
         default: break;

@@ -34,6 +34,7 @@ class SceneBuilder {
   void set_ambient_light(const Vec3& colour) { ambient_light_ = colour; }
   void set_max_trace_level(int n) { max_trace_level_ = n; }
   void set_adc_bailout(double v) { adc_bailout_ = v; }
+  void set_output_gamma(double v) { scene_.settings.output_gamma = v; }
 
   // The IR, every default and override applied.
   ir::Scene finish();

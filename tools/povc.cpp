@@ -407,6 +407,7 @@ int run(const Args& a) {
     std::cerr << "povc: error: " << error << "\n";
     return kIoError;
   }
+  writer->set_gamma(ir.settings.output_gamma);
   double encode_s = 0;
   povc::trace::RenderOptions render_options;
   render_options.width = a.width;

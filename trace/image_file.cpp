@@ -35,10 +35,19 @@ bool ends_with_ppm(const std::string& path) {
 }
 
 // One row of samples, big-endian for 16 bits (as both PNG and PPM want).
-void pack_row(const glm::vec3* row, int width, int bit_depth, std::vector<unsigned char>& out) {
+void pack_row(const glm::vec3* row, int width, int bit_depth, double gamma, std::vector<unsigned char>& out) {
   static_assert(sizeof(glm::vec3) == 3 * sizeof(float), "pixels are read as one run of floats");
   const size_t samples = static_cast<size_t>(width) * 3;
   const float* in = &row->x;  // r, g, b, r, ...
+  std::vector<float> encoded;
+  if (gamma != 1) {
+    encoded.resize(samples);
+    for (size_t s = 0; s < samples; ++s) {
+      const double c = in[s] > 0 ? (in[s] < 1 ? in[s] : 1.0) : 0.0;
+      encoded[s] = static_cast<float>(std::pow(c, gamma));
+    }
+    in = encoded.data();
+  }
   out.resize(samples * (bit_depth / 8));
   unsigned char* o = out.data();
   if (bit_depth == 16) {
@@ -354,7 +363,7 @@ std::string ImageWriter::write_rows(const Rows& rows) {
   if (rows.first != rows_done_ || rows.count < 0 || rows.first + rows.count > height_)
     return error_ = fmt::format("rows {} to {} are out of order", rows.first, rows.first + rows.count - 1);
   for (int j = 0; j < rows.count && error_.empty(); ++j) {
-    pack_row(rows.pixels + static_cast<size_t>(j) * width_, width_, bit_depth_, row_);
+    pack_row(rows.pixels + static_cast<size_t>(j) * width_, width_, bit_depth_, gamma_, row_);
     fail(encoder_->row(row_));
   }
   rows_done_ += rows.count;

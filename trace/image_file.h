@@ -31,6 +31,10 @@ class ImageWriter {
   ImageWriter(const ImageWriter&) = delete;
   ImageWriter& operator=(const ImageWriter&) = delete;
 
+  // Each clamped channel is raised to `exponent` before it is quantised (ir::Settings::
+  // output_gamma); 1, the default, writes the values as they are.
+  void set_gamma(double exponent) { gamma_ = exponent; }
+
   // The next rows: they must follow the rows written so far. Returns an empty string, or what
   // went wrong (then every later call fails the same way).
   std::string write_rows(const Rows& rows);
@@ -53,6 +57,7 @@ class ImageWriter {
   std::FILE* file_ = nullptr;
   std::unique_ptr<Encoder> encoder_;
   int width_ = 0, height_ = 0, bit_depth_ = 8, rows_done_ = 0;
+  double gamma_ = 1;
   std::vector<unsigned char> row_;  // one row packed for the encoder
   std::string error_;
 };

@@ -199,6 +199,9 @@ struct Settings {
   Vec3 background{0.0};
   int max_depth = 5;
   double min_weight = 1.0 / 255.0;  // also adc_bailout for the transmitted-light test
+  // The exponent each clamped channel takes on its way to the file: POV-Ray 3.7's
+  // assumed_gamma over the file's gamma (1: linear output, the assignment's rule).
+  double output_gamma = 1;
 };
 
 struct Scene {

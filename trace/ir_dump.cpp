@@ -78,6 +78,7 @@ std::string dump(const Scene& scene) {
   line(fmt::format("  background {}", vec(s.background)));
   line(fmt::format("  max_depth {}", s.max_depth));
   line(fmt::format("  min_weight {}", num(s.min_weight)));
+  if (s.output_gamma != 1) line(fmt::format("  output_gamma {}", num(s.output_gamma)));
 
   const Camera& c = scene.camera;
   line("camera");

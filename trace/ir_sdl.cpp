@@ -91,8 +91,9 @@ std::string print_sdl(const Scene& scene, const std::string& source) {
       "#version 3.7;\n",
       source);
   const Settings& s = scene.settings;
-  out += fmt::format("global_settings {{ assumed_gamma 1.0 ambient_light rgb {} max_trace_level {} adc_bailout {} }}\n",
-                     vec(s.ambient_light), s.max_depth, num(s.min_weight));
+  out += fmt::format("global_settings {{ assumed_gamma {} ambient_light rgb {} max_trace_level {} adc_bailout {} }}\n",
+                     s.output_gamma == 1 ? "1.0" : num(s.output_gamma), vec(s.ambient_light), s.max_depth,
+                     num(s.min_weight));
   out += fmt::format("background {{ rgb {} }}\n", vec(s.background));
   const Camera& c = scene.camera;
   out += fmt::format("camera {{ location {} direction {} up {} right {} }}\n", vec(c.location), vec(c.direction),

@@ -400,13 +400,22 @@ TEST_CASE("lower scene: settings defaults by compat, scene values, command-line 
   }
 }
 
-TEST_CASE("lower scene: assumed_gamma other than 1 is a warning; #version is accepted") {
+TEST_CASE("lower scene: assumed_gamma is the output's exponent under POV-Ray's rules, a warning under the "
+          "assignment's; #version is accepted") {
   auto r = run("#version 3.7;\nglobal_settings { assumed_gamma 2.2 }\n");
   REQUIRE(r->scene);
   CHECK(r->warnings() == 1);
+  CHECK(r->scene->settings.output_gamma == 1);
   auto q = run("#version 3.7;\nglobal_settings { assumed_gamma 1.0 }\n");
   REQUIRE(q->scene);
   CHECK(q->warnings() == 0);
+  lower::CompileOptions pov;
+  pov.compat = ir::Compat::Povray37;
+  auto p = run("#version 3.7;\nglobal_settings { assumed_gamma 2.2 }\n", pov);
+  REQUIRE(p->scene);
+  CHECK(p->warnings() == 0);
+  CHECK(p->scene->settings.output_gamma == 2.2);
+  CHECK(run("global_settings { assumed_gamma -1 }\n")->errors() == 1);
 }
 
 TEST_CASE("lower scene: light sources") {
