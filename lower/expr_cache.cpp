@@ -112,7 +112,6 @@ void Interpreter::record_call(const Tok& name, std::span<const ArgValue> args, S
   }
   std::vector<SourceRange>& ranges = recording_->ranges;
   const auto first = static_cast<uint32_t>(ranges.size());
-  ranges.push_back(name.range);
   for (const ArgValue& a : args) ranges.push_back(a.e.range);
   ranges.push_back(where);
   record_step(ExprTrace::Op::Call, name.id, 0, static_cast<uint32_t>(args.size()), first);
@@ -180,19 +179,11 @@ bool Interpreter::replay(const ExprTrace& trace, Expr& out) {
       }
       case ExprTrace::Op::ColourForm: stack[top - 1] = colour_keyword_value(s.code, stack[top - 1]); break;
       case ExprTrace::Op::Call: {
+        // A recorded call is of a function of numbers only (record_call).
         top -= s.b;
-        replay_args_.resize(s.b);
-        for (size_t i = 0; i < s.b; ++i) {
-          replay_args_[i].e.num = stack[top + i];
-          replay_args_[i].e.range = trace.ranges[s.c + 1 + i];
-        }
-        Tok name;
-        name.kind = ast::TokenKind::Keyword;
-        name.id = s.code;
-        name.range = trace.ranges[s.c];
-        name.text = grammar::keyword_text(s.code);
-        stack[top++] =
-            apply_builtin(name, std::span(replay_args_.data(), s.b), trace.ranges[s.c + 1 + s.b]).num;
+        stack[top] = *numeric_builtin(s.code, std::span(stack + top, s.b), std::span(&trace.ranges[s.c], s.b),
+                                      trace.ranges[s.c + s.b]);
+        ++top;
         break;
       }
     }

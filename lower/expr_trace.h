@@ -29,7 +29,7 @@ struct ExprTrace {
     Member,      // .x .y ...: a the component, or kGrey
     Vector,      // <...>: a components
     ColourForm,  // code: rgb, rgbf ...
-    Call,        // a: the name's token, b: the arguments, c: their ranges in `ranges` (then the call's)
+    Call,        // code: the function, b: the arguments, c: their ranges in `ranges` (then the call's)
   };
   static constexpr uint32_t kGrey = UINT32_MAX;
   struct Step {

@@ -226,33 +226,20 @@ Interpreter::Expr Interpreter::builtin_call(const Tok& name) {
   return out;
 }
 
-Interpreter::Expr Interpreter::apply_builtin(const Tok& name, std::span<const ArgValue> args,
-                                             SourceRange where) {
+// A function of numbers only: the replay of a recorded call (lower/expr_cache.cpp) comes here
+// straight from its stack of values.
+std::optional<Value> Interpreter::numeric_builtin(uint16_t id, std::span<const Value> args,
+                                                  std::span<const SourceRange> ranges, SourceRange where) {
   const size_t n = args.size();
-
-  auto f = [&](size_t i) { return args[i].e.num.c[0]; };
-  auto v3 = [&](size_t i) { return to_vector(args[i].e.num, args[i].e.range); };
+  auto f = [&](size_t i) { return args[i].c[0]; };
+  auto v3 = [&](size_t i) { return to_vector(args[i], ranges[i]); };
   auto floats = [&] {
     std::vector<double> out;
-    for (const ArgValue& a : args) out.push_back(a.e.num.c[0]);
+    for (const Value& a : args) out.push_back(a.c[0]);
     return out;
   };
-  // Each result below is returned moved: an Expr holds a string.
-  Expr out;
-  out.range = where;
-  auto number = [&](double v) {
-    out.num = Value::of_float(v);
-    return std::move(out);
-  };
-  auto vector = [&](const Vec3& v) {
-    out.num = Value::of_vec3(v);
-    return std::move(out);
-  };
-  auto text = [&](std::string s) {
-    out.is_string = true;
-    out.str = std::move(s);
-    return std::move(out);
-  };
+  auto number = [](double v) { return Value::of_float(v); };
+  auto vector = [](const Vec3& v) { return Value::of_vec3(v); };
   // A result with POV-Ray's error or warning, reported at the call.
   auto checked = [&](auto result) {
     if (!result.ok()) fail(where, result.error);
@@ -260,7 +247,7 @@ Interpreter::Expr Interpreter::apply_builtin(const Tok& name, std::span<const Ar
     return result.value;
   };
 
-  switch (name.id) {
+  switch (id) {
     case kw("abs"): return number(builtins::abs(f(0)));
     case kw("acos"): return number(checked(builtins::acos(f(0))));
     case kw("acosh"): return number(builtins::acosh(f(0)));
@@ -296,6 +283,47 @@ Interpreter::Expr Interpreter::apply_builtin(const Tok& name, std::span<const Ar
       return number(n == 3 ? builtins::select(f(0), f(1), f(2)) : builtins::select(f(0), f(1), f(2), f(3)));
     case kw("seed"): return number(random_.seed(f(0)));
     case kw("rand"): return number(checked(random_.rand(f(0))));
+    case kw("vdot"): return number(builtins::vdot(v3(0), v3(1)));
+    case kw("vlength"): return number(builtins::vlength(v3(0)));
+    case kw("vcross"): return vector(builtins::vcross(v3(0), v3(1)));
+    case kw("vnormalize"): return vector(checked(builtins::vnormalize(v3(0))));
+    case kw("vrotate"): return vector(builtins::vrotate(v3(0), v3(1)));
+    case kw("vaxis_rotate"): return vector(builtins::vaxis_rotate(v3(0), v3(1), f(2)));
+    case kw("vturbulence"): return vector(builtins::vturbulence(f(0), f(1), f(2), v3(3)));
+    default: return std::nullopt;
+  }
+}
+
+Interpreter::Expr Interpreter::apply_builtin(const Tok& name, std::span<const ArgValue> args,
+                                             SourceRange where) {
+  const size_t n = args.size();
+
+  auto f = [&](size_t i) { return args[i].e.num.c[0]; };
+  auto v3 = [&](size_t i) { return to_vector(args[i].e.num, args[i].e.range); };
+  // Each result below is returned moved: an Expr holds a string.
+  Expr out;
+  out.range = where;
+  auto number = [&](double v) {
+    out.num = Value::of_float(v);
+    return std::move(out);
+  };
+  auto vector = [&](const Vec3& v) {
+    out.num = Value::of_vec3(v);
+    return std::move(out);
+  };
+  auto text = [&](std::string s) {
+    out.is_string = true;
+    out.str = std::move(s);
+    return std::move(out);
+  };
+  // A result with POV-Ray's error or warning, reported at the call.
+  auto checked = [&](auto result) {
+    if (!result.ok()) fail(where, result.error);
+    if (!result.warning.empty()) warning(where, result.warning);
+    return result.value;
+  };
+
+  switch (name.id) {
     case kw("asc"): return number(builtins::asc(args[0].e.str));
     case kw("strlen"): return number(builtins::strlen(args[0].e.str));
     case kw("val"): return number(builtins::val(args[0].e.str));
@@ -324,13 +352,6 @@ Interpreter::Expr Interpreter::apply_builtin(const Tok& name, std::span<const Ar
         fail(args[1].e.range, "the format of datetime(...) must be a string");
       return text(checked(n == 2 ? builtins::datetime(f(0), args[1].e.str) : builtins::datetime(f(0))));
     }
-    case kw("vdot"): return number(builtins::vdot(v3(0), v3(1)));
-    case kw("vlength"): return number(builtins::vlength(v3(0)));
-    case kw("vcross"): return vector(builtins::vcross(v3(0), v3(1)));
-    case kw("vnormalize"): return vector(checked(builtins::vnormalize(v3(0))));
-    case kw("vrotate"): return vector(builtins::vrotate(v3(0), v3(1)));
-    case kw("vaxis_rotate"): return vector(builtins::vaxis_rotate(v3(0), v3(1), f(2)));
-    case kw("vturbulence"): return vector(builtins::vturbulence(f(0), f(1), f(2), v3(3)));
     case kw("defined"): return number(args[0].symbol != nullptr);
     case kw("dimensions"):
     case kw("dimension_size"): {
@@ -384,7 +405,19 @@ Interpreter::Expr Interpreter::apply_builtin(const Tok& name, std::span<const Ar
       }
       return vector(point);
     }
-    default: fail(where, fmt::format("the function '{}' is not supported by povc yet", name.text));
+    default: {
+      call_values_.clear();
+      call_ranges_.clear();
+      for (const ArgValue& a : args) {
+        call_values_.push_back(a.e.num);
+        call_ranges_.push_back(a.e.range);
+      }
+      if (std::optional<Value> v = numeric_builtin(name.id, call_values_, call_ranges_, where)) {
+        out.num = *v;
+        return out;
+      }
+      fail(where, fmt::format("the function '{}' is not supported by povc yet", name.text));
+    }
   }
 }
 

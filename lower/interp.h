@@ -422,6 +422,10 @@ class Interpreter {
     Symbol* symbol = nullptr;
   };
   Expr apply_builtin(const Tok& name, std::span<const ArgValue> args, SourceRange where);
+  // A function of numbers only (abs, rand, vdot ...) on its arguments' values and ranges;
+  // nothing if `id` is not one.
+  std::optional<Value> numeric_builtin(uint16_t id, std::span<const Value> args,
+                                       std::span<const SourceRange> ranges, SourceRange where);
   std::optional<Value> builtin_constant(const Tok& t);
   enum class ElementUse { Read, Assign, Test };
   Symbol* array_element(Symbol& array, const Tok& name, ElementUse use);
@@ -495,7 +499,9 @@ class Interpreter {
   FileTraces* last_traces_ = nullptr;
   std::vector<Value> replay_stack_;
   std::vector<const Value*> replay_names_;
-  std::vector<ArgValue> replay_args_;
+  // apply_builtin's arguments as numeric_builtin takes them.
+  std::vector<Value> call_values_;
+  std::vector<SourceRange> call_ranges_;
   uint64_t replayed_ = 0;
   int in_while_condition_ = 0;
   uint64_t loop_steps_ = 0;
