@@ -67,7 +67,7 @@ Symbol Interpreter::read_rvalue() {
     return s;
   };
   if (t.is(ast::TokenKind::Identifier)) {
-    Symbol* s = symbols_.find(t.text);
+    Symbol* s = symbols_.find(&slot_here(t));
     if (s && s->kind == Kind::Macro) {
       skip();
       call_macro(t, *std::get<std::shared_ptr<const MacroDef>>(s->value));
@@ -293,7 +293,7 @@ void Interpreter::run_declare(bool local) {
   }
   // The name's slot, cached by the name's token when it is read as written.
   Symbols::Slot** cached = nullptr;
-  if (plain()) cached = &declared_slot(frames_.back().file, frames_.back().pos);
+  if (plain()) cached = &token_slot(frames_.back().file, frames_.back().pos);
   const Tok name = next();
   if (!name.is(ast::TokenKind::Identifier)) {
     fail(name.range,

@@ -23,37 +23,43 @@ FileTraces& Interpreter::new_traces_of(const std::shared_ptr<const ast::TokenFil
   return t;
 }
 
-Symbols::Slot*& Interpreter::declared_slot(const std::shared_ptr<const ast::TokenFile>& file,
-                                           uint32_t index) {
+Symbols::Slot*& Interpreter::token_slot(const std::shared_ptr<const ast::TokenFile>& file, uint32_t index) {
   FileTraces& t = traces_of(file);
-  if (t.declared.empty()) t.declared.assign(file->tokens.size(), nullptr);
-  return t.declared[index];
+  if (t.names.empty()) t.names.assign(file->tokens.size(), nullptr);
+  return t.names[index];
 }
 
 Interpreter::Expr Interpreter::cached_expression(Reading how) {
-  auto read = [&] { return how == Reading::Full ? full_expression_read() : additive_read(); };
+  // One result for every path, so that a replay writes it in place (no Expr moved).
+  Expr out;
+  auto read = [&] { out = how == Reading::Full ? full_expression_read() : additive_read(); };
   // Only where the same tokens are likely read again: elsewhere a recording is wasted work.
-  if (recording_ || !options_.expression_cache || !plain() || !reads_repeat()) return read();
+  if (recording_ || !options_.expression_cache || !plain() || !reads_repeat()) {
+    read();
+    return out;
+  }
   const size_t frames = frames_.size();
   const uint32_t start = frames_.back().pos;
   FileTraces& traces = traces_of(frames_.back().file);
   int32_t& slot = traces.slot[size_t{start} * 2 + (how == Reading::Full ? 1 : 0)];
   if (slot > 0) {
-    Expr out;
     if (replay(traces.traces[static_cast<size_t>(slot - 1)], out)) {
       ++replayed_;
       return out;
     }
-    return read();  // a name changed its kind: this once, the tokens are read
+    read();  // a name changed its kind: this once, the tokens are read
+    return out;
   }
-  if (slot < 0) return read();
+  if (slot < 0) {
+    read();
+    return out;
+  }
 
   ExprTrace trace;
   const size_t diagnostics = diags_.all().size();
   recording_ = &trace;
-  Expr out;
   try {
-    out = read();
+    read();
   } catch (...) {
     recording_ = nullptr;
     slot = -1;

@@ -61,9 +61,9 @@ struct FileTraces {
   // Per token and reading (additive, full): 0 none yet, -1 not replayable, else index + 1.
   std::vector<int32_t> slot;
   std::vector<ExprTrace> traces;
-  // Per token: the slot of the name a #declare or #local there declares, once it has run (read
-  // again in a loop or a macro, it hashes nothing); empty until a declaration is cached.
-  std::vector<Symbols::Slot*> declared;
+  // Per token: the slot of the name written there, once a declaration or a use there has looked
+  // it up (read again in a loop or a macro, it hashes nothing); empty until the first.
+  std::vector<Symbols::Slot*> names;
 };
 
 }  // namespace povc::lower

@@ -589,7 +589,7 @@ void Interpreter::call_macro(const Tok& name, const MacroDef& macro) {
       const bool lone = first.is(ast::TokenKind::Identifier) && after.kind == ast::TokenKind::Punct &&
                         (after.id == ',' || after.id == ')');
       if (lone) {
-        std::shared_ptr<Symbol> s = symbols_.find_shared(first.text);
+        std::shared_ptr<Symbol> s = symbols_.find_shared(slot_here(first));
         if (!s) {
           fail(first.range,
                fmt::format("'{}' is passed to macro '{}' but is not declared", first.text, name.text),

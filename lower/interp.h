@@ -452,9 +452,14 @@ class Interpreter {
     return new_traces_of(file);
   }
   FileTraces& new_traces_of(const std::shared_ptr<const ast::TokenFile>& file);
-  // The cached slot of the name a declaration at token `index` of `file` declares (null until
-  // its first run).
-  Symbols::Slot*& declared_slot(const std::shared_ptr<const ast::TokenFile>& file, uint32_t index);
+  // The cached slot of the name written at token `index` of `file` (null until first looked up).
+  Symbols::Slot*& token_slot(const std::shared_ptr<const ast::TokenFile>& file, uint32_t index);
+  // The slot of the name `t`, the token at the read position (as peek() gave it), looked up once
+  // per token.
+  Symbols::Slot& slot_here(const Tok& t) {
+    const Frame& f = frames_.back();
+    return slot_of(&token_slot(f.file, f.pos), t.text);
+  }
   // `*cached` if set, else the name's slot (then kept in `*cached`, if there is one).
   Symbols::Slot& slot_of(Symbols::Slot** cached, std::string_view name) {
     if (cached && *cached) return **cached;

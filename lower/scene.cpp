@@ -57,7 +57,7 @@ bool Interpreter::statement() {
       fail(t.range, "unexpected '}' at top level: there is no open block to close");
     }
     if (t.is(ast::TokenKind::Identifier)) {
-      Symbol* s = symbols_.find(t.text);
+      Symbol* s = symbols_.find(&slot_here(t));
       if (s && s->kind == Kind::Macro) {
         skip();
         call_macro(t, *std::get<std::shared_ptr<const MacroDef>>(s->value));

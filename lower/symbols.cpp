@@ -116,9 +116,8 @@ Symbol* Symbols::find(const Slot* slot) const {
   return slot->stack.empty() ? nullptr : slot->stack.back().symbol.get();
 }
 
-std::shared_ptr<Symbol> Symbols::find_shared(std::string_view name) {
-  Binding* b = top(name);
-  return b ? b->symbol : nullptr;
+std::shared_ptr<Symbol> Symbols::find_shared(const Slot& slot) const {
+  return slot.stack.empty() ? nullptr : slot.stack.back().symbol;
 }
 
 Symbol* Symbols::find(std::string_view name) {

@@ -51,7 +51,7 @@ class Symbols {
   const Slot* slot(std::string_view name);
   Slot* slot_of(std::string_view name);
   Symbol* find(const Slot* slot) const;
-  std::shared_ptr<Symbol> find_shared(std::string_view name);
+  std::shared_ptr<Symbol> find_shared(const Slot& slot) const;
   // #declare (local = false) or #local (true), by POV-Ray's rules. Returns the symbol set.
   Symbol& declare(std::string_view name, Symbol value, bool local);
   // The same for a directive that began when `depth` scopes were open: the scopes its value
