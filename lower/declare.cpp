@@ -57,8 +57,6 @@ bool is_colour_start(const Tok& t) {
 
 Symbol Interpreter::read_rvalue() {
   const Tok t = peek();
-  Symbol out;
-  out.declared = t.range;
   std::optional<Unsupported> unsupported;
   SinkScope sink(*this, unsupported);
   auto finish = [&](Symbol s) {
@@ -312,20 +310,22 @@ void Interpreter::run_declare(bool local) {
     target = array_element(*array, name, ElementUse::Assign);
   }
   expect_punct('=', {"expected '=' after the declared name '{}'", name.text});
-  Symbol value;
-  try {
-    value = read_rvalue();
-  } catch (const StatementFailed&) {
-    // Its uses are not reported again.
-    Symbol invalid;
-    invalid.declared = name.range;
-    if (target) {
-      *target = invalid;
-    } else {
-      symbols_.declare(slot_of(cached, name.text), name.text, invalid, local, depth);
+  // The value made in place (a symbol is costly to move).
+  Symbol value = [&] {
+    try {
+      return read_rvalue();
+    } catch (const StatementFailed&) {
+      // Its uses are not reported again.
+      Symbol invalid;
+      invalid.declared = name.range;
+      if (target) {
+        *target = invalid;
+      } else {
+        symbols_.declare(slot_of(cached, name.text), name.text, std::move(invalid), local, depth);
+      }
+      throw;
     }
-    throw;
-  }
+  }();
   value.declared = name.range;
   const bool numeric = kind_is_numeric(value.kind);
   // Stored before the ';' is looked for: looking runs the directives that follow, which may use it.

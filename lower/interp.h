@@ -98,7 +98,16 @@ class Interpreter {
   Tok next();
   // next() when a directive or a frame's end comes first.
   Tok next_after_directives();
-  void skip() { next(); }
+  // next() without making the token, which the reader has looked at already.
+  void skip() {
+    if (const ast::Token* t = plain()) {
+      Frame& f = frames_.back();
+      last_range_ = {f.file_id, t->begin, t->end};
+      ++f.pos;
+      return;
+    }
+    next_after_directives();
+  }
   bool at_punct(uint16_t c) {
     if (const ast::Token* t = plain()) return t->kind == ast::TokenKind::Punct && t->id == c;
     return peek().is_punct(c);

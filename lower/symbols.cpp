@@ -91,7 +91,7 @@ void Symbols::pop_scope() {
   --depth_;
 }
 
-std::shared_ptr<Symbol> Symbols::make_symbol(Symbol value) {
+std::shared_ptr<Symbol> Symbols::make_symbol(Symbol&& value) {
   if (spare_.empty()) return std::make_shared<Symbol>(std::move(value));
   std::shared_ptr<Symbol> symbol = std::move(spare_.back());
   spare_.pop_back();
@@ -133,7 +133,7 @@ Symbol& Symbols::declare(std::string_view name, Symbol value, bool local, size_t
   return declare(*slot_of(name), name, std::move(value), local, depth);
 }
 
-Symbol& Symbols::declare(Slot& slot, std::string_view name, Symbol value, bool local, size_t depth) {
+Symbol& Symbols::declare(Slot& slot, std::string_view name, Symbol&& value, bool local, size_t depth) {
   const size_t top = std::clamp<size_t>(depth, 1, depth_) - 1;
   const size_t level = local ? top : 0;
   std::vector<Binding>& stack = slot.stack;

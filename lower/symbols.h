@@ -58,7 +58,7 @@ class Symbols {
   // opened since (a macro it called) are not its own.
   Symbol& declare(std::string_view name, Symbol value, bool local, size_t depth);
   // The same through the name's slot (slot_of(name)), found once for a declaration read again.
-  Symbol& declare(Slot& slot, std::string_view name, Symbol value, bool local, size_t depth);
+  Symbol& declare(Slot& slot, std::string_view name, Symbol&& value, bool local, size_t depth);
   // Binds `name` in the current scope to `symbol` itself (a macro parameter).
   void bind(std::string_view name, std::shared_ptr<Symbol> symbol);
   void bind(Slot& slot, std::shared_ptr<Symbol> symbol);
@@ -86,7 +86,7 @@ class Symbols {
   // A symbol of a closed scope that nothing else holds, kept for the next declaration: a macro's
   // #local makes a symbol at every call. Its value is cleared when kept (it may hold a file).
   std::vector<std::shared_ptr<Symbol>> spare_;
-  std::shared_ptr<Symbol> make_symbol(Symbol value);
+  std::shared_ptr<Symbol> make_symbol(Symbol&& value);
   // The names bound in each open scope, to unbind when it closes; scopes_[0] is the main file's.
   // Only the first depth_ are open: a closed scope's list is kept for the next, so that a macro
   // call allocates no list.
