@@ -55,18 +55,7 @@ const ast::Token& Interpreter::at() const {
   return f.file->tokens[std::min<size_t>(f.pos, f.file->tokens.size() - 1)];
 }
 
-Tok Interpreter::make_tok(const Frame& f, const ast::Token& t) {
-  // Each member written once: a token is made at every step of the reader.
-  return Tok{t.kind,
-             t.id,
-             t.number,
-             {f.file_id, t.begin, t.end},
-             std::string_view(f.text + t.begin, t.end - t.begin),
-             t.kind == ast::TokenKind::String ? &f.file->strings[t.link] : nullptr};
-}
-
-Tok Interpreter::peek() {
-  if (const ast::Token* t = plain()) return make_tok(frames_.back(), *t);
+Tok Interpreter::peek_after_directives() {
   for (;;) {
     Frame& f = frames_.back();
     const bool ended = f.pos >= f.end || f.file->tokens[f.pos].kind == ast::TokenKind::End;
@@ -86,17 +75,6 @@ Tok Interpreter::take_directive() {
   ++f.pos;
   last_range_ = t.range;
   return t;
-}
-
-Tok Interpreter::next() {
-  if (const ast::Token* p = plain()) {
-    Frame& f = frames_.back();
-    Tok t = make_tok(f, *p);
-    ++f.pos;
-    last_range_ = t.range;
-    return t;
-  }
-  return next_after_directives();
 }
 
 Tok Interpreter::next_after_directives() {

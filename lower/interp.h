@@ -93,9 +93,24 @@ class Interpreter {
   void finish();
 
   // ---- the token stream ------------------------------------------------------------------------
-  // The next token, after running every directive at the read position.
-  Tok peek();
-  Tok next();
+  // The next token, after running every directive at the read position. Inline for a plain
+  // token, the common case: the members a caller does not use are not made.
+  Tok peek() {
+    if (const ast::Token* t = plain()) return make_tok(frames_.back(), *t);
+    return peek_after_directives();
+  }
+  Tok next() {
+    if (const ast::Token* t = plain()) {
+      Frame& f = frames_.back();
+      Tok out = make_tok(f, *t);
+      ++f.pos;
+      last_range_ = out.range;
+      return out;
+    }
+    return next_after_directives();
+  }
+  // peek() when a directive or a frame's end comes first.
+  Tok peek_after_directives();
   // next() when a directive or a frame's end comes first.
   Tok next_after_directives();
   // next() without making the token, which the reader has looked at already.
@@ -320,7 +335,15 @@ class Interpreter {
   Tok take_directive();
   const ast::Token& at() const;
   Tok make_tok(const Frame& f, uint32_t index) const { return make_tok(f, f.file->tokens[index]); }
-  static Tok make_tok(const Frame& f, const ast::Token& t);
+  static Tok make_tok(const Frame& f, const ast::Token& t) {
+    // Each member written once: a token is made at every step of the reader.
+    return Tok{t.kind,
+               t.id,
+               t.number,
+               {f.file_id, t.begin, t.end},
+               std::string_view(f.text + t.begin, t.end - t.begin),
+               t.kind == ast::TokenKind::String ? &f.file->strings[t.link] : nullptr};
+  }
   void run_directive();
   void run_if(uint16_t d);
   void run_else_reached();

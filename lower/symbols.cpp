@@ -112,10 +112,6 @@ Symbols::Slot* Symbols::slot_of(std::string_view name) {
   return &it->second;
 }
 
-Symbol* Symbols::find(const Slot* slot) const {
-  return slot->stack.empty() ? nullptr : slot->stack.back().symbol.get();
-}
-
 std::shared_ptr<Symbol> Symbols::find_shared(const Slot& slot) const {
   return slot.stack.empty() ? nullptr : slot.stack.back().symbol;
 }

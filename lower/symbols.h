@@ -50,7 +50,9 @@ class Symbols {
   using Slot = SymbolSlot;
   const Slot* slot(std::string_view name);
   Slot* slot_of(std::string_view name);
-  Symbol* find(const Slot* slot) const;
+  Symbol* find(const Slot* slot) const {
+    return slot->stack.empty() ? nullptr : slot->stack.back().symbol.get();
+  }
   std::shared_ptr<Symbol> find_shared(const Slot& slot) const;
   // #declare (local = false) or #local (true), by POV-Ray's rules. Returns the symbol set.
   Symbol& declare(std::string_view name, Symbol value, bool local);
