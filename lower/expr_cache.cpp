@@ -23,37 +23,43 @@ FileTraces& Interpreter::new_traces_of(const std::shared_ptr<const ast::TokenFil
   return t;
 }
 
-Symbols::Slot*& Interpreter::declared_slot(const std::shared_ptr<const ast::TokenFile>& file,
-                                           uint32_t index) {
+Symbols::Slot*& Interpreter::token_slot(const std::shared_ptr<const ast::TokenFile>& file, uint32_t index) {
   FileTraces& t = traces_of(file);
-  if (t.declared.empty()) t.declared.assign(file->tokens.size(), nullptr);
-  return t.declared[index];
+  if (t.names.empty()) t.names.assign(file->tokens.size(), nullptr);
+  return t.names[index];
 }
 
 Interpreter::Expr Interpreter::cached_expression(Reading how) {
-  auto read = [&] { return how == Reading::Full ? full_expression_read() : additive_read(); };
+  // One result for every path, so that a replay writes it in place (no Expr moved).
+  Expr out;
+  auto read = [&] { out = how == Reading::Full ? full_expression_read() : additive_read(); };
   // Only where the same tokens are likely read again: elsewhere a recording is wasted work.
-  if (recording_ || !options_.expression_cache || !plain() || !reads_repeat()) return read();
+  if (recording_ || !options_.expression_cache || !plain() || !reads_repeat()) {
+    read();
+    return out;
+  }
   const size_t frames = frames_.size();
   const uint32_t start = frames_.back().pos;
   FileTraces& traces = traces_of(frames_.back().file);
   int32_t& slot = traces.slot[size_t{start} * 2 + (how == Reading::Full ? 1 : 0)];
   if (slot > 0) {
-    Expr out;
     if (replay(traces.traces[static_cast<size_t>(slot - 1)], out)) {
       ++replayed_;
       return out;
     }
-    return read();  // a name changed its kind: this once, the tokens are read
+    read();  // a name changed its kind: this once, the tokens are read
+    return out;
   }
-  if (slot < 0) return read();
+  if (slot < 0) {
+    read();
+    return out;
+  }
 
   ExprTrace trace;
   const size_t diagnostics = diags_.all().size();
   recording_ = &trace;
-  Expr out;
   try {
-    out = read();
+    read();
   } catch (...) {
     recording_ = nullptr;
     slot = -1;
@@ -112,7 +118,6 @@ void Interpreter::record_call(const Tok& name, std::span<const ArgValue> args, S
   }
   std::vector<SourceRange>& ranges = recording_->ranges;
   const auto first = static_cast<uint32_t>(ranges.size());
-  ranges.push_back(name.range);
   for (const ArgValue& a : args) ranges.push_back(a.e.range);
   ranges.push_back(where);
   record_step(ExprTrace::Op::Call, name.id, 0, static_cast<uint32_t>(args.size()), first);
@@ -180,19 +185,11 @@ bool Interpreter::replay(const ExprTrace& trace, Expr& out) {
       }
       case ExprTrace::Op::ColourForm: stack[top - 1] = colour_keyword_value(s.code, stack[top - 1]); break;
       case ExprTrace::Op::Call: {
+        // A recorded call is of a function of numbers only (record_call).
         top -= s.b;
-        replay_args_.resize(s.b);
-        for (size_t i = 0; i < s.b; ++i) {
-          replay_args_[i].e.num = stack[top + i];
-          replay_args_[i].e.range = trace.ranges[s.c + 1 + i];
-        }
-        Tok name;
-        name.kind = ast::TokenKind::Keyword;
-        name.id = s.code;
-        name.range = trace.ranges[s.c];
-        name.text = grammar::keyword_text(s.code);
-        stack[top++] =
-            apply_builtin(name, std::span(replay_args_.data(), s.b), trace.ranges[s.c + 1 + s.b]).num;
+        stack[top] = *numeric_builtin(s.code, std::span(stack + top, s.b), std::span(&trace.ranges[s.c], s.b),
+                                      trace.ranges[s.c + s.b]);
+        ++top;
         break;
       }
     }

@@ -95,12 +95,36 @@ class Interpreter {
   void finish();
 
   // ---- the token stream ------------------------------------------------------------------------
-  // The next token, after running every directive at the read position.
-  Tok peek();
-  Tok next();
+  // The next token, after running every directive at the read position. Inline for a plain
+  // token, the common case: the members a caller does not use are not made.
+  Tok peek() {
+    if (const ast::Token* t = plain()) return make_tok(frames_.back(), *t);
+    return peek_after_directives();
+  }
+  Tok next() {
+    if (const ast::Token* t = plain()) {
+      Frame& f = frames_.back();
+      Tok out = make_tok(f, *t);
+      ++f.pos;
+      last_range_ = out.range;
+      return out;
+    }
+    return next_after_directives();
+  }
+  // peek() when a directive or a frame's end comes first.
+  Tok peek_after_directives();
   // next() when a directive or a frame's end comes first.
   Tok next_after_directives();
-  void skip() { next(); }
+  // next() without making the token, which the reader has looked at already.
+  void skip() {
+    if (const ast::Token* t = plain()) {
+      Frame& f = frames_.back();
+      last_range_ = {f.file_id, t->begin, t->end};
+      ++f.pos;
+      return;
+    }
+    next_after_directives();
+  }
   bool at_punct(uint16_t c) {
     if (const ast::Token* t = plain()) return t->kind == ast::TokenKind::Punct && t->id == c;
     return peek().is_punct(c);
@@ -313,7 +337,15 @@ class Interpreter {
   Tok take_directive();
   const ast::Token& at() const;
   Tok make_tok(const Frame& f, uint32_t index) const { return make_tok(f, f.file->tokens[index]); }
-  static Tok make_tok(const Frame& f, const ast::Token& t);
+  static Tok make_tok(const Frame& f, const ast::Token& t) {
+    // Each member written once: a token is made at every step of the reader.
+    return Tok{t.kind,
+               t.id,
+               t.number,
+               {f.file_id, t.begin, t.end},
+               std::string_view(f.text + t.begin, t.end - t.begin),
+               t.kind == ast::TokenKind::String ? &f.file->strings[t.link] : nullptr};
+  }
   void run_directive();
   void run_if(uint16_t d);
   void run_else_reached();
@@ -454,6 +486,10 @@ class Interpreter {
   Value csg_query(const Tok& name, const ObjectWorld& w, const Vec3& a, const Vec3& b,
                   const ArgValue* normal_target);
   std::shared_ptr<ObjectWorld> object_world_;
+  // A function of numbers only (abs, rand, vdot ...) on its arguments' values and ranges;
+  // nothing if `id` is not one.
+  std::optional<Value> numeric_builtin(uint16_t id, std::span<const Value> args,
+                                       std::span<const SourceRange> ranges, SourceRange where);
   std::optional<Value> builtin_constant(const Tok& t);
   enum class ElementUse { Read, Assign, Test };
   Symbol* array_element(Symbol& array, const Tok& name, ElementUse use);
@@ -480,9 +516,14 @@ class Interpreter {
     return new_traces_of(file);
   }
   FileTraces& new_traces_of(const std::shared_ptr<const ast::TokenFile>& file);
-  // The cached slot of the name a declaration at token `index` of `file` declares (null until
-  // its first run).
-  Symbols::Slot*& declared_slot(const std::shared_ptr<const ast::TokenFile>& file, uint32_t index);
+  // The cached slot of the name written at token `index` of `file` (null until first looked up).
+  Symbols::Slot*& token_slot(const std::shared_ptr<const ast::TokenFile>& file, uint32_t index);
+  // The slot of the name `t`, the token at the read position (as peek() gave it), looked up once
+  // per token.
+  Symbols::Slot& slot_here(const Tok& t) {
+    const Frame& f = frames_.back();
+    return slot_of(&token_slot(f.file, f.pos), t.text);
+  }
   // `*cached` if set, else the name's slot (then kept in `*cached`, if there is one).
   Symbols::Slot& slot_of(Symbols::Slot** cached, std::string_view name) {
     if (cached && *cached) return **cached;
@@ -527,7 +568,9 @@ class Interpreter {
   FileTraces* last_traces_ = nullptr;
   std::vector<Value> replay_stack_;
   std::vector<const Value*> replay_names_;
-  std::vector<ArgValue> replay_args_;
+  // apply_builtin's arguments as numeric_builtin takes them.
+  std::vector<Value> call_values_;
+  std::vector<SourceRange> call_ranges_;
   uint64_t replayed_ = 0;
   int in_while_condition_ = 0;
   uint64_t loop_steps_ = 0;
