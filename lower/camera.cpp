@@ -53,7 +53,9 @@ std::optional<ir::Camera> resolve_camera(const CameraSpec& spec, Diagnostics& di
       ok = false;
     }
   }
-  if (spec.angle && ok) {
+  const bool ortho = spec.projection == ir::Projection::Orthographic;
+  cam.projection = spec.projection;
+  if (spec.angle && ok && !(ortho && spec.angle->value == 0)) {
     const double a = spec.angle->value;
     if (!(a > 0 && a < 180)) {
       diags.error(
@@ -102,6 +104,17 @@ std::optional<ir::Camera> resolve_camera(const CameraSpec& spec, Diagnostics& di
     cam.up = up_length * u;
   }
   if (!ok) return std::nullopt;
+  if (ortho && ((!spec.up && !spec.right) || spec.angle)) {
+    // POV-Ray 3.7: without up and right, or with an angle, the view is as wide at the look_at
+    // point as the perspective camera's would be.
+    const Vec3 look_at = spec.look_at ? spec.look_at->value : Vec3(0, 0, 1);
+    const double k1 = glm::length(look_at - cam.location);
+    const double k2 = glm::length(cam.direction);
+    if (k1 > kEpsilon && k2 > kEpsilon) {
+      cam.right *= k1 / k2;
+      cam.up *= k1 / k2;
+    }
+  }
   for (const Xform& x : spec.transforms) {
     cam.location = transform_point(x.to_world, cam.location);
     cam.direction = transform_direction(x.to_world, cam.direction);

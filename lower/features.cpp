@@ -152,34 +152,14 @@ std::vector<Entry> make_entries() {
     add(Context::Interior, i, "");
   }
   // Cameras.
-  for (std::string_view c : {"orthographic", "fisheye", "ultra_wide_angle", "omnimax", "panoramic",
-                             "spherical", "cylinder", "mesh_camera", "aperture", "blur_samples",
-                             "focal_point", "confidence", "variance", "bokeh", "normal"}) {
+  for (std::string_view c :
+       {"fisheye", "ultra_wide_angle", "omnimax", "panoramic", "spherical", "cylinder", "mesh_camera",
+        "aperture", "blur_samples", "focal_point", "confidence", "variance", "bokeh", "normal"}) {
     add(Context::Camera, c, "");
   }
   // Lights.
-  for (std::string_view l : {"spotlight",
-                             "cylinder",
-                             "parallel",
-                             "area_light",
-                             "fade_distance",
-                             "fade_power",
-                             "shadowless",
-                             "looks_like",
-                             "projected_through",
-                             "media_interaction",
-                             "media_attenuation",
-                             "point_at",
-                             "radius",
-                             "falloff",
-                             "tightness",
-                             "circular",
-                             "orient",
-                             "adaptive",
-                             "jitter",
-                             "area_illumination"}) {
+  for (std::string_view l : {"looks_like", "projected_through", "area_illumination"})
     add(Context::Light, l, "");
-  }
   add(Context::Light, "photons", "", true, A::Block);
   // Global settings.
   for (std::string_view g : {"radiosity", "photons", "subsurface"}) add(Context::Global, g, "");

@@ -474,6 +474,7 @@ class Interpreter {
   std::optional<SourceRange> eof_reported_;  // the end of file already reported (fail_unclosed)
   double version_ = 3.62;                    // POV-Ray 3.7's version before any #version
   bool version_seen_ = false;
+  bool jitter_warned_ = false;  // the area-light jitter warning is given once
   int expr_depth_ = 0;
   // What the value being read is meant to be ("a float", "a colour" ...), for the message when a
   // name of another kind stands there.

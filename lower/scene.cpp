@@ -20,15 +20,45 @@ namespace {
 constexpr std::string_view kStatements[] = {
     "sphere",          "box",    "cylinder", "cone",         "plane",           "quadric",   "triangle",
     "smooth_triangle", "object", "camera",   "light_source", "global_settings", "background"};
-constexpr std::string_view kCameraItems[] = {"location",  "look_at", "up",    "right",
-                                             "direction", "sky",     "angle", "perspective",
-                                             "translate", "rotate",  "scale", "matrix"};
-constexpr std::string_view kLightItems[] = {"color", "colour", "rgb",       "rgbf",   "rgbt",  "rgbft", "red",
-                                            "green", "blue",   "translate", "rotate", "scale", "matrix"};
+constexpr std::string_view kCameraItems[] = {
+    "location",    "look_at",      "up",        "right",  "direction", "sky",   "angle",
+    "perspective", "orthographic", "translate", "rotate", "scale",     "matrix"};
+constexpr std::string_view kLightItems[] = {"color",
+                                            "colour",
+                                            "rgb",
+                                            "rgbf",
+                                            "rgbt",
+                                            "rgbft",
+                                            "red",
+                                            "green",
+                                            "blue",
+                                            "translate",
+                                            "rotate",
+                                            "scale",
+                                            "matrix",
+                                            "shadowless",
+                                            "spotlight",
+                                            "cylinder",
+                                            "parallel",
+                                            "point_at",
+                                            "radius",
+                                            "falloff",
+                                            "tightness",
+                                            "fade_distance",
+                                            "fade_power",
+                                            "area_light",
+                                            "adaptive",
+                                            "jitter",
+                                            "circular",
+                                            "orient",
+                                            "media_interaction",
+                                            "media_attenuation"};
 constexpr std::string_view kGlobalItems[] = {"ambient_light", "max_trace_level", "adc_bailout",
                                              "assumed_gamma"};
 constexpr std::string_view kBackgroundItems[] = {"color", "colour", "rgb",  "rgbf",   "rgbt",    "rgbft",
                                                  "red",   "green",  "blue", "filter", "transmit"};
+
+constexpr double kPiOver180 = 3.1415926535897932384626 / 180.0;
 
 bool is_statement_start(const ast::Token& t) {
   if (t.kind == ast::TokenKind::Directive || t.kind == ast::TokenKind::End) return true;
@@ -244,6 +274,9 @@ std::optional<LightValue> Interpreter::read_light(std::optional<Unsupported>& un
     accept_punct(',');
   }
   Xform x;
+  ir::Light& l = light.light;
+  // Points and axes get the light's transforms once they are all read.
+  Vec3 point_at = l.point_at, axis1 = l.axis1, axis2 = l.axis2;
   read_block_items(open, "light_source", kLightItems, [&](const Tok& t) {
     if (auto item = read_transform_item()) {
       x = then(x, *item);
@@ -254,9 +287,130 @@ std::optional<LightValue> Interpreter::read_light(std::optional<Unsupported>& un
       light.coloured = true;
       return true;
     }
+    if (!t.is(ast::TokenKind::Keyword))
+      return !other_item(Context::Light, "light_source", kLightItems, unsupported, &open);
+    auto value = [&](std::string_view what) {
+      skip();
+      return read_float({"a value after '{}'", what});
+    };
+    auto needs_kind = [&](std::string_view what) {
+      if (l.kind == ir::LightKind::Point) {
+        skip();  // so that reading goes on after it
+        fail(t.range, fmt::format("'{}' is only for a spotlight or a cylinder light", what),
+             "write 'spotlight' or 'cylinder' before it: they reset radius, falloff and tightness");
+      }
+    };
+    auto flag = [&]() {
+      skip();
+      return optional_float_follows() ? read_float({"a value after '{}'", t.text}) > 0 : true;
+    };
+    switch (t.id) {
+      case kw("shadowless"):
+        skip();
+        l.shadowless = true;
+        return true;
+      case kw("parallel"):
+        skip();
+        l.parallel = true;
+        return true;
+      case kw("spotlight"):
+        skip();
+        l.kind = ir::LightKind::Spot;  // POV-Ray's defaults: radius 30, falloff 45, tightness 0
+        l.radius = std::cos(30 * kPiOver180);
+        l.falloff = std::cos(45 * kPiOver180);
+        l.tightness = 0;
+        return true;
+      case kw("cylinder"):
+        skip();
+        l.kind = ir::LightKind::Cylinder;  // radius 0.75, falloff 1, tightness 0, and parallel
+        l.radius = 0.75;
+        l.falloff = 1;
+        l.tightness = 0;
+        l.parallel = true;
+        return true;
+      case kw("point_at"):
+        skip();
+        if (l.kind == ir::LightKind::Point && !l.parallel)
+          fail(t.range, "'point_at' is only for a spotlight, a cylinder or a parallel light",
+               "write 'spotlight', 'cylinder' or 'parallel' before it");
+        point_at = read_vector("the point a light points at (a vector)");
+        return true;
+      case kw("tightness"):
+        needs_kind("tightness");
+        l.tightness = value("tightness");
+        return true;
+      case kw("radius"): {
+        needs_kind("radius");
+        const double r = value("radius");
+        l.radius = l.kind == ir::LightKind::Spot ? std::cos(r * kPiOver180) : r;
+        return true;
+      }
+      case kw("falloff"): {
+        needs_kind("falloff");
+        const double f = value("falloff");
+        l.falloff = l.kind == ir::LightKind::Spot ? std::cos(f * kPiOver180) : f;
+        return true;
+      }
+      case kw("fade_distance"): l.fade_distance = value("fade_distance"); return true;
+      case kw("fade_power"): l.fade_power = value("fade_power"); return true;
+      case kw("area_light"): {
+        skip();
+        l.area = true;
+        axis1 = read_vector("the first axis of the area_light (a vector)");
+        accept_punct(',');
+        axis2 = read_vector("the second axis of the area_light (a vector)");
+        accept_punct(',');
+        const Tok n1 = peek();
+        const double s1 = read_float("the number of lights along the first axis");
+        accept_punct(',');
+        const Tok n2 = peek();
+        const double s2 = read_float("the number of lights along the second axis");
+        for (auto [v, at] : {std::pair{s1, n1}, std::pair{s2, n2}}) {
+          if (!(v >= 1 && v <= 1024))
+            fail(at.range, fmt::format("an area_light has from 1 to 1024 lights along each axis, not {}", v));
+        }
+        l.size1 = static_cast<int>(s1);
+        l.size2 = static_cast<int>(s2);
+        return true;
+      }
+      case kw("adaptive"): {
+        const Tok at = peek();
+        const double a = value("adaptive");
+        l.adaptive = static_cast<int>(std::clamp(a, -1e9, 1e9));
+        (void)at;
+        return true;
+      }
+      case kw("jitter"):
+        skip();
+        if (!jitter_warned_) {
+          jitter_warned_ = true;
+          warning(t.range,
+                  "povc does not jitter area lights: their points stay on the grid, as with "
+                  "POV-Ray's jitter off, so that every render is the same");
+        }
+        return true;
+      case kw("circular"):
+        skip();
+        if (!l.area) warning(t.range, "'circular' only affects an area_light");
+        l.circular = true;
+        return true;
+      case kw("orient"):
+        skip();
+        if (!l.area) warning(t.range, "'orient' only affects an area_light");
+        l.orient = true;
+        return true;
+      case kw("media_interaction"): l.media_interaction = flag(); return true;
+      case kw("media_attenuation"): l.media_attenuation = flag(); return true;
+      default: break;
+    }
     return !other_item(Context::Light, "light_source", kLightItems, unsupported, &open);
   });
+  if (l.circular && l.area && (l.size1 <= 1 || l.size2 <= 1))
+    fail(k.range, "a circular area_light needs more than 1 light along each axis");
   light.position = transform_point(x.to_world, light.position);
+  l.point_at = transform_point(x.to_world, point_at);
+  l.axis1 = transform_direction(x.to_world, axis1);
+  l.axis2 = transform_direction(x.to_world, axis2);
   return light;
 }
 
@@ -271,8 +425,12 @@ bool Interpreter::starts_colour_item(const Tok& t) {
 
 void Interpreter::add_light(const LightValue& light) {
   ir::Light out;
+  out = light.light;
   out.origin = light.origin;
   out.position = light.position;
+  // POV-Ray: the direction is normalised only when it has a length.
+  out.direction = out.point_at - out.position;
+  if (const double len = glm::length(out.direction); len > 1e-10) out.direction /= len;
   out.color = light.colour.rgb();
   if (!light.coloured && options_.compat == ir::Compat::Povray37) {
     // POV-Ray 3.7.0.10 gives a light written without a colour none at all: black. The
@@ -323,11 +481,21 @@ std::optional<CameraSpec> Interpreter::read_camera(std::optional<Unsupported>& u
         case kw("sky"): return vec_item(spec.sky);
         case kw("angle"): {
           skip();
-          const double a = read_float("a value after 'angle'");
+          // An orthographic camera's angle may be bare: 0, the size from the look_at distance alone.
+          const double a = spec.projection == ir::Projection::Orthographic && !optional_float_follows()
+                               ? 0.0
+                               : read_float("a value after 'angle'");
           spec.angle = Located<double>{a, {t.range.file, t.range.begin, last_range_.end}};
           return true;
         }
-        case kw("perspective"): skip(); return true;
+        case kw("perspective"):
+          skip();
+          spec.projection = ir::Projection::Perspective;
+          return true;
+        case kw("orthographic"):
+          skip();
+          spec.projection = ir::Projection::Orthographic;
+          return true;
         default: break;
       }
     }

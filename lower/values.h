@@ -120,6 +120,7 @@ struct LightValue {
   Colour colour{1, 1, 1, 0, 0};
   bool coloured = false;  // a colour was written (POV-Ray 3.7 makes a light without one black)
   SourceRange origin;
+  ir::Light light;  // the kind, flags and sizes; its points and axes in world space
 };
 
 template <class T>
@@ -135,6 +136,7 @@ struct CameraSpec {
   std::optional<Located<Vec3>> location, look_at, up, right, direction, sky;
   std::optional<Located<double>> angle;
   std::vector<Xform> transforms;
+  ir::Projection projection = ir::Projection::Perspective;
 };
 
 // ---- what the language cannot do in povc yet -------------------------------------------------

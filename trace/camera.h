@@ -1,4 +1,5 @@
-// Camera rays (docs/SEMANTICS.md, Camera): through pixel centres, no aspect correction.
+// Camera rays (docs/SEMANTICS.md, Camera): through pixel centres, no aspect correction; an
+// orthographic camera's all parallel, from the plane through its location.
 #pragma once
 
 #include <cmath>
@@ -32,6 +33,17 @@ class CameraRays {
     // POV-Ray's own arithmetic (x + 0.5, then (H - 1 - (y - 0.5)) / H), to round as it does.
     const double x0 = (i + 0.5) / width_ - 0.5;
     const double y0 = ((height_ - 1.0) - (j - 0.5)) / height_ - 0.5;
+    if (camera_.projection == ir::Projection::Orthographic)
+      return {camera_.location + x0 * camera_.right + y0 * camera_.up, glm::normalize(camera_.direction)};
+    return {camera_.location, glm::normalize(camera_.direction + x0 * camera_.right + y0 * camera_.up)};
+  }
+  // The ray through image point (px, py), in pixels from the top left corner: (i + 0.5, j + 0.5)
+  // gives ray(i, j) exactly. Antialiasing's samples.
+  Ray ray_at(double px, double py) const {
+    const double x0 = px / width_ - 0.5;
+    const double y0 = ((height_ - 1.0) - (py - 1.0)) / height_ - 0.5;
+    if (camera_.projection == ir::Projection::Orthographic)
+      return {camera_.location + x0 * camera_.right + y0 * camera_.up, glm::normalize(camera_.direction)};
     return {camera_.location, glm::normalize(camera_.direction + x0 * camera_.right + y0 * camera_.up)};
   }
 

@@ -163,15 +163,37 @@ struct Object {
   SourceRange origin;  // where the object was written (its world box: world_bounds())
 };
 
+// A light_source as POV-Ray 3.7 keeps it (docs/SEMANTICS.md, Lights). A spotlight's radius and
+// falloff are the cosines of its angles; a cylinder light's are distances.
+enum class LightKind : uint8_t { Point, Spot, Cylinder };
+
 struct Light {
   Vec3 position{0.0};
   Vec3 color{1.0};
+  LightKind kind = LightKind::Point;
+  bool shadowless = false;  // POV-Ray's fill light: no shadows, no highlights
+  bool parallel = false;    // rays along `direction` (a cylinder light is parallel too)
+  Vec3 point_at{0.0, 0.0, 1.0};
+  Vec3 direction{0.0, 0.0, 1.0};  // point_at - position, normalised when longer than 1e-10
+  double radius = 0, falloff = 0, tightness = 0;
+  double fade_distance = 0, fade_power = 0;
+  // area_light: size1 x size2 points spread over axis1 and axis2 around the position.
+  bool area = false;
+  Vec3 axis1{0.0}, axis2{0.0};
+  int size1 = 1, size2 = 1;
+  int adaptive = 100;  // POV-Ray's default: every point is sampled
+  bool circular = false, orient = false;
+  bool media_interaction = true, media_attenuation = false;  // read, for media later
   SourceRange origin;
 };
 
 // The resolved camera (docs/SEMANTICS.md, Camera):
-// ray = location + t * normalize(direction + x0 right + y0 up).
+// ray = location + t * normalize(direction + x0 right + y0 up); orthographic:
+// ray = (location + x0 right + y0 up) + t * normalize(direction).
+enum class Projection : uint8_t { Perspective, Orthographic };
+
 struct Camera {
+  Projection projection = Projection::Perspective;
   Vec3 location{0.0};
   Vec3 direction{0.0, 0.0, 1.0};
   Vec3 up{0.0, 1.0, 0.0};

@@ -73,6 +73,7 @@ std::string dump(const Scene& scene) {
 
   const Camera& c = scene.camera;
   line("camera");
+  if (c.projection == Projection::Orthographic) line("  orthographic");
   line(fmt::format("  location {}", vec(c.location)));
   line(fmt::format("  direction {}", vec(c.direction)));
   line(fmt::format("  up {}", vec(c.up)));
@@ -82,6 +83,19 @@ std::string dump(const Scene& scene) {
   for (size_t k = 0; k < scene.lights.size(); ++k) {
     const Light& l = scene.lights[k];
     line(fmt::format("  light {} position {} color {}", k, vec(l.position), vec(l.color)));
+    if (l.kind != LightKind::Point)
+      line(fmt::format("    {} point_at {} radius {} falloff {} tightness {}",
+                       l.kind == LightKind::Spot ? "spotlight" : "cylinder", vec(l.point_at), num(l.radius),
+                       num(l.falloff), num(l.tightness)));
+    else if (l.parallel)
+      line(fmt::format("    point_at {}", vec(l.point_at)));
+    if (l.parallel) line("    parallel");
+    if (l.shadowless) line("    shadowless");
+    if (l.fade_power > 0 || l.fade_distance != 0)
+      line(fmt::format("    fade_distance {} fade_power {}", num(l.fade_distance), num(l.fade_power)));
+    if (l.area)
+      line(fmt::format("    area_light {} {} {} {} adaptive {}{}{}", vec(l.axis1), vec(l.axis2), l.size1,
+                       l.size2, l.adaptive, l.circular ? " circular" : "", l.orient ? " orient" : ""));
   }
 
   line(fmt::format("finishes {}", scene.finishes.size()));

@@ -4,12 +4,16 @@
 // double, so that the file renders to the same picture.
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "trace/ir.h"
 
 namespace povc::ir {
 namespace {
+
+constexpr double kPi = 3.1415926535897932384626;
 
 double tidy(double v) { return v == 0 ? 0.0 : v; }
 // The shortest form that reads back to the same double.
@@ -61,10 +65,30 @@ std::string print_sdl(const Scene& scene, const std::string& source) {
                      vec(s.ambient_light), s.max_depth, num(s.min_weight));
   out += fmt::format("background {{ rgb {} }}\n", vec(s.background));
   const Camera& c = scene.camera;
-  out += fmt::format("camera {{ location {} direction {} up {} right {} }}\n", vec(c.location), vec(c.direction),
-                     vec(c.up), vec(c.right));
+  out += fmt::format("camera {{ {}location", c.projection == Projection::Orthographic ? "orthographic " : "");
+  out += fmt::format(" {} direction {} up {} right {} }}\n", vec(c.location), vec(c.direction), vec(c.up),
+                     vec(c.right));
   for (const Light& l : scene.lights) {
-    out += fmt::format("light_source {{ {} color rgb {} }}\n", vec(l.position), vec(l.color));
+    out += fmt::format("light_source {{ {} color rgb {}", vec(l.position), vec(l.color));
+    if (l.kind == LightKind::Spot)
+      out += fmt::format(" spotlight radius {} falloff {}",
+                         num(std::acos(std::clamp(l.radius, -1.0, 1.0)) * 180 / kPi),
+                         num(std::acos(std::clamp(l.falloff, -1.0, 1.0)) * 180 / kPi));
+    if (l.kind == LightKind::Cylinder)
+      out += fmt::format(" cylinder radius {} falloff {}", num(l.radius), num(l.falloff));
+    if (l.kind != LightKind::Point) out += fmt::format(" tightness {}", num(l.tightness));
+    if (l.parallel) out += " parallel";
+    if (l.kind != LightKind::Point || l.parallel) out += fmt::format(" point_at {}", vec(l.point_at));
+    if (l.shadowless) out += " shadowless";
+    if (l.fade_power > 0 || l.fade_distance != 0)
+      out += fmt::format(" fade_distance {} fade_power {}", num(l.fade_distance), num(l.fade_power));
+    if (l.area) {
+      out += fmt::format(" area_light {}, {}, {}, {} adaptive {}", vec(l.axis1), vec(l.axis2), l.size1,
+                         l.size2, l.adaptive);
+      if (l.circular) out += " circular";
+      if (l.orient) out += " orient";
+    }
+    out += " }\n";
   }
   for (const Object& o : scene.objects) {
     const Finish& f = finish_of(scene, o);

@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "ast/stack_limit.h"
+#include "trace/light.h"
 #include "trace/lighting.h"
 #include "trace/refraction.h"
 
@@ -84,18 +85,26 @@ Vec3 Tracer::shade(const Ray& ray, const Hit& hit, const InteriorStack& media, i
     for (size_t k = 0; k < scene_.lights.size(); ++k) {
       const ir::Light& light = scene_.lights[k];
       if (is_black(light.color)) continue;
-      const Vec3 to_light = light.position - p;
-      const double distance = glm::length(to_light);
-      const Vec3 l = to_light / distance;
-      const double n_dot_l = glm::dot(n, l);
+      const LightRay r = light_ray(light, p);
+      // Outside a spotlight's cone or a cylinder's tube: nothing, and no shadow ray.
+      Vec3 lc = light.color;
+      if (light.kind != ir::LightKind::Point || light.fade_power > 0) {
+        lc *= light_attenuation(light, p, r);
+        if (is_black(lc)) continue;
+      }
+      const double n_dot_l = glm::dot(n, r.dir);
       // Behind the surface: nothing at all, highlights included. (Written so that a NaN, a light
       // or a point out of range, counts as behind.)
       if (!(n_dot_l >= kEpsilon)) continue;
-      const Vec3 lc = light_arriving(k, p, l, distance);
-      if (is_black(lc)) continue;
-      colour += diffuse_term(pigment, finish, n_dot_l, lc) +
-                phong_term(pigment, finish, s.compat, d, n, l, lc) +
-                specular_term(pigment, finish, s.compat, d, n, l, lc);
+      if (!light.shadowless) {
+        lc = light.area ? area_light_arriving(k, p, r, lc) : light_arriving(k, p, r.dir, r.depth, lc);
+        if (is_black(lc)) continue;
+      }
+      colour += diffuse_term(pigment, finish, n_dot_l, lc);
+      // A shadowless light is POV-Ray's fill light: it makes no highlights.
+      if (!light.shadowless)
+        colour += phong_term(pigment, finish, s.compat, d, n, r.dir, lc) +
+                  specular_term(pigment, finish, s.compat, d, n, r.dir, lc);
     }
   }
 
@@ -133,11 +142,67 @@ Vec3 Tracer::filter_of(uint32_t prim) const {
   return filter_colour(scene_.objects[world_.primitives()[prim].object].pigment);
 }
 
-Vec3 Tracer::light_arriving(size_t light_index, const Vec3& point, const Vec3& to_light, double distance) {
+Vec3 Tracer::area_light_arriving(size_t light_index, const Vec3& point, const LightRay& centre,
+                                 const Vec3& colour) {
+  const ir::Light& light = scene_.lights[light_index];
+  Vec3 a1 = light.axis1, a2 = light.axis2;
+  if (light.orient) {
+    // Turned to face the point, both axes as long as the first.
+    const double len = glm::length(a1);
+    const Vec3 up = std::abs(std::abs(centre.dir.z) - 1.0) < 0.01 ? Vec3(0, 1, 0) : Vec3(0, 0, 1);
+    a1 = glm::normalize(glm::cross(centre.dir, up));
+    a2 = glm::normalize(glm::cross(centre.dir, a1)) * len;
+    a1 *= len;
+  }
+  const size_t n = static_cast<size_t>(light.size1) * static_cast<size_t>(light.size2);
+  area_grid_.assign(n, Vec3(0.0));
+  area_done_.assign(n, 0);
+  return area_subset(light_index, point, colour, a1, a2, 0, 0, light.size1 - 1, light.size2 - 1, 0);
+}
+
+// POV-Ray's TraceAreaLightSubsetShadowRay: the four corners of the region, then its quarters while
+// the level is below `adaptive` or two neighbouring corners differ by more than 0.1.
+Vec3 Tracer::area_subset(size_t light_index, const Vec3& point, const Vec3& colour, const Vec3& a1,
+                         const Vec3& a2, int u1, int v1, int u2, int v2, int level) {
+  const ir::Light& light = scene_.lights[light_index];
+  Vec3 sample[4];
+  for (int i = 0; i < 4; ++i) {
+    const int u = (i & 1) ? u2 : u1;
+    const int v = (i & 2) ? v2 : v1;
+    const size_t at = static_cast<size_t>(u) * light.size2 + v;
+    if (!area_done_[at]) {
+      const LightRay r = light_ray(light, point, area_offset(light, a1, a2, u, v));
+      area_grid_[at] = light_arriving(light_index, point, r.dir, r.depth, colour);
+      area_done_[at] = 1;
+    }
+    sample[i] = area_grid_[at];
+  }
+  if (u2 - u1 > 1 || v2 - v1 > 1) {
+    auto differ = [](const Vec3& a, const Vec3& b) {
+      return std::abs(a.x - b.x) + std::abs(a.y - b.y) + std::abs(a.z - b.z) > 0.1;
+    };
+    if (level < light.adaptive || differ(sample[0], sample[1]) || differ(sample[1], sample[3]) ||
+        differ(sample[3], sample[2]) || differ(sample[2], sample[0])) {
+      const int ul = static_cast<int>(std::floor((u1 + u2) / 2.0)),
+                uh = static_cast<int>(std::ceil((u1 + u2) / 2.0));
+      const int vl = static_cast<int>(std::floor((v1 + v2) / 2.0)),
+                vh = static_cast<int>(std::ceil((v1 + v2) / 2.0));
+      sample[0] = area_subset(light_index, point, colour, a1, a2, u1, v1, ul, vl, level + 1);
+      sample[1] = area_subset(light_index, point, colour, a1, a2, uh, v1, u2, vl, level + 1);
+      sample[2] = area_subset(light_index, point, colour, a1, a2, u1, vh, ul, v2, level + 1);
+      sample[3] = area_subset(light_index, point, colour, a1, a2, uh, vh, u2, v2, level + 1);
+    }
+  }
+  return (sample[0] + sample[1] + sample[2] + sample[3]) * 0.25;
+}
+
+Vec3 Tracer::light_arriving(size_t light_index, const Vec3& point, const Vec3& to_light, double distance,
+                            const Vec3& colour) {
   ++stats_.shadow_rays;
+  // A point beyond a parallel light's plane: nothing lies between it and the light.
+  if (!(distance - kShadowTolerance > kShadowTolerance)) return colour;
   Ray ray{point, to_light};
   uint32_t& hint = last_blocker_[light_index];
-  const Vec3& colour = scene_.lights[light_index].color;
   // The hint is kept only while it keeps shadowing: after a ray that reaches the light, the
   // next is seldom stopped by the same object, and a missed try costs a whole object test.
   if (!world_.has_transparent_shadow_casters()) {

@@ -10,6 +10,7 @@
 #include "trace/hit.h"
 #include "trace/interior_stack.h"
 #include "trace/ir.h"
+#include "trace/light.h"
 #include "trace/ray.h"
 #include "trace/render.h"
 #include "trace/world.h"
@@ -59,7 +60,16 @@ class Tracer {
   // The colour of light number `light` as it arrives at `point` from `to_light` (unit) at
   // `distance`: black if an opaque object is in the way, else filtered by every transparent
   // surface crossed.
-  Vec3 light_arriving(size_t light, const Vec3& point, const Vec3& to_light, double distance);
+  // `colour`: the light's colour as it leaves the light towards the point (after a spotlight's
+  // cone and fading).
+  Vec3 light_arriving(size_t light, const Vec3& point, const Vec3& to_light, double distance,
+                      const Vec3& colour);
+  Vec3 light_arriving(size_t light, const Vec3& point, const Vec3& to_light, double distance) {
+    return light_arriving(light, point, to_light, distance, scene_.lights[light].color);
+  }
+  // The same for an area light: the average of its samples, as POV-Ray subdivides its grid.
+  // `centre`: the ray to the light's centre.
+  Vec3 area_light_arriving(size_t light, const Vec3& point, const LightRay& centre, const Vec3& colour);
 
   const InteriorStack& camera_media() const { return camera_media_; }
   RenderStats& stats() { return stats_; }
@@ -69,6 +79,8 @@ class Tracer {
   bool tick();
   // What a primitive's surface lets through (its object's pigment's filter colour).
   Vec3 filter_of(uint32_t prim) const;
+  Vec3 area_subset(size_t light, const Vec3& point, const Vec3& colour, const Vec3& a1, const Vec3& a2,
+                   int u1, int v1, int u2, int v2, int level);
 
   const ir::Scene& scene_;
   const World& world_;
@@ -81,6 +93,8 @@ class Tracer {
   InteriorStack camera_media_;
   std::vector<uint32_t> last_blocker_;  // per light: the object that last shadowed it (a hint only)
   RenderStats stats_;
+  std::vector<Vec3> area_grid_;  // an area light's samples at the point being shaded
+  std::vector<char> area_done_;
 };
 
 }  // namespace povc::trace

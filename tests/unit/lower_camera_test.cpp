@@ -146,3 +146,24 @@ TEST_CASE("lower camera: the last item of each kind counts, and look_at follows 
   check_vec(c.direction, -1, 0, 0);
   check_vec(c.right, 0, 0, 1.33);
 }
+
+TEST_CASE("lower camera: orthographic sizes its view from the look_at distance") {
+  // No up or right: both scaled by |look_at - location| / |direction| = 5 / 1.
+  ir::Camera c = camera_of("orthographic location <0, 0, -5> look_at <0, 0, 0>");
+  CHECK(c.projection == ir::Projection::Orthographic);
+  CHECK(c.right.x == doctest::Approx(6.65));
+  CHECK(c.up.y == doctest::Approx(5));
+  // angle 90: direction 1.33 / (2 tan 45) = 0.665, then scaled by 5 / 0.665 = 7.5188: right is
+  // 2 * 5 * tan 45 = 10 wide.
+  c = camera_of("orthographic angle 90 location <0, 0, -5> look_at <0, 0, 0>");
+  CHECK(c.right.x == doctest::Approx(10));
+  CHECK(c.up.y == doctest::Approx(7.518797));
+  // Up or right written, no angle: kept as written.
+  c = camera_of("orthographic location <0, 0, -5> up 3*y right 4*x look_at <0, 0, 0>");
+  CHECK(c.right.x == doctest::Approx(4));
+  CHECK(c.up.y == doctest::Approx(3));
+  // A bare angle: no change of direction, but the look_at scaling.
+  c = camera_of("orthographic angle location <0, 0, -2> up 3*y look_at <0, 0, 0>");
+  CHECK(c.up.y == doctest::Approx(6));
+  CHECK(camera_of("location <0, 0, -5>").projection == ir::Projection::Perspective);
+}

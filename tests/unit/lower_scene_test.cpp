@@ -425,6 +425,62 @@ TEST_CASE("lower scene: light sources") {
   check_vec(l[2].color, 1, 0, 0);
 }
 
+TEST_CASE("lower scene: spot, cylinder, parallel and area lights, with their transforms") {
+  auto r = run(
+      "light_source { <0,5,0> color rgb 1 spotlight point_at <0,0,0> radius 20 tightness 3 translate x }\n"
+      "light_source { <0,5,0> color rgb 1 cylinder point_at <0,0,0> falloff 2 }\n"
+      "light_source { <0,5,0> color rgb 1 parallel point_at <0,0,4> shadowless fade_distance 3 fade_power 2 "
+      "}\n"
+      "light_source { <0,5,0> color rgb 1 area_light 2*x, 3*z, 4, 2 adaptive 1 circular orient rotate 90*y "
+      "}\n"
+      "light_source { <0,5,0> color rgb 1 spotlight media_interaction off media_attenuation }\n");
+  REQUIRE(r->scene);
+  CHECK(r->listing() == "");
+  const auto& l = r->scene->lights;
+  REQUIRE(l.size() == 5);
+  CHECK(l[0].kind == ir::LightKind::Spot);
+  check_vec(l[0].position, 1, 5, 0);
+  check_vec(l[0].point_at, 1, 0, 0);
+  check_vec(l[0].direction, 0, -1, 0);
+  CHECK(l[0].radius == doctest::Approx(std::cos(20 * 3.14159265358979 / 180)));
+  CHECK(l[0].falloff == doctest::Approx(std::cos(45 * 3.14159265358979 / 180)));  // the default
+  CHECK(l[0].tightness == 3);
+  CHECK(l[1].kind == ir::LightKind::Cylinder);
+  CHECK(l[1].parallel);
+  CHECK(l[1].radius == 0.75);
+  CHECK(l[1].falloff == 2);
+  CHECK(l[2].parallel);
+  CHECK(l[2].shadowless);
+  check_vec(l[2].direction, 0, -5 / std::sqrt(41.0), 4 / std::sqrt(41.0));
+  CHECK(l[2].fade_distance == 3);
+  CHECK(l[2].fade_power == 2);
+  CHECK(l[3].area);
+  check_vec(l[3].axis1, 0, 0, -2);  // x turned 90 degrees about y
+  check_vec(l[3].axis2, 3, 0, 0);
+  CHECK(l[3].size1 == 4);
+  CHECK(l[3].size2 == 2);
+  CHECK(l[3].adaptive == 1);
+  CHECK(l[3].circular);
+  CHECK(l[3].orient);
+  CHECK(l[4].media_interaction == false);
+  CHECK(l[4].media_attenuation == true);
+}
+
+TEST_CASE("lower scene: light modifiers in the wrong place are errors") {
+  auto r = run("light_source { <0,5,0> color rgb 1 radius 20 }\n");
+  CHECK(r->listing() == "1:36: error: 'radius' is only for a spotlight or a cylinder light\n");
+  r = run("light_source { <0,5,0> color rgb 1 point_at 0 }\n");
+  CHECK(r->listing() == "1:36: error: 'point_at' is only for a spotlight, a cylinder or a parallel light\n");
+  r = run("light_source { <0,5,0> color rgb 1 area_light x, z, 0, 3 }\n");
+  CHECK(r->listing() == "1:53: error: an area_light has from 1 to 1024 lights along each axis, not 0\n");
+  r = run("light_source { <0,5,0> color rgb 1 area_light x, z, 1, 3 circular }\n");
+  CHECK(r->listing() == "1:1: error: a circular area_light needs more than 1 light along each axis\n");
+  r = run(
+      "light_source { <0,5,0> color rgb 1 area_light x, z, 2, 3 jitter }\nlight_source { 0 rgb 1 jitter }\n");
+  REQUIRE(r->scene);
+  CHECK(r->warnings() == 1);  // once per run
+}
+
 TEST_CASE("lower scene: a light without a colour is black under povray37, as POV-Ray 3.7.0.10 renders it") {
   lower::CompileOptions o;
   o.compat = ir::Compat::Povray37;
