@@ -6,7 +6,10 @@
 
 #include <CLI/CLI.hpp>
 #include <atomic>
+#include <cctype>
 #include <chrono>
+#include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <functional>
@@ -51,7 +54,159 @@ struct Args {
   std::vector<std::string> library_paths;
   std::vector<std::string> allow_io;
   bool no_expression_cache = false;
+  std::optional<double> antialias;  // the threshold; none: off
+  int aa_depth = 3;
+  double aa_gamma = 2.5;
 };
+
+// ---- POV-Ray's switches ---------------------------------------------------------------------
+//
+// `+W800 +H600 +A0.3 -J +Iscene.pov` beside povc's own options: each switch is taken out of the
+// command line before CLI11 sees the rest, and applied after povc's options (so it wins). Letters
+// are case-insensitive after a '+'; after a '-' only POV-Ray's upper-case forms are switches,
+// since povc's own short options are '-' and a letter too.
+struct PovSwitches {
+  std::optional<std::string> input, output;
+  std::optional<int> width, height, threads, aa_depth, bit_depth;
+  std::optional<double> aa_gamma;
+  std::optional<bool> antialias;
+  std::optional<double> aa_threshold;
+  std::vector<std::string> library_paths;
+  std::vector<std::string> warnings;
+};
+
+bool parse_number(std::string_view text, double& out) {
+  if (text.empty()) return false;
+  const std::string s(text);
+  char* end = nullptr;
+  out = std::strtod(s.c_str(), &end);
+  return end == s.c_str() + s.size() && std::isfinite(out);
+}
+
+bool starts_with_ci(std::string_view s, std::string_view prefix) {
+  if (s.size() < prefix.size()) return false;
+  for (size_t k = 0; k < prefix.size(); ++k)
+    if (std::toupper(static_cast<unsigned char>(s[k])) != prefix[k]) return false;
+  return true;
+}
+
+// Whether `arg` is written as a POV-Ray switch: any '+' word, or a '-' and one of POV-Ray's
+// upper-case switch letters that povc's own options do not use.
+bool is_pov_switch(std::string_view arg) {
+  if (arg.size() < 2) return false;
+  if (arg[0] == '+') return true;
+  if (arg[0] != '-' || arg[1] == '-') return false;
+  for (std::string_view p : {"D", "A", "J", "WT", "Q", "I", "O", "R", "V", "P", "X", "F", "G"})
+    if (arg.substr(1, p.size()) == p) return true;
+  return false;
+}
+
+constexpr const char* kPovSwitchList =
+    "+I +O +W +H +A[n] -A +AM1 +AG +R +J -J +WT +Q +L +D -D +F +V +P +X +G";
+
+// Applies one switch; an error message for a bad or unknown one.
+std::string apply_pov_switch(std::string_view arg, PovSwitches& sw) {
+  const bool on = arg[0] == '+';
+  const std::string_view body = arg.substr(1);
+  auto integer = [&](std::string_view text, int lo, int hi, std::optional<int>& slot) -> std::string {
+    double v = 0;
+    if (!parse_number(text, v) || v != std::floor(v) || v < lo || v > hi)
+      return fmt::format("'{}' needs a whole number from {} to {}", arg, lo, hi);
+    slot = static_cast<int>(v);
+    return {};
+  };
+  if (starts_with_ci(body, "WT")) return integer(body.substr(2), 1, 1024, sw.threads);
+  if (starts_with_ci(body, "AM")) {
+    double m = 0;
+    if (!parse_number(body.substr(2), m) || (m != 1 && m != 2 && m != 3))
+      return fmt::format("'{}': the sampling method is 1, 2 or 3", arg);
+    if (m != 1)
+      sw.warnings.push_back(fmt::format("antialiasing method {} is not built yet: method 1 is used", m));
+    return {};
+  }
+  if (starts_with_ci(body, "AG")) {
+    double g = 0;
+    if (!parse_number(body.substr(2), g) || !(g > 0)) return fmt::format("'{}' needs a gamma above 0", arg);
+    sw.aa_gamma = g;
+    return {};
+  }
+  const char letter = static_cast<char>(std::toupper(static_cast<unsigned char>(body[0])));
+  const std::string_view rest = body.substr(1);
+  switch (letter) {
+    case 'I':
+      if (rest.empty()) return fmt::format("'{}' needs a file name: +Iscene.pov", arg);
+      sw.input = std::string(rest);
+      return {};
+    case 'O':
+      if (rest.empty()) return fmt::format("'{}' needs a file name: +Oimage.png", arg);
+      sw.output = std::string(rest);
+      return {};
+    case 'W': return integer(rest, 1, 65535, sw.width);
+    case 'H':
+      if (starts_with_ci(rest, "R") && rest.size() == 1) return {};  // +HR: high reproducibility, always so
+      return integer(rest, 1, 65535, sw.height);
+    case 'A': {
+      sw.antialias = on;
+      if (!rest.empty()) {
+        double t = 0;
+        if (!parse_number(rest, t) || t < 0)
+          return fmt::format("'{}': the threshold is a number from 0 up", arg);
+        sw.aa_threshold = t;
+      }
+      return {};
+    }
+    case 'R': return integer(rest, 1, 9, sw.aa_depth);
+    case 'J':
+      if (on) sw.warnings.push_back("povc does not jitter antialiasing samples: it renders as with -J");
+      return {};
+    case 'Q':
+      sw.warnings.push_back(fmt::format("'{}' is ignored: povc renders at full quality", arg));
+      return {};
+    case 'L':
+      if (rest.empty()) return fmt::format("'{}' needs a folder: +L/usr/share/povray-3.7/include", arg);
+      sw.library_paths.emplace_back(rest);
+      return {};
+    case 'D':
+      if (on && rest.empty()) sw.warnings.push_back("povc has no display window: +D is ignored");
+      return {};
+    case 'F': {
+      if (rest.empty()) return {};
+      const char type = static_cast<char>(std::toupper(static_cast<unsigned char>(rest[0])));
+      if (type != 'N')
+        return fmt::format("'{}': povc writes PNG (+FN, +FN16) or, for an output name ending in .ppm, PPM",
+                           arg);
+      if (rest.size() > 1) {
+        double bits = 0;
+        if (!parse_number(rest.substr(1), bits) || (bits != 8 && bits != 16))
+          return fmt::format("'{}': a PNG has 8 or 16 bits per channel", arg);
+        sw.bit_depth = static_cast<int>(bits);
+      }
+      return {};
+    }
+    case 'V':
+    case 'P':
+    case 'X':
+    case 'G': return {};  // verbose, pause, abort, text streams
+    default: break;
+  }
+  return fmt::format("unknown POV-Ray switch '{}'; povc reads {}", arg, kPovSwitchList);
+}
+
+// Takes the POV-Ray switches out of argv: the rest, for CLI11, in `rest`.
+std::string take_pov_switches(int argc, char** argv, PovSwitches& sw, std::vector<std::string>& rest) {
+  rest.emplace_back(argv[0]);
+  bool options_ended = false;
+  for (int k = 1; k < argc; ++k) {
+    const std::string_view arg = argv[k];
+    if (arg == "--") options_ended = true;
+    if (!options_ended && is_pov_switch(arg)) {
+      if (std::string e = apply_pov_switch(arg, sw); !e.empty()) return e;
+      continue;
+    }
+    rest.emplace_back(arg);
+  }
+  return {};
+}
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -287,8 +442,7 @@ int run(const Args& a);
 int main(int argc, char** argv) {
   Args a;
   CLI::App app{"povc: a compiler-style renderer for the POV-Ray scene language", "povc"};
-  app.add_option("scene", a.scene, "The scene file (.pov) to read; - reads it from the standard input")
-      ->required();
+  app.add_option("scene", a.scene, "The scene file (.pov) to read; - reads it from the standard input");
   auto* render_flag = app.add_flag("--render", a.render, "Render the scene to an image (the default action)");
   auto* ast_flag = app.add_flag("--dump-ast", a.dump_ast, "Print the scene as parsed (the AST) and exit");
   auto* ir_flag = app.add_flag("--dump-ir", a.dump_ir, "Print the resolved render IR and exit");
@@ -345,6 +499,15 @@ int main(int argc, char** argv) {
                  "A further folder the scene's #fopen may read and write (it may read its own folder and the "
                  "library paths, and write beside the output image); repeatable")
       ->type_name("DIR");
+  app.add_option("--antialias", a.antialias,
+                 "Supersample a pixel that differs from its left or upper one by this much (POV-Ray's +A, "
+                 "method 1; POV-Ray's usual threshold is 0.3); default off")
+      ->check(CLI::Range(0.0, 3.0))
+      ->type_name("THRESHOLD");
+  app.add_option("--aa-depth", a.aa_depth,
+                 "With --antialias: an N x N grid of samples per pixel (POV-Ray's +R)")
+      ->check(CLI::Range(1, 9))
+      ->capture_default_str();
   app.add_flag("--stats", a.stats, "Print times, ray counts and tests per ray on stderr");
   app.add_flag("-q,--quiet", a.quiet, "No progress line and no warnings");
   app.add_flag("--werror", a.werror, "Treat warnings as errors");
@@ -356,16 +519,55 @@ int main(int argc, char** argv) {
       "soft CPU-time limit, ends povc with one line and no image or temporary file left, by that\n"
       "signal: status 128 + its number (130 for Ctrl-C). During the render a first signal stops it in\n"
       "moments (--stats still reports), a second ends povc at once.\n"
+      "POV-Ray's switches are read too: +Iscene.pov +Oimage.png +W +H +A[threshold] -A +AM1 +AG +R +J -J\n"
+      "+WT +Q +L<dir> +D -D +FN[16] (POV-Ray's meaning; +J and +Q are ignored with a warning).\n"
       "Example: povc --render scenes/assignment.pov -o assignment.png --max-depth 5 --min-weight 0.004");
 
+  PovSwitches sw;
+  std::vector<std::string> rest;
+  if (std::string e = take_pov_switches(argc, argv, sw, rest); !e.empty()) {
+    std::cerr << "povc: error: " << e << "\n       run 'povc --help' for the options\n";
+    return kUsageError;
+  }
   try {
-    app.parse(argc, argv);
+    std::vector<char*> args;
+    for (std::string& r : rest) args.push_back(r.data());
+    app.parse(static_cast<int>(args.size()), args.data());
+    // POV-Ray's switches, over povc's own options.
+    if (sw.input) {
+      if (!a.scene.empty() && a.scene != *sw.input)
+        throw CLI::ValidationError("scene", fmt::format("two scenes given: {} and +I{}", a.scene, *sw.input));
+      a.scene = *sw.input;
+    }
+    if (a.scene.empty()) throw CLI::RequiredError("scene (or +Iscene.pov)");
+    if (sw.output) a.output = *sw.output;
+    if (sw.width) a.width = *sw.width;
+    if (sw.height) a.height = *sw.height;
+    if (sw.threads) a.threads = *sw.threads;
+    if (sw.aa_depth) a.aa_depth = *sw.aa_depth;
+    if (sw.aa_gamma) a.aa_gamma = *sw.aa_gamma;
+    if (sw.bit_depth) a.bit_depth = *sw.bit_depth;
+    for (const auto& p : sw.library_paths) a.library_paths.push_back(p);
+    if (sw.antialias) {
+      if (*sw.antialias)
+        a.antialias = sw.aa_threshold.value_or(a.antialias.value_or(0.3));
+      else
+        a.antialias.reset();
+    } else if (sw.aa_threshold) {
+      a.antialias = *sw.aa_threshold;
+    }
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     std::cerr << "povc: error: " << e.what() << "\n       run 'povc --help' for the options\n";
+    return kUsageError;
+  }
+  if (!a.quiet)
+    for (const std::string& w : sw.warnings) std::cerr << "povc: warning: " << w << "\n";
+  if (a.werror && !sw.warnings.empty()) {
+    std::cerr << "povc: error: warnings are errors (--werror)\n";
     return kUsageError;
   }
 
@@ -413,6 +615,9 @@ int run(const Args& a) {
   render_options.height = a.height;
   render_options.progress = !a.quiet && isatty(STDERR_FILENO);
   render_options.stop = &stop_render;
+  render_options.antialias = a.antialias.value_or(-1.0);
+  render_options.aa_depth = a.aa_depth;
+  render_options.aa_gamma = a.aa_gamma;
   if (!a.quiet) {
     render_options.warn = [](const std::string& message) {
       std::cerr << "povc: warning: " << message

@@ -11,11 +11,13 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <cstddef>
 #include <memory>
 #include <mutex>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "trace/camera.h"
 #include "trace/parallel.h"
@@ -48,6 +50,76 @@ void add(RenderStats& total, const RenderStats& s) {
   total.box_tests += s.box_tests;
   total.object_tests += s.object_tests;
 }
+
+// POV-Ray 3.7's antialiasing method 1 over one tile, which is one of its 32 x 32 render blocks
+// (TraceTask::NonAdaptiveSupersamplingM1, jitter off): each pixel is traced at its centre and
+// compared with its left and upper neighbours; where they differ by the threshold, the pixels
+// not yet supersampled are. The row above the block and the column left of it are traced for
+// the comparison only (so a block does not depend on its neighbours, nor the image on the
+// threads).
+class Antialiaser {
+ public:
+  Antialiaser(const RenderOptions& o, const CameraRays& camera) : o_(o), camera_(camera) {}
+
+  void tile(Tracer& tracer, int x0, int y0, int x1, int y1, glm::vec3* rows, int width) {
+    stride_ = x1 - x0 + 1;
+    x0_ = x0;
+    y0_ = y0;
+    const size_t n = static_cast<size_t>(stride_) * (y1 - y0 + 1);
+    colour_.assign(n, Vec3(0.0));
+    done_.assign(n, 0);
+    for (int i = x0; i < x1; ++i) {
+      at(i, y0 - 1) = tracer.camera_ray(camera_.ray(i, y0 - 1));
+      flag(i, y0 - 1) = 1;
+    }
+    for (int j = y0; j < y1; ++j) {
+      at(x0 - 1, j) = tracer.camera_ray(camera_.ray(x0 - 1, j));
+      flag(x0 - 1, j) = 1;
+      for (int i = x0; i < x1; ++i) {
+        at(i, j) = tracer.camera_ray(camera_.ray(i, j));
+        const Vec3 cur = encode(at(i, j));
+        const bool left_diff = distance(encode(at(i - 1, j)), cur) >= o_.antialias;
+        const bool top_diff = distance(encode(at(i, j - 1)), cur) >= o_.antialias;
+        if (!flag(i - 1, j) && left_diff) supersample(tracer, i - 1, j);
+        if (!flag(i, j - 1) && top_diff) supersample(tracer, i, j - 1);
+        if (left_diff || top_diff) supersample(tracer, i, j);
+      }
+    }
+    for (int j = y0; j < y1; ++j)
+      for (int i = x0; i < x1; ++i) rows[static_cast<size_t>(j - y0) * width + i] = glm::vec3(at(i, j));
+  }
+
+ private:
+  size_t index(int i, int j) const { return static_cast<size_t>(j - y0_ + 1) * stride_ + (i - x0_ + 1); }
+  Vec3& at(int i, int j) { return colour_[index(i, j)]; }
+  char& flag(int i, int j) { return done_[index(i, j)]; }
+  Vec3 encode(const Vec3& c) const {
+    const double g = 1.0 / o_.aa_gamma;
+    return {std::pow(std::max(c.x, 0.0), g), std::pow(std::max(c.y, 0.0), g),
+            std::pow(std::max(c.z, 0.0), g)};
+  }
+  static double distance(const Vec3& a, const Vec3& b) {
+    return std::abs(a.x - b.x) + std::abs(a.y - b.y) + std::abs(a.z - b.z);
+  }
+  // The centre sample and an aa_depth x aa_depth grid, averaged (SupersampleOnePixel).
+  void supersample(Tracer& tracer, int i, int j) {
+    flag(i, j) = 1;
+    const int d = o_.aa_depth;
+    const double step = 1.0 / d;
+    const double range = 0.5 - step * 0.5;
+    Vec3 sum = at(i, j);
+    for (double yy = -range; yy <= range + 1e-10; yy += step)
+      for (double xx = -range; xx <= range + 1e-10; xx += step)
+        sum += tracer.camera_ray(camera_.ray_at(i + 0.5 + xx, j + 0.5 + yy));
+    at(i, j) = sum / static_cast<double>(d * d + 1);
+  }
+
+  const RenderOptions& o_;
+  const CameraRays& camera_;
+  int stride_ = 0, x0_ = 0, y0_ = 0;
+  std::vector<Vec3> colour_;  // the tile with a row above and a column to its left
+  std::vector<char> done_;    // supersampled, or never to be
+};
 
 // The pixels of the bands being rendered. A band's buffer is taken when its first tile starts
 // and given back once its rows are handed on; given-back buffers are reused, so the memory
@@ -113,16 +185,21 @@ bool render_rows(const ir::Scene& scene, const RenderOptions& options, Workers& 
   // Per band of tile rows, how many of its tiles are finished.
   std::vector<std::atomic<int>> band_tiles(tiles_y);
   std::vector<RenderStats> thread_stats(threads);
-  auto render_tile = [&](Tracer& tracer, int tile) {
+  const bool antialias = options.antialias >= 0;
+  auto render_tile = [&](Tracer& tracer, int tile, Antialiaser& aa) {
     const int band = tile / tiles_x;
     const int x0 = (tile % tiles_x) * kTileSize, y0 = band * kTileSize;
     const int x1 = std::min(x0 + kTileSize, width), y1 = std::min(y0 + kTileSize, height);
     glm::vec3* rows = buffers.take(band);
-    for (int j = y0; j < y1; ++j) {
-      for (int i = x0; i < x1; ++i)
-        rows[static_cast<size_t>(j - y0) * width + i] = glm::vec3(tracer.camera_ray(camera.ray(i, j)));
-      pixels_done.fetch_add(static_cast<uint64_t>(x1 - x0), std::memory_order_relaxed);
-    }
+    if (antialias) {
+      aa.tile(tracer, x0, y0, x1, y1, rows, width);
+      pixels_done.fetch_add(static_cast<uint64_t>(x1 - x0) * (y1 - y0), std::memory_order_relaxed);
+    } else
+      for (int j = y0; j < y1; ++j) {
+        for (int i = x0; i < x1; ++i)
+          rows[static_cast<size_t>(j - y0) * width + i] = glm::vec3(tracer.camera_ray(camera.ray(i, j)));
+        pixels_done.fetch_add(static_cast<uint64_t>(x1 - x0), std::memory_order_relaxed);
+      }
     // Release: the band's pixels are visible to whoever sees the count complete.
     return band_tiles[band].fetch_add(1, std::memory_order_release) + 1 == tiles_x;
   };
@@ -189,8 +266,9 @@ bool render_rows(const ir::Scene& scene, const RenderOptions& options, Workers& 
     // One thread: the calling thread renders, and hands each band on as it completes (tiles go
     // in order).
     Tracer tracer(scene, world, watch());
+    Antialiaser aa(options, camera);
     for (int tile = 0; tile < tile_count && !stopped(); ++tile)
-      if (render_tile(tracer, tile) || options.progress) deliver();
+      if (render_tile(tracer, tile, aa) || options.progress) deliver();
     thread_stats[0] = tracer.stats();
   } else {
     // Each thread renders; the one that completes a band hands on what is due, unless another
@@ -202,9 +280,10 @@ bool render_rows(const ir::Scene& scene, const RenderOptions& options, Workers& 
     workers.run(threads, [&](int id) {
       try {
         Tracer tracer(scene, world, watch());
+        Antialiaser aa(options, camera);
         for (int tile;
              !failed.load(std::memory_order_relaxed) && !stopped() && (tile = queue.next(id)) >= 0;) {
-          if (render_tile(tracer, tile) || options.progress) {
+          if (render_tile(tracer, tile, aa) || options.progress) {
             std::unique_lock lock(delivering, std::try_to_lock);
             if (lock) deliver();
           }

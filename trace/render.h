@@ -47,6 +47,12 @@ struct RenderOptions {
   // Told, once, when the ray tree grows so fast that the image would take hours at the rate
   // seen (at a high max_depth, reflective and transparent surfaces double it at each level).
   std::function<void(const std::string&)> warn = nullptr;
+  // POV-Ray 3.7's antialiasing method 1 (+A, +R, -J): a pixel whose colour differs from its left
+  // or upper neighbour's by at least `antialias` (summed over r, g, b after gamma 1/aa_gamma) is
+  // supersampled on an aa_depth x aa_depth grid; negative: off.
+  double antialias = -1;
+  int aa_depth = 3;
+  double aa_gamma = 2.5;
 };
 
 struct RenderStats {

@@ -492,6 +492,66 @@ POV
       echo "taskset is not installed: the affinity mask's part is left out"
     fi
     ;;
+  pov_switches)
+    # POV-Ray's switches beside povc's options: +I +O +W +H, -D, +L, +FN16, +WT; +J and +Q warn.
+    expect_status 0 "$povc" +Igood.pov +Opov.png +W40 +H30 -D -q
+    [ "$(png_size pov.png)" = 40x30 ] || fail "+W40 +H30 gave $(png_size pov.png)"
+    expect_status 0 "$povc" good.pov +w24 +h16 +WT1 -o lower.png +FN16
+    [ "$(png_size lower.png)" = 24x16 ] || fail "+w24 +h16 gave $(png_size lower.png)"
+    [ "$(od -An -tu1 -j24 -N1 lower.png | tr -d ' ')" = 16 ] || fail "+FN16 did not write 16 bits"
+    expect_status 0 "$povc" +Igood.pov +Oq.png +W8 +H8 +Q9 +J
+    expect_stderr "'+Q9' is ignored: povc renders at full quality"
+    expect_stderr "povc does not jitter antialiasing samples"
+    expect_status 2 "$povc" +Igood.pov +Oq.png +W8 +H8 +J --werror
+    mkdir -p lib
+    echo '#declare Lib_Colour = rgb <0, 1, 0>;' >lib/mine.inc
+    printf '#include "mine.inc"\nsphere { 0, 1 pigment { Lib_Colour } }\n' >uses_lib.pov
+    expect_status 0 "$povc" uses_lib.pov +W8 +H8 -q +L"$work/lib"
+    # A switch after povc's own option wins; -A after +A turns antialiasing off again.
+    expect_status 0 "$povc" good.pov -W 10 +W12 -H 10 -q +A0.3 -A
+    [ "$(png_size good.png)" = 12x10 ] || fail "+W12 after -W 10 gave $(png_size good.png)"
+    # Unknown or bad switches: a clear error, status 2, no image.
+    expect_status 2 "$povc" +Igood.pov +Z3 +Onone.png
+    expect_stderr "unknown POV-Ray switch '+Z3'; povc reads +I +O +W +H"
+    [ -e none.png ] && fail "an unknown switch wrote an image"
+    expect_status 2 "$povc" +Igood.pov +Wabc
+    expect_stderr "'+Wabc' needs a whole number from 1 to 65535"
+    expect_status 2 "$povc" +Igood.pov +R12
+    expect_stderr "'+R12' needs a whole number from 1 to 9"
+    expect_status 2 "$povc" +Igood.pov +A-1
+    expect_stderr "'+A-1': the threshold is a number from 0 up"
+    expect_status 2 "$povc" +I
+    expect_stderr "'+I' needs a file name"
+    expect_status 2 "$povc" good.pov +Ibad.pov
+    expect_stderr "two scenes given"
+    expect_status 2 "$povc" +W10
+    expect_stderr "scene"
+    expect_status 2 "$povc" +Igood.pov +FT
+    expect_stderr "povc writes PNG"
+    expect_status 0 "$povc" --help
+    grep -qF "POV-Ray's switches are read too" out.txt || fail "--help does not name POV-Ray's switches"
+    ;;
+  antialias)
+    # +A0.3 -J (method 1, depth 3) against POV-Ray's own render with the same switches
+    # (antialias/make-reference.sh); without antialiasing the picture must fail the same bounds.
+    dir=$(dirname "$0")/antialias
+    [ -f "$dir/ref/aa_edges.png" ] || fail "no reference $dir/ref/aa_edges.png"
+    expect_status 0 "$povc" "$dir/aa_edges.pov" -o aa.png +W160 +H120 --compat povray37 -q +A0.3 -J
+    "$imgcompare" aa.png "$dir/ref/aa_edges.png" --max-bad-fraction 0.005 --max-mean 0.1 --tolerance 2 \
+      >cmp.txt || fail "+A0.3 differs from POV-Ray's: $(cat cmp.txt)"
+    echo "antialias +A0.3 -J: $(cat cmp.txt)"
+    expect_status 0 "$povc" "$dir/aa_edges.pov" -o plain.png +W160 +H120 --compat povray37 -q
+    "$imgcompare" plain.png "$dir/ref/aa_edges.png" --max-bad-fraction 0.005 --max-mean 0.1 --tolerance 2 \
+      >cmp.txt && fail "the render without antialiasing passes too: the test cannot fail"
+    # povc's own option gives the same bytes; the thread count changes none.
+    expect_status 0 "$povc" "$dir/aa_edges.pov" -o own.png -W 160 -H 120 --compat povray37 -q \
+      --antialias 0.3 --aa-depth 3 -t 1
+    cmp -s aa.png own.png || fail "--antialias 0.3 -t 1 differs from +A0.3"
+    expect_status 0 "$povc" "$dir/aa_edges.pov" -o t3.png -W 150 -H 100 -q --antialias 0.1 +R4 -t 3
+    expect_status 0 "$povc" "$dir/aa_edges.pov" -o t1.png -W 150 -H 100 -q --antialias 0.1 +R4 -t 1
+    cmp -s t1.png t3.png || fail "antialiasing on 3 threads differs from 1"
+    expect_status 2 "$povc" "$dir/aa_edges.pov" --antialias -1
+    ;;
   *)
     echo "unknown case $case_name"
     exit 2
