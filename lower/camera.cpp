@@ -55,7 +55,25 @@ std::optional<ir::Camera> resolve_camera(const CameraSpec& spec, Diagnostics& di
   }
   const bool ortho = spec.projection == ir::Projection::Orthographic;
   cam.projection = spec.projection;
-  if (spec.angle && ok && !(ortho && spec.angle->value == 0)) {
+  const bool sizes_view = ortho || spec.projection == ir::Projection::Perspective;
+  if (spec.angle && !sizes_view) {
+    // The other cameras keep the angle as their field of view (POV-Ray: 90 unless given).
+    const double a = spec.angle->value;
+    if (!(a >= 0) || !std::isfinite(a)) {
+      diags.error(spec.angle->range, fmt::format("the angle of a camera must not be negative, not {}", a));
+      ok = false;
+    }
+    cam.angle = a;
+    if (spec.projection == ir::Projection::Spherical) {
+      cam.h_angle = a;
+      cam.v_angle = spec.v_angle.value_or(a / 2);
+      if (!(cam.v_angle >= 0) || !std::isfinite(cam.v_angle)) {
+        diags.error(spec.angle->range, "the vertical angle of a spherical camera must not be negative");
+        ok = false;
+      }
+    }
+  }
+  if (spec.angle && ok && sizes_view && !(ortho && spec.angle->value == 0)) {
     const double a = spec.angle->value;
     if (!(a > 0 && a < 180)) {
       diags.error(

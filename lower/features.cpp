@@ -152,9 +152,8 @@ std::vector<Entry> make_entries() {
     add(Context::Interior, i, "");
   }
   // Cameras.
-  for (std::string_view c :
-       {"fisheye", "ultra_wide_angle", "omnimax", "panoramic", "spherical", "cylinder", "mesh_camera",
-        "aperture", "blur_samples", "focal_point", "confidence", "variance", "bokeh", "normal"}) {
+  for (std::string_view c : {"mesh_camera", "aperture", "blur_samples", "focal_point", "confidence",
+                             "variance", "bokeh", "normal"}) {
     add(Context::Camera, c, "");
   }
   // Lights.

@@ -486,6 +486,14 @@ std::optional<CameraSpec> Interpreter::read_camera(std::optional<Unsupported>& u
                                ? 0.0
                                : read_float("a value after 'angle'");
           spec.angle = Located<double>{a, {t.range.file, t.range.begin, last_range_.end}};
+          if (spec.projection == ir::Projection::Spherical) {
+            // angle H [, V]: V is half of H unless given.
+            const bool comma = accept_punct(',');
+            if (comma || optional_float_follows())
+              spec.v_angle = read_float("the vertical angle of a spherical camera");
+            else
+              spec.v_angle = a / 2;
+          }
           return true;
         }
         case kw("perspective"):
@@ -496,6 +504,36 @@ std::optional<CameraSpec> Interpreter::read_camera(std::optional<Unsupported>& u
           skip();
           spec.projection = ir::Projection::Orthographic;
           return true;
+        case kw("fisheye"):
+          skip();
+          spec.projection = ir::Projection::Fisheye;
+          return true;
+        case kw("ultra_wide_angle"):
+          skip();
+          spec.projection = ir::Projection::UltraWideAngle;
+          return true;
+        case kw("omnimax"):
+          skip();
+          spec.projection = ir::Projection::Omnimax;
+          return true;
+        case kw("panoramic"):
+          skip();
+          spec.projection = ir::Projection::Panoramic;
+          return true;
+        case kw("spherical"):
+          skip();
+          spec.projection = ir::Projection::Spherical;
+          return true;
+        case kw("cylinder"): {
+          skip();
+          const Tok n = peek();
+          const double c = read_float("the kind of cylinder camera (1, 2, 3 or 4)");
+          if (c != 1 && c != 2 && c != 3 && c != 4)
+            fail(n.range, fmt::format("a cylinder camera is of kind 1, 2, 3 or 4, not {}", c));
+          spec.projection = static_cast<ir::Projection>(static_cast<int>(ir::Projection::Cylinder1) +
+                                                        static_cast<int>(c) - 1);
+          return true;
+        }
         default: break;
       }
     }

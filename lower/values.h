@@ -137,6 +137,7 @@ struct CameraSpec {
   std::optional<Located<double>> angle;
   std::vector<Xform> transforms;
   ir::Projection projection = ir::Projection::Perspective;
+  std::optional<double> v_angle;  // spherical: angle H, V
 };
 
 // ---- what the language cannot do in povc yet -------------------------------------------------

@@ -190,10 +190,32 @@ struct Light {
 // The resolved camera (docs/SEMANTICS.md, Camera):
 // ray = location + t * normalize(direction + x0 right + y0 up); orthographic:
 // ray = (location + x0 right + y0 up) + t * normalize(direction).
-enum class Projection : uint8_t { Perspective, Orthographic };
+enum class Projection : uint8_t {
+  Perspective,
+  Orthographic,
+  Fisheye,
+  UltraWideAngle,
+  Omnimax,
+  Panoramic,
+  Cylinder1,
+  Cylinder2,
+  Cylinder3,
+  Cylinder4,
+  Spherical
+};
+
+// The camera keyword of a projection ("cylinder 2", ...).
+inline const char* projection_name(Projection p) {
+  constexpr const char* kNames[] = {"perspective", "orthographic", "fisheye",    "ultra_wide_angle",
+                                    "omnimax",     "panoramic",    "cylinder 1", "cylinder 2",
+                                    "cylinder 3",  "cylinder 4",   "spherical"};
+  return kNames[static_cast<int>(p)];
+}
 
 struct Camera {
   Projection projection = Projection::Perspective;
+  double angle = 90;                    // fisheye, ultra_wide_angle, cylinder: the field of view
+  double h_angle = 360, v_angle = 180;  // spherical
   Vec3 location{0.0};
   Vec3 direction{0.0, 0.0, 1.0};
   Vec3 up{0.0, 1.0, 0.0};

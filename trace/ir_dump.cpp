@@ -73,7 +73,9 @@ std::string dump(const Scene& scene) {
 
   const Camera& c = scene.camera;
   line("camera");
-  if (c.projection == Projection::Orthographic) line("  orthographic");
+  if (c.projection != Projection::Perspective)
+    line(fmt::format("  {} angle {} {} {}", projection_name(c.projection), num(c.angle), num(c.h_angle),
+                     num(c.v_angle)));
   line(fmt::format("  location {}", vec(c.location)));
   line(fmt::format("  direction {}", vec(c.direction)));
   line(fmt::format("  up {}", vec(c.up)));

@@ -65,7 +65,13 @@ std::string print_sdl(const Scene& scene, const std::string& source) {
                      vec(s.ambient_light), s.max_depth, num(s.min_weight));
   out += fmt::format("background {{ rgb {} }}\n", vec(s.background));
   const Camera& c = scene.camera;
-  out += fmt::format("camera {{ {}location", c.projection == Projection::Orthographic ? "orthographic " : "");
+  out += "camera { ";
+  if (c.projection != Projection::Perspective) out += fmt::format("{} ", projection_name(c.projection));
+  if (c.projection == Projection::Spherical)
+    out += fmt::format("angle {}, {} ", num(c.h_angle), num(c.v_angle));
+  else if (c.projection != Projection::Perspective && c.projection != Projection::Orthographic)
+    out += fmt::format("angle {} ", num(c.angle));
+  out += "location";
   out += fmt::format(" {} direction {} up {} right {} }}\n", vec(c.location), vec(c.direction), vec(c.up),
                      vec(c.right));
   for (const Light& l : scene.lights) {

@@ -41,7 +41,11 @@ class Tracer {
   Tracer(const ir::Scene& scene, const World& world, TraceWatch watch = {});
 
   // A camera ray: generation 1, weight 1, starting inside every object containing the camera.
-  Vec3 camera_ray(const Ray& ray) { return trace(ray, camera_media_, 0, false, 1.0, RayKind::Camera, 0); }
+  // A ray of direction 0 (a camera's point outside its picture) is black.
+  Vec3 camera_ray(const Ray& ray) {
+    if (ray.direction == Vec3(0.0)) return Vec3(0.0);
+    return trace(ray, camera_media_, 0, false, 1.0, RayKind::Camera, 0);
+  }
 
   // A ray spawned from a ray of generation parent_level. A `continued` ray (straight through a
   // surface with eta = 1) keeps its parent's generation, but like POV-Ray it is still not traced

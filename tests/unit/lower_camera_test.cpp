@@ -167,3 +167,19 @@ TEST_CASE("lower camera: orthographic sizes its view from the look_at distance")
   CHECK(c.up.y == doctest::Approx(6));
   CHECK(camera_of("location <0, 0, -5>").projection == ir::Projection::Perspective);
 }
+
+TEST_CASE("lower camera: the other projections keep their angle; spherical's second is half the first") {
+  ir::Camera c = camera_of("fisheye angle 180");
+  CHECK(c.projection == ir::Projection::Fisheye);
+  CHECK(c.angle == 180);
+  CHECK(c.direction.z == doctest::Approx(1));  // the angle does not resize the direction
+  c = camera_of("cylinder 3 angle 120");
+  CHECK(c.projection == ir::Projection::Cylinder3);
+  c = camera_of("spherical angle 300");
+  CHECK(c.h_angle == 300);
+  CHECK(c.v_angle == 150);
+  c = camera_of("spherical angle 200, 90");
+  CHECK(c.v_angle == 90);
+  CHECK(camera_of("ultra_wide_angle").angle == 90);  // POV-Ray's default
+  CHECK(camera_errors("cylinder 5") == "1:19: error: a cylinder camera is of kind 1, 2, 3 or 4, not 5\n");
+}

@@ -58,3 +58,28 @@ TEST_CASE("camera_problem: a camera no picture can come of, and an ordinary one"
   c.right.y = std::numeric_limits<double>::infinity();
   CHECK(camera_problem(c).find("vectors are not finite") != std::string::npos);
 }
+
+TEST_CASE("POV-Ray's other projections: panoramic, cylinder 3, fisheye, by hand") {
+  ir::Camera c;
+  c.projection = ir::Projection::Panoramic;
+  // 4 x 2, pixel (0, 0): u = 0.125, so the angle is (1 - 0.125) pi = 157.5 degrees; v = 0.75, so
+  // up's factor is tan(pi/2 (2 * 0.25)) = 1: cos(157.5) 1.33 x + y + sin(157.5) z.
+  const Vec3 p(-0.9238795325 * 1.33, 1, 0.3826834324);
+  check_vec(CameraRays(c, 4, 2).ray(0, 0).direction, p / glm::length(p));
+  c.projection = ir::Projection::Cylinder3;
+  c.angle = 90;
+  // 2 x 2, pixel (1, 1): x0 = 0.25 turns by 0.25 * 90 = 22.5 degrees about up; y0 = -0.25 moves
+  // the origin down by a quarter of up.
+  const Ray r = CameraRays(c, 2, 2).ray(1, 1);
+  check_vec(r.origin, {0, -0.25, 0});
+  check_vec(r.direction, {0.3826834324, 0, 0.9238795325});
+  c.projection = ir::Projection::Fisheye;
+  c.angle = 180;
+  c.right = {1, 0, 0};
+  check_vec(CameraRays(c, 3, 3).ray(1, 1).direction, {0, 0, 1});
+  // Pixel (0, 1) of 3 x 3: x = -2/3, radius 2/3, 60 degrees off the axis towards -right.
+  check_vec(CameraRays(c, 3, 3).ray(0, 1).direction, {-std::sqrt(3.0) / 2, 0, 0.5});
+  // Outside the circle (right 2: x = -1.5 at pixel (0, 0) of 4 x 2): no ray, direction 0.
+  c.right = {2, 0, 0};
+  check_vec(CameraRays(c, 4, 2).ray(0, 0).direction, {0, 0, 0});
+}
