@@ -199,6 +199,8 @@ Vec3 Tracer::area_subset(size_t light_index, const Vec3& point, const Vec3& colo
 Vec3 Tracer::light_arriving(size_t light_index, const Vec3& point, const Vec3& to_light, double distance,
                             const Vec3& colour) {
   ++stats_.shadow_rays;
+  // Shadow rays count towards the tick too: a large area light makes many for each pixel.
+  if (--until_tick_ == 0 && !tick()) return Vec3(0.0);
   // A point beyond a parallel light's plane: nothing lies between it and the light.
   if (!(distance - kShadowTolerance > kShadowTolerance)) return colour;
   Ray ray{point, to_light};
