@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <iostream>
 #include <optional>
@@ -71,6 +72,7 @@ struct PovSwitches {
   std::optional<double> aa_gamma;
   std::optional<bool> antialias;
   std::optional<double> aa_threshold;
+  std::optional<double> aa_threshold_only;  // INI's Antialias_Threshold: sets it, turns nothing on
   std::vector<std::string> library_paths;
   std::vector<std::string> warnings;
 };
@@ -192,7 +194,109 @@ std::string apply_pov_switch(std::string_view arg, PovSwitches& sw) {
   return fmt::format("unknown POV-Ray switch '{}'; povc reads {}", arg, kPovSwitchList);
 }
 
-// Takes the POV-Ray switches out of argv: the rest, for CLI11, in `rest`.
+bool is_ini_name(std::string_view name) {
+  return name.size() > 4 && starts_with_ci(name.substr(name.size() - 4), ".INI");
+}
+
+std::string read_ini(const std::string& path, PovSwitches& sw, int depth);
+
+// Applies a switch, or reads the INI file that +I names.
+std::string apply_switch_or_ini(std::string_view arg, PovSwitches& sw, int depth) {
+  if (arg.size() > 2 && std::toupper(static_cast<unsigned char>(arg[1])) == 'I' && is_ini_name(arg.substr(2)))
+    return read_ini(std::string(arg.substr(2)), sw, depth + 1);
+  return apply_pov_switch(arg, sw);
+}
+
+// A POV-Ray INI file: `Key=Value` lines (keys in any case), switches, `;` comments. Lines in a
+// [section] are passed over (POV-Ray reads them only when `name.ini[section]` asks).
+std::string read_ini(const std::string& path, PovSwitches& sw, int depth) {
+  if (depth > 8) return fmt::format("{}: INI files nest more than 8 deep", path);
+  std::ifstream in(path);
+  if (!in) return fmt::format("cannot open the INI file '{}'", path);
+  std::string line;
+  bool in_section = false;
+  for (int number = 1; std::getline(in, line); ++number) {
+    if (const size_t semi = line.find(';'); semi != std::string::npos) line.erase(semi);
+    auto trim = [](std::string t) {
+      const size_t b = t.find_first_not_of(" \t\r");
+      if (b == std::string::npos) return std::string();
+      return t.substr(b, t.find_last_not_of(" \t\r") - b + 1);
+    };
+    line = trim(line);
+    if (line.empty()) continue;
+    const std::string where = fmt::format("{}:{}", path, number);
+    if (line[0] == '[') {
+      in_section = true;
+      continue;
+    }
+    if (in_section) continue;
+    if (line[0] == '+' || line[0] == '-') {
+      if (std::string e = apply_switch_or_ini(line, sw, depth); !e.empty()) return where + ": " + e;
+      continue;
+    }
+    const size_t eq = line.find('=');
+    if (eq == std::string::npos) {
+      sw.warnings.push_back(fmt::format("{}: '{}' is not 'Key=Value': left out", where, line));
+      continue;
+    }
+    std::string key = trim(line.substr(0, eq)), value = trim(line.substr(eq + 1));
+    if (value.size() >= 2 && value.front() == '"' && value.back() == '"')
+      value = value.substr(1, value.size() - 2);
+    for (char& c : key) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    std::string v = value;
+    for (char& c : v) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    const bool yes = v == "ON" || v == "TRUE" || v == "YES" || v == "1";
+    const bool no = v == "OFF" || v == "FALSE" || v == "NO" || v == "0";
+    auto boolean = [&](char letter) -> std::string {
+      if (!yes && !no) return fmt::format("{} needs on or off, not '{}'", trim(line.substr(0, eq)), value);
+      return apply_pov_switch(std::string(1, yes ? '+' : '-') + letter, sw);
+    };
+    std::string e;
+    if (key == "INPUT_FILE_NAME")
+      e = apply_switch_or_ini("+I" + value, sw, depth);
+    else if (key == "OUTPUT_FILE_NAME")
+      e = apply_pov_switch("+O" + value, sw);
+    else if (key == "WIDTH")
+      e = apply_pov_switch("+W" + value, sw);
+    else if (key == "HEIGHT")
+      e = apply_pov_switch("+H" + value, sw);
+    else if (key == "ANTIALIAS")
+      e = boolean('A');
+    else if (key == "ANTIALIAS_THRESHOLD") {
+      double t = 0;
+      if (!parse_number(value, t) || t < 0)
+        e = "Antialias_Threshold is a number from 0 up";
+      else
+        sw.aa_threshold_only = t;
+    } else if (key == "ANTIALIAS_DEPTH")
+      e = apply_pov_switch("+R" + value, sw);
+    else if (key == "ANTIALIAS_GAMMA")
+      e = apply_pov_switch("+AG" + value, sw);
+    else if (key == "SAMPLING_METHOD")
+      e = apply_pov_switch("+AM" + value, sw);
+    else if (key == "JITTER")
+      e = boolean('J');
+    else if (key == "LIBRARY_PATH")
+      e = apply_pov_switch("+L" + value, sw);
+    else if (key == "WORK_THREADS")
+      e = apply_pov_switch("+WT" + value, sw);
+    else if (key == "QUALITY")
+      e = apply_pov_switch("+Q" + value, sw);
+    else if (key == "BITS_PER_COLOR" || key == "BITS_PER_COLOUR")
+      e = apply_pov_switch("+FN" + value, sw);
+    else if (key == "OUTPUT_FILE_TYPE")
+      e = apply_pov_switch("+F" + value, sw);
+    else if (key == "DISPLAY" || key == "VERBOSE" || key == "PAUSE_WHEN_DONE") {
+    } else
+      sw.warnings.push_back(
+          fmt::format("{}: povc does not read the INI key '{}': left out", where, line.substr(0, eq)));
+    if (!e.empty()) return e.starts_with(path) ? e : where + ": " + e;
+  }
+  return {};
+}
+
+// Takes the POV-Ray switches (and INI files: a scene name ending in .ini, or +Iname.ini) out of
+// argv: the rest, for CLI11, in `rest`.
 std::string take_pov_switches(int argc, char** argv, PovSwitches& sw, std::vector<std::string>& rest) {
   rest.emplace_back(argv[0]);
   bool options_ended = false;
@@ -200,7 +304,11 @@ std::string take_pov_switches(int argc, char** argv, PovSwitches& sw, std::vecto
     const std::string_view arg = argv[k];
     if (arg == "--") options_ended = true;
     if (!options_ended && is_pov_switch(arg)) {
-      if (std::string e = apply_pov_switch(arg, sw); !e.empty()) return e;
+      if (std::string e = apply_switch_or_ini(arg, sw, 0); !e.empty()) return e;
+      continue;
+    }
+    if (!options_ended && arg[0] != '-' && is_ini_name(arg)) {
+      if (std::string e = read_ini(std::string(arg), sw, 1); !e.empty()) return e;
       continue;
     }
     rest.emplace_back(arg);
@@ -520,7 +628,9 @@ int main(int argc, char** argv) {
       "signal: status 128 + its number (130 for Ctrl-C). During the render a first signal stops it in\n"
       "moments (--stats still reports), a second ends povc at once.\n"
       "POV-Ray's switches are read too: +Iscene.pov +Oimage.png +W +H +A[threshold] -A +AM1 +AG +R +J -J\n"
-      "+WT +Q +L<dir> +D -D +FN[16] (POV-Ray's meaning; +J and +Q are ignored with a warning).\n"
+      "+WT +Q +L<dir> +D -D +FN[16] (POV-Ray's meaning; +J and +Q are ignored with a warning), and INI\n"
+      "files (povc scene.ini, or +Iscene.ini): Input_File_Name, Output_File_Name, Width, Height,\n"
+      "Antialias, Antialias_Threshold, Antialias_Depth, Jitter, Library_Path; other keys warn.\n"
       "Example: povc --render scenes/assignment.pov -o assignment.png --max-depth 5 --min-weight 0.004");
 
   PovSwitches sw;
@@ -548,12 +658,13 @@ int main(int argc, char** argv) {
     if (sw.aa_gamma) a.aa_gamma = *sw.aa_gamma;
     if (sw.bit_depth) a.bit_depth = *sw.bit_depth;
     for (const auto& p : sw.library_paths) a.library_paths.push_back(p);
+    if (sw.aa_threshold_only && !sw.aa_threshold) sw.aa_threshold = sw.aa_threshold_only;
     if (sw.antialias) {
       if (*sw.antialias)
         a.antialias = sw.aa_threshold.value_or(a.antialias.value_or(0.3));
       else
         a.antialias.reset();
-    } else if (sw.aa_threshold) {
+    } else if (sw.aa_threshold && !sw.aa_threshold_only) {
       a.antialias = *sw.aa_threshold;
     }
   } catch (const CLI::CallForHelp& e) {

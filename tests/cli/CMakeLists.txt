@@ -2,7 +2,7 @@
 foreach(case help usage_errors render_default_output render_scene_alone render_default_size
         render_ppm_and_16bit scene_error_writes_nothing semantic_errors_all_reported no_clobber
         io_errors werror bad_inputs stdin_and_special_files extreme_values signals output_rules full_disk
-        out_of_memory dump_expanded file_io threads pov_switches antialias)
+        out_of_memory dump_expanded file_io threads pov_switches antialias ini_files)
   add_test(NAME cli/${case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:povc> ${case}
                                     $<TARGET_FILE:imgcompare>)
   set_tests_properties(cli/${case} PROPERTIES LABELS cli TIMEOUT 120)

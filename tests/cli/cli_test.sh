@@ -531,6 +531,49 @@ POV
     expect_status 0 "$povc" --help
     grep -qF "POV-Ray's switches are read too" out.txt || fail "--help does not name POV-Ray's switches"
     ;;
+  ini_files)
+    # POV-Ray INI files: povc scene.ini or +Iscene.ini; keys in any case, ';' comments, switches
+    # on their own lines, [sections] passed over, unknown keys warn, bad values fail.
+    cat >run.ini <<'INI'
+; an INI file as POV-Ray reads it
+Input_File_Name=good.pov
+output_file_name = "ini.png"
+Width=40
+HEIGHT=30   ; comment
+Antialias=on
+Antialias_Threshold=0.3
+Antialias_Depth=2
+Jitter=off
+Library_Path=lib
+Display=off
++WT1
+Fancy_Key=3
+[Other]
+Width=10
+INI
+    mkdir -p lib
+    expect_status 0 "$povc" run.ini
+    [ "$(png_size ini.png)" = 40x30 ] || fail "run.ini gave $(png_size ini.png)"
+    expect_stderr "run.ini:13: povc does not read the INI key 'Fancy_Key': left out"
+    # A switch after the INI wins; +Iname.ini reads it too.
+    expect_status 0 "$povc" +Irun.ini +W20 -q
+    [ "$(png_size ini.png)" = 20x30 ] || fail "+Irun.ini +W20 gave $(png_size ini.png)"
+    # The INI's antialiasing equals the switches'.
+    expect_status 0 "$povc" good.pov -o sw.png +W40 +H30 +A0.3 +R2 -J -q
+    expect_status 0 "$povc" run.ini -q
+    cmp -s sw.png ini.png || fail "the INI's antialiasing differs from +A0.3 +R2"
+    printf 'Width=abc\n' >bad.ini
+    expect_status 2 "$povc" bad.ini
+    expect_stderr "bad.ini:1: '+Wabc' needs a whole number from 1 to 65535"
+    expect_status 2 "$povc" +Inone.ini
+    expect_stderr "cannot open the INI file 'none.ini'"
+    printf 'Antialias=maybe\nInput_File_Name=good.pov\n' >bool.ini
+    expect_status 2 "$povc" bool.ini
+    expect_stderr "bool.ini:1: Antialias needs on or off, not 'maybe'"
+    printf 'Input_File_Name=self.ini\n' >self.ini
+    expect_status 2 "$povc" self.ini
+    expect_stderr "INI files nest more than 8 deep"
+    ;;
   antialias)
     # +A0.3 -J (method 1, depth 3) against POV-Ray's own render with the same switches
     # (antialias/make-reference.sh); without antialiasing the picture must fail the same bounds.
