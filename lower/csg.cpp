@@ -24,6 +24,14 @@ constexpr std::string_view kCsgItems[] = {
     "finish",          "texture",   "interior", "translate",  "rotate",       "scale",      "matrix",
     "transform",       "no_shadow", "inverse",  "clipped_by", "light_source"};
 
+// A light among a CSG's children, moved with them: its points and axes.
+void moved(LightValue& light, const Xform& xf) {
+  light.position = transform_point(xf.to_world, light.position);
+  light.light.point_at = transform_point(xf.to_world, light.light.point_at);
+  light.light.axis1 = transform_direction(xf.to_world, light.light.axis1);
+  light.light.axis2 = transform_direction(xf.to_world, light.light.axis2);
+}
+
 ir::CsgOp op_of(CsgKind k) {
   switch (k) {
     case CsgKind::Merge: return ir::CsgOp::Merge;
@@ -144,7 +152,7 @@ std::optional<Interpreter::Placed> Interpreter::place(SceneBuilder& to, const Ob
   Inherited mine{&texture, &interior, no_shadow, v.interior.ior ? nullptr : from.medium};
   if (v.csg && with_lights) {
     for (LightValue light : v.csg->lights) {
-      light.position = transform_point(xf.to_world, light.position);
+      moved(light, xf);
       add_light(light);
     }
   }
@@ -182,7 +190,7 @@ std::optional<Interpreter::Placed> Interpreter::place(SceneBuilder& to, const Ob
                            c.interior.ior ? &c.interior : inh.interior, c.no_shadow || inh.no_shadow};
         if (with_lights)
           for (LightValue light : c.csg->lights) {
-            light.position = transform_point(cx.to_world, light.position);
+            moved(light, cx);
             add_light(light);
           }
         self(self, c, cx, ci);

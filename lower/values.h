@@ -127,6 +127,7 @@ struct LightValue {
   Colour colour{1, 1, 1, 0, 0};
   bool coloured = false;  // a colour was written (POV-Ray 3.7 makes a light without one black)
   SourceRange origin;
+  ir::Light light;  // the kind, flags and sizes; its points and axes in world space
 };
 
 // union, merge, intersection, difference: the children in their CSG's space, as written.
@@ -151,6 +152,8 @@ struct CameraSpec {
   std::optional<Located<Vec3>> location, look_at, up, right, direction, sky;
   std::optional<Located<double>> angle;
   std::vector<Xform> transforms;
+  ir::Projection projection = ir::Projection::Perspective;
+  std::optional<double> v_angle;  // spherical: angle H, V
 };
 
 // ---- what the language cannot do in povc yet -------------------------------------------------

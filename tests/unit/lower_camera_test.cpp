@@ -146,3 +146,40 @@ TEST_CASE("lower camera: the last item of each kind counts, and look_at follows 
   check_vec(c.direction, -1, 0, 0);
   check_vec(c.right, 0, 0, 1.33);
 }
+
+TEST_CASE("lower camera: orthographic sizes its view from the look_at distance") {
+  // No up or right: both scaled by |look_at - location| / |direction| = 5 / 1.
+  ir::Camera c = camera_of("orthographic location <0, 0, -5> look_at <0, 0, 0>");
+  CHECK(c.projection == ir::Projection::Orthographic);
+  CHECK(c.right.x == doctest::Approx(6.65));
+  CHECK(c.up.y == doctest::Approx(5));
+  // angle 90: direction 1.33 / (2 tan 45) = 0.665, then scaled by 5 / 0.665 = 7.5188: right is
+  // 2 * 5 * tan 45 = 10 wide.
+  c = camera_of("orthographic angle 90 location <0, 0, -5> look_at <0, 0, 0>");
+  CHECK(c.right.x == doctest::Approx(10));
+  CHECK(c.up.y == doctest::Approx(7.518797));
+  // Up or right written, no angle: kept as written.
+  c = camera_of("orthographic location <0, 0, -5> up 3*y right 4*x look_at <0, 0, 0>");
+  CHECK(c.right.x == doctest::Approx(4));
+  CHECK(c.up.y == doctest::Approx(3));
+  // A bare angle: no change of direction, but the look_at scaling.
+  c = camera_of("orthographic angle location <0, 0, -2> up 3*y look_at <0, 0, 0>");
+  CHECK(c.up.y == doctest::Approx(6));
+  CHECK(camera_of("location <0, 0, -5>").projection == ir::Projection::Perspective);
+}
+
+TEST_CASE("lower camera: the other projections keep their angle; spherical's second is half the first") {
+  ir::Camera c = camera_of("fisheye angle 180");
+  CHECK(c.projection == ir::Projection::Fisheye);
+  CHECK(c.angle == 180);
+  CHECK(c.direction.z == doctest::Approx(1));  // the angle does not resize the direction
+  c = camera_of("cylinder 3 angle 120");
+  CHECK(c.projection == ir::Projection::Cylinder3);
+  c = camera_of("spherical angle 300");
+  CHECK(c.h_angle == 300);
+  CHECK(c.v_angle == 150);
+  c = camera_of("spherical angle 200, 90");
+  CHECK(c.v_angle == 90);
+  CHECK(camera_of("ultra_wide_angle").angle == 90);  // POV-Ray's default
+  CHECK(camera_errors("cylinder 5") == "1:19: error: a cylinder camera is of kind 1, 2, 3 or 4, not 5\n");
+}
