@@ -95,6 +95,17 @@ def sphereflake(out):
 
 # --- (b, c) field ---------------------------------------------------------------------------
 
+def grid_view(out, side):
+    """The header, camera, lights and sky of a square grid SIDE units wide (field, csg)."""
+    out.write(HEADER)
+    out.write("global_settings { assumed_gamma 1.0 max_trace_level 5 }\n")
+    out.write(f"camera {{ location {vec(0, side * 0.35, -side * 0.62)} "
+              f"look_at {vec(0, 0, side * 0.02)} angle 62 right x*4/3 up y }}\n")
+    out.write(f"light_source {{ {vec(side * 0.8, side * 1.2, -side * 0.9)} color rgb <1, 1, 0.95> }}\n")
+    out.write(f"light_source {{ {vec(-side, side * 0.7, -side * 0.4)} color rgb <0.35, 0.35, 0.45> }}\n")
+    out.write("background { color rgb <0.3, 0.4, 0.6> }\n")
+
+
 def field(out, count):
     """COUNT objects on a jittered square grid (one per 1.2 x 1.2 cell, none overlapping), on a
     mirror floor, seen from above the front edge. The field's side grows with sqrt(COUNT) and
@@ -104,13 +115,7 @@ def field(out, count):
     rows = math.ceil(count / cols)
     cell = 1.2
     side = cols * cell
-    out.write(HEADER)
-    out.write("global_settings { assumed_gamma 1.0 max_trace_level 5 }\n")
-    out.write(f"camera {{ location {vec(0, side * 0.35, -side * 0.62)} "
-              f"look_at {vec(0, 0, side * 0.02)} angle 62 right x*4/3 up y }}\n")
-    out.write(f"light_source {{ {vec(side * 0.8, side * 1.2, -side * 0.9)} color rgb <1, 1, 0.95> }}\n")
-    out.write(f"light_source {{ {vec(-side, side * 0.7, -side * 0.4)} color rgb <0.35, 0.35, 0.45> }}\n")
-    out.write("background { color rgb <0.3, 0.4, 0.6> }\n")
+    grid_view(out, side)
     out.write("plane { y, 0 pigment { color rgb <0.2, 0.2, 0.22> } finish { reflection 0.6 } }\n")
     x0 = -side / 2
     z0 = -rows * cell / 2
@@ -199,13 +204,7 @@ def csg(out, count):
     rows = math.ceil(count / cols)
     cell = 1.2
     side = cols * cell
-    out.write(HEADER)
-    out.write("global_settings { assumed_gamma 1.0 max_trace_level 5 }\n")
-    out.write(f"camera {{ location {vec(0, side * 0.35, -side * 0.62)} "
-              f"look_at {vec(0, 0, side * 0.02)} angle 62 right x*4/3 up y }}\n")
-    out.write(f"light_source {{ {vec(side * 0.8, side * 1.2, -side * 0.9)} color rgb <1, 1, 0.95> }}\n")
-    out.write(f"light_source {{ {vec(-side, side * 0.7, -side * 0.4)} color rgb <0.35, 0.35, 0.45> }}\n")
-    out.write("background { color rgb <0.3, 0.4, 0.6> }\n")
+    grid_view(out, side)
     out.write("plane { y, 0 pigment { color rgb <0.2, 0.2, 0.22> } finish { reflection 0.3 } }\n")
     x0 = -side / 2
     z0 = -rows * cell / 2

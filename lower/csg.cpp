@@ -62,15 +62,7 @@ std::optional<ObjectValue> Interpreter::read_csg(const Tok& keyword, const Tok& 
   // The children come first, then the CSG's own modifiers (as POV-Ray reads them).
   for (;;) {
     const Tok t = peek();
-    if (t.is(ast::TokenKind::Identifier)) {
-      Symbol* s = symbols_.find(t.text);
-      if (s && s->kind == Kind::Macro) {
-        // A macro here gives children (or the CSG's modifiers), read as if written here.
-        skip();
-        call_macro(t, *std::get<std::shared_ptr<const MacroDef>>(s->value));
-        continue;
-      }
-    }
+    if (macro_item(t)) continue;  // children (or the CSG's modifiers), read as if written here
     if (t.is_kw(kw("light_source"))) {
       item(failed, kCsgItems, [&] {
         if (auto light = read_light(unsupported)) csg->lights.push_back(*light);

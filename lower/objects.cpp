@@ -460,15 +460,7 @@ bool Interpreter::object_modifier(ObjectValue& o, const Tok& keyword, const Tok&
         default: break;
       }
     }
-    if (t.is(ast::TokenKind::Identifier)) {
-      Symbol* s = symbols_.find(t.text);
-      if (s && s->kind == Kind::Macro) {
-        // A macro here gives modifiers (a texture, transforms ...), read as if written here.
-        skip();
-        call_macro(t, *std::get<std::shared_ptr<const MacroDef>>(s->value));
-        return false;
-      }
-    }
+    if (macro_item(t)) return false;  // modifiers (a texture, transforms ...), read as if written here
     return other_item(Context::Object, keyword.text, allowed, unsupported, &open);
   }
 }
