@@ -2,6 +2,7 @@ add_library(povc_trace
   bounds.cpp
   bvh.cpp
   noise.cpp
+  pattern.cpp
   image_file.cpp
   ir_dump.cpp
   ir_sdl.cpp

@@ -122,11 +122,71 @@ class ObjectTransform {
 
 // ---- surfaces ------------------------------------------------------------------------------
 
-// An object's pigment: its one colour, with the filter and transmit channels.
+// An object's pigment: its one colour, with the filter and transmit channels, or (`pattern` set)
+// a pattern of other pigments, held in Scene::patterns (trace/pigment.h evaluates it).
+inline constexpr uint32_t kNoPattern = 0xffffffffu;
 struct Pigment {
-  Vec3 color{0.0};      // pigment rgb
-  double filter = 0;    // pigment f
-  double transmit = 0;  // pigment t
+  Vec3 color{0.0};                // pigment rgb
+  double filter = 0;              // pigment f
+  double transmit = 0;            // pigment t
+  uint32_t pattern = kNoPattern;  // index into Scene::patterns, or a plain colour
+};
+
+// POV-Ray 3.7's pigment patterns (trace/pattern.cpp has their definitions).
+enum class PatternKind : uint8_t {
+  Checker,
+  Hexagon,
+  Brick,
+  Gradient,
+  Marble,
+  Wood,
+  Onion,
+  Spherical,
+  Cylindrical,
+  Planar,
+  Radial,
+  Boxed,
+  Agate,
+  Bozo,  // bozo, spotted and bumps are the one noise pattern, with their own default maps
+  Granite,
+  Leopard,
+  Dents,
+  Wrinkles,
+};
+enum class Wave : uint8_t { Ramp, Triangle, Sine, Scallop, Cubic, Poly };
+
+// One entry of a colour_map or pigment_map (a list's items are entries at 0, 1, 2).
+struct PatternMapEntry {
+  double value = 0;
+  Pigment pigment;  // a plain colour, or a pattern of its own
+};
+
+// A patterned pigment: the point (world space) goes through `to_pattern`, then the turbulence;
+// the pattern's value, after frequency, phase and wave, picks or blends the map's entries, which
+// are evaluated at the same displaced point.
+struct Pattern {
+  PatternKind kind = PatternKind::Checker;
+  bool identity = true;
+  Mat4 to_pattern{1.0};
+  double frequency = 1, phase = 0, exponent = 1;  // exponent: poly_wave
+  Wave wave = Wave::Ramp;
+  bool has_turbulence = false;
+  Vec3 turbulence{0.0};
+  float lambda = 2.0f, omega = 0.5f;
+  int octaves = 6;
+  int noise_generator = 2;
+  Vec3 gradient{1.0, 0.0, 0.0};
+  double agate_turb = 1;
+  Vec3 brick_size{8.0, 3.0, 4.5};
+  double mortar = 0.5;
+  std::vector<PatternMapEntry> map;  // sorted by value, never empty
+};
+
+// sky_sphere { pigment ... }: the pigments (layered, the first at the bottom) evaluated at the
+// direction of a ray that meets nothing, after the sky's inverse transform.
+struct SkySphere {
+  std::vector<Pigment> pigments;
+  Mat4 to_local{1.0};
 };
 
 // A finish's items, at POV-Ray's defaults (docs/SEMANTICS.md, Defaults): the one table of them.
@@ -189,6 +249,8 @@ struct Settings {
 struct Scene {
   std::vector<Object> objects;
   std::vector<Finish> finishes;
+  std::vector<Pattern> patterns;  // the patterned pigments' patterns, indexed by Pigment::pattern
+  SkySphere sky;                  // no pigments: no sky_sphere
   std::vector<Light> lights;
   Camera camera;
   Settings settings;

@@ -95,6 +95,30 @@ std::string dump(const Scene& scene) {
     line(fmt::format("    reflection {} ior {}", vec(f.reflection), num(f.ior)));
   }
 
+  if (!scene.patterns.empty()) {
+    line(fmt::format("patterns {}", scene.patterns.size()));
+    for (size_t k = 0; k < scene.patterns.size(); ++k) {
+      const Pattern& t = scene.patterns[k];
+      line(fmt::format("  pattern {} kind {} wave {} frequency {} phase {} turbulence {}", k,
+                       static_cast<int>(t.kind), static_cast<int>(t.wave), num(t.frequency), num(t.phase),
+                       t.has_turbulence ? vec(t.turbulence) : std::string("none")));
+      if (!t.identity) line(fmt::format("    to_pattern {}", matrix(t.to_pattern)));
+      for (const PatternMapEntry& e : t.map) {
+        const Pigment& c = e.pigment;
+        if (c.pattern != kNoPattern)
+          line(fmt::format("    [{} pattern {}]", num(e.value), c.pattern));
+        else
+          line(fmt::format("    [{} color {} filter {} transmit {}]", num(e.value), vec(c.color),
+                           num(c.filter), num(c.transmit)));
+      }
+    }
+  }
+  if (!scene.sky.pigments.empty()) {
+    std::string sky = "sky_sphere";
+    for (const Pigment& c : scene.sky.pigments)
+      sky += c.pattern != kNoPattern ? fmt::format(" pattern {}", c.pattern) : " color " + vec(c.color);
+    line(sky);
+  }
   line(fmt::format("objects {}", scene.objects.size()));
   for (size_t k = 0; k < scene.objects.size(); ++k) {
     const Object& o = scene.objects[k];
@@ -103,6 +127,7 @@ std::string dump(const Scene& scene) {
     line(fmt::format("    color {} filter {} transmit {} finish {}{}{}", vec(p.color), num(p.filter),
                      num(p.transmit), o.finish, o.no_shadow ? " no_shadow" : "",
                      o.finite ? "" : " infinite"));
+    if (p.pattern != kNoPattern) line(fmt::format("    pattern {}", p.pattern));
     if (!o.transform->identity) line(fmt::format("    to_world {}", matrix(o.transform->to_world)));
     if (o.finite) {
       const Aabb box = world_bounds(o);

@@ -49,6 +49,76 @@ std::string matrix(const Mat4& m) {
   return out + ">";
 }
 
+const char* pattern_word(PatternKind k) {
+  switch (k) {
+    case PatternKind::Checker: return "checker";
+    case PatternKind::Hexagon: return "hexagon";
+    case PatternKind::Brick: return "brick";
+    case PatternKind::Gradient: return "gradient";
+    case PatternKind::Marble: return "marble";
+    case PatternKind::Wood: return "wood";
+    case PatternKind::Onion: return "onion";
+    case PatternKind::Spherical: return "spherical";
+    case PatternKind::Cylindrical: return "cylindrical";
+    case PatternKind::Planar: return "planar";
+    case PatternKind::Radial: return "radial";
+    case PatternKind::Boxed: return "boxed";
+    case PatternKind::Agate: return "agate";
+    case PatternKind::Bozo: return "bozo";
+    case PatternKind::Granite: return "granite";
+    case PatternKind::Leopard: return "leopard";
+    case PatternKind::Dents: return "dents";
+    case PatternKind::Wrinkles: return "wrinkles";
+  }
+  return "bozo";
+}
+
+const char* wave_word(Wave w) {
+  switch (w) {
+    case Wave::Ramp: return "ramp_wave";
+    case Wave::Triangle: return "triangle_wave";
+    case Wave::Sine: return "sine_wave";
+    case Wave::Scallop: return "scallop_wave";
+    case Wave::Cubic: return "cubic_wave";
+    case Wave::Poly: return "poly_wave";
+  }
+  return "ramp_wave";
+}
+
+// A pigment's body (what goes between its braces). A pattern's transform is from world space,
+// so the pigment is written after the object's own transform.
+std::string pigment_body(const Scene& scene, const Pigment& p) {
+  if (p.pattern == kNoPattern || p.pattern >= scene.patterns.size())
+    return fmt::format("rgbft <{}, {}, {}, {}, {}>", num(p.color.x), num(p.color.y), num(p.color.z),
+                       num(p.filter), num(p.transmit));
+  const Pattern& t = scene.patterns[p.pattern];
+  std::string out = pattern_word(t.kind);
+  const bool list =
+      t.kind == PatternKind::Checker || t.kind == PatternKind::Hexagon || t.kind == PatternKind::Brick;
+  if (t.kind == PatternKind::Gradient) out += " " + vec(t.gradient);
+  if (list) {
+    for (const PatternMapEntry& e : t.map) out += " pigment { " + pigment_body(scene, e.pigment) + " }";
+  } else {
+    out += " pigment_map {";
+    for (const PatternMapEntry& e : t.map)
+      out += fmt::format(" [{} {}]", num(e.value), pigment_body(scene, e.pigment));
+    out += " }";
+  }
+  if (t.kind == PatternKind::Brick)
+    out += fmt::format(" brick_size {} mortar {}", vec(t.brick_size), num(t.mortar));
+  if (t.kind == PatternKind::Agate) out += fmt::format(" agate_turb {}", num(t.agate_turb));
+  if (!list) {
+    out += fmt::format(" {} frequency {} phase {}", wave_word(t.wave), num(t.frequency), num(t.phase));
+    if (t.wave == Wave::Poly) out += fmt::format(" {}", num(t.exponent));
+  }
+  if (t.noise_generator != 2) out += fmt::format(" noise_generator {}", t.noise_generator);
+  if (t.has_turbulence)
+    out += fmt::format(" turbulence {} octaves {} omega {} lambda {}", vec(t.turbulence), t.octaves,
+                       num(t.omega), num(t.lambda));
+  if (!t.identity) out += " " + matrix(glm::inverse(t.to_pattern));
+  return out;
+}
+
 }  // namespace
 
 std::string print_sdl(const Scene& scene, const std::string& source) {
@@ -66,11 +136,17 @@ std::string print_sdl(const Scene& scene, const std::string& source) {
   for (const Light& l : scene.lights) {
     out += fmt::format("light_source {{ {} color rgb {} }}\n", vec(l.position), vec(l.color));
   }
+  if (!scene.sky.pigments.empty()) {
+    out += "sky_sphere {";
+    for (const Pigment& p : scene.sky.pigments) out += " pigment { " + pigment_body(scene, p) + " }";
+    out += " " + matrix(glm::inverse(scene.sky.to_local)) + " }\n";
+  }
   for (const Object& o : scene.objects) {
     const Finish& f = finish_of(scene, o);
     out += std::visit(ShapeSdl{}, o.shape);
-    out += fmt::format("\n  pigment {{ rgbft <{}, {}, {}, {}, {}> }}\n", num(o.pigment.color.x), num(o.pigment.color.y),
-                       num(o.pigment.color.z), num(o.pigment.filter), num(o.pigment.transmit));
+    out += "\n";
+    if (!o.transform->identity) out += "  " + matrix(o.transform->to_world) + "\n";
+    out += "  pigment { " + pigment_body(scene, o.pigment) + " }\n";
     out += fmt::format(
         "  finish {{ ambient rgb {} diffuse {} brilliance {} phong {} phong_size {} specular {} roughness {}",
         vec(f.ambient), num(f.diffuse), num(f.brilliance), num(f.phong), num(f.phong_size), num(f.specular),
@@ -78,7 +154,6 @@ std::string print_sdl(const Scene& scene, const std::string& source) {
     if (f.metallic != 0) out += fmt::format(" metallic {}", num(f.metallic));
     out += fmt::format(" reflection rgb {} }}\n", vec(f.reflection));
     if (f.ior != 1) out += fmt::format("  interior {{ ior {} }}\n", num(f.ior));
-    if (!o.transform->identity) out += "  " + matrix(o.transform->to_world) + "\n";
     if (o.no_shadow) out += "  no_shadow\n";
     out += "}\n";
   }

@@ -6,6 +6,7 @@
 
 #include "ast/stack_limit.h"
 #include "trace/lighting.h"
+#include "trace/pattern.h"
 #include "trace/refraction.h"
 
 namespace povc::trace {
@@ -62,7 +63,8 @@ Vec3 Tracer::trace(const Ray& ray, const InteriorStack& media, int parent_level,
     case RayKind::Refracted: ++stats_.refracted_rays; break;
   }
   SurfaceHit found;
-  if (!world_.nearest(ray, kMinHitDistance, kMaxDistance, found, stats_)) return s.background;
+  if (!world_.nearest(ray, kMinHitDistance, kMaxDistance, found, stats_))
+    return scene_.sky.pigments.empty() ? s.background : sky_colour(scene_, ray.direction);
   const int level = continued ? parent_level : parent_level + 1;
   return shade(ray, world_.record(ray, found), media, level, weight, nesting);
 }
@@ -70,11 +72,14 @@ Vec3 Tracer::trace(const Ray& ray, const InteriorStack& media, int parent_level,
 Vec3 Tracer::shade(const Ray& ray, const Hit& hit, const InteriorStack& media, int level, double weight,
                    int nesting) {
   const ir::Object& object = scene_.objects[hit.object];
-  const ir::Pigment& pigment = object.pigment;
   const ir::Finish& finish = ir::finish_of(scene_, object);
   const ir::Settings& s = scene_.settings;
   const Vec3& d = ray.direction;
   const Vec3& p = hit.point;
+  ir::Pigment evaluated;
+  const ir::Pigment& pigment = object.pigment.pattern == ir::kNoPattern
+                                   ? object.pigment
+                                   : (evaluated = evaluate_pigment(scene_, object.pigment, p));
   const Vec3 n = glm::dot(hit.normal, d) > 0 ? -hit.normal : hit.normal;
 
   Vec3 colour = ambient_term(pigment, finish, s.ambient_light);
@@ -129,8 +134,10 @@ Vec3 Tracer::shade(const Ray& ray, const Hit& hit, const InteriorStack& media, i
   return colour;
 }
 
-Vec3 Tracer::filter_of(uint32_t prim) const {
-  return filter_colour(scene_.objects[world_.primitives()[prim].object].pigment);
+Vec3 Tracer::filter_of(uint32_t prim, const Ray& ray, double t) const {
+  const ir::Pigment& pigment = scene_.objects[world_.primitives()[prim].object].pigment;
+  if (pigment.pattern == ir::kNoPattern) return filter_colour(pigment);
+  return filter_colour(evaluate_pigment(scene_, pigment, ray.at(t)));
 }
 
 Vec3 Tracer::light_arriving(size_t light_index, const Vec3& point, const Vec3& to_light, double distance) {
@@ -162,7 +169,7 @@ Vec3 Tracer::light_arriving(size_t light_index, const Vec3& point, const Vec3& t
     SurfaceHit found;
     while (world_.nearest_shadow_caster(ray, kShadowTolerance, remaining - kShadowTolerance, found, stats_)) {
       if (world_.primitives()[found.prim].opaque) return Vec3(0.0);
-      light *= filter_of(found.prim);
+      light *= filter_of(found.prim, ray, found.local.t);
       // So far out that a step no longer moves the point, the walk would meet the same crossing
       // for ever: taken as blocked.
       const Vec3 next = ray.at(found.local.t);
@@ -200,7 +207,7 @@ Vec3 Tracer::light_arriving(size_t light_index, const Vec3& point, const Vec3& t
       if (cand[c].next < kNoCrossing && (nearest < 0 || cand[c].next < cand[nearest].next)) nearest = c;
     if (nearest < 0) break;
     const double at = cand[nearest].next;
-    light *= filter_of(candidates.prim[nearest]);
+    light *= filter_of(candidates.prim[nearest], ray, at);
     for (int c = 0; c < candidates.count; ++c)
       if (cand[c].next <= at + kShadowTolerance)
         cand[c].next = next_after(cand[c], candidates.prim[c], at + kShadowTolerance);

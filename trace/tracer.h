@@ -68,7 +68,7 @@ class Tracer {
   // Every TraceWatch::kTickRays rays: false once the render is to stop.
   bool tick();
   // What a primitive's surface lets through (its object's pigment's filter colour).
-  Vec3 filter_of(uint32_t prim) const;
+  Vec3 filter_of(uint32_t prim, const Ray& ray, double t) const;
 
   const ir::Scene& scene_;
   const World& world_;

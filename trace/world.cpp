@@ -4,6 +4,7 @@
 #include <utility>
 
 #include "trace/parallel.h"
+#include "trace/pattern.h"
 
 namespace povc::trace {
 
@@ -22,7 +23,10 @@ World::World(const ir::Scene& scene, Workers& workers) { build(scene, workers); 
 
 void World::build(const ir::Scene& scene, Workers& workers) {
   auto primitive = [&](uint32_t k, SmoothNormals* smooth = nullptr) {
-    return make_primitive(scene.objects[k], k, smooth);
+    Primitive p = make_primitive(scene.objects[k], k, smooth);
+    if (scene.objects[k].pigment.pattern != ir::kNoPattern)
+      p.opaque = !may_transmit(scene, scene.objects[k].pigment);
+    return p;
   };
   const auto n = static_cast<uint32_t>(scene.objects.size());
   // First pass: where each object goes (the hierarchy, the infinite list, or nowhere). The
