@@ -94,6 +94,23 @@ constexpr std::string_view kPatternModifiers[] = {"color_map",
                                                   "falloff",
                                                   "tolerance"};
 
+// What povc's pigments read (lower/surface.cpp): no longer features it lacks there.
+constexpr std::string_view kPigmentPatterns[] = {"agate",   "boxed",       "bozo",    "brick",    "bumps",
+                                                 "checker", "cylindrical", "dents",   "gradient", "granite",
+                                                 "hexagon", "leopard",     "marble",  "onion",    "planar",
+                                                 "radial",  "spherical",   "spotted", "wood",     "wrinkles"};
+constexpr std::string_view kPigmentPatternModifiers[] = {
+    "color_map", "colour_map",      "pigment_map", "turbulence",    "octaves",   "omega",        "lambda",
+    "frequency", "phase",           "ramp_wave",   "triangle_wave", "sine_wave", "scallop_wave", "cubic_wave",
+    "poly_wave", "noise_generator", "agate_turb",  "brick_size",    "mortar"};
+
+template <size_t N>
+bool is_in(const std::string_view (&list)[N], std::string_view word) {
+  for (std::string_view w : list)
+    if (w == word) return true;
+  return false;
+}
+
 std::vector<Entry> make_entries() {
   std::vector<Entry> e;
   auto add = [&](Context c, std::string_view kw, std::string_view what, bool passed = false,
@@ -105,8 +122,8 @@ std::vector<Entry> make_entries() {
     add(Context::Statement, s, "");
     add(Context::Value, s, "");
   }
+  add(Context::Value, "sky_sphere", "'sky_sphere'");
   for (Context c : {Context::Statement, Context::Value}) {
-    add(c, "sky_sphere", "'sky_sphere'");
     add(c, "fog", "'fog'");
     add(c, "rainbow", "'rainbow'");
     add(c, "media", "'media'");
@@ -131,8 +148,10 @@ std::vector<Entry> make_entries() {
     add(Context::Object, m, "");
   }
   // Pigments.
-  for (std::string_view p : kPatterns) add(Context::Pigment, p, "pattern");
-  for (std::string_view m : kPatternModifiers) add(Context::Pigment, m, "");
+  for (std::string_view p : kPatterns)
+    if (!is_in(kPigmentPatterns, p)) add(Context::Pigment, p, "pattern");
+  for (std::string_view m : kPatternModifiers)
+    if (!is_in(kPigmentPatternModifiers, m)) add(Context::Pigment, m, "");
   add(Context::Pigment, "quick_color", "", true, A::Vector);  // POV-Ray uses it only at quality < 6
   add(Context::Pigment, "quick_colour", "", true, A::Vector);
   // Finishes.

@@ -151,10 +151,16 @@ class Interpreter {
   template <class F>
   void read_block_items(const Tok& open, std::string_view block, std::span<const std::string_view> items,
                         F&& read_item) {
+    read_block_items(open, block, items, '}', std::forward<F>(read_item));
+  }
+  // The same, for a block that ends at `close` (a map entry's ']').
+  template <class F>
+  void read_block_items(const Tok& open, std::string_view block, std::span<const std::string_view> items,
+                        uint16_t close, F&& read_item) {
     bool failed = false;
     for (;;) {
       const Tok t = peek();
-      if (t.is_punct('}')) {
+      if (t.is_punct(close)) {
         skip();
         if (failed) throw StatementFailed{};  // its errors are reported
         return;
@@ -249,7 +255,13 @@ class Interpreter {
   // (recorded in `unsupported`) or had an error.
   std::optional<ObjectValue> read_object(std::optional<Unsupported>& unsupported);
   bool starts_object(const Tok& t) const;
-  void read_pigment_body(const Tok& open, PigmentValue& target, std::optional<Unsupported>& unsupported);
+  // Reads a pigment's items through `close` (a pigment_map's entry ends at ']').
+  void read_pigment_body(const Tok& open, PigmentValue& target, std::optional<Unsupported>& unsupported,
+                         uint16_t close = '}');
+  bool read_list_item(PigmentValue& item, std::optional<Unsupported>& unsupported);
+  void read_colour_map(std::vector<PatternMapValue>& map, std::optional<Unsupported>& unsupported);
+  bool read_pigment_map(std::vector<PatternMapValue>& map, std::optional<Unsupported>& unsupported);
+  int pigment_nesting_ = 0;
   void read_finish_body(const Tok& open, FinishValue& target, std::optional<Unsupported>& unsupported);
   void read_texture_body(const Tok& open, TextureValue& target, std::optional<Unsupported>& unsupported);
   void read_interior_body(const Tok& open, InteriorValue& target, std::optional<Unsupported>& unsupported);
@@ -361,6 +373,7 @@ class Interpreter {
   void clamp_surface(TextureValue& texture, InteriorValue& interior, const SourceRange& where);
   void read_global_settings(std::optional<Unsupported>& unsupported);
   void read_background(std::optional<Unsupported>& unsupported);
+  void read_sky_sphere(std::optional<Unsupported>& unsupported);
 
   // Blocks (objects.cpp, surface.cpp).
   std::optional<ObjectValue> read_object_reference_or_inline(std::optional<Unsupported>& unsupported);

@@ -382,6 +382,8 @@ bool Interpreter::object_modifier(ObjectValue& o, const Tok& keyword, const Tok&
     const Tok t = peek();
     if (auto x = read_transform_item()) {
       o.transform = then(o.transform, *x);
+      if (o.has_texture)
+        transform_pigment(o.texture.pigment, x->to_local);  // a texture moves with its object
       return false;
     }
     if (t.is(ast::TokenKind::Keyword)) {

@@ -131,11 +131,41 @@ void SceneBuilder::add_object(const ObjectValue& v) {
   out.transform = to_ir(v.transform);
   const ir::Material m = make_material(v.texture, v.interior);
   out.pigment = m;
+  if (v.texture.pigment.pattern) out.pigment = intern_pigment(v.texture.pigment);
   pending_.push_back(m);  // out.finish is set by intern_pending()
   if (pending_.size() == kPendingBatch) intern_pending();
   out.no_shadow = v.no_shadow;
   out.finite = is_finite(out.shape);
   out.origin = v.origin;
+}
+
+ir::Pigment SceneBuilder::intern_pigment(const PigmentValue& pigment) {
+  ir::Pigment out;
+  const Colour& c = pigment.colour;
+  out.color = c.rgb();
+  out.filter = c.f;
+  out.transmit = c.t;
+  if (!pigment.pattern) return out;
+  const PatternValue* key = pigment.pattern.get();
+  if (auto it = pattern_index_.find(key); it != pattern_index_.end()) {
+    out.pattern = it->second;
+    return out;
+  }
+  ir::Pattern p = key->params;
+  p.map.clear();
+  for (const PatternMapValue& e : key->map) p.map.push_back({e.value, intern_pigment(e.pigment)});
+  if (p.map.empty()) p.map.push_back({});
+  out.pattern = static_cast<uint32_t>(scene_.patterns.size());
+  scene_.patterns.push_back(std::move(p));
+  pattern_index_.emplace(key, out.pattern);
+  patterns_held_.push_back(pigment.pattern);
+  return out;
+}
+
+void SceneBuilder::set_sky_sphere(const std::vector<PigmentValue>& pigments, const Mat4& to_local) {
+  scene_.sky.pigments.clear();
+  for (const PigmentValue& p : pigments) scene_.sky.pigments.push_back(intern_pigment(p));
+  scene_.sky.to_local = to_local;
 }
 
 // The pending objects' finishes, shared: each is looked up in the table by its hash, in a batch,

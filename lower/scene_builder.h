@@ -5,6 +5,8 @@
 
 #include <memory>
 #include <optional>
+#include <unordered_map>
+#include <vector>
 
 #include "lower/compile.h"
 #include "lower/values.h"
@@ -27,6 +29,7 @@ class SceneBuilder {
   void set_background(const Vec3& colour) { scene_.settings.background = colour; }
   void set_ambient_light(const Vec3& colour) { ambient_light_ = colour; }
   void set_max_trace_level(int n) { max_trace_level_ = n; }
+  void set_sky_sphere(const std::vector<PigmentValue>& pigments, const Mat4& to_local);
   void set_adc_bailout(double v) { adc_bailout_ = v; }
 
   // The IR, every default and override applied.
@@ -35,6 +38,10 @@ class SceneBuilder {
  private:
   class FinishTable;
   void intern_pending();
+  // The IR of a pigment: its patterns appended to the scene's (each pattern value once).
+  ir::Pigment intern_pigment(const PigmentValue& pigment);
+  std::unordered_map<const PatternValue*, uint32_t> pattern_index_;
+  std::vector<std::shared_ptr<const PatternValue>> patterns_held_;  // keeps the keys alive
 
   const CompileOptions& options_;
   ir::Scene scene_;

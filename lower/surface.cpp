@@ -4,9 +4,14 @@
 // reader starts after the block's '{' and reads through its '}'.
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "grammar/keywords.h"
 #include "lower/features.h"
 #include "lower/interp.h"
+#include "lower/scene_builder.h"
+#include "lower/transform.h"
 
 namespace povc::lower {
 
@@ -22,6 +27,81 @@ constexpr std::string_view kFinishItems[] = {"ambient",    "diffuse",    "brilli
 constexpr std::string_view kTextureItems[] = {"pigment", "finish", "normal", "translate",
                                               "rotate",  "scale",  "matrix"};
 constexpr std::string_view kInteriorItems[] = {"ior"};
+constexpr std::string_view kSkySphereItems[] = {"pigment", "translate", "rotate",
+                                                "scale",   "matrix",    "transform"};
+
+using ir::PatternKind;
+
+struct PatternWord {
+  std::string_view word;
+  PatternKind kind;
+};
+constexpr PatternWord kPatternWords[] = {
+    {"checker", PatternKind::Checker},
+    {"hexagon", PatternKind::Hexagon},
+    {"brick", PatternKind::Brick},
+    {"gradient", PatternKind::Gradient},
+    {"marble", PatternKind::Marble},
+    {"wood", PatternKind::Wood},
+    {"onion", PatternKind::Onion},
+    {"spherical", PatternKind::Spherical},
+    {"cylindrical", PatternKind::Cylindrical},
+    {"planar", PatternKind::Planar},
+    {"radial", PatternKind::Radial},
+    {"boxed", PatternKind::Boxed},
+    {"agate", PatternKind::Agate},
+    {"bozo", PatternKind::Bozo},
+    {"spotted", PatternKind::Bozo},
+    {"bumps", PatternKind::Bozo},
+    {"granite", PatternKind::Granite},
+    {"leopard", PatternKind::Leopard},
+    {"dents", PatternKind::Dents},
+    {"wrinkles", PatternKind::Wrinkles},
+};
+
+const PatternWord* pattern_word(const Tok& t) {
+  if (!t.is(ast::TokenKind::Keyword)) return nullptr;
+  for (const PatternWord& w : kPatternWords)
+    if (t.text == w.word) return &w;
+  return nullptr;
+}
+
+// How many pigments a list pattern takes (0: the pattern takes a map).
+int list_size(PatternKind k) {
+  switch (k) {
+    case PatternKind::Checker: return 2;
+    case PatternKind::Hexagon: return 3;
+    case PatternKind::Brick: return 2;
+    default: return 0;
+  }
+}
+
+PatternMapValue entry(double v, double r, double g, double b) {
+  return {v, PigmentValue{{r, g, b, 0, 0}, nullptr}};
+}
+
+// The map POV-Ray 3.7 gives a pattern written without one.
+std::vector<PatternMapValue> default_map(std::string_view word) {
+  if (word == "checker") return {entry(0, 0, 0, 1), entry(1, 0, 1, 0)};
+  if (word == "hexagon") return {entry(0, 0, 0, 1), entry(1, 0, 1, 0), entry(2, 1, 0, 0)};
+  if (word == "brick") return {entry(0, 0.5, 0.5, 0.5), entry(1, 0.6, 0.15, 0.15)};
+  if (word == "agate")
+    return {entry(0, 1, 1, 1),         entry(0.5, 0.95, 0.75, 0.5), entry(0.5, 0.9, 0.7, 0.5),
+            entry(0.6, 0.9, 0.7, 0.4), entry(0.6, 1, 0.7, 0.4),     entry(1, 0.6, 0.3, 0)};
+  if (word == "bozo")
+    return {entry(0.4, 1, 1, 1), entry(0.4, 0, 1, 0), entry(0.6, 0, 1, 0),
+            entry(0.6, 0, 0, 1), entry(0.8, 0, 0, 1), entry(0.8, 1, 0, 0)};
+  if (word == "marble") return {entry(0, 0.9, 0.8, 0.8), entry(0.9, 0.9, 0.08, 0.08), entry(0.9, 0, 0, 0)};
+  if (word == "radial")
+    return {entry(0, 0, 1, 1), entry(0.333, 1, 1, 0), entry(0.666, 1, 0, 1), entry(1, 0, 1, 1)};
+  if (word == "wood") return {entry(0.6, 0.666, 0.312, 0.2), entry(0.6, 0.4, 0.1333, 0.066)};
+  return {entry(0, 0, 0, 0), entry(1, 1, 1, 1)};
+}
+
+// POV-Ray's limit on a colour_map's or pigment_map's entries.
+constexpr size_t kMaxMapEntries = 256;
+// How deeply pigments may hold pigments (pigment_map, a list's pigment { }).
+constexpr int kMaxPigmentNesting = 64;
 
 bool starts_colour_expression(const Tok& t) {
   if (t.is(ast::TokenKind::Number) || t.is_punct('<') || t.is_punct('(') || t.is_punct('-') ||
@@ -92,8 +172,132 @@ std::optional<Symbol*> Interpreter::leading_base(const Tok& t, bool& first, Kind
   return block_base(t, kind, unsupported);
 }
 
+void transform_pigment(PigmentValue& pigment, const Mat4& to_local) {
+  if (!pigment.pattern) return;
+  auto moved = std::make_shared<PatternValue>(*pigment.pattern);
+  moved->params.to_pattern = moved->params.to_pattern * to_local;
+  moved->params.identity = false;
+  pigment.pattern = std::move(moved);
+}
+
+// One item of a list pattern: a colour, or `pigment { ... }`.
+bool Interpreter::read_list_item(PigmentValue& item, std::optional<Unsupported>& unsupported) {
+  const Tok t = peek();
+  if (t.is_kw(kw("pigment"))) {
+    skip();
+    const Tok open = open_block("pigment");
+    item = PigmentValue{};
+    read_pigment_body(open, item, unsupported);
+    return true;
+  }
+  bool colour = starts_colour_expression(t);
+  if (t.is(ast::TokenKind::Identifier)) {
+    const Symbol* s = symbols_.find(t.text);
+    colour = s && kind_is_numeric(s->kind);
+  }
+  if (!colour) return false;
+  item = PigmentValue{read_colour("a colour of the list"), nullptr};
+  return true;
+}
+
+// `colour_map { [v C] ... }` (also `[v1, v2 C1 C2]`), after the keyword.
+void Interpreter::read_colour_map(std::vector<PatternMapValue>& map,
+                                  std::optional<Unsupported>& unsupported) {
+  const Tok open = open_block("color_map");
+  std::vector<PatternMapValue> out;
+  for (;;) {
+    const Tok t = peek();
+    if (t.is_punct('}')) {
+      skip();
+      break;
+    }
+    if (t.is_end()) fail_unclosed(open, "color_map");
+    if (t.is(ast::TokenKind::Identifier)) {
+      Symbol* s = symbols_.find(t.text);
+      if (s && s->kind == Kind::Unsupported) {
+        skip();
+        if (!unsupported) {
+          unsupported = std::get<Boxed<Unsupported>>(s->value);
+          unsupported->trail.push_back({t.range, fmt::format("'{}' is used here", t.text)});
+        }
+        skip_block_rest();
+        return;
+      }
+      fail(t.range, fmt::format("expected '[' to start an entry of the color_map but found {}", describe(t)));
+    }
+    expect_punct('[', "expected '[' to start an entry of the color_map, or '}' to close it");
+    const double v1 = read_float("the entry's value (a float)");
+    accept_punct(',');
+    if (peek().is(ast::TokenKind::Number)) {
+      const double v2 = read_float("the entry's second value (a float)");
+      accept_punct(',');
+      const Colour c1 = read_colour("the entry's first colour");
+      accept_punct(',');
+      const Colour c2 = read_colour("the entry's second colour");
+      out.push_back({v1, PigmentValue{c1, nullptr}});
+      out.push_back({v2, PigmentValue{c2, nullptr}});
+    } else {
+      out.push_back({v1, PigmentValue{read_colour("the entry's colour"), nullptr}});
+    }
+    expect_punct(']', "expected ']' to close the color_map's entry");
+    if (out.size() > kMaxMapEntries)
+      fail(t.range, fmt::format("a color_map holds at most {} entries", kMaxMapEntries));
+  }
+  if (out.empty()) fail(open.range, "a color_map needs at least one entry");
+  map = std::move(out);
+}
+
+// `pigment_map { [v PIGMENT_BODY] ... }`, after the keyword; false if an entry used a feature
+// povc lacks (recorded in `unsupported`), which leaves the rest of the pigment unread.
+bool Interpreter::read_pigment_map(std::vector<PatternMapValue>& map,
+                                   std::optional<Unsupported>& unsupported) {
+  const Tok open = open_block("pigment_map");
+  std::vector<PatternMapValue> out;
+  for (;;) {
+    const Tok t = peek();
+    if (t.is_punct('}')) {
+      skip();
+      break;
+    }
+    if (t.is_end()) fail_unclosed(open, "pigment_map");
+    const Tok bracket =
+        expect_punct('[', "expected '[' to start an entry of the pigment_map, or '}' to close it");
+    PatternMapValue e;
+    e.value = read_float("the entry's value (a float)");
+    accept_punct(',');
+    const bool had = unsupported.has_value();
+    read_pigment_body(bracket, e.pigment, unsupported, ']');
+    if (!had && unsupported) {
+      skip_block_rest();  // the entry's rest and the map's '}' are passed over: now the pigment's
+      return false;
+    }
+    out.push_back(std::move(e));
+    if (out.size() > kMaxMapEntries)
+      fail(t.range, fmt::format("a pigment_map holds at most {} entries", kMaxMapEntries));
+  }
+  if (out.empty()) fail(open.range, "a pigment_map needs at least one entry");
+  map = std::move(out);
+  return true;
+}
+
 void Interpreter::read_pigment_body(const Tok& open, PigmentValue& target,
-                                    std::optional<Unsupported>& unsupported) {
+                                    std::optional<Unsupported>& unsupported, uint16_t close) {
+  struct Depth {
+    int& d;
+    explicit Depth(int& v) : d(++v) {}
+    ~Depth() { --d; }
+  } depth(pigment_nesting_);
+  if (pigment_nesting_ > kMaxPigmentNesting)
+    fail(open.range, fmt::format("pigments are nested more than {} deep here", kMaxPigmentNesting));
+  // The pattern being built (from the target's, if it has one); written back at the end.
+  PatternValue pat = target.pattern ? *target.pattern : PatternValue{};
+  bool patterned = static_cast<bool>(target.pattern);
+  bool changed = false;
+  auto need_pattern = [&](const Tok& t) {
+    if (!patterned)
+      warning(t.range, fmt::format("'{}' has no effect on a pigment without a pattern", t.text));
+    changed = true;
+  };
   // A pigment holds one colour, after a declared pigment or alone: POV-Ray 3.7 stops at a
   // second one ("Cannot parse input").
   std::optional<SourceRange> colour_at;
@@ -105,18 +309,23 @@ void Interpreter::read_pigment_body(const Tok& open, PigmentValue& target,
       throw StatementFailed{};
     }
   };
-  read_block_items(open, "pigment", kPigmentItems, [&](const Tok& t) {
+  bool go_on = true;
+  read_block_items(open, "pigment", kPigmentItems, close, [&](const Tok& t) {
     if (t.is(ast::TokenKind::Identifier)) {
       // A declared pigment, or a colour expression (which may go on: `Red * 0.5`).
       const Expr e = read_expression("a colour or a pigment");
       one_colour(e.range);
       if (e.other && e.other->kind == Kind::Pigment) {
         target = std::get<PigmentValue>(e.other->value);
+        pat = target.pattern ? *target.pattern : PatternValue{};
+        patterned = static_cast<bool>(target.pattern);
+        changed = false;
         return true;
       }
       if (e.other) fail_other(e, "a colour or a pigment");
       if (e.is_string) fail(e.range, "expected a colour or a pigment but this is a string");
       target.colour = to_colour(e.num);
+      patterned = changed = false;
       colour_at = e.range;
       return true;
     }
@@ -124,12 +333,186 @@ void Interpreter::read_pigment_body(const Tok& open, PigmentValue& target,
       target.colour = read_colour("a colour");
       const SourceRange here{t.range.file, t.range.begin, last_range_.end};
       one_colour(here);
+      patterned = changed = false;
       colour_at = here;
       return true;
     }
-    if (read_transform_item()) return true;  // a plain colour is the same wherever it is moved
-    return !other_item(Context::Pigment, "pigment", kPigmentItems, unsupported, &open);
+    if (const PatternWord* w = pattern_word(t)) {
+      skip();
+      const ir::Pattern old = pat.params;
+      pat = PatternValue{};
+      // A new pattern keeps the transform and turbulence written before it.
+      pat.params.identity = old.identity;
+      pat.params.to_pattern = old.to_pattern;
+      pat.params.has_turbulence = old.has_turbulence;
+      pat.params.turbulence = old.turbulence;
+      pat.params.kind = w->kind;
+      if (w->kind == PatternKind::Marble || w->kind == PatternKind::Wood)
+        pat.params.wave = ir::Wave::Triangle;
+      if (w->kind == PatternKind::Agate) pat.params.has_turbulence = true;
+      pat.map = default_map(w->word);
+      patterned = changed = true;
+      if (w->kind == PatternKind::Gradient) {
+        // POV-Ray uses the direction only: the vector is normalised.
+        const Tok at = peek();
+        const Vec3 g = read_vector("the gradient's direction (a vector)");
+        const double len = glm::length(g);
+        if (!(len > 0) || !std::isfinite(len)) fail(at.range, "the gradient's direction must not be zero");
+        pat.params.gradient = g / len;
+      }
+      if (const int n = list_size(w->kind)) {
+        pat.list = true;
+        for (int k = 0; k < n; ++k) {
+          if (!read_list_item(pat.map[static_cast<size_t>(k)].pigment, unsupported)) break;
+          accept_punct(',');
+        }
+      }
+      return true;
+    }
+    if (t.is(ast::TokenKind::Keyword)) {
+      const What name{"a value after '{}'", t.text};
+      switch (t.id) {
+        case kw("color_map"):
+        case kw("colour_map"): {
+          skip();
+          need_pattern(t);
+          const bool had = unsupported.has_value();
+          read_colour_map(pat.map, unsupported);
+          pat.list = false;
+          if (!had && unsupported) {
+            skip_block_rest();
+            go_on = false;
+            return false;
+          }
+          return true;
+        }
+        case kw("pigment_map"): {
+          skip();
+          need_pattern(t);
+          if (!read_pigment_map(pat.map, unsupported)) {
+            go_on = false;
+            return false;
+          }
+          pat.list = false;
+          return true;
+        }
+        case kw("frequency"):
+          skip();
+          need_pattern(t);
+          pat.params.frequency = read_float(name);
+          return true;
+        case kw("phase"):
+          skip();
+          need_pattern(t);
+          pat.params.phase = read_float(name);
+          return true;
+        case kw("ramp_wave"):
+          skip();
+          need_pattern(t);
+          pat.params.wave = ir::Wave::Ramp;
+          return true;
+        case kw("triangle_wave"):
+          skip();
+          need_pattern(t);
+          pat.params.wave = ir::Wave::Triangle;
+          return true;
+        case kw("sine_wave"):
+          skip();
+          need_pattern(t);
+          pat.params.wave = ir::Wave::Sine;
+          return true;
+        case kw("scallop_wave"):
+          skip();
+          need_pattern(t);
+          pat.params.wave = ir::Wave::Scallop;
+          return true;
+        case kw("cubic_wave"):
+          skip();
+          need_pattern(t);
+          pat.params.wave = ir::Wave::Cubic;
+          return true;
+        case kw("poly_wave"):
+          skip();
+          need_pattern(t);
+          pat.params.wave = ir::Wave::Poly;
+          pat.params.exponent = optional_float_follows() ? read_float("the poly_wave's exponent") : 1.0;
+          return true;
+        case kw("turbulence"): {
+          skip();
+          need_pattern(t);
+          const Value v = read_numeric({"the turbulence (a float or a vector)"});
+          pat.params.turbulence = v.kind == NumKind::Float ? Vec3(v.c[0]) : Vec3(v.c[0], v.c[1], v.c[2]);
+          pat.params.has_turbulence = true;
+          return true;
+        }
+        case kw("octaves"): {
+          skip();
+          need_pattern(t);
+          const double o = read_float(name);
+          pat.params.octaves = std::isnan(o) ? 1 : static_cast<int>(std::clamp(o, 1.0, 10.0));
+          return true;
+        }
+        case kw("omega"):
+          skip();
+          need_pattern(t);
+          pat.params.omega = static_cast<float>(read_float(name));
+          return true;
+        case kw("lambda"):
+          skip();
+          need_pattern(t);
+          pat.params.lambda = static_cast<float>(read_float(name));
+          return true;
+        case kw("agate_turb"):
+          skip();
+          need_pattern(t);
+          pat.params.agate_turb = read_float(name);
+          return true;
+        case kw("mortar"):
+          skip();
+          need_pattern(t);
+          pat.params.mortar = read_float(name);
+          return true;
+        case kw("brick_size"): {
+          skip();
+          need_pattern(t);
+          const Value v = read_numeric({"the brick_size (a float or a vector)"});
+          const Vec3 size = v.kind == NumKind::Float ? Vec3(v.c[0]) : Vec3(v.c[0], v.c[1], v.c[2]);
+          if (!(size.x != 0 && size.y != 0 && size.z != 0))
+            fail(t.range, "the brick_size must not be zero in any direction");
+          pat.params.brick_size = size;
+          return true;
+        }
+        case kw("noise_generator"): {
+          skip();
+          need_pattern(t);
+          const Tok at = peek();
+          const double g = read_float(name);
+          if (!(g == 1 || g == 2 || g == 3))
+            fail(at.range, fmt::format("the noise_generator is 1, 2 or 3, not {}", g));
+          pat.params.noise_generator = static_cast<int>(g);
+          return true;
+        }
+        default: break;
+      }
+    }
+    if (auto x = read_transform_item()) {
+      // A plain colour is the same wherever it is moved; a pattern moves.
+      if (patterned) {
+        pat.params.to_pattern = pat.params.to_pattern * x->to_local;
+        pat.params.identity = false;
+        changed = true;
+      }
+      return true;
+    }
+    go_on = !other_item(Context::Pigment, "pigment", kPigmentItems, unsupported, &open);
+    return go_on;
   });
+  if (!patterned) {
+    target.pattern = nullptr;
+  } else if (changed || !target.pattern) {
+    target.pattern = std::make_shared<const PatternValue>(std::move(pat));
+  }
+  (void)go_on;
 }
 
 void Interpreter::read_finish_body(const Tok& open, FinishValue& target,
@@ -260,9 +643,41 @@ void Interpreter::read_texture_body(const Tok& open, TextureValue& target,
       read_finish_body(inner, target.finish, unsupported);
       return true;
     }
-    if (read_transform_item()) return true;  // plain colours look the same however moved
+    if (auto x = read_transform_item()) {
+      transform_pigment(target.pigment, x->to_local);
+      return true;
+    }
     return !other_item(Context::Texture, "texture", kTextureItems, unsupported, &open);
   });
+}
+
+// `sky_sphere { pigment { ... } ... transforms }`: its pigments, the first at the bottom.
+void Interpreter::read_sky_sphere(std::optional<Unsupported>& unsupported) {
+  const Tok keyword = next();
+  const Tok open = expect_punct('{', "expected '{' after 'sky_sphere'");
+  std::vector<PigmentValue> pigments;
+  Xform xf;
+  read_block_items(open, "sky_sphere", kSkySphereItems, [&](const Tok& t) {
+    if (t.is_kw(kw("pigment"))) {
+      skip();
+      const Tok inner = open_block("pigment");
+      PigmentValue p;
+      read_pigment_body(inner, p, unsupported);
+      pigments.push_back(std::move(p));
+      return true;
+    }
+    if (auto x = read_transform_item()) {
+      xf = then(xf, *x);
+      return true;
+    }
+    return !other_item(Context::Statement, "sky_sphere", kSkySphereItems, unsupported, &open);
+  });
+  if (unsupported) return;
+  if (pigments.empty()) {
+    warning(keyword.range, "this sky_sphere has no pigment: it is left out");
+    return;
+  }
+  out_.set_sky_sphere(pigments, xf.to_local);
 }
 
 void Interpreter::read_interior_body(const Tok& open, InteriorValue& target,

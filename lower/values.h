@@ -71,11 +71,30 @@ struct Value {
 
 // ---- surfaces --------------------------------------------------------------------------------
 
-// A pigment: povc has plain colours only.
+struct PatternValue;
+
+// A pigment: a plain colour, or a pattern of pigments (shared, as declared pigments are copied
+// at every use; a change makes a new one).
 struct PigmentValue {
-  Colour colour;  // default black, f = t = 0
+  Colour colour;                                // default black, f = t = 0; unused with a pattern
+  std::shared_ptr<const PatternValue> pattern;  // null: the plain colour
   bool operator==(const PigmentValue&) const = default;
 };
+
+struct PatternMapValue {
+  double value = 0;
+  PigmentValue pigment;
+};
+
+// A patterned pigment as read: the IR's pattern (its map left empty) and its map's entries.
+struct PatternValue {
+  ir::Pattern params;
+  std::vector<PatternMapValue> map;  // colour_map, pigment_map or list; empty: the pattern's default
+  bool list = false;                 // the entries are a list (checker, hexagon, brick)
+};
+
+// A pigment moved with what it is on: its pattern's point goes through the inverse first.
+void transform_pigment(PigmentValue& pigment, const Mat4& to_local);
 
 // A finish with every item at its value, from ir::FinishItems' defaults: `finish {}` is exactly
 // the default.
