@@ -123,8 +123,8 @@ std::vector<Entry> make_entries() {
     add(Context::Value, s, "");
   }
   add(Context::Value, "sky_sphere", "'sky_sphere'");
+  add(Context::Value, "fog", "'fog'");
   for (Context c : {Context::Statement, Context::Value}) {
-    add(c, "fog", "'fog'");
     add(c, "rainbow", "'rainbow'");
     add(c, "media", "'media'");
   }

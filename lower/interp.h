@@ -374,6 +374,7 @@ class Interpreter {
   void read_global_settings(std::optional<Unsupported>& unsupported);
   void read_background(std::optional<Unsupported>& unsupported);
   void read_sky_sphere(std::optional<Unsupported>& unsupported);
+  void read_fog(std::optional<Unsupported>& unsupported);
 
   // Blocks (objects.cpp, surface.cpp).
   std::optional<ObjectValue> read_object_reference_or_inline(std::optional<Unsupported>& unsupported);

@@ -139,6 +139,7 @@ bool Interpreter::statement() {
       case kw("global_settings"): read_global_settings(unsupported); break;
       case kw("background"): read_background(unsupported); break;
       case kw("sky_sphere"): read_sky_sphere(unsupported); break;
+      case kw("fog"): read_fog(unsupported); break;
       default:
         if (starts_object(t)) {
           object_statement(unsupported);

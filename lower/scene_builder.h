@@ -29,6 +29,7 @@ class SceneBuilder {
   void set_background(const Vec3& colour) { scene_.settings.background = colour; }
   void set_ambient_light(const Vec3& colour) { ambient_light_ = colour; }
   void set_max_trace_level(int n) { max_trace_level_ = n; }
+  void add_fog(const ir::Fog& fog) { scene_.fogs.push_back(fog); }
   void set_sky_sphere(const std::vector<PigmentValue>& pigments, const Mat4& to_local);
   void set_adc_bailout(double v) { adc_bailout_ = v; }
 

@@ -27,6 +27,8 @@ constexpr std::string_view kFinishItems[] = {"ambient",    "diffuse",    "brilli
 constexpr std::string_view kTextureItems[] = {"pigment", "finish", "normal", "translate",
                                               "rotate",  "scale",  "matrix"};
 constexpr std::string_view kInteriorItems[] = {"ior"};
+constexpr std::string_view kFogItems[] = {"fog_type", "distance", "color",      "colour",  "rgb", "rgbf",
+                                          "rgbt",     "rgbft",    "fog_offset", "fog_alt", "up",  "rotate"};
 constexpr std::string_view kSkySphereItems[] = {"pigment", "translate", "rotate",
                                                 "scale",   "matrix",    "transform"};
 
@@ -678,6 +680,81 @@ void Interpreter::read_sky_sphere(std::optional<Unsupported>& unsupported) {
     return;
   }
   out_.set_sky_sphere(pigments, xf.to_local);
+}
+
+// `fog { fog_type N distance D color C fog_offset O fog_alt A up V transforms }`.
+void Interpreter::read_fog(std::optional<Unsupported>& unsupported) {
+  const Tok keyword = next();
+  const Tok open = expect_punct('{', "expected '{' after 'fog'");
+  ir::Fog fog;
+  Xform xf;
+  read_block_items(open, "fog", kFogItems, [&](const Tok& t) {
+    const What name{"a value after '{}'", t.text};
+    if (t.is(ast::TokenKind::Keyword)) {
+      switch (t.id) {
+        case kw("fog_type"): {
+          skip();
+          const Tok at = peek();
+          const double v = read_float(name);
+          if (v != 1 && v != 2) fail(at.range, fmt::format("the fog_type is 1 or 2, not {}", v));
+          fog.type = static_cast<int>(v);
+          return true;
+        }
+        case kw("distance"):
+          skip();
+          fog.distance = read_float(name);
+          return true;
+        case kw("fog_offset"):
+          skip();
+          fog.offset = read_float(name);
+          return true;
+        case kw("fog_alt"):
+          skip();
+          fog.alt = read_float(name);
+          return true;
+        case kw("up"): {
+          skip();
+          const Tok at = peek();
+          const Vec3 up = read_vector(name);
+          const double len = glm::length(up);
+          if (!(len > 0) || !std::isfinite(len)) fail(at.range, "the fog's up vector must not be zero");
+          fog.up = up / len;
+          return true;
+        }
+        case kw("turbulence"):
+        case kw("turb_depth"):
+        case kw("octaves"):
+        case kw("omega"):
+        case kw("lambda"):
+          if (!unsupported) unsupported = Unsupported{fmt::format("'{}' in fog", t.text), t.range, {}};
+          skip_block_rest();
+          return false;
+        default: break;
+      }
+    }
+    if (starts_colour_expression(t) || (t.is(ast::TokenKind::Identifier) && symbols_.find(t.text) &&
+                                        kind_is_numeric(symbols_.find(t.text)->kind))) {
+      const Colour c = read_colour("the fog's colour");
+      fog.color = c.rgb();
+      fog.filter = c.f;
+      fog.transmit = c.t;
+      return true;
+    }
+    if (auto x = read_transform_item()) {
+      xf = then(xf, *x);
+      return true;
+    }
+    return !other_item(Context::Statement, "fog", kFogItems, unsupported, &open);
+  });
+  if (unsupported) return;
+  if (fog.type == 2 && fog.alt == 0) {
+    error(keyword.range, "a ground fog (fog_type 2) needs a non-zero fog_alt");
+    throw StatementFailed{};
+  }
+  // The fog's transforms turn its up vector.
+  const Vec3 up(xf.to_world * glm::dvec4(fog.up, 0.0));
+  if (glm::length(up) > 0) fog.up = glm::normalize(up);
+  out_.add_fog(fog);
 }
 
 void Interpreter::read_interior_body(const Tok& open, InteriorValue& target,

@@ -246,11 +246,23 @@ struct Settings {
   double min_weight = 1.0 / 255.0;  // also adc_bailout for the transmitted-light test
 };
 
+// fog { ... }: constant fog (type 1) or ground fog (type 2, denser below `offset` along `up`,
+// thinning over `alt` above it), as POV-Ray's do_fog applies it to every ray but shadow rays.
+struct Fog {
+  int type = 1;
+  double distance = 0;  // 0: no effect
+  Vec3 color{0.0};
+  double filter = 0, transmit = 0;  // transmit: the least that is let through
+  Vec3 up{0.0, 1.0, 0.0};
+  double offset = 0, alt = 0;
+};
+
 struct Scene {
   std::vector<Object> objects;
   std::vector<Finish> finishes;
   std::vector<Pattern> patterns;  // the patterned pigments' patterns, indexed by Pigment::pattern
   SkySphere sky;                  // no pigments: no sky_sphere
+  std::vector<Fog> fogs;
   std::vector<Light> lights;
   Camera camera;
   Settings settings;

@@ -246,16 +246,54 @@ bool may_transmit(const ir::Scene& scene, const ir::Pigment& pigment) {
 Vec3 sky_colour(const ir::Scene& scene, const Vec3& direction) {
   const ir::SkySphere& sky = scene.sky;
   if (sky.pigments.empty()) return scene.settings.background;
-  const Vec3 d = glm::normalize(Vec3(sky.to_local * glm::dvec4(direction, 0.0)));
-  // From the top layer down, each showing through what the layers above let pass.
-  Vec3 colour(0.0), through(1.0);
+  // As POV-Ray: the direction goes through the inverse transform as a point, not normalised.
+  const Vec3 d(sky.to_local * glm::dvec4(direction, 1.0));
+  // From the top layer down, each weighted by what the layers above let through.
+  Vec3 colour(0.0), filter_rgb(1.0);
+  double filter = 1, transmit = 1, through = 1;
   for (size_t i = sky.pigments.size(); i-- > 0;) {
     const ir::Pigment c = evaluate_pigment(scene, sky.pigments[i], d);
-    colour += through * c.color * (1.0 - c.filter - c.transmit);
-    through *= c.color * c.filter + Vec3(c.transmit);
-    if (through == Vec3(0.0)) return colour;
+    colour += through * (1.0 - c.filter - c.transmit) * c.color;
+    filter_rgb *= c.color;
+    filter *= c.filter;
+    transmit *= c.transmit;
+    through = std::abs(filter) + std::abs(transmit);
   }
-  return colour + through * scene.settings.background;
+  return colour + scene.settings.background * (filter_rgb * filter + Vec3(transmit));
+}
+
+Vec3 apply_fogs(const std::vector<ir::Fog>& fogs, const Vec3& origin, const Vec3& direction, double depth,
+                const Vec3& colour) {
+  Vec3 sum_att(1.0), sum_col(0.0);
+  for (const ir::Fog& f : fogs) {
+    if (std::abs(f.distance) <= kEpsilon) continue;
+    double att;
+    if (f.type == 2) {
+      // Ground fog: density 1 below the offset, 1 / (1 + h^2) above it (h in units of alt);
+      // the mean density along the ray from the integral atan(h).
+      const double y1 = glm::dot(origin, f.up);
+      const double y2 = glm::dot(origin + depth * direction, f.up);
+      const double start = (y1 - f.offset) / f.alt;
+      const double end = (y2 - f.offset) / f.alt;
+      double density;
+      if (start <= 0.0) {
+        density = end <= 0.0 ? 1.0 : (std::atan(end) - start) / (end - start);
+      } else if (end <= 0.0) {
+        density = (std::atan(start) - end) / (start - end);
+      } else {
+        const double delta = start - end;
+        density = std::abs(delta) > kEpsilon ? (std::atan(start) - std::atan(end)) / delta
+                                             : 1.0 / (start * start + 1.0);
+      }
+      att = std::exp(-depth * density / f.distance);
+    } else {
+      att = std::exp(-depth / f.distance);
+    }
+    att = std::max(att, f.transmit);
+    sum_att *= att * ((1.0 - f.filter) + f.filter * f.color);
+    sum_col += (1.0 - att) * f.color;
+  }
+  return sum_col + sum_att * colour;
 }
 
 }  // namespace povc::trace

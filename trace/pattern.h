@@ -32,4 +32,9 @@ bool may_transmit(const ir::Scene& scene, const ir::Pigment& pigment);
 // background.
 Vec3 sky_colour(const ir::Scene& scene, const Vec3& direction);
 
+// The scene's fogs over `colour`, seen along a ray from `origin` in the unit direction
+// `direction` that went `depth` far.
+Vec3 apply_fogs(const std::vector<ir::Fog>& fogs, const Vec3& origin, const Vec3& direction, double depth,
+                const Vec3& colour);
+
 }  // namespace povc::trace

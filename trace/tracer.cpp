@@ -63,10 +63,16 @@ Vec3 Tracer::trace(const Ray& ray, const InteriorStack& media, int parent_level,
     case RayKind::Refracted: ++stats_.refracted_rays; break;
   }
   SurfaceHit found;
-  if (!world_.nearest(ray, kMinHitDistance, kMaxDistance, found, stats_))
-    return scene_.sky.pigments.empty() ? s.background : sky_colour(scene_, ray.direction);
+  if (!world_.nearest(ray, kMinHitDistance, kMaxDistance, found, stats_)) {
+    const Vec3 sky = scene_.sky.pigments.empty() ? s.background : sky_colour(scene_, ray.direction);
+    if (scene_.fogs.empty()) return sky;
+    return apply_fogs(scene_.fogs, ray.origin, ray.direction, kMaxDistance, sky);
+  }
   const int level = continued ? parent_level : parent_level + 1;
-  return shade(ray, world_.record(ray, found), media, level, weight, nesting);
+  const Hit hit = world_.record(ray, found);
+  const Vec3 colour = shade(ray, hit, media, level, weight, nesting);
+  if (scene_.fogs.empty()) return colour;
+  return apply_fogs(scene_.fogs, ray.origin, ray.direction, hit.distance, colour);
 }
 
 Vec3 Tracer::shade(const Ray& ray, const Hit& hit, const InteriorStack& media, int level, double weight,

@@ -192,7 +192,7 @@ TEST_CASE("pattern: sky_sphere colours a ray by its direction") {
   CHECK(up.z == doctest::Approx(1.0));
   const ir::Vec3 side = trace::sky_colour(*r->scene, {1, 0, 0});  // y 0: the first entry
   CHECK(side.x == doctest::Approx(1.0));
-  const ir::Vec3 mid = trace::sky_colour(*r->scene, {0, 2, 2});  // normalised: y = 0.707
+  const ir::Vec3 mid = trace::sky_colour(*r->scene, {0, std::sqrt(0.5), std::sqrt(0.5)});  // y = 0.707
   CHECK(mid.x == doctest::Approx(1 - std::sqrt(0.5)));
 }
 
@@ -208,4 +208,36 @@ TEST_CASE("pattern: bad pattern input is an error, an unsupported pattern says s
   r = run("sphere { 0, 1 pigment { crackle } }\n");
   CHECK(r->listing().find("crackle") != std::string::npos);
   CHECK(r->listing().find("pattern 'crackle' is not supported by povc yet") != std::string::npos);
+}
+
+TEST_CASE("fog: constant and ground fog attenuate as POV-Ray's do_fog") {
+  ir::Fog f;
+  f.distance = 2;
+  f.color = {0.5, 0.6, 0.7};
+  // At depth 2: att = e^-1; colour = (1 - att) fog + att colour.
+  const double a = std::exp(-1.0);
+  ir::Vec3 c = trace::apply_fogs({f}, {0, 0, 0}, {0, 0, 1}, 2, {1, 0, 0});
+  CHECK(c.x == doctest::Approx((1 - a) * 0.5 + a));
+  CHECK(c.y == doctest::Approx((1 - a) * 0.6));
+  // Transmit is the least let through: e^-5 is raised to 0.4.
+  f.transmit = 0.4;
+  c = trace::apply_fogs({f}, {0, 0, 0}, {0, 0, 1}, 10, {1, 0, 0});
+  CHECK(c.x == doctest::Approx(0.6 * 0.5 + 0.4));
+  // Filter tints what comes through: att ((1 - f) + f C).
+  f.transmit = 0;
+  f.filter = 1;
+  c = trace::apply_fogs({f}, {0, 0, 0}, {0, 0, 1}, 2, {1, 1, 1});
+  CHECK(c.z == doctest::Approx((1 - a) * 0.7 + a * 0.7));
+  // Ground fog along a level ray below the offset: density 1, as constant fog.
+  ir::Fog g;
+  g.type = 2;
+  g.distance = 2;
+  g.alt = 1;
+  g.offset = 5;
+  c = trace::apply_fogs({g}, {0, 0, 0}, {1, 0, 0}, 2, {1, 1, 1});
+  CHECK(c.x == doctest::Approx(a));
+  // A level ray at height 1 above the offset: density 1 / (1 + 1) (the limit of the integral).
+  g.offset = 0;
+  c = trace::apply_fogs({g}, {0, 1, 0}, {1, 0, 0}, 2, {1, 1, 1});
+  CHECK(c.x == doctest::Approx(std::exp(-0.5)));
 }
