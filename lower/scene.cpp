@@ -26,7 +26,7 @@ constexpr std::string_view kCameraItems[] = {"location",  "look_at", "up",    "r
 constexpr std::string_view kLightItems[] = {"color", "colour", "rgb",       "rgbf",   "rgbt",  "rgbft", "red",
                                             "green", "blue",   "translate", "rotate", "scale", "matrix"};
 constexpr std::string_view kGlobalItems[] = {"ambient_light", "max_trace_level", "adc_bailout",
-                                             "assumed_gamma"};
+                                             "noise_generator", "assumed_gamma"};
 constexpr std::string_view kBackgroundItems[] = {"color", "colour", "rgb",  "rgbf",   "rgbt",    "rgbft",
                                                  "red",   "green",  "blue", "filter", "transmit"};
 
@@ -368,6 +368,15 @@ void Interpreter::read_global_settings(std::optional<Unsupported>& unsupported) 
             n = 256;
           }
           out_.set_max_trace_level(n);
+          return true;
+        }
+        case kw("noise_generator"): {
+          skip();
+          const Tok v = peek();
+          const double g = read_float("a value after 'noise_generator'");
+          if (!(g == 1 || g == 2 || g == 3))
+            fail(v.range, fmt::format("the noise_generator is 1, 2 or 3, not {}", g));
+          out_.set_noise_generator(static_cast<int>(g));
           return true;
         }
         case kw("adc_bailout"): {

@@ -190,6 +190,8 @@ void SceneBuilder::intern_pending() {
 
 ir::Scene SceneBuilder::finish() {
   intern_pending();
+  for (ir::Pattern& p : scene_.patterns)
+    if (p.noise_generator == 0) p.noise_generator = noise_generator_;
   ir::Settings& s = scene_.settings;
   s.compat = options_.compat;
   if (ambient_light_) {

@@ -30,6 +30,8 @@ class SceneBuilder {
   void set_ambient_light(const Vec3& colour) { ambient_light_ = colour; }
   void set_max_trace_level(int n) { max_trace_level_ = n; }
   void add_fog(const ir::Fog& fog) { scene_.fogs.push_back(fog); }
+  // global_settings { noise_generator N }: the patterns that do not choose their own.
+  void set_noise_generator(int n) { noise_generator_ = n; }
   void set_sky_sphere(const std::vector<PigmentValue>& pigments, const Mat4& to_local);
   void set_adc_bailout(double v) { adc_bailout_ = v; }
 
@@ -55,6 +57,7 @@ class SceneBuilder {
   std::optional<Vec3> ambient_light_;
   std::optional<int> max_trace_level_;
   std::optional<double> adc_bailout_;
+  int noise_generator_ = 2;
 };
 
 // The render material of a finished object. The ior is a finish's POV-Ray 3.1 `ior` if given

@@ -349,6 +349,7 @@ void Interpreter::read_pigment_body(const Tok& open, PigmentValue& target,
       pat.params.has_turbulence = old.has_turbulence;
       pat.params.turbulence = old.turbulence;
       pat.params.kind = w->kind;
+      pat.params.noise_generator = 0;  // the scene's, unless the pattern says
       if (w->kind == PatternKind::Marble || w->kind == PatternKind::Wood)
         pat.params.wave = ir::Wave::Triangle;
       if (w->kind == PatternKind::Agate) pat.params.has_turbulence = true;
@@ -660,6 +661,19 @@ void Interpreter::read_sky_sphere(std::optional<Unsupported>& unsupported) {
   std::vector<PigmentValue> pigments;
   Xform xf;
   read_block_items(open, "sky_sphere", kSkySphereItems, [&](const Tok& t) {
+    // A declared sky_sphere is a value povc does not have yet: reported where it is used.
+    if (t.is(ast::TokenKind::Identifier)) {
+      Symbol* s = symbols_.find(t.text);
+      if (s && s->kind == Kind::Unsupported) {
+        skip();
+        if (!unsupported) {
+          unsupported = std::get<Boxed<Unsupported>>(s->value);
+          unsupported->trail.push_back({t.range, fmt::format("'{}' is used here", t.text)});
+        }
+        skip_block_rest();
+        return false;
+      }
+    }
     if (t.is_kw(kw("pigment"))) {
       skip();
       const Tok inner = open_block("pigment");

@@ -174,7 +174,7 @@ struct Pattern {
   Vec3 turbulence{0.0};
   float lambda = 2.0f, omega = 0.5f;
   int octaves = 6;
-  int noise_generator = 2;
+  int noise_generator = 2;  // 1, 2 or 3 (lower/ writes 0 for "the scene's", resolved at the end)
   Vec3 gradient{1.0, 0.0, 0.0};
   double agate_turb = 1;
   Vec3 brick_size{8.0, 3.0, 4.5};
