@@ -411,7 +411,7 @@ bool Interpreter::object_modifier(ObjectValue& o, const Tok& keyword, const Tok&
           // it over the earlier one, which it hides unless it is transparent.
           TextureValue tex = default_texture_;
           read_texture_body(open, tex, unsupported);
-          if (o.has_texture && (tex.pigment.colour.f != 0 || tex.pigment.colour.t != 0) && !unsupported)
+          if (o.has_texture && pigment_may_transmit(tex.pigment) && !unsupported)
             unsupported = Unsupported{"layered textures (a transparent texture over another)", t.range, {}};
           o.texture = tex;
           o.has_texture = true;

@@ -174,6 +174,13 @@ std::optional<Symbol*> Interpreter::leading_base(const Tok& t, bool& first, Kind
   return block_base(t, kind, unsupported);
 }
 
+bool pigment_may_transmit(const PigmentValue& pigment) {
+  if (!pigment.pattern) return pigment.colour.f != 0 || pigment.colour.t != 0;
+  for (const PatternMapValue& e : pigment.pattern->map)
+    if (pigment_may_transmit(e.pigment)) return true;
+  return false;
+}
+
 void transform_pigment(PigmentValue& pigment, const Mat4& to_local) {
   if (!pigment.pattern) return;
   auto moved = std::make_shared<PatternValue>(*pigment.pattern);

@@ -93,6 +93,9 @@ struct PatternValue {
   bool list = false;                 // the entries are a list (checker, hexagon, brick)
 };
 
+// Whether any colour the pigment can give has a filter or transmit channel.
+bool pigment_may_transmit(const PigmentValue& pigment);
+
 // A pigment moved with what it is on: its pattern's point goes through the inverse first.
 void transform_pigment(PigmentValue& pigment, const Mat4& to_local);
 

@@ -241,3 +241,12 @@ TEST_CASE("fog: constant and ground fog attenuate as POV-Ray's do_fog") {
   c = trace::apply_fogs({g}, {0, 1, 0}, {1, 0, 0}, 2, {1, 1, 1});
   CHECK(c.x == doctest::Approx(std::exp(-0.5)));
 }
+
+TEST_CASE("pattern: a patterned transparent texture over another is a layered texture, not supported yet") {
+  auto r = run(
+      "sphere { 0, 1 texture { pigment { rgb 1 } } texture { pigment { gradient x color_map { [0 rgb 1] [1 "
+      "rgbt <1, 1, 1, 1>] } } } }\n");
+  CHECK(r->listing().find("layered textures") != std::string::npos);
+  r = run("sphere { 0, 1 texture { pigment { rgb 1 } } texture { pigment { checker rgb 1, rgb 0 } } }\n");
+  CHECK(r->errors() == 0);
+}
