@@ -25,7 +25,7 @@ constexpr std::string_view kCsgItems[] = {
     "transform",       "no_shadow", "inverse",  "clipped_by", "light_source"};
 
 // A light among a CSG's children, moved with them: its points and axes.
-void moved(LightValue& light, const Xform& xf) {
+void move_light(LightValue& light, const Xform& xf) {
   light.position = transform_point(xf.to_world, light.position);
   light.light.point_at = transform_point(xf.to_world, light.light.point_at);
   light.light.axis1 = transform_direction(xf.to_world, light.light.axis1);
@@ -117,12 +117,24 @@ void Interpreter::read_clipped_by(ObjectValue& o, std::optional<Unsupported>& un
 
 // ---- placing an object tree in the IR --------------------------------------------------------
 
+// The texture `v` is placed with, in world space: its own, moved by the transforms above it (its
+// own transforms moved it as they were read), or the one it inherits, which is in world space.
+const TextureValue& Interpreter::world_texture(const ObjectValue& v, const Xform& parent, const Inherited& from,
+                                               TextureValue& storage) {
+  if (!v.has_texture) return *from.texture;
+  if (!v.texture.pigment.pattern) return v.texture;  // a plain colour does not move
+  storage = v.texture;
+  transform_pigment(storage.pigment, parent.to_local);
+  return storage;
+}
+
 std::optional<Interpreter::Placed> Interpreter::place(SceneBuilder& to, const ObjectValue& v,
                                                       const Xform& parent, const Inherited& from, bool part,
                                                       bool flip, int depth, bool with_lights) {
   check_stack(v.origin);
   const Xform xf = then(v.transform, parent);
-  const TextureValue& texture = v.has_texture ? v.texture : *from.texture;
+  TextureValue moved;
+  const TextureValue& texture = world_texture(v, parent, from, moved);
   const InteriorValue& interior = v.interior.ior ? v.interior : *from.interior;
   const bool no_shadow = v.no_shadow || from.no_shadow;
   const bool inverse = v.inverse != flip;
@@ -144,7 +156,7 @@ std::optional<Interpreter::Placed> Interpreter::place(SceneBuilder& to, const Ob
   Inherited mine{&texture, &interior, no_shadow, v.interior.ior ? nullptr : from.medium};
   if (v.csg && with_lights) {
     for (LightValue light : v.csg->lights) {
-      moved(light, xf);
+      move_light(light, xf);
       add_light(light);
     }
   }
@@ -178,11 +190,12 @@ std::optional<Interpreter::Placed> Interpreter::place(SceneBuilder& to, const Ob
           c.csg && !c_flip && !c.inverse && !(c.clips && !c.clips->empty()) && op_of(c.csg->kind) == node.op;
       if (same) {
         const Xform cx = then(c.transform, at);
-        const Inherited ci{c.has_texture ? &c.texture : inh.texture,
-                           c.interior.ior ? &c.interior : inh.interior, c.no_shadow || inh.no_shadow};
+        TextureValue c_moved;
+        const Inherited ci{&world_texture(c, at, inh, c_moved), c.interior.ior ? &c.interior : inh.interior,
+                           c.no_shadow || inh.no_shadow};
         if (with_lights)
           for (LightValue light : c.csg->lights) {
-            moved(light, cx);
+            move_light(light, cx);
             add_light(light);
           }
         self(self, c, cx, ci);
@@ -202,8 +215,7 @@ std::optional<Interpreter::Placed> Interpreter::place(SceneBuilder& to, const Ob
     bare.clips.reset();
     bare.transform = Xform{};
     bare.inverse = false;
-    bare.has_texture = true;
-    bare.texture = texture;
+    bare.has_texture = false;  // `mine` holds its texture, in world space already
     bare.interior = interior;
     bare.no_shadow = no_shadow;
     if (auto p = place(to, bare, xf, mine, true, false, depth + 1, with_lights)) {

@@ -54,7 +54,7 @@ constexpr std::string_view kLightItems[] = {"color",
                                             "media_interaction",
                                             "media_attenuation"};
 constexpr std::string_view kGlobalItems[] = {"ambient_light", "max_trace_level", "adc_bailout",
-                                             "assumed_gamma"};
+                                             "noise_generator", "assumed_gamma"};
 constexpr std::string_view kBackgroundItems[] = {"color", "colour", "rgb",  "rgbf",   "rgbt",    "rgbft",
                                                  "red",   "green",  "blue", "filter", "transmit"};
 
@@ -168,6 +168,8 @@ bool Interpreter::statement() {
       }
       case kw("global_settings"): read_global_settings(unsupported); break;
       case kw("background"): read_background(unsupported); break;
+      case kw("sky_sphere"): read_sky_sphere(unsupported); break;
+      case kw("fog"): read_fog(unsupported); break;
       default:
         if (starts_object(t)) {
           object_statement(unsupported);
@@ -576,6 +578,15 @@ void Interpreter::read_global_settings(std::optional<Unsupported>& unsupported) 
             n = 256;
           }
           out_.set_max_trace_level(n);
+          return true;
+        }
+        case kw("noise_generator"): {
+          skip();
+          const Tok v = peek();
+          const double g = read_float("a value after 'noise_generator'");
+          if (!(g == 1 || g == 2 || g == 3))
+            fail(v.range, fmt::format("the noise_generator is 1, 2 or 3, not {}", g));
+          out_.set_noise_generator(static_cast<int>(g));
           return true;
         }
         case kw("adc_bailout"): {

@@ -5,6 +5,8 @@
 
 #include <memory>
 #include <optional>
+#include <unordered_map>
+#include <vector>
 
 #include "lower/compile.h"
 #include "lower/values.h"
@@ -33,6 +35,10 @@ class SceneBuilder {
   void set_background(const Vec3& colour) { scene_.settings.background = colour; }
   void set_ambient_light(const Vec3& colour) { ambient_light_ = colour; }
   void set_max_trace_level(int n) { max_trace_level_ = n; }
+  void add_fog(const ir::Fog& fog) { scene_.fogs.push_back(fog); }
+  // global_settings { noise_generator N }: the patterns that do not choose their own.
+  void set_noise_generator(int n) { noise_generator_ = n; }
+  void set_sky_sphere(const std::vector<PigmentValue>& pigments, const Mat4& to_local);
   void set_adc_bailout(double v) { adc_bailout_ = v; }
   void set_output_gamma(double v) { scene_.settings.output_gamma = v; }
 
@@ -42,6 +48,10 @@ class SceneBuilder {
  private:
   class FinishTable;
   void intern_pending();
+  // The IR of a pigment: its patterns appended to the scene's (each pattern value once).
+  ir::Pigment intern_pigment(const PigmentValue& pigment);
+  std::unordered_map<const PatternValue*, uint32_t> pattern_index_;
+  std::vector<std::shared_ptr<const PatternValue>> patterns_held_;  // keeps the keys alive
 
   const CompileOptions& options_;
   ir::Scene scene_;
@@ -54,6 +64,7 @@ class SceneBuilder {
   std::optional<Vec3> ambient_light_;
   std::optional<int> max_trace_level_;
   std::optional<double> adc_bailout_;
+  int noise_generator_ = 2;
 };
 
 // The render material of a finished object. The ior is a finish's POV-Ray 3.1 `ior` if given

@@ -82,7 +82,7 @@ class Tracer {
   // Every TraceWatch::kTickRays rays: false once the render is to stop.
   bool tick();
   // What a primitive's surface lets through (its object's pigment's filter colour).
-  Vec3 filter_of(uint32_t prim) const;
+  Vec3 filter_of(uint32_t prim, const Ray& ray, double t) const;
   Vec3 area_subset(size_t light, const Vec3& point, const Vec3& colour, const Vec3& a1, const Vec3& a2,
                    int u1, int v1, int u2, int v2, int level);
 
