@@ -119,8 +119,8 @@ void Interpreter::read_clipped_by(ObjectValue& o, std::optional<Unsupported>& un
 
 // The texture `v` is placed with, in world space: its own, moved by the transforms above it (its
 // own transforms moved it as they were read), or the one it inherits, which is in world space.
-const TextureValue& Interpreter::world_texture(const ObjectValue& v, const Xform& parent, const Inherited& from,
-                                               TextureValue& storage) {
+const TextureValue& Interpreter::world_texture(const ObjectValue& v, const Xform& parent,
+                                               const Inherited& from, TextureValue& storage) {
   if (!v.has_texture) return *from.texture;
   if (!v.texture.pigment.pattern) return v.texture;  // a plain colour does not move
   storage = v.texture;

@@ -288,6 +288,11 @@ Colour Interpreter::read_colour(What what, bool float_is_grey) {
           .with_help(fmt::format("write 'rgb {}' for a grey", e.num.c[0]));
     }
   }
+  read_channels(c);
+  return c;
+}
+
+void Interpreter::read_channels(Colour& c) {
   // `red 1 green 0.5 ...`, after a base colour or alone.
   for (int ch; (ch = channel_of(peek())) >= 0;) {
     const Tok name = next();
@@ -295,7 +300,6 @@ Colour Interpreter::read_colour(What what, bool float_is_grey) {
     double* slots[] = {&c.r, &c.g, &c.b, &c.f, &c.t};
     *slots[ch] = v;
   }
-  return c;
 }
 
 namespace {
@@ -592,8 +596,10 @@ Interpreter::Expr Interpreter::vector_literal(const Tok& open) {
     }
     if (out.num.size == 5) fail(c.range, "a vector has at most 5 components");
     out.num.c[static_cast<size_t>(out.num.size++)] = c.num.c[0];
-    // The commas are optional, as in POV-Ray: `<1 2 3>` is <1, 2, 3> (and `<1 -2>` is <-1>).
-    if (accept_punct(',')) continue;
+    // The commas are optional, as in POV-Ray: `<1 2 3>` is <1, 2, 3> (and `<1 -2>` is <-1>);
+    // one before the '>' of 2 to 4 components is passed over, as POV-Ray 3.7 does
+    // (`rgb <0.2, 0.1, 0.5,>`; `<1,>` and a fifth component's comma are its errors).
+    if (accept_punct(',') && !(at_punct('>') && out.num.size >= 2 && out.num.size <= 4)) continue;
     if (at_punct('>')) {
       const Tok close = next();
       out.range = span(open.range, close.range);

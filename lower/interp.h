@@ -262,6 +262,9 @@ class Interpreter {
   // sets all five channels (with a warning) unless `float_is_grey`, where only r g b are used
   // (`ambient 0.2`).
   Colour read_colour(What what, bool float_is_grey = false);
+  // A colour's channel items after it (`White filter 0.25`, `red 1 green 0.5`), each replacing
+  // one channel.
+  void read_channels(Colour& c);
   std::string read_string(What what);
   // `( expression )` with comparisons and logic allowed, as #if, #while and #switch take it.
   Expr read_condition(What what);

@@ -336,6 +336,11 @@ std::optional<ObjectValue> Interpreter::read_object_reference_or_inline(
   if (starts_object(name)) return read_object(unsupported);
   skip();
   Symbol* s = named(name);
+  if (s && s->kind == Kind::Macro) {
+    // A macro that calls another for its object (shapes.inc's Round_Box_Union): read on.
+    call_macro(name, *std::get<std::shared_ptr<const MacroDef>>(s->value));
+    return read_object_reference_or_inline(unsupported);
+  }
   if (!s && at_punct('{')) {
     // `object { sphre { ... } }`: a misspelled object keyword.
     Diagnostic& d = error(name.range, fmt::format("unknown keyword '{}' in object", name.text));

@@ -334,6 +334,7 @@ void Interpreter::read_pigment_body(const Tok& open, PigmentValue& target,
       if (e.other) fail_other(e, "a colour or a pigment");
       if (e.is_string) fail(e.range, "expected a colour or a pigment but this is a string");
       target.colour = to_colour(e.num);
+      read_channels(target.colour);  // `White filter 0.25`, as POV-Ray reads it
       patterned = changed = false;
       colour_at = e.range;
       return true;
