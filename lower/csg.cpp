@@ -78,10 +78,11 @@ std::optional<ObjectValue> Interpreter::read_csg(const Tok& keyword, const Tok& 
   if (failed) throw StatementFailed{};
   if (unsupported) return std::nullopt;
   o.origin = {keyword.range.file, keyword.range.begin, last_range_.end};
-  if (csg->children.empty()) {
+  if (csg->children.empty() && csg->lights.empty()) {
     warning(o.origin, fmt::format("this {} has no objects: it is left out", keyword.text));
     return std::nullopt;
   }
+  // A union of lights only (a light bank moved as one) places its lights.
   o.csg = std::move(csg);
   return o;
 }

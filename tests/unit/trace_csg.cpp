@@ -171,6 +171,13 @@ TEST_CASE("csg: a union that shares its interior keeps its children in one mediu
 
 TEST_CASE("csg: errors and warnings") {
   CHECK(run("union { }")->listing() == "1:1: warning: this union has no objects: it is left out\n");
+  // A union of lights only is a light bank moved as one (POV-Ray's interior/iortest.pov).
+  const auto bank = run("union { light_source { <1, 0, 0> color rgb 1 } light_source { <-1, 0, 0> color rgb 1 } "
+                        "translate <0, 5, 0> }");
+  CHECK(bank->listing().empty());
+  REQUIRE(bank->scene->lights.size() == 2);
+  lower::test::check_vec(bank->scene->lights[1].position, -1, 5, 0);
+  CHECK(bank->scene->objects.empty());
   const auto bad = run("sphere { 0, 1 clipped_by { pigment { rgb 1 } } }");
   CHECK(bad->errors() == 1);
   CHECK(bad->listing().find("expected an object in clipped_by") != std::string::npos);
