@@ -19,6 +19,18 @@ using grammar::kw;
 
 namespace {
 
+// A wave keyword's wave (ramp_wave ... poly_wave).
+ir::Wave wave_of(uint16_t id) {
+  switch (id) {
+    case kw("triangle_wave"): return ir::Wave::Triangle;
+    case kw("sine_wave"): return ir::Wave::Sine;
+    case kw("scallop_wave"): return ir::Wave::Scallop;
+    case kw("cubic_wave"): return ir::Wave::Cubic;
+    case kw("poly_wave"): return ir::Wave::Poly;
+    default: return ir::Wave::Ramp;
+  }
+}
+
 constexpr std::string_view kPigmentItems[] = {"color", "colour", "rgb",   "rgbf", "rgbt",   "rgbft",
                                               "srgb",  "red",    "green", "blue", "filter", "transmit"};
 constexpr std::string_view kFinishItems[] = {"ambient",    "diffuse",    "brilliance", "phong",
@@ -418,35 +430,16 @@ void Interpreter::read_pigment_body(const Tok& open, PigmentValue& target,
           pat.params.phase = read_float(name);
           return true;
         case kw("ramp_wave"):
-          skip();
-          need_pattern(t);
-          pat.params.wave = ir::Wave::Ramp;
-          return true;
         case kw("triangle_wave"):
-          skip();
-          need_pattern(t);
-          pat.params.wave = ir::Wave::Triangle;
-          return true;
         case kw("sine_wave"):
-          skip();
-          need_pattern(t);
-          pat.params.wave = ir::Wave::Sine;
-          return true;
         case kw("scallop_wave"):
-          skip();
-          need_pattern(t);
-          pat.params.wave = ir::Wave::Scallop;
-          return true;
         case kw("cubic_wave"):
-          skip();
-          need_pattern(t);
-          pat.params.wave = ir::Wave::Cubic;
-          return true;
         case kw("poly_wave"):
           skip();
           need_pattern(t);
-          pat.params.wave = ir::Wave::Poly;
-          pat.params.exponent = optional_float_follows() ? read_float("the poly_wave's exponent") : 1.0;
+          pat.params.wave = wave_of(t.id);
+          if (pat.params.wave == ir::Wave::Poly)
+            pat.params.exponent = optional_float_follows() ? read_float("the poly_wave's exponent") : 1.0;
           return true;
         case kw("turbulence"): {
           skip();
