@@ -15,6 +15,9 @@ add_library(povc_lower
   ranges.cpp
   scene.cpp
   scene_builder.cpp
+  shape/disc.cpp
+  shape/shapes.cpp
+  shape/torus.cpp
   surface.cpp
   symbols.cpp
   transform.cpp)

@@ -231,6 +231,8 @@ class Interpreter {
   [[noreturn]] void fail_expected(What what, std::string_view help = {});
   // The range of the token before the read position (for "unexpected end of file").
   SourceRange last_range() const { return last_range_; }
+  // Whether a value read since the statement began stood in for a feature povc lacks.
+  bool unsupported_pending() const { return unsupported_sink_ && *unsupported_sink_; }
   // What a token is, for messages: "'sphere'", "name 'Foo'", "end of file", ...
   static std::string describe(const Tok& t);
 
@@ -444,6 +446,8 @@ class Interpreter {
   // Reads an object's modifiers through its '}'; false if one of them had an error.
   bool read_object_modifiers(ObjectValue& o, const Tok& keyword, const Tok& open,
                              std::optional<Unsupported>& unsupported);
+  std::span<const std::string_view> modifier_words(const Tok& keyword);
+  bool shape_modifier(ObjectValue& o, const Tok& keyword, std::optional<Unsupported>& unsupported);
   bool object_modifier(ObjectValue& o, const Tok& keyword, const Tok& open,
                        std::span<const std::string_view> allowed, std::optional<Unsupported>& unsupported);
   // An item keyword the block's reader does not read itself: a later feature (recorded in

@@ -3,12 +3,16 @@
 // (its own transforms first, then the new ones; new surface items modify a copy of its surface).
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
+#include <unordered_map>
+#include <vector>
 
 #include "grammar/keywords.h"
 #include "lower/features.h"
 #include "lower/interp.h"
 #include "lower/scene_builder.h"
+#include "lower/shape/shape_syntax.h"
 #include "lower/transform.h"
 
 namespace povc::lower {
@@ -33,6 +37,7 @@ constexpr std::string_view kStatementStarts[] = {
     "camera"};
 
 std::string_view shape_name(const ir::Shape& s) {
+  if (const auto* m = std::get_if<ir::ModelRef>(&s)) return (*m)->keyword();
   return std::holds_alternative<ir::Csg>(s) ? "CSG object" : kObjectWords[s.index()];
 }
 
@@ -83,6 +88,7 @@ bool Interpreter::starts_object(const Tok& t) const {
     case kw("intersection"):
     case kw("difference"): return true;
     default:
+      if (find_shape_syntax(t.id)) return true;
       return find_feature(Context::Statement, t.id) != nullptr && t.id != kw("sky_sphere") &&
              t.id != kw("fog") && t.id != kw("rainbow") && t.id != kw("media");
   }
@@ -122,6 +128,7 @@ std::optional<ObjectValue> Interpreter::read_object(std::optional<Unsupported>& 
   }
   const Tok open = expect_punct('{', {"expected '{{' after '{}'", word});
   if (is_csg_keyword(k.id)) return read_csg(k, open, unsupported);
+  const ShapeSyntax* syntax = find_shape_syntax(k.id);
   ObjectValue o;
   bool dropped = false;  // a degenerate triangle, dropped with a warning as POV-Ray does
   bool ok = true;
@@ -136,9 +143,7 @@ std::optional<ObjectValue> Interpreter::read_object(std::optional<Unsupported>& 
     return p.flt(what);
   };
   bool failed = false;
-  item(failed,
-       has_open_modifiers(k) ? std::span<const std::string_view>(kCylinderModifiers)
-                             : std::span<const std::string_view>(kModifiers),
+  item(failed, modifier_words(k),
        [&] {
          // A parameter that used a value povc cannot make yet (which stands in as 1): the object
          // is reported as unsupported, so its values are not checked.
@@ -319,7 +324,17 @@ std::optional<ObjectValue> Interpreter::read_object(std::optional<Unsupported>& 
              }
              break;
            }
-           default: break;
+           default: {
+             if (!syntax) break;
+             ShapeReader reader(*this, k, syntax->help, unsupported);
+             ir::ModelRef model = syntax->read(reader);
+             if (reader.rejected() || !model) {
+               ok = false;
+             } else {
+               o.shape = std::move(model);
+             }
+             break;
+           }
          }
        });
   failed |= !read_object_modifiers(o, k, open, unsupported);
@@ -371,11 +386,27 @@ std::optional<ObjectValue> Interpreter::read_object_reference_or_inline(
   return *ptr;
 }
 
+// The modifier words an object of this keyword takes, for messages.
+std::span<const std::string_view> Interpreter::modifier_words(const Tok& keyword) {
+  if (has_open_modifiers(keyword)) return kCylinderModifiers;
+  const ShapeSyntax* syntax = find_shape_syntax(keyword.id);
+  if (!syntax || syntax->modifiers.empty()) return kModifiers;
+  // Each shape's own words after the common ones, made once (and before any other thread reads).
+  static const std::unordered_map<uint16_t, std::vector<std::string_view>> kLists = [] {
+    std::unordered_map<uint16_t, std::vector<std::string_view>> lists;
+    for (const ShapeSyntax* s : all_shape_syntaxes()) {
+      auto& words = lists[s->keyword];
+      words.assign(std::begin(kModifiers), std::end(kModifiers));
+      words.insert(words.end(), s->modifiers.begin(), s->modifiers.end());
+    }
+    return lists;
+  }();
+  return kLists.at(keyword.id);
+}
+
 bool Interpreter::read_object_modifiers(ObjectValue& o, const Tok& keyword, const Tok& open,
                                         std::optional<Unsupported>& unsupported) {
-  const std::span<const std::string_view> allowed =
-      has_open_modifiers(keyword) ? std::span<const std::string_view>(kCylinderModifiers)
-                                  : std::span<const std::string_view>(kModifiers);
+  const std::span<const std::string_view> allowed = modifier_words(keyword);
   bool failed = false;
   bool done = false;
   while (!done) {
@@ -464,7 +495,9 @@ bool Interpreter::object_modifier(ObjectValue& o, const Tok& keyword, const Tok&
           }
           return false;
         }
-        default: break;
+        default:
+          if (shape_modifier(o, keyword, unsupported)) return false;
+          break;
       }
     }
     if (macro_item(t)) return false;  // modifiers (a texture, transforms ...), read as if written here
@@ -548,6 +581,20 @@ bool Interpreter::other_item(Context context, std::string_view block,
     throw BlockLeftOpen{};
   }
   throw StatementFailed{};
+}
+
+// A modifier only the object's shape takes (torus's `sturm`), read into a changed copy of it.
+bool Interpreter::shape_modifier(ObjectValue& o, const Tok& keyword, std::optional<Unsupported>& unsupported) {
+  const ShapeSyntax* syntax = find_shape_syntax(keyword.id);
+  const auto* model = std::get_if<ir::ModelRef>(&o.shape);
+  if (!syntax || !model || !*model) return false;
+  const Tok t = peek();
+  if (std::find(syntax->modifiers.begin(), syntax->modifiers.end(), t.text) == syntax->modifiers.end())
+    return false;
+  ShapeReader reader(*this, keyword, syntax->help, unsupported);
+  ir::ModelRef changed = syntax->modify(reader, **model);
+  if (changed) o.shape = std::move(changed);
+  return true;
 }
 
 std::string Interpreter::belongs_hint(std::string_view w) {

@@ -69,6 +69,9 @@ struct ShapeValues {
     for (const Vec3& p : t.p) each(p);
     for (int k = 0; k < 3; ++k) each(t.n[k]);
   }
+  void operator()(const ir::ModelRef& m) const {
+    for (double v : m->values()) f(v);
+  }
   void operator()(const ir::Csg&) const {}  // its children are checked where they are placed
 };
 

@@ -239,6 +239,7 @@ ir::Material make_material(const TextureValue& texture, const InteriorValue& int
 }
 
 bool is_finite(const ir::Shape& shape) {
+  if (const auto* m = std::get_if<ir::ModelRef>(&shape)) return ir::is_bounded((*m)->bounds());
   return !std::holds_alternative<ir::Plane>(shape) && !std::holds_alternative<ir::Quadric>(shape) &&
          !std::holds_alternative<ir::Csg>(shape);
 }

@@ -11,6 +11,9 @@ add_library(povc_trace
   parallel.cpp
   progress.cpp
   render.cpp
+  shape/disc.cpp
+  shape/polynomial.cpp
+  shape/torus.cpp
   tracer.cpp
   world.cpp)
 target_include_directories(povc_trace PUBLIC ${PROJECT_SOURCE_DIR})

@@ -52,6 +52,7 @@ struct LocalBounds {
     return b;
   }
   Aabb operator()(const SmoothTriangle& t) const { return (*this)(Triangle{{t.p[0], t.p[1], t.p[2]}}); }
+  Aabb operator()(const ModelRef& m) const { return m->bounds(); }
   Aabb operator()(const Csg&) const { return {Vec3(-kInf), Vec3(kInf)}; }  // see world_bounds(scene, k)
 };
 

@@ -8,11 +8,13 @@
 #include <glm/glm.hpp>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <variant>
 #include <vector>
 
 #include "ast/source.h"
+#include "trace/shape/shape_hit.h"
 
 namespace povc::ir {
 
@@ -97,7 +99,35 @@ struct Csg {
   std::vector<uint32_t> clips;     // clipped_by: a crossing counts only inside all of them
 };
 
-using Shape = std::variant<Sphere, Box, Cylinder, Cone, Plane, Quadric, Triangle, SmoothTriangle, Csg>;
+// Every shape beyond the eight above is described in one place, a file of its own under
+// trace/shape/ (its syntax in lower/shape/), and reached through this interface: one virtual
+// call per question, small beside what such shapes cost to intersect. The eight keep their
+// switch in trace/primitive.h, where a call would be a measurable share of a sphere's test.
+// A model is immutable once made and shared by every copy of its object.
+class ShapeModel {
+ public:
+  virtual ~ShapeModel() = default;
+  // The keyword that makes it (for messages and listings).
+  virtual std::string_view keyword() const = 0;
+  // Its box in object space; +-infinity everywhere if it has none.
+  virtual Aabb bounds() const = 0;
+  // The nearest crossing with tmin < t < tmax of the ray o + t d in object space (d not
+  // normalised: t is the world distance of a unit world ray).
+  virtual bool intersect(const Vec3& o, const Vec3& d, double tmin, double tmax, trace::ShapeHit& hit) const = 0;
+  // The outward normal (any length) at the object-space point p of a hit.
+  virtual Vec3 normal(const Vec3& p, const trace::ShapeHit& hit) const = 0;
+  // Whether an object-space point is inside (for CSG, interiors and `inside()`).
+  virtual bool inside(const Vec3& p) const = 0;
+  // `--dump-ir`: the shape's line, e.g. "torus major 1 minor 0.25 sturm no".
+  virtual std::string describe() const = 0;
+  // `--dump-expanded`: the SDL that makes it again, up to its modifiers ("torus { 1, 0.25 sturm").
+  virtual std::string sdl() const = 0;
+  // Every coordinate and size, for the range checks of lower/ranges.cpp.
+  virtual std::vector<double> values() const = 0;
+};
+using ModelRef = std::shared_ptr<const ShapeModel>;
+
+using Shape = std::variant<Sphere, Box, Cylinder, Cone, Plane, Quadric, Triangle, SmoothTriangle, Csg, ModelRef>;
 
 // An affine map from object space to world space and back. `identity` lets the tracer skip it.
 struct Transform {

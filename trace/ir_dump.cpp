@@ -41,6 +41,7 @@ struct ShapeText {
     return fmt::format("smooth_triangle {} {} {} normals {} {} {}", vec(t.p[0]), vec(t.p[1]), vec(t.p[2]),
                        vec(t.n[0]), vec(t.n[1]), vec(t.n[2]));
   }
+  std::string operator()(const ModelRef& m) const { return m->describe(); }
   std::string operator()(const Csg& c) const {
     static constexpr const char* kOp[] = {"union", "intersection", "merge"};
     std::string out = fmt::format("{} of", kOp[static_cast<int>(c.op)]);

@@ -42,6 +42,7 @@ struct ShapeSdl {
     return fmt::format("smooth_triangle {{ {}, {}, {}, {}, {}, {}", vec(t.p[0]), vec(t.n[0]), vec(t.p[1]), vec(t.n[1]),
                        vec(t.p[2]), vec(t.n[2]));
   }
+  std::string operator()(const ModelRef& m) const { return m->sdl(); }
   std::string operator()(const Csg& c) const {
     static constexpr const char* kOp[] = {"union", "intersection", "merge"};
     return fmt::format("{} {{", kOp[static_cast<int>(c.op)]);

@@ -101,6 +101,12 @@ struct Builder {
     p.triangle = s.flat;
     if (smooth) *smooth = s.normals;
   }
+  void operator()(const ir::ModelRef& m) {
+    p.kind = ShapeKind::Model;
+    p.local.model = ModelShape{m.get()};
+    p.finite = ir::is_bounded(m->bounds());
+    use_object_space(p, xf);
+  }
   void operator()(const ir::Csg&) {
     // Its children carry the whole transforms; World links the node (and decides its opacity).
     p.kind = ShapeKind::Csg;

@@ -11,6 +11,7 @@
 #include "trace/shape/box.h"
 #include "trace/shape/cone.h"
 #include "trace/shape/cylinder.h"
+#include "trace/shape/model.h"
 #include "trace/shape/plane.h"
 #include "trace/shape/quadric.h"
 #include "trace/shape/sphere.h"
@@ -18,7 +19,7 @@
 
 namespace povc::trace {
 
-enum class ShapeKind : uint8_t { Sphere, Box, Cylinder, Cone, Plane, Quadric, Triangle, SmoothTriangle, Csg };
+enum class ShapeKind : uint8_t { Sphere, Box, Cylinder, Cone, Plane, Quadric, Triangle, SmoothTriangle, Csg, Model };
 
 // A CSG node as the tracer holds it: its children's primitives, out of the hierarchy
 // (trace/csg.h). A node's crossings are its children's, each kept where the node's rule allows;
@@ -62,6 +63,7 @@ struct Primitive {
       CylinderShape cylinder;
       ConeShape cone;
       QuadricShape quadric;
+      ModelShape model;  // every later shape, in its object space
     };
   };
   union {
@@ -87,6 +89,7 @@ template <class F>
     case ShapeKind::Plane: return f(p.plane);
     case ShapeKind::Quadric: return f(p.local.quadric);
     case ShapeKind::Csg: return f(p.csg);
+    case ShapeKind::Model: return f(p.local.model);
     default: return f(p.triangle);  // Triangle and SmoothTriangle: the same face
   }
 }
