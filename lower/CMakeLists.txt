@@ -16,6 +16,8 @@ add_library(povc_lower
   scene.cpp
   scene_builder.cpp
   shape/disc.cpp
+  shape/lathe.cpp
+  shape/prism.cpp
   shape/shapes.cpp
   shape/torus.cpp
   surface.cpp

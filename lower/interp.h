@@ -162,11 +162,19 @@ class Interpreter {
   // error of a statement is reported, not only its first.
   template <class F>
   void item(bool& failed, std::span<const std::string_view> items, F&& read) {
+    const SourceRange before = last_range_;
     try {
       read();
     } catch (const StatementFailed&) {
       failed = true;
       skip_to_item(items);
+      // An item word that failed before anything was read: passed, or it would fail again.
+      try {
+        if (last_range_.begin == before.begin && last_range_.file == before.file && !at_punct('}') &&
+            !peek().is_end())
+          skip();
+      } catch (const StatementFailed&) {
+      }
     }
   }
   void skip_to_item(std::span<const std::string_view> items);

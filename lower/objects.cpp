@@ -435,6 +435,7 @@ bool Interpreter::object_modifier(ObjectValue& o, const Tok& keyword, const Tok&
       return false;
     }
     if (t.is(ast::TokenKind::Keyword)) {
+      if (shape_modifier(o, keyword, unsupported)) return false;  // the shape's own (`sturm`, `open`)
       switch (t.id) {
         case kw("pigment"): {
           skip();
@@ -495,9 +496,7 @@ bool Interpreter::object_modifier(ObjectValue& o, const Tok& keyword, const Tok&
           }
           return false;
         }
-        default:
-          if (shape_modifier(o, keyword, unsupported)) return false;
-          break;
+        default: break;
       }
     }
     if (macro_item(t)) return false;  // modifiers (a texture, transforms ...), read as if written here

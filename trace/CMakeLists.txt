@@ -12,7 +12,11 @@ add_library(povc_trace
   progress.cpp
   render.cpp
   shape/disc.cpp
+  shape/lathe.cpp
   shape/polynomial.cpp
+  shape/prism.cpp
+  shape/sor.cpp
+  shape/spline2d.cpp
   shape/torus.cpp
   tracer.cpp
   world.cpp)

@@ -24,6 +24,10 @@ class ShapeReader {
   // A parameter, then an optional comma; "expected WHAT" (with the shape's form) if it is missing.
   Vec3 vec(What what);
   double flt(What what);
+  // A 2-D vector <u, v> (a float is <f, f>; a 3-D one is an error naming it).
+  glm::dvec2 uv(What what);
+  // A whole number (a point count) in [lo, hi].
+  int count(What what, int lo, int hi);
   // A parameter's token, before it is read (for messages that point at it).
   Tok peek() { return in_.peek(); }
   Interpreter& in() { return in_; }

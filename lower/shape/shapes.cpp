@@ -6,10 +6,14 @@
 namespace povc::lower {
 
 extern const ShapeSyntax kDiscSyntax;
+extern const ShapeSyntax kLatheSyntax;
+extern const ShapeSyntax kPrismSyntax;
+extern const ShapeSyntax kSorSyntax;
 extern const ShapeSyntax kTorusSyntax;
 
 namespace {
-constexpr const ShapeSyntax* kShapes[] = {&kDiscSyntax, &kTorusSyntax};
+constexpr const ShapeSyntax* kShapes[] = {&kDiscSyntax, &kLatheSyntax, &kPrismSyntax, &kSorSyntax,
+                                          &kTorusSyntax};
 }  // namespace
 
 const ShapeSyntax* find_shape_syntax(uint16_t keyword_id) {
@@ -35,6 +39,30 @@ double ShapeReader::flt(What what) {
   if (!std::isfinite(v)) in_.fail(in_.last_range(), fmt::format("{} is not a finite number", what.str()));
   in_.accept_punct(',');
   return v;
+}
+
+glm::dvec2 ShapeReader::uv(What what) {
+  if (in_.at_punct('}')) in_.fail_expected(fmt::format("expected {}", what.str()), help_);
+  const Tok first = in_.peek();
+  const Value v = in_.read_numeric(what);
+  const SourceRange where{first.range.file, first.range.begin, in_.last_range().end};
+  if (v.kind == NumKind::Colour) in_.fail(where, fmt::format("expected {} but this is a colour", what.str()));
+  if (v.size > 2)
+    in_.fail(where, fmt::format("expected {}, a 2-D vector <u, v>, but this one has {} components",
+                                what.str(), v.size));
+  const glm::dvec2 out = v.size == 1 ? glm::dvec2(v.c[0]) : glm::dvec2(v.c[0], v.c[1]);
+  if (!(std::isfinite(out.x) && std::isfinite(out.y)))
+    in_.fail(where, fmt::format("{} is not finite", what.str()));
+  in_.accept_punct(',');
+  return out;
+}
+
+int ShapeReader::count(What what, int lo, int hi) {
+  const Tok t = in_.peek();
+  const double v = flt(what);
+  if (!(v >= lo && v <= hi))
+    in_.fail(t.range, fmt::format("{} must be from {} to {}, not {}", what.str(), lo, hi, v));
+  return static_cast<int>(v);
 }
 
 void ShapeReader::reject(SourceRange where, std::string message) {

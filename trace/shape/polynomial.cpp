@@ -36,12 +36,13 @@ Poly negated_remainder(const Poly& a, const Poly& b) {
     const double q = r[k] / b.c[0];
     for (int i = 0; i <= b.n; ++i) r[k + i] -= q * b.c[i];
   }
-  // What is left: r[a.n - b.n + 1 .. a.n], degree below b's. Tiny leading terms beside the
-  // largest coefficient are rounding left over from the division and are dropped.
+  // What is left: r[a.n - b.n + 1 .. a.n], degree below b's. Terms tiny beside the dividend's
+  // coefficients are rounding left over from the division (an exact division's remainder, where
+  // the polynomial has a repeated root) and are dropped.
   Poly out;
   const int first = a.n - b.n + 1;
   double scale = 0;
-  for (int i = first; i <= a.n; ++i) scale = std::max(scale, std::abs(r[i]));
+  for (int i = 0; i <= a.n; ++i) scale = std::max(scale, std::abs(a.c[i]));
   int lead = first;
   while (lead <= a.n && std::abs(r[lead]) <= 1e-12 * scale) ++lead;
   if (lead > a.n) return out;  // exact division: degree -1

@@ -12,7 +12,7 @@ namespace povc::trace {
 
 struct ShapeHit {
   double t = 0;
-  int part = 0;  // box: side 0..5 (axis = part / 2); cylinder, cone: kBase, kCap or kSide
+  int part = 0;       // box: side 0..5 (axis = part / 2); cylinder, cone: kBase, kCap or kSide
   uint32_t leaf = 0;  // a CSG node's: which of World's primitives (a child's, at any depth) was hit
 };
 

@@ -1,0 +1,4 @@
+union {
+  sphere { 0, 1 }
+  isosurface { function { x } }
+}
