@@ -30,6 +30,11 @@ void move_light(LightValue& light, const Xform& xf) {
   light.light.point_at = transform_point(xf.to_world, light.light.point_at);
   light.light.axis1 = transform_direction(xf.to_world, light.light.axis1);
   light.light.axis2 = transform_direction(xf.to_world, light.light.axis2);
+  if (light.looks_like) {
+    ObjectValue moved = *light.looks_like;
+    transform_object(moved, xf);
+    light.looks_like = std::make_shared<const ObjectValue>(std::move(moved));
+  }
 }
 
 ir::CsgOp op_of(CsgKind k) {

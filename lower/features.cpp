@@ -175,7 +175,7 @@ std::vector<Entry> make_entries() {
     add(Context::Camera, c, "");
   }
   // Lights.
-  for (std::string_view l : {"looks_like", "projected_through", "area_illumination"})
+  for (std::string_view l : {"projected_through", "area_illumination"})
     add(Context::Light, l, "");
   add(Context::Light, "photons", "", true, A::Block);
   // Global settings.

@@ -410,7 +410,8 @@ class Interpreter {
   bool statement();
   void object_statement(std::optional<Unsupported>& unsupported);
   // CSG (csg.cpp): a union, merge, intersection or difference after its '{'; clipped_by's block.
-  std::optional<ObjectValue> read_csg(const Tok& keyword, const Tok& open, std::optional<Unsupported>& unsupported);
+  std::optional<ObjectValue> read_csg(const Tok& keyword, const Tok& open,
+                                      std::optional<Unsupported>& unsupported);
   void read_clipped_by(ObjectValue& o, std::optional<Unsupported>& unsupported);
   // What a CSG object's children take from it when they have none of their own.
   struct Inherited {
@@ -427,14 +428,16 @@ class Interpreter {
   };
   // Places an object (a tree of them, for CSG) in `to`, under `parent`'s transform; `part`: a
   // CSG node's child, `flip`: inverted by a difference. Its lights too, if `with_lights`.
-  std::optional<Placed> place(SceneBuilder& to, const ObjectValue& v, const Xform& parent, const Inherited& from,
-                              bool part, bool flip, int depth, bool with_lights);
+  std::optional<Placed> place(SceneBuilder& to, const ObjectValue& v, const Xform& parent,
+                              const Inherited& from, bool part, bool flip, int depth, bool with_lights);
   const TextureValue& world_texture(const ObjectValue& v, const Xform& parent, const Inherited& from,
                                     TextureValue& storage);
   // Records that the object placed at `index` takes its union's medium, if it does.
   void share_medium(SceneBuilder& to, uint32_t index, const ObjectValue& v, const Inherited& from);
   // A top-level object, with the default texture where it has none.
   void place_object(const ObjectValue& v);
+  // An object read at the top of the scene (or a light's looks_like), placed in it.
+  void add_scene_object(std::optional<ObjectValue> obj);
   void recover(size_t frames, size_t scopes, size_t controls, uint32_t start, uint32_t unused);
   void report_unsupported(const Unsupported& u);
   void add_light(const LightValue& light);

@@ -28,13 +28,13 @@ bool is_degenerate_triangle(const Vec3& a, const Vec3& b, const Vec3& c) {
 }
 
 // The object keywords, the shapes first in the order of ir::Shape's alternatives.
-constexpr std::string_view kObjectWords[] = {"sphere",   "box",      "cylinder",        "cone",  "plane",
-                                             "quadric",  "triangle", "smooth_triangle", "object"};
+constexpr std::string_view kObjectWords[] = {"sphere",  "box",      "cylinder",        "cone",  "plane",
+                                             "quadric", "triangle", "smooth_triangle", "object"};
 // The keywords that start a statement of their own.
 constexpr std::string_view kStatementStarts[] = {
-    "sphere", "box",   "cylinder",     "cone",       "plane",  "quadric",      "triangle",        "smooth_triangle",
-    "object", "union", "intersection", "difference", "merge",  "light_source", "global_settings", "background",
-    "camera"};
+    "sphere",          "box",        "cylinder", "cone",         "plane",      "quadric", "triangle",
+    "smooth_triangle", "object",     "union",    "intersection", "difference", "merge",   "light_source",
+    "global_settings", "background", "camera"};
 
 std::string_view shape_name(const ir::Shape& s) {
   if (const auto* m = std::get_if<ir::ModelRef>(&s)) return (*m)->keyword();
@@ -56,12 +56,12 @@ constexpr const char* kSmoothHelp =
     "<nb>, "
     "<c>, <nc> }";
 
-constexpr std::string_view kModifiers[] = {"pigment",   "finish",    "texture", "interior", "translate", "rotate",
-                                           "scale",     "matrix",    "transform", "no_shadow", "inverse",
-                                           "clipped_by"};
-constexpr std::string_view kCylinderModifiers[] = {"pigment", "finish",    "texture",   "interior", "translate",
-                                                   "rotate",  "scale",     "matrix",    "transform", "no_shadow",
-                                                   "inverse", "clipped_by", "open"};
+constexpr std::string_view kModifiers[] = {"pigment",   "finish",    "texture", "interior",
+                                           "translate", "rotate",    "scale",   "matrix",
+                                           "transform", "no_shadow", "inverse", "clipped_by"};
+constexpr std::string_view kCylinderModifiers[] = {
+    "pigment", "finish",    "texture",   "interior", "translate",  "rotate", "scale",
+    "matrix",  "transform", "no_shadow", "inverse",  "clipped_by", "open"};
 
 bool finite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
@@ -70,6 +70,11 @@ bool has_open_modifiers(const Tok& keyword) {
 }
 
 }  // namespace
+
+void transform_object(ObjectValue& o, const Xform& x) {
+  o.transform = then(o.transform, x);
+  if (o.has_texture) transform_pigment(o.texture.pigment, x.to_local);  // a texture moves with its object
+}
 
 bool Interpreter::starts_object(const Tok& t) const {
   if (t.kind != ast::TokenKind::Keyword) return false;
@@ -143,200 +148,197 @@ std::optional<ObjectValue> Interpreter::read_object(std::optional<Unsupported>& 
     return p.flt(what);
   };
   bool failed = false;
-  item(failed, modifier_words(k),
-       [&] {
-         // A parameter that used a value povc cannot make yet (which stands in as 1): the object
-         // is reported as unsupported, so its values are not checked.
-         auto standin = [&] { return unsupported || (unsupported_sink_ && *unsupported_sink_); };
-         switch (k.id) {
-           case kw("sphere"): {
-             ParamReader p = with_help(kSphereHelp);
-             const Vec3 c = vec(p, "the center of the sphere (a vector such as <0, 1, 0>)");
-             const Tok r_tok = peek();
-             const double r = flt(p, "the radius of the sphere (a float)");
-             if (r <= 0 && !standin()) {
-               error(r_tok.range, fmt::format("the radius of a sphere must be positive, not {}", r));
-               ok = false;
-             }
-             o.shape = ir::Sphere{c, r};
-             break;
-           }
-           case kw("box"): {
-             ParamReader p = with_help(kBoxHelp);
-             const Vec3 a = vec(p, "the first corner of the box (a vector)");
-             const Vec3 b = vec(p, "the second corner of the box (a vector)");
-             o.shape = ir::Box{glm::min(a, b), glm::max(a, b)};
-             break;
-           }
-           case kw("cylinder"): {
-             ParamReader p = with_help(kCylinderHelp);
-             const Vec3 base = vec(p, "the base point of the cylinder (a vector)");
-             const Tok cap_tok = peek();
-             const Vec3 cap = vec(p, "the cap point of the cylinder (a vector)");
-             const Tok r_tok = peek();
-             const double r = flt(p, "the radius of the cylinder (a float)");
-             if (r <= 0 && !standin()) {
-               error(r_tok.range, fmt::format("the radius of a cylinder must be positive, not {}", r));
-               ok = false;
-             }
-             if (base == cap && !standin()) {
-               error(k.range, "the base and the cap of this cylinder are the same point")
-                   .with_note(cap_tok.range, "the cap is here");
-               ok = false;
-             }
-             o.shape = ir::Cylinder{base, cap, r, false};
-             break;
-           }
-           case kw("cone"): {
-             ParamReader p = with_help(kConeHelp);
-             const Vec3 base = vec(p, "the base point of the cone (a vector)");
-             const Tok r0_tok = peek();
-             const double r0 = flt(p, "the base radius of the cone (a float)");
-             const Tok cap_tok = peek();
-             const Vec3 cap = vec(p, "the cap point of the cone (a vector)");
-             const Tok r1_tok = peek();
-             const double r1 = flt(p, "the cap radius of the cone (a float)");
-             for (const auto& [r, t] : {std::pair{r0, r0_tok}, std::pair{r1, r1_tok}}) {
-               if (r < 0 && !standin()) {
-                 error(t.range, fmt::format("the radius of a cone must not be negative, not {}", r));
-                 ok = false;
-               }
-             }
-             if (r0 == 0 && r1 == 0 && !standin()) {
-               error(k.range, "both radii of this cone are zero");
-               ok = false;
-             }
-             if (base == cap && !standin()) {
-               error(k.range, "the base and the cap of this cone are the same point")
-                   .with_note(cap_tok.range, "the cap is here");
-               ok = false;
-             }
-             if (r0 == r1) {
-               o.shape = ir::Cylinder{base, cap, r0, false};  // equal radii: a cylinder
-             } else {
-               o.shape = ir::Cone{base, r0, cap, r1, false};
-             }
-             break;
-           }
-           case kw("plane"): {
-             ParamReader p = with_help(kPlaneHelp);
-             const Tok n_tok = peek();
-             const Vec3 n = vec(p, "the normal of the plane (a vector)");
-             const double d = flt(p, "the distance of the plane (a float)");
-             if (n == Vec3(0.0) && !standin()) {
-               error(n_tok.range, "the normal of a plane must not be zero");
-               ok = false;
-             }
-             o.shape = ir::Plane{ok ? glm::normalize(n) : Vec3(0, 1, 0), d};
-             break;
-           }
-           case kw("quadric"): {
-             ParamReader p = with_help(kQuadricHelp);
-             const Vec3 abc = vec(p, "the squared-term coefficients <A, B, C> of the quadric");
-             const Vec3 def = vec(p, "the mixed-term coefficients <D, E, F> of the quadric");
-             const Vec3 ghi = vec(p, "the linear-term coefficients <G, H, I> of the quadric");
-             const double j = flt(p, "the constant term J of the quadric (a float)");
-             o.shape = ir::Quadric{abc.x, abc.y, abc.z, def.x, def.y, def.z, ghi.x, ghi.y, ghi.z, j};
-             break;
-           }
-           case kw("triangle"): {
-             ParamReader p = with_help(kTriangleHelp);
-             const Vec3 a = vec(p, "the first corner of the triangle (a vector)");
-             const Vec3 b = vec(p, "the second corner of the triangle (a vector)");
-             const Vec3 c = vec(p, "the third corner of the triangle (a vector)");
-             if (is_degenerate_triangle(a, b, c) && !standin()) {
-               warning(k.range, "degenerate triangle: its corners are on one line; it is dropped");
-               dropped = true;
-             }
-             o.shape = ir::Triangle{{a, b, c}};
-             break;
-           }
-           case kw("smooth_triangle"): {
-             ParamReader p = with_help(kSmoothHelp);
-             Vec3 pts[3], normals[3];
-             static constexpr const char* kOrdinal[] = {"first", "second", "third"};
-             for (int i = 0; i < 3; ++i) {
-               pts[i] = vec(p, {"the {} corner of the smooth_triangle (a vector)", kOrdinal[i]});
-               const Tok n_tok = peek();
-               normals[i] =
-                   vec(p, {"the normal at the {} corner of the smooth_triangle (a vector)", kOrdinal[i]});
-               if (normals[i] == Vec3(0.0) && !standin()) {
-                 error(n_tok.range, "the normal of a smooth_triangle corner must not be zero");
-                 ok = false;
-               }
-             }
-             if (ok && !standin() && is_degenerate_triangle(pts[0], pts[1], pts[2])) {
-               warning(k.range, "degenerate triangle: its corners are on one line; it is dropped");
-               dropped = true;
-             }
-             if (ok) {
-               o.shape = ir::SmoothTriangle{
-                   {pts[0], pts[1], pts[2]},
-                   {glm::normalize(normals[0]), glm::normalize(normals[1]), glm::normalize(normals[2])}};
-             }
-             break;
-           }
-           case kw("object"): {
-             const Tok inner = peek();
-             if (inner.is(ast::TokenKind::Identifier)) {
-               Symbol* s = symbols_.find(inner.text);
-               if (s && s->kind == Kind::Macro) {
-                 skip();
-                 call_macro(inner, *std::get<std::shared_ptr<const MacroDef>>(s->value));
-                 if (!starts_object(peek()) && !peek().is(ast::TokenKind::Identifier))
-                   fail_expected(fmt::format("expected an object from the macro '{}'", inner.text));
-                 // The macro's object is read as if written here.
-                 auto sub = read_object_reference_or_inline(unsupported);
-                 if (!sub) {
-                   dropped = true;
-                 } else {
-                   o = std::move(*sub);
-                 }
-                 break;
-               }
-               auto sub = read_object_reference_or_inline(unsupported);
-               if (!sub) {
-                 dropped = true;
-               } else {
-                 o = std::move(*sub);
-               }
-             } else if (starts_object(inner)) {
-               auto sub = read_object(unsupported);
-               if (!sub) {
-                 dropped = true;
-               } else {
-                 o = std::move(*sub);
-               }
-             } else if (inner.is_kw(kw("light_source"))) {
-               fail(inner.range,
-                    "povc places a light_source written in object { } as a light only at top level");
-             } else {
-               std::string help = "write object { sphere { ... } } or object { Declared_Name }";
-               if (inner.is(ast::TokenKind::Keyword)) {
-                 if (auto near = grammar::nearest_keyword(inner.text, kObjectWords))
-                   help = fmt::format("did you mean '{}'?", *near);
-               }
-               fail(inner.range,
-                    fmt::format(
-                        "expected an object or the name of a declared object after 'object {{' but found {}",
-                        describe(inner)),
-                    help);
-             }
-             break;
-           }
-           default: {
-             if (!syntax) break;
-             ShapeReader reader(*this, k, syntax->help, unsupported);
-             ir::ModelRef model = syntax->read(reader);
-             if (reader.rejected() || !model) {
-               ok = false;
-             } else {
-               o.shape = std::move(model);
-             }
-             break;
-           }
-         }
-       });
+  item(failed, modifier_words(k), [&] {
+    // A parameter that used a value povc cannot make yet (which stands in as 1): the object
+    // is reported as unsupported, so its values are not checked.
+    auto standin = [&] { return unsupported || (unsupported_sink_ && *unsupported_sink_); };
+    switch (k.id) {
+      case kw("sphere"): {
+        ParamReader p = with_help(kSphereHelp);
+        const Vec3 c = vec(p, "the center of the sphere (a vector such as <0, 1, 0>)");
+        const Tok r_tok = peek();
+        const double r = flt(p, "the radius of the sphere (a float)");
+        if (r <= 0 && !standin()) {
+          error(r_tok.range, fmt::format("the radius of a sphere must be positive, not {}", r));
+          ok = false;
+        }
+        o.shape = ir::Sphere{c, r};
+        break;
+      }
+      case kw("box"): {
+        ParamReader p = with_help(kBoxHelp);
+        const Vec3 a = vec(p, "the first corner of the box (a vector)");
+        const Vec3 b = vec(p, "the second corner of the box (a vector)");
+        o.shape = ir::Box{glm::min(a, b), glm::max(a, b)};
+        break;
+      }
+      case kw("cylinder"): {
+        ParamReader p = with_help(kCylinderHelp);
+        const Vec3 base = vec(p, "the base point of the cylinder (a vector)");
+        const Tok cap_tok = peek();
+        const Vec3 cap = vec(p, "the cap point of the cylinder (a vector)");
+        const Tok r_tok = peek();
+        const double r = flt(p, "the radius of the cylinder (a float)");
+        if (r <= 0 && !standin()) {
+          error(r_tok.range, fmt::format("the radius of a cylinder must be positive, not {}", r));
+          ok = false;
+        }
+        if (base == cap && !standin()) {
+          error(k.range, "the base and the cap of this cylinder are the same point")
+              .with_note(cap_tok.range, "the cap is here");
+          ok = false;
+        }
+        o.shape = ir::Cylinder{base, cap, r, false};
+        break;
+      }
+      case kw("cone"): {
+        ParamReader p = with_help(kConeHelp);
+        const Vec3 base = vec(p, "the base point of the cone (a vector)");
+        const Tok r0_tok = peek();
+        const double r0 = flt(p, "the base radius of the cone (a float)");
+        const Tok cap_tok = peek();
+        const Vec3 cap = vec(p, "the cap point of the cone (a vector)");
+        const Tok r1_tok = peek();
+        const double r1 = flt(p, "the cap radius of the cone (a float)");
+        for (const auto& [r, t] : {std::pair{r0, r0_tok}, std::pair{r1, r1_tok}}) {
+          if (r < 0 && !standin()) {
+            error(t.range, fmt::format("the radius of a cone must not be negative, not {}", r));
+            ok = false;
+          }
+        }
+        if (r0 == 0 && r1 == 0 && !standin()) {
+          error(k.range, "both radii of this cone are zero");
+          ok = false;
+        }
+        if (base == cap && !standin()) {
+          error(k.range, "the base and the cap of this cone are the same point")
+              .with_note(cap_tok.range, "the cap is here");
+          ok = false;
+        }
+        if (r0 == r1) {
+          o.shape = ir::Cylinder{base, cap, r0, false};  // equal radii: a cylinder
+        } else {
+          o.shape = ir::Cone{base, r0, cap, r1, false};
+        }
+        break;
+      }
+      case kw("plane"): {
+        ParamReader p = with_help(kPlaneHelp);
+        const Tok n_tok = peek();
+        const Vec3 n = vec(p, "the normal of the plane (a vector)");
+        const double d = flt(p, "the distance of the plane (a float)");
+        if (n == Vec3(0.0) && !standin()) {
+          error(n_tok.range, "the normal of a plane must not be zero");
+          ok = false;
+        }
+        o.shape = ir::Plane{ok ? glm::normalize(n) : Vec3(0, 1, 0), d};
+        break;
+      }
+      case kw("quadric"): {
+        ParamReader p = with_help(kQuadricHelp);
+        const Vec3 abc = vec(p, "the squared-term coefficients <A, B, C> of the quadric");
+        const Vec3 def = vec(p, "the mixed-term coefficients <D, E, F> of the quadric");
+        const Vec3 ghi = vec(p, "the linear-term coefficients <G, H, I> of the quadric");
+        const double j = flt(p, "the constant term J of the quadric (a float)");
+        o.shape = ir::Quadric{abc.x, abc.y, abc.z, def.x, def.y, def.z, ghi.x, ghi.y, ghi.z, j};
+        break;
+      }
+      case kw("triangle"): {
+        ParamReader p = with_help(kTriangleHelp);
+        const Vec3 a = vec(p, "the first corner of the triangle (a vector)");
+        const Vec3 b = vec(p, "the second corner of the triangle (a vector)");
+        const Vec3 c = vec(p, "the third corner of the triangle (a vector)");
+        if (is_degenerate_triangle(a, b, c) && !standin()) {
+          warning(k.range, "degenerate triangle: its corners are on one line; it is dropped");
+          dropped = true;
+        }
+        o.shape = ir::Triangle{{a, b, c}};
+        break;
+      }
+      case kw("smooth_triangle"): {
+        ParamReader p = with_help(kSmoothHelp);
+        Vec3 pts[3], normals[3];
+        static constexpr const char* kOrdinal[] = {"first", "second", "third"};
+        for (int i = 0; i < 3; ++i) {
+          pts[i] = vec(p, {"the {} corner of the smooth_triangle (a vector)", kOrdinal[i]});
+          const Tok n_tok = peek();
+          normals[i] = vec(p, {"the normal at the {} corner of the smooth_triangle (a vector)", kOrdinal[i]});
+          if (normals[i] == Vec3(0.0) && !standin()) {
+            error(n_tok.range, "the normal of a smooth_triangle corner must not be zero");
+            ok = false;
+          }
+        }
+        if (ok && !standin() && is_degenerate_triangle(pts[0], pts[1], pts[2])) {
+          warning(k.range, "degenerate triangle: its corners are on one line; it is dropped");
+          dropped = true;
+        }
+        if (ok) {
+          o.shape = ir::SmoothTriangle{
+              {pts[0], pts[1], pts[2]},
+              {glm::normalize(normals[0]), glm::normalize(normals[1]), glm::normalize(normals[2])}};
+        }
+        break;
+      }
+      case kw("object"): {
+        const Tok inner = peek();
+        if (inner.is(ast::TokenKind::Identifier)) {
+          Symbol* s = symbols_.find(inner.text);
+          if (s && s->kind == Kind::Macro) {
+            skip();
+            call_macro(inner, *std::get<std::shared_ptr<const MacroDef>>(s->value));
+            if (!starts_object(peek()) && !peek().is(ast::TokenKind::Identifier))
+              fail_expected(fmt::format("expected an object from the macro '{}'", inner.text));
+            // The macro's object is read as if written here.
+            auto sub = read_object_reference_or_inline(unsupported);
+            if (!sub) {
+              dropped = true;
+            } else {
+              o = std::move(*sub);
+            }
+            break;
+          }
+          auto sub = read_object_reference_or_inline(unsupported);
+          if (!sub) {
+            dropped = true;
+          } else {
+            o = std::move(*sub);
+          }
+        } else if (starts_object(inner)) {
+          auto sub = read_object(unsupported);
+          if (!sub) {
+            dropped = true;
+          } else {
+            o = std::move(*sub);
+          }
+        } else if (inner.is_kw(kw("light_source"))) {
+          fail(inner.range, "povc places a light_source written in object { } as a light only at top level");
+        } else {
+          std::string help = "write object { sphere { ... } } or object { Declared_Name }";
+          if (inner.is(ast::TokenKind::Keyword)) {
+            if (auto near = grammar::nearest_keyword(inner.text, kObjectWords))
+              help = fmt::format("did you mean '{}'?", *near);
+          }
+          fail(inner.range,
+               fmt::format(
+                   "expected an object or the name of a declared object after 'object {{' but found {}",
+                   describe(inner)),
+               help);
+        }
+        break;
+      }
+      default: {
+        if (!syntax) break;
+        ShapeReader reader(*this, k, syntax->help, unsupported);
+        ir::ModelRef model = syntax->read(reader);
+        if (reader.rejected() || !model) {
+          ok = false;
+        } else {
+          o.shape = std::move(model);
+        }
+        break;
+      }
+    }
+  });
   failed |= !read_object_modifiers(o, k, open, unsupported);
   if (failed) throw StatementFailed{};  // every error of it is reported
   if (!ok || dropped || unsupported) return std::nullopt;
@@ -429,9 +431,7 @@ bool Interpreter::object_modifier(ObjectValue& o, const Tok& keyword, const Tok&
   {
     const Tok t = peek();
     if (auto x = read_transform_item()) {
-      o.transform = then(o.transform, *x);
-      if (o.has_texture)
-        transform_pigment(o.texture.pigment, x->to_local);  // a texture moves with its object
+      transform_object(o, *x);
       return false;
     }
     if (t.is(ast::TokenKind::Keyword)) {
@@ -575,7 +575,8 @@ bool Interpreter::other_item(Context context, std::string_view block,
   if (!help.empty()) d.with_help(help);
   // A statement's keyword inside a block: most likely the block's '}' is missing.
   if (open && t.is(ast::TokenKind::Keyword) &&
-      std::find(std::begin(kStatementStarts), std::end(kStatementStarts), t.text) != std::end(kStatementStarts)) {
+      std::find(std::begin(kStatementStarts), std::end(kStatementStarts), t.text) !=
+          std::end(kStatementStarts)) {
     d.with_note(open->range, fmt::format("the {} was opened here", block));
     throw BlockLeftOpen{};
   }
@@ -583,7 +584,8 @@ bool Interpreter::other_item(Context context, std::string_view block,
 }
 
 // A modifier only the object's shape takes (torus's `sturm`), read into a changed copy of it.
-bool Interpreter::shape_modifier(ObjectValue& o, const Tok& keyword, std::optional<Unsupported>& unsupported) {
+bool Interpreter::shape_modifier(ObjectValue& o, const Tok& keyword,
+                                 std::optional<Unsupported>& unsupported) {
   const ShapeSyntax* syntax = find_shape_syntax(keyword.id);
   const auto* model = std::get_if<ir::ModelRef>(&o.shape);
   if (!syntax || !model || !*model) return false;
@@ -606,7 +608,8 @@ std::string Interpreter::belongs_hint(std::string_view w) {
   if (in(kColour)) return "colours go inside pigment { ... }, as in pigment { color rgb <1, 0, 0> }";
   if (in(kModifiers)) return fmt::format("'{}' modifies an object: write it inside the object's braces", w);
   if (w == "open") return "'open' applies only to a cylinder or a cone";
-  if (in(kStatementStarts)) return fmt::format("'{}' starts a statement of its own: close this block first", w);
+  if (in(kStatementStarts))
+    return fmt::format("'{}' starts a statement of its own: close this block first", w);
   return {};
 }
 

@@ -51,6 +51,7 @@ constexpr std::string_view kLightItems[] = {"color",
                                             "jitter",
                                             "circular",
                                             "orient",
+                                            "looks_like",
                                             "media_interaction",
                                             "media_attenuation"};
 constexpr std::string_view kGlobalItems[] = {"ambient_light", "max_trace_level", "adc_bailout",
@@ -241,6 +242,10 @@ void Interpreter::recover(size_t frames, size_t scopes, size_t controls, uint32_
 void Interpreter::object_statement(std::optional<Unsupported>& unsupported) {
   auto obj = read_object(unsupported);
   if (!obj || unsupported) return;
+  add_scene_object(std::move(*obj));
+}
+
+void Interpreter::add_scene_object(std::optional<ObjectValue> obj) {
   if (obj->csg || obj->clips) {
     place_object(*obj);
     return;
@@ -283,9 +288,12 @@ std::optional<LightValue> Interpreter::read_light(std::optional<Unsupported>& un
   ir::Light& l = light.light;
   // Points and axes get the light's transforms once they are all read.
   Vec3 point_at = l.point_at, axis1 = l.axis1, axis2 = l.axis2;
+  std::optional<ObjectValue> looks_like;
+  Xform after_looks_like;  // the light's transforms written after it
   read_block_items(open, "light_source", kLightItems, [&](const Tok& t) {
     if (auto item = read_transform_item()) {
       x = then(x, *item);
+      if (looks_like) after_looks_like = then(after_looks_like, *item);
       return true;
     }
     if (starts_colour_item(t)) {
@@ -405,6 +413,20 @@ std::optional<LightValue> Interpreter::read_light(std::optional<Unsupported>& un
         if (!l.area) warning(t.range, "'orient' only affects an area_light");
         l.orient = true;
         return true;
+      case kw("looks_like"): {
+        skip();
+        const Tok lopen = open_block("looks_like");
+        auto shape = read_object_reference_or_inline(unsupported);
+        expect_punct('}', {"expected '}}' to close the looks_like"});
+        (void)lopen;
+        if (shape) {
+          // At the light's place so far; the transforms written after it move both.
+          transform_object(*shape, translation(transform_point(x.to_world, light.position)));
+          after_looks_like = Xform{};
+          looks_like = std::move(*shape);
+        }
+        return true;
+      }
       case kw("media_interaction"): l.media_interaction = flag(); return true;
       case kw("media_attenuation"): l.media_attenuation = flag(); return true;
       default: break;
@@ -413,6 +435,11 @@ std::optional<LightValue> Interpreter::read_light(std::optional<Unsupported>& un
   });
   if (l.circular && l.area && (l.size1 <= 1 || l.size2 <= 1))
     fail(k.range, "a circular area_light needs more than 1 light along each axis");
+  if (looks_like) {
+    transform_object(*looks_like, after_looks_like);
+    looks_like->no_shadow = true;
+    light.looks_like = std::make_shared<const ObjectValue>(std::move(*looks_like));
+  }
   light.position = transform_point(x.to_world, light.position);
   l.point_at = transform_point(x.to_world, point_at);
   l.axis1 = transform_direction(x.to_world, axis1);
@@ -452,6 +479,7 @@ void Interpreter::add_light(const LightValue& light) {
   }
   if (!light_in_range(out)) return;
   out_.add_light(out);
+  if (light.looks_like) add_scene_object(*light.looks_like);
 }
 
 // ---- the camera ------------------------------------------------------------------------------------

@@ -143,6 +143,8 @@ struct ObjectValue {
   SourceRange origin;  // where the object was written (for `object { NAME }`, that use)
 };
 
+// An object moved: its transform, and its texture with it.
+void transform_object(ObjectValue& object, const Xform& x);
 
 struct LightValue {
   Vec3 position{0.0};
@@ -150,6 +152,9 @@ struct LightValue {
   bool coloured = false;  // a colour was written (POV-Ray 3.7 makes a light without one black)
   SourceRange origin;
   ir::Light light;  // the kind, flags and sizes; its points and axes in world space
+  // looks_like { OBJECT }: placed where the light is, with the transforms written after it, and
+  // casting no shadow (POV-Ray's implied no_shadow).
+  std::shared_ptr<const ObjectValue> looks_like;
 };
 
 // union, merge, intersection, difference: the children in their CSG's space, as written.
