@@ -34,7 +34,6 @@ int segment_count(const LatheForm& f) {
   return 0;
 }
 
-std::string vec2(const Vec2& v) { return fmt::format("<{}, {}>", v.x + 0.0, v.y + 0.0); }
 constexpr const char* kSplineWords[] = {"linear_spline", "quadratic_spline", "cubic_spline", "bezier_spline"};
 
 class Lathe final : public ir::ShapeModel {
@@ -138,24 +137,13 @@ class Lathe final : public ir::ShapeModel {
   }
 
   std::string describe() const override {
-    std::string out = fmt::format("lathe {} points", kSplineWords[int(f_.spline)]);
-    for (const Vec2& q : f_.points) out += " " + vec2(q);
-    return out;
+    return fmt::format("lathe {} points{}", kSplineWords[int(f_.spline)], points_text(f_.points, " "));
   }
   std::string sdl() const override {
-    std::string out = fmt::format("lathe {{ {} {}", kSplineWords[int(f_.spline)], f_.points.size());
-    for (const Vec2& q : f_.points) out += ", " + vec2(q);
-    if (f_.sturm) out += " sturm";
-    return out;
+    return fmt::format("lathe {{ {} {}{}{}", kSplineWords[int(f_.spline)], f_.points.size(),
+                       points_text(f_.points, ", "), f_.sturm ? " sturm" : "");
   }
-  std::vector<double> values() const override {
-    std::vector<double> v;
-    for (const Vec2& q : f_.points) {
-      v.push_back(q.x);
-      v.push_back(q.y);
-    }
-    return v;
-  }
+  std::vector<double> values() const override { return point_values(f_.points); }
 
  private:
   // Whether the ray passes the segment's shell (heights lo.y..hi.y, radii up to its largest)
@@ -179,24 +167,6 @@ class Lathe final : public ir::ShapeModel {
     const double kmin = r > 0 ? std::clamp(-m / r, k0, k1) : (std::isfinite(k0) ? k0 : 0.0);
     const double nearest = r * kmin * kmin + 2 * m * kmin + p2;
     return nearest > outer * outer * (1 + 1e-9) + 1e-12;
-  }
-
-  // The segment's parameter at the profile point q = (radius, height) of a hit.
-  static double parameter_at(const CurveSegment& s, const Vec2& q) {
-    double best = 0, best_d = INFINITY;
-    for (int axis = 0; axis < 2; ++axis) {
-      double w[3];
-      const int n = roots_in_unit(s.a[axis], s.b[axis], s.c[axis], s.d[axis] - q[axis], w);
-      for (int k = 0; k < n; ++k) {
-        const Vec2 e = s.at(w[k]) - q;
-        const double dist = glm::dot(e, e);
-        if (dist < best_d) {
-          best_d = dist;
-          best = w[k];
-        }
-      }
-    }
-    return best;
   }
 
   LatheForm f_;

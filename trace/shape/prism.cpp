@@ -68,8 +68,6 @@ std::vector<Segment> segments_of(const PrismForm& f, bool* complete = nullptr) {
   return out;
 }
 
-std::string vec2(const Vec2& v) { return fmt::format("<{}, {}>", v.x + 0.0, v.y + 0.0); }
-
 constexpr const char* kSplineWords[] = {"linear_spline", "quadratic_spline", "cubic_spline", "bezier_spline"};
 constexpr const char* kSweepWords[] = {"linear_sweep", "conic_sweep"};
 
@@ -198,26 +196,19 @@ class Prism final : public ir::ShapeModel {
   }
 
   std::string describe() const override {
-    std::string out =
-        fmt::format("prism {} {} heights {:g} {:g} open {} points", kSplineWords[int(f_.spline)],
-                    kSweepWords[int(f_.sweep)], f_.height1, f_.height2, f_.open ? "yes" : "no");
-    for (const Vec2& q : f_.points) out += " " + vec2(q);
-    return out;
+    return fmt::format("prism {} {} heights {:g} {:g} open {} points{}", kSplineWords[int(f_.spline)],
+                       kSweepWords[int(f_.sweep)], f_.height1, f_.height2, f_.open ? "yes" : "no",
+                       points_text(f_.points, " "));
   }
   std::string sdl() const override {
-    std::string out = fmt::format("prism {{ {} {} {}, {}, {}", kSplineWords[int(f_.spline)],
-                                  kSweepWords[int(f_.sweep)], f_.height1, f_.height2, f_.points.size());
-    for (const Vec2& q : f_.points) out += ", " + vec2(q);
-    if (f_.open) out += " open";
-    if (f_.sturm) out += " sturm";
-    return out;
+    return fmt::format("prism {{ {} {} {}, {}, {}{}{}{}", kSplineWords[int(f_.spline)],
+                       kSweepWords[int(f_.sweep)], f_.height1, f_.height2, f_.points.size(),
+                       points_text(f_.points, ", "), f_.open ? " open" : "", f_.sturm ? " sturm" : "");
   }
   std::vector<double> values() const override {
-    std::vector<double> v = {f_.height1, f_.height2};
-    for (const Vec2& q : f_.points) {
-      v.push_back(q.x);
-      v.push_back(q.y);
-    }
+    std::vector<double> v = point_values(f_.points);
+    v.push_back(f_.height1);
+    v.push_back(f_.height2);
     return v;
   }
 
@@ -247,24 +238,6 @@ class Prism final : public ir::ShapeModel {
         if (s.at(w[r]).x - u >= 0) ++crossings;
     }
     return crossings & 1;
-  }
-
-  // The segment's parameter nearest the point q of its curve.
-  static double parameter_at(const Segment& s, const Vec2& q) {
-    double best = 0, best_d = INFINITY;
-    for (int axis = 0; axis < 2; ++axis) {
-      double w[3];
-      const int n = roots_in_unit(s.a[axis], s.b[axis], s.c[axis], s.d[axis] - q[axis], w);
-      for (int r = 0; r < n; ++r) {
-        const Vec2 e = s.at(w[r]) - q;
-        const double dist = glm::dot(e, e);
-        if (dist < best_d) {
-          best_d = dist;
-          best = w[r];
-        }
-      }
-    }
-    return best;
   }
 
   PrismForm f_;

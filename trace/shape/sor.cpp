@@ -52,8 +52,6 @@ SorSegment segment(const Vec2* p) {
   return s;
 }
 
-std::string vec2(const Vec2& v) { return fmt::format("<{}, {}>", v.x + 0.0, v.y + 0.0); }
-
 constexpr int kCurveHit = 0, kBaseHit = -1, kCapHit = -2;  // ShapeHit::part, else the segment
 
 class Sor final : public ir::ShapeModel {
@@ -150,25 +148,13 @@ class Sor final : public ir::ShapeModel {
   }
 
   std::string describe() const override {
-    std::string out = fmt::format("sor open {} points", f_.open ? "yes" : "no");
-    for (const Vec2& q : f_.points) out += " " + vec2(q);
-    return out;
+    return fmt::format("sor open {} points{}", f_.open ? "yes" : "no", points_text(f_.points, " "));
   }
   std::string sdl() const override {
-    std::string out = fmt::format("sor {{ {}", f_.points.size());
-    for (const Vec2& q : f_.points) out += ", " + vec2(q);
-    if (f_.open) out += " open";
-    if (f_.sturm) out += " sturm";
-    return out;
+    return fmt::format("sor {{ {}{}{}{}", f_.points.size(), points_text(f_.points, ", "),
+                       f_.open ? " open" : "", f_.sturm ? " sturm" : "");
   }
-  std::vector<double> values() const override {
-    std::vector<double> v;
-    for (const Vec2& q : f_.points) {
-      v.push_back(q.x);
-      v.push_back(q.y);
-    }
-    return v;
-  }
+  std::vector<double> values() const override { return point_values(f_.points); }
 
  private:
   SorForm f_;

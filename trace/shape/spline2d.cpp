@@ -1,6 +1,9 @@
 #include "trace/shape/spline2d.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
+#include <cmath>
 
 namespace povc::trace {
 
@@ -53,6 +56,39 @@ CurveSegment curve_segment(SplineKind kind, const Vec2* p) {
     }
   }
   return s;
+}
+
+double parameter_at(const CurveSegment& s, const Vec2& q) {
+  double best = 0, best_d = INFINITY;
+  for (int axis = 0; axis < 2; ++axis) {
+    double w[3];
+    const int n = roots_in_unit(s.a[axis], s.b[axis], s.c[axis], s.d[axis] - q[axis], w);
+    for (int k = 0; k < n; ++k) {
+      const Vec2 e = s.at(w[k]) - q;
+      const double dist = glm::dot(e, e);
+      if (dist < best_d) {
+        best_d = dist;
+        best = w[k];
+      }
+    }
+  }
+  return best;
+}
+
+std::string points_text(const std::vector<Vec2>& points, std::string_view separator) {
+  std::string out;
+  for (const Vec2& q : points) out += fmt::format("{}<{}, {}>", separator, q.x + 0.0, q.y + 0.0);
+  return out;
+}
+
+std::vector<double> point_values(const std::vector<Vec2>& points) {
+  std::vector<double> v;
+  v.reserve(2 * points.size());
+  for (const Vec2& q : points) {
+    v.push_back(q.x);
+    v.push_back(q.y);
+  }
+  return v;
 }
 
 int roots_in_unit(double c0, double c1, double c2, double c3, double w[3]) {

@@ -3,6 +3,9 @@
 #pragma once
 
 #include <glm/glm.hpp>
+#include <string>
+#include <string_view>
+#include <vector>
 
 #include "trace/shape/polynomial.h"
 
@@ -29,6 +32,13 @@ inline int points_per_segment(SplineKind k) {
 // (p[0] sets the slope); cubic (Catmull-Rom) from p[1] to p[2]; bezier from p[0] to p[3] with
 // p[1], p[2] as control points.
 CurveSegment curve_segment(SplineKind kind, const Vec2* p);
+
+// The segment's parameter at the point q of its curve (a hit's, for its normal).
+double parameter_at(const CurveSegment& s, const Vec2& q);
+
+// For the listings: the points as "<u, v>" joined by `separator`, and as flat numbers.
+std::string points_text(const std::vector<Vec2>& points, std::string_view separator);
+std::vector<double> point_values(const std::vector<Vec2>& points);
 
 // Roots of c0 w^3 + c1 w^2 + c2 w + c3 (lower degrees where leading terms vanish) with
 // 0 <= w <= 1, the ends included as in POV-Ray.
