@@ -29,6 +29,13 @@ Symbol unsupported_symbol(Unsupported u) {
   return s;
 }
 
+Symbol map_symbol(Kind kind, MapValue map) {
+  Symbol s;
+  s.kind = kind;
+  s.value = Boxed<MapValue>(std::move(map));
+  return s;
+}
+
 // A copy of an array, its elements copied too (arrays of arrays included).
 std::shared_ptr<ArrayValue> copy_array(const ArrayValue& a) {
   auto out = std::make_shared<ArrayValue>();
@@ -136,6 +143,19 @@ Symbol Interpreter::read_rvalue() {
         s.kind = Kind::Interior;
         s.value = i;
         return finish(std::move(s));
+      }
+      case kw("color_map"):
+      case kw("colour_map"): {
+        skip();
+        MapValue m;
+        read_colour_map(m.entries, unsupported);
+        return finish(map_symbol(Kind::ColourMap, std::move(m)));
+      }
+      case kw("pigment_map"): {
+        skip();
+        MapValue m;
+        read_pigment_map(m.entries, unsupported);
+        return finish(map_symbol(Kind::PigmentMap, std::move(m)));
       }
       case kw("transform"): {
         skip();

@@ -23,10 +23,10 @@ struct Entry {
 
 // Words povc's later issues read: shapes and CSG, patterns and maps, lights, cameras, media.
 constexpr std::string_view kShapes[] = {
-    "bicubic_patch", "blob",  "cubic", "disc",         "height_field", "isosurface",     "julia_fractal",
-    "lathe",         "light_group", "mesh",  "mesh2",  "ovus",         "parametric",     "poly",
-    "polygon",       "prism", "quartic", "sor",        "sphere_sweep", "superellipsoid", "text",
-    "torus"};
+    "bicubic_patch", "blob",           "cubic",       "disc",  "height_field", "isosurface",
+    "julia_fractal", "lathe",          "light_group", "mesh",  "mesh2",        "ovus",
+    "parametric",    "poly",           "polygon",     "prism", "quartic",      "sor",
+    "sphere_sweep",  "superellipsoid", "text",        "torus"};
 constexpr std::string_view kPatterns[] = {
     "agate",        "aoi",       "average",       "boxed",    "bozo",     "brick",
     "bumps",        "cells",     "checker",       "crackle",  "cubic",    "cylindrical",
@@ -128,9 +128,8 @@ std::vector<Entry> make_entries() {
     add(c, "rainbow", "'rainbow'");
     add(c, "media", "'media'");
   }
-  for (std::string_view v :
-       {"color_map", "colour_map", "pigment_map", "normal_map", "slope_map", "texture_map", "density_map",
-        "normal", "density", "material", "function", "spline"}) {
+  for (std::string_view v : {"normal_map", "slope_map", "texture_map", "density_map", "normal", "density",
+                             "material", "function", "spline"}) {
     add(Context::Value, v, "");
   }
   // Object modifiers.
@@ -143,8 +142,8 @@ std::vector<Entry> make_entries() {
   add(Context::Object, "photons", "", true, A::Block);
   add(Context::Object, "radiosity", "", true, A::Block);
   add(Context::Object, "bounded_by", "", true, A::Block);  // a hint: the picture is the same without it
-  for (std::string_view m : {"no_image", "no_reflection", "double_illuminate",
-                             "normal", "material", "interior_texture", "uv_mapping", "texture_list"}) {
+  for (std::string_view m : {"no_image", "no_reflection", "double_illuminate", "normal", "material",
+                             "interior_texture", "uv_mapping", "texture_list"}) {
     add(Context::Object, m, "");
   }
   // Pigments.

@@ -181,8 +181,8 @@ void Interpreter::skip_block_rest() {
   }
 }
 
-void Interpreter::skip_to_item(std::span<const std::string_view> items) {
-  int depth = 0;
+void Interpreter::skip_to_item(std::span<const std::string_view> items, uint16_t close) {
+  int depth = 0, brackets = 0;
   for (;;) {
     Tok t;
     try {
@@ -193,13 +193,22 @@ void Interpreter::skip_to_item(std::span<const std::string_view> items) {
     if (t.is_end()) return;
     if (depth == 0) {
       if (t.is_punct('}')) return;
+      if (brackets == 0 && close != '}' && t.is_punct(close)) return;
       if (t.is(ast::TokenKind::Keyword) && std::find(items.begin(), items.end(), t.text) != items.end())
         return;
     }
     if (t.is_punct('{')) ++depth;
     if (t.is_punct('}')) --depth;
+    if (t.is_punct('[')) ++brackets;
+    if (t.is_punct(']') && brackets > 0) --brackets;
     skip();
   }
+}
+
+void Interpreter::fail_entry_unclosed(const Tok& open, const Tok& brace) {
+  error(brace.range, "expected ']' to close the map's entry before the map's '}'")
+      .with_note(open.range, "the entry begins here");
+  throw StatementFailed{};
 }
 
 void Interpreter::skip_balanced() {

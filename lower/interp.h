@@ -153,6 +153,8 @@ class Interpreter {
   Tok open_block(std::string_view name);
   // "unexpected end of file: expected '}' to close the NAME", with a note at its '{'.
   [[noreturn]] void fail_unclosed(const Tok& open, std::string_view name);
+  // A map entry opened at `open` meets `brace`, its map's '}', before its ']'.
+  [[noreturn]] void fail_entry_unclosed(const Tok& open, const Tok& brace);
   // Skips to the '}' that closes a block whose '{' has been read, running its directives.
   void skip_block_rest();
   // A balanced (...) group or a block: the tokens are read (running directives) and dropped.
@@ -161,15 +163,17 @@ class Interpreter {
   // passed over, up to the next of the block's `items` or its '}', and `failed` is set: every
   // error of a statement is reported, not only its first.
   template <class F>
-  void item(bool& failed, std::span<const std::string_view> items, F&& read) {
+  void item(bool& failed, std::span<const std::string_view> items, F&& read, uint16_t close = '}') {
     try {
       read();
     } catch (const StatementFailed&) {
       failed = true;
-      skip_to_item(items);
+      skip_to_item(items, close);
     }
   }
-  void skip_to_item(std::span<const std::string_view> items);
+  // Passes tokens up to the next of `items`, a '}' or `close` (a map entry's ']'), nested
+  // brackets skipped whole.
+  void skip_to_item(std::span<const std::string_view> items, uint16_t close = '}');
   // Reads the items of a block whose '{' has been read through its '}': `read_item(t)` reads
   // the item that starts at `t` (false: the block is given up, as an unsupported item leaves
   // the rest unreadable). A macro call among the items is run; a failed item is passed over as
@@ -192,8 +196,10 @@ class Interpreter {
         return;
       }
       if (t.is_end()) fail_unclosed(open, block);
+      if (close != '}' && t.is_punct('}')) fail_entry_unclosed(open, t);
       bool go_on = true;
-      item(failed, items, [&] { go_on = macro_item(t) || read_item(t); });
+      item(
+          failed, items, [&] { go_on = macro_item(t) || read_item(t); }, close);
       if (!go_on) return;
     }
   }
@@ -290,6 +296,8 @@ class Interpreter {
   bool read_list_item(PigmentValue& item, std::optional<Unsupported>& unsupported);
   void read_colour_map(std::vector<PatternMapValue>& map, std::optional<Unsupported>& unsupported);
   bool read_pigment_map(std::vector<PatternMapValue>& map, std::optional<Unsupported>& unsupported);
+  bool read_declared_map(const Tok& t, Kind kind, std::string_view block, std::vector<PatternMapValue>& map,
+                         std::optional<Unsupported>& unsupported);
   int pigment_nesting_ = 0;
   void read_finish_body(const Tok& open, FinishValue& target, std::optional<Unsupported>& unsupported);
   void read_texture_body(const Tok& open, TextureValue& target, std::optional<Unsupported>& unsupported);
@@ -400,7 +408,8 @@ class Interpreter {
   bool statement();
   void object_statement(std::optional<Unsupported>& unsupported);
   // CSG (csg.cpp): a union, merge, intersection or difference after its '{'; clipped_by's block.
-  std::optional<ObjectValue> read_csg(const Tok& keyword, const Tok& open, std::optional<Unsupported>& unsupported);
+  std::optional<ObjectValue> read_csg(const Tok& keyword, const Tok& open,
+                                      std::optional<Unsupported>& unsupported);
   void read_clipped_by(ObjectValue& o, std::optional<Unsupported>& unsupported);
   // What a CSG object's children take from it when they have none of their own.
   struct Inherited {
@@ -417,8 +426,8 @@ class Interpreter {
   };
   // Places an object (a tree of them, for CSG) in `to`, under `parent`'s transform; `part`: a
   // CSG node's child, `flip`: inverted by a difference. Its lights too, if `with_lights`.
-  std::optional<Placed> place(SceneBuilder& to, const ObjectValue& v, const Xform& parent, const Inherited& from,
-                              bool part, bool flip, int depth, bool with_lights);
+  std::optional<Placed> place(SceneBuilder& to, const ObjectValue& v, const Xform& parent,
+                              const Inherited& from, bool part, bool flip, int depth, bool with_lights);
   const TextureValue& world_texture(const ObjectValue& v, const Xform& parent, const Inherited& from,
                                     TextureValue& storage);
   // Records that the object placed at `index` takes its union's medium, if it does.

@@ -221,10 +221,39 @@ bool Interpreter::read_list_item(PigmentValue& item, std::optional<Unsupported>&
   return true;
 }
 
-// `colour_map { [v C] ... }` (also `[v1, v2 C1 C2]`), after the keyword.
+// `color_map { NAME }`, `pigment_map { NAME }`: the first item of a map may name a declared map of
+// its kind, which is then the whole map (POV-Ray 3.7 takes nothing else in the braces). False if
+// `t` is not a name; else the block is read through its '}' (passed over if the name's value is
+// unusable, recorded in `unsupported`).
+bool Interpreter::read_declared_map(const Tok& t, Kind kind, std::string_view block,
+                                    std::vector<PatternMapValue>& map,
+                                    std::optional<Unsupported>& unsupported) {
+  if (!t.is(ast::TokenKind::Identifier)) return false;
+  skip();
+  const Symbol* s = block_base(t, kind, unsupported);
+  if (!s) {
+    skip_block_rest();
+    return true;
+  }
+  map = std::get<Boxed<MapValue>>(s->value).get().entries;
+  const Tok after = peek();
+  if (after.is_punct('}')) {
+    skip();
+    return true;
+  }
+  error(after.range,
+        fmt::format("expected '}}' after the declared {} '{}': it stands alone in its braces", block, t.text))
+      .with_help(fmt::format(
+          "POV-Ray 3.7 takes a declared {} alone; write all the entries in a new one instead", block));
+  skip_block_rest();  // the map's other items are not read again as the pigment's
+  throw StatementFailed{};
+}
+
+// `colour_map { [v C] ... }` (also `[v1, v2 C1 C2]`, or a declared map), after the keyword.
 void Interpreter::read_colour_map(std::vector<PatternMapValue>& map,
                                   std::optional<Unsupported>& unsupported) {
   const Tok open = open_block("color_map");
+  if (read_declared_map(peek(), Kind::ColourMap, "color_map", map, unsupported)) return;
   std::vector<PatternMapValue> out;
   for (;;) {
     const Tok t = peek();
@@ -233,19 +262,6 @@ void Interpreter::read_colour_map(std::vector<PatternMapValue>& map,
       break;
     }
     if (t.is_end()) fail_unclosed(open, "color_map");
-    if (t.is(ast::TokenKind::Identifier)) {
-      Symbol* s = symbols_.find(t.text);
-      if (s && s->kind == Kind::Unsupported) {
-        skip();
-        if (!unsupported) {
-          unsupported = std::get<Boxed<Unsupported>>(s->value);
-          unsupported->trail.push_back({t.range, fmt::format("'{}' is used here", t.text)});
-        }
-        skip_block_rest();
-        return;
-      }
-      fail(t.range, fmt::format("expected '[' to start an entry of the color_map but found {}", describe(t)));
-    }
     expect_punct('[', "expected '[' to start an entry of the color_map, or '}' to close it");
     const double v1 = read_float("the entry's value (a float)");
     accept_punct(',');
@@ -273,6 +289,9 @@ void Interpreter::read_colour_map(std::vector<PatternMapValue>& map,
 bool Interpreter::read_pigment_map(std::vector<PatternMapValue>& map,
                                    std::optional<Unsupported>& unsupported) {
   const Tok open = open_block("pigment_map");
+  const bool had = unsupported.has_value();
+  if (read_declared_map(peek(), Kind::PigmentMap, "pigment_map", map, unsupported))
+    return had || !unsupported;
   std::vector<PatternMapValue> out;
   for (;;) {
     const Tok t = peek();
@@ -286,9 +305,9 @@ bool Interpreter::read_pigment_map(std::vector<PatternMapValue>& map,
     PatternMapValue e;
     e.value = read_float("the entry's value (a float)");
     accept_punct(',');
-    const bool had = unsupported.has_value();
+    const bool had_before = unsupported.has_value();
     read_pigment_body(bracket, e.pigment, unsupported, ']');
-    if (!had && unsupported) {
+    if (!had_before && unsupported) {
       skip_block_rest();  // the entry's rest and the map's '}' are passed over: now the pigment's
       return false;
     }

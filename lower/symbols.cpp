@@ -18,6 +18,8 @@ const char* kind_phrase(Kind k) {
     case Kind::Finish: return "a finish";
     case Kind::Texture: return "a texture";
     case Kind::Interior: return "an interior";
+    case Kind::ColourMap: return "a color_map";
+    case Kind::PigmentMap: return "a pigment_map";
     case Kind::Object: return "an object";
     case Kind::Light: return "a light_source";
     case Kind::Camera: return "a camera";

@@ -108,6 +108,11 @@ struct FinishValue : ir::FinishItems {
   double refraction = 1;
 };
 
+// A declared `color_map { ... }` or `pigment_map { ... }`: its entries, as a pattern takes them.
+struct MapValue {
+  std::vector<PatternMapValue> entries;
+};
+
 struct TextureValue {
   PigmentValue pigment;
   FinishValue finish;
@@ -142,7 +147,6 @@ struct ObjectValue {
   bool inverse = false;
   SourceRange origin;  // where the object was written (for `object { NAME }`, that use)
 };
-
 
 struct LightValue {
   Vec3 position{0.0};
@@ -211,6 +215,8 @@ enum class Kind {
   Finish,
   Texture,
   Interior,
+  ColourMap,
+  PigmentMap,
   Object,
   Light,
   Camera,
@@ -252,9 +258,9 @@ struct Symbol {
   Kind kind = Kind::Invalid;
   SourceRange declared;  // the name in its (latest) declaration
   std::variant<std::monostate, Value, std::string, std::shared_ptr<ArrayValue>, PigmentValue,
-               Boxed<FinishValue>, Boxed<TextureValue>, InteriorValue, std::shared_ptr<const ObjectValue>,
-               Boxed<LightValue>, Boxed<CameraSpec>, Boxed<Xform>, std::shared_ptr<const MacroDef>,
-               std::shared_ptr<FileHandle>, Boxed<Unsupported>>
+               Boxed<FinishValue>, Boxed<TextureValue>, InteriorValue, Boxed<MapValue>,
+               std::shared_ptr<const ObjectValue>, Boxed<LightValue>, Boxed<CameraSpec>, Boxed<Xform>,
+               std::shared_ptr<const MacroDef>, std::shared_ptr<FileHandle>, Boxed<Unsupported>>
       value;
 };
 
