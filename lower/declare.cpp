@@ -157,6 +157,20 @@ Symbol Interpreter::read_rvalue() {
         read_pigment_map(m.entries, unsupported);
         return finish(map_symbol(Kind::PigmentMap, std::move(m)));
       }
+      case kw("sky_sphere"): {
+        auto sky = read_sky_sphere_value(unsupported);
+        Symbol s;
+        s.kind = sky ? Kind::SkySphere : Kind::Invalid;
+        if (sky) s.value = Boxed<SkySphereValue>(std::move(*sky));
+        return finish(std::move(s));
+      }
+      case kw("fog"): {
+        auto fog = read_fog_value(unsupported);
+        Symbol s;
+        s.kind = fog ? Kind::Fog : Kind::Invalid;
+        if (fog) s.value = Boxed<ir::Fog>(*fog);
+        return finish(std::move(s));
+      }
       case kw("transform"): {
         skip();
         Symbol s;

@@ -122,8 +122,6 @@ std::vector<Entry> make_entries() {
     add(Context::Statement, s, "");
     add(Context::Value, s, "");
   }
-  add(Context::Value, "sky_sphere", "'sky_sphere'");
-  add(Context::Value, "fog", "'fog'");
   for (Context c : {Context::Statement, Context::Value}) {
     add(c, "rainbow", "'rainbow'");
     add(c, "media", "'media'");

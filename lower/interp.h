@@ -445,8 +445,13 @@ class Interpreter {
   void clamp_surface(TextureValue& texture, InteriorValue& interior, const SourceRange& where);
   void read_global_settings(std::optional<Unsupported>& unsupported);
   void read_background(std::optional<Unsupported>& unsupported);
+  // The statements, and the values they read from their keyword on (nothing if one used a
+  // feature povc lacks, recorded in `unsupported`).
   void read_sky_sphere(std::optional<Unsupported>& unsupported);
   void read_fog(std::optional<Unsupported>& unsupported);
+  std::optional<SkySphereValue> read_sky_sphere_value(std::optional<Unsupported>& unsupported);
+  std::optional<ir::Fog> read_fog_value(std::optional<Unsupported>& unsupported);
+  bool read_fog_turbulence(const Tok& t, ir::Fog& fog);
 
   // Blocks (objects.cpp, surface.cpp).
   std::optional<ObjectValue> read_object_reference_or_inline(std::optional<Unsupported>& unsupported);

@@ -143,8 +143,8 @@ uint32_t SceneBuilder::add_object(const ObjectValue& v, bool part) {
   return index;
 }
 
-uint32_t SceneBuilder::add_csg(ir::Csg node, const TextureValue& texture, double ior, bool no_shadow, bool inverse,
-                               bool part, const SourceRange& origin) {
+uint32_t SceneBuilder::add_csg(ir::Csg node, const TextureValue& texture, double ior, bool no_shadow,
+                               bool inverse, bool part, const SourceRange& origin) {
   const auto index = static_cast<uint32_t>(scene_.objects.size());
   ir::Object& out = scene_.objects.emplace_back();
   out.shape = std::move(node);
@@ -215,6 +215,8 @@ ir::Scene SceneBuilder::finish() {
   intern_pending();
   for (ir::Pattern& p : scene_.patterns)
     if (p.noise_generator == 0) p.noise_generator = noise_generator_;
+  for (ir::Fog& f : scene_.fogs)
+    if (f.noise_generator == 0) f.noise_generator = noise_generator_;
   ir::Settings& s = scene_.settings;
   s.compat = options_.compat;
   if (ambient_light_) {

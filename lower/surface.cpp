@@ -39,8 +39,9 @@ constexpr std::string_view kFinishItems[] = {"ambient",    "diffuse",    "brilli
 constexpr std::string_view kTextureItems[] = {"pigment", "finish", "normal", "translate",
                                               "rotate",  "scale",  "matrix"};
 constexpr std::string_view kInteriorItems[] = {"ior"};
-constexpr std::string_view kFogItems[] = {"fog_type", "distance", "color",      "colour",  "rgb", "rgbf",
-                                          "rgbt",     "rgbft",    "fog_offset", "fog_alt", "up",  "rotate"};
+constexpr std::string_view kFogItems[] = {
+    "fog_type", "distance", "color",      "colour",     "rgb",     "rgbf",  "rgbt",   "rgbft", "fog_offset",
+    "fog_alt",  "up",       "turbulence", "turb_depth", "octaves", "omega", "lambda", "rotate"};
 constexpr std::string_view kSkySphereItems[] = {"pigment", "translate", "rotate",
                                                 "scale",   "matrix",    "transform"};
 
@@ -674,56 +675,96 @@ void Interpreter::read_texture_body(const Tok& open, TextureValue& target,
   });
 }
 
-// `sky_sphere { pigment { ... } ... transforms }`: its pigments, the first at the bottom.
-void Interpreter::read_sky_sphere(std::optional<Unsupported>& unsupported) {
-  const Tok keyword = next();
+// `sky_sphere { [NAME] pigment { ... } ... transforms }`: its pigments, the first at the bottom;
+// a declared sky_sphere's pigments and transform come first.
+std::optional<SkySphereValue> Interpreter::read_sky_sphere_value(std::optional<Unsupported>& unsupported) {
+  next();
   const Tok open = expect_punct('{', "expected '{' after 'sky_sphere'");
-  std::vector<PigmentValue> pigments;
-  Xform xf;
+  SkySphereValue sky;
+  bool first = true;
   read_block_items(open, "sky_sphere", kSkySphereItems, [&](const Tok& t) {
-    // A declared sky_sphere is a value povc does not have yet: reported where it is used.
-    if (t.is(ast::TokenKind::Identifier)) {
-      Symbol* s = symbols_.find(t.text);
-      if (s && s->kind == Kind::Unsupported) {
-        skip();
-        if (!unsupported) {
-          unsupported = std::get<Boxed<Unsupported>>(s->value);
-          unsupported->trail.push_back({t.range, fmt::format("'{}' is used here", t.text)});
-        }
-        skip_block_rest();
-        return false;
-      }
+    if (auto base = leading_base(t, first, Kind::SkySphere, kSkySphereItems, unsupported)) {
+      if (*base) sky = std::get<Boxed<SkySphereValue>>((*base)->value);
+      return true;
     }
     if (t.is_kw(kw("pigment"))) {
       skip();
       const Tok inner = open_block("pigment");
       PigmentValue p;
       read_pigment_body(inner, p, unsupported);
-      pigments.push_back(std::move(p));
+      sky.pigments.push_back(std::move(p));
       return true;
     }
     if (auto x = read_transform_item()) {
-      xf = then(xf, *x);
+      sky.transform = then(sky.transform, *x);
       return true;
     }
     return !other_item(Context::Statement, "sky_sphere", kSkySphereItems, unsupported, &open);
   });
-  if (unsupported) return;
-  if (pigments.empty()) {
+  if (unsupported) return std::nullopt;
+  return sky;
+}
+
+void Interpreter::read_sky_sphere(std::optional<Unsupported>& unsupported) {
+  const Tok keyword = peek();
+  const std::optional<SkySphereValue> sky = read_sky_sphere_value(unsupported);
+  if (!sky) return;
+  if (sky->pigments.empty()) {
     warning(keyword.range, "this sky_sphere has no pigment: it is left out");
     return;
   }
-  out_.set_sky_sphere(pigments, xf.to_local);
+  out_.set_sky_sphere(sky->pigments, sky->transform.to_local);
 }
 
-// `fog { fog_type N distance D color C fog_offset O fog_alt A up V transforms }`.
-void Interpreter::read_fog(std::optional<Unsupported>& unsupported) {
+// The fog's turbulence items (POV-Ray's classic turbulence, made by the first of them); false if
+// `t` is none of them.
+bool Interpreter::read_fog_turbulence(const Tok& t, ir::Fog& fog) {
+  if (!t.is(ast::TokenKind::Keyword)) return false;
+  const What name{"a value after '{}'", t.text};
+  switch (t.id) {
+    case kw("turbulence"): {
+      skip();
+      const Value v = read_numeric({"the turbulence (a float or a vector)"});
+      fog.turbulence = v.kind == NumKind::Float ? Vec3(v.c[0]) : Vec3(v.c[0], v.c[1], v.c[2]);
+      break;
+    }
+    case kw("octaves"): {
+      skip();
+      const double o = read_float(name);
+      fog.octaves = std::isnan(o) ? 1 : static_cast<int>(std::clamp(o, 1.0, 10.0));
+      break;
+    }
+    case kw("omega"):
+      skip();
+      fog.omega = static_cast<float>(read_float(name));
+      break;
+    case kw("lambda"):
+      skip();
+      fog.lambda = static_cast<float>(read_float(name));
+      break;
+    default: return false;
+  }
+  fog.turbulent = true;
+  return true;
+}
+
+// `fog { [NAME] fog_type N distance D color C fog_offset O fog_alt A up V turbulence ... transforms }`.
+std::optional<ir::Fog> Interpreter::read_fog_value(std::optional<Unsupported>& unsupported) {
   const Tok keyword = next();
   const Tok open = expect_punct('{', "expected '{' after 'fog'");
   ir::Fog fog;
   Xform xf;
+  bool first = true;
   read_block_items(open, "fog", kFogItems, [&](const Tok& t) {
+    // A declared fog to start from; a colour's name is the fog's colour.
+    const Symbol* named_here = t.is(ast::TokenKind::Identifier) ? symbols_.find(t.text) : nullptr;
+    if (named_here && kind_is_numeric(named_here->kind)) first = false;
+    if (auto base = leading_base(t, first, Kind::Fog, kFogItems, unsupported)) {
+      if (*base) fog = std::get<Boxed<ir::Fog>>((*base)->value);
+      return true;
+    }
     const What name{"a value after '{}'", t.text};
+    if (read_fog_turbulence(t, fog)) return true;
     if (t.is(ast::TokenKind::Keyword)) {
       switch (t.id) {
         case kw("fog_type"): {
@@ -746,6 +787,10 @@ void Interpreter::read_fog(std::optional<Unsupported>& unsupported) {
           skip();
           fog.alt = read_float(name);
           return true;
+        case kw("turb_depth"):
+          skip();
+          fog.turb_depth = read_float(name);
+          return true;
         case kw("up"): {
           skip();
           const Tok at = peek();
@@ -755,14 +800,6 @@ void Interpreter::read_fog(std::optional<Unsupported>& unsupported) {
           fog.up = up / len;
           return true;
         }
-        case kw("turbulence"):
-        case kw("turb_depth"):
-        case kw("octaves"):
-        case kw("omega"):
-        case kw("lambda"):
-          if (!unsupported) unsupported = Unsupported{fmt::format("'{}' in fog", t.text), t.range, {}};
-          skip_block_rest();
-          return false;
         default: break;
       }
     }
@@ -780,7 +817,7 @@ void Interpreter::read_fog(std::optional<Unsupported>& unsupported) {
     }
     return !other_item(Context::Statement, "fog", kFogItems, unsupported, &open);
   });
-  if (unsupported) return;
+  if (unsupported) return std::nullopt;
   if (fog.type == 2 && fog.alt == 0) {
     error(keyword.range, "a ground fog (fog_type 2) needs a non-zero fog_alt");
     throw StatementFailed{};
@@ -788,7 +825,11 @@ void Interpreter::read_fog(std::optional<Unsupported>& unsupported) {
   // The fog's transforms turn its up vector.
   const Vec3 up(xf.to_world * glm::dvec4(fog.up, 0.0));
   if (glm::length(up) > 0) fog.up = glm::normalize(up);
-  out_.add_fog(fog);
+  return fog;
+}
+
+void Interpreter::read_fog(std::optional<Unsupported>& unsupported) {
+  if (const std::optional<ir::Fog> fog = read_fog_value(unsupported)) out_.add_fog(*fog);
 }
 
 void Interpreter::read_interior_body(const Tok& open, InteriorValue& target,

@@ -20,6 +20,8 @@ const char* kind_phrase(Kind k) {
     case Kind::Interior: return "an interior";
     case Kind::ColourMap: return "a color_map";
     case Kind::PigmentMap: return "a pigment_map";
+    case Kind::SkySphere: return "a sky_sphere";
+    case Kind::Fog: return "a fog";
     case Kind::Object: return "an object";
     case Kind::Light: return "a light_source";
     case Kind::Camera: return "a camera";

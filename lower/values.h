@@ -131,6 +131,12 @@ struct Xform {
   Mat4 to_local{1.0};
 };
 
+// A sky_sphere as read: its pigments (the first at the bottom) and its transform.
+struct SkySphereValue {
+  std::vector<PigmentValue> pigments;
+  Xform transform;
+};
+
 struct CsgValue;
 
 // An object as declared or written: its shape in object space, its transform and its surface.
@@ -217,6 +223,8 @@ enum class Kind {
   Interior,
   ColourMap,
   PigmentMap,
+  SkySphere,
+  Fog,
   Object,
   Light,
   Camera,
@@ -258,9 +266,9 @@ struct Symbol {
   Kind kind = Kind::Invalid;
   SourceRange declared;  // the name in its (latest) declaration
   std::variant<std::monostate, Value, std::string, std::shared_ptr<ArrayValue>, PigmentValue,
-               Boxed<FinishValue>, Boxed<TextureValue>, InteriorValue, Boxed<MapValue>,
-               std::shared_ptr<const ObjectValue>, Boxed<LightValue>, Boxed<CameraSpec>, Boxed<Xform>,
-               std::shared_ptr<const MacroDef>, std::shared_ptr<FileHandle>, Boxed<Unsupported>>
+               Boxed<FinishValue>, Boxed<TextureValue>, InteriorValue, Boxed<MapValue>, Boxed<SkySphereValue>,
+               Boxed<ir::Fog>, std::shared_ptr<const ObjectValue>, Boxed<LightValue>, Boxed<CameraSpec>,
+               Boxed<Xform>, std::shared_ptr<const MacroDef>, std::shared_ptr<FileHandle>, Boxed<Unsupported>>
       value;
 };
 

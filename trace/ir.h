@@ -317,6 +317,14 @@ struct Fog {
   double filter = 0, transmit = 0;  // transmit: the least that is let through
   Vec3 up{0.0, 1.0, 0.0};
   double offset = 0, alt = 0;
+  // turbulence: the fog's thickness along a ray varies by POV-Ray's turbulence at the ray's
+  // midpoint (scaled by `turbulence`), the more the nearer, by up to `turb_depth`.
+  bool turbulent = false;
+  Vec3 turbulence{0.0};
+  double turb_depth = 0.5;
+  float lambda = 2.0f, omega = 0.5f;
+  int octaves = 6;
+  int noise_generator = 0;  // the scene's (lower/ resolves 0 at the end)
 };
 
 struct Scene {

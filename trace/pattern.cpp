@@ -262,11 +262,24 @@ Vec3 sky_colour(const ir::Scene& scene, const Vec3& direction) {
   return colour + scene.settings.background * (filter_rgb * filter + Vec3(transmit));
 }
 
+namespace {
+
+// The fog's thickness along a ray `depth` long, thinned by its turbulence at `middle`: the
+// nearer the fog, the more (POV-Ray's constant and ground fogs alike).
+double turbulent_width(const ir::Fog& f, const Vec3& middle, double depth) {
+  const double k = std::exp(-depth / f.distance);
+  const double t = turbulence(middle * f.turbulence, {f.lambda, f.omega, f.octaves}, f.noise_generator);
+  return depth * (1.0 - k * std::min(1.0, t * f.turb_depth));
+}
+
+}  // namespace
+
 Vec3 apply_fogs(const std::vector<ir::Fog>& fogs, const Vec3& origin, const Vec3& direction, double depth,
                 const Vec3& colour) {
   Vec3 sum_att(1.0), sum_col(0.0);
   for (const ir::Fog& f : fogs) {
     if (std::abs(f.distance) <= kEpsilon) continue;
+    const double width = f.turbulent ? turbulent_width(f, origin + 0.5 * depth * direction, depth) : depth;
     double att;
     if (f.type == 2) {
       // Ground fog: density 1 below the offset, 1 / (1 + h^2) above it (h in units of alt);
@@ -285,9 +298,9 @@ Vec3 apply_fogs(const std::vector<ir::Fog>& fogs, const Vec3& origin, const Vec3
         density = std::abs(delta) > kEpsilon ? (std::atan(start) - std::atan(end)) / delta
                                              : 1.0 / (start * start + 1.0);
       }
-      att = std::exp(-depth * density / f.distance);
+      att = std::exp(-width * density / f.distance);
     } else {
-      att = std::exp(-depth / f.distance);
+      att = std::exp(-width / f.distance);
     }
     att = std::max(att, f.transmit);
     sum_att *= att * ((1.0 - f.filter) + f.filter * f.color);
