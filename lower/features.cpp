@@ -95,10 +95,10 @@ constexpr std::string_view kPatternModifiers[] = {"color_map",
                                                   "tolerance"};
 
 // What povc's pigments read (lower/surface.cpp): no longer features it lacks there.
-constexpr std::string_view kPigmentPatterns[] = {"agate",   "boxed",       "bozo",    "brick",    "bumps",
-                                                 "checker", "cylindrical", "dents",   "gradient", "granite",
-                                                 "hexagon", "leopard",     "marble",  "onion",    "planar",
-                                                 "radial",  "spherical",   "spotted", "wood",     "wrinkles"};
+constexpr std::string_view kPigmentPatterns[] = {
+    "average",     "agate",  "boxed",    "bozo",      "brick",   "bumps",   "checker",
+    "cylindrical", "dents",  "gradient", "granite",   "hexagon", "leopard", "marble",
+    "onion",       "planar", "radial",   "spherical", "spotted", "wood",    "wrinkles"};
 constexpr std::string_view kPigmentPatternModifiers[] = {
     "color_map", "colour_map",      "pigment_map", "turbulence",    "octaves",   "omega",        "lambda",
     "frequency", "phase",           "ramp_wave",   "triangle_wave", "sine_wave", "scallop_wave", "cubic_wave",

@@ -295,7 +295,9 @@ class Interpreter {
                          uint16_t close = '}');
   bool read_list_item(PigmentValue& item, std::optional<Unsupported>& unsupported);
   void read_colour_map(std::vector<PatternMapValue>& map, std::optional<Unsupported>& unsupported);
-  bool read_pigment_map(std::vector<PatternMapValue>& map, std::optional<Unsupported>& unsupported);
+  bool read_pigment_map(std::vector<PatternMapValue>& map, std::optional<Unsupported>& unsupported,
+                        bool weights = false);
+  void check_average(const PatternValue& pat, const std::optional<SourceRange>& at);
   bool read_declared_map(const Tok& t, Kind kind, std::string_view block, std::vector<PatternMapValue>& map,
                          std::optional<Unsupported>& unsupported);
   int pigment_nesting_ = 0;

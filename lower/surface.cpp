@@ -72,6 +72,7 @@ constexpr PatternWord kPatternWords[] = {
     {"leopard", PatternKind::Leopard},
     {"dents", PatternKind::Dents},
     {"wrinkles", PatternKind::Wrinkles},
+    {"average", PatternKind::Average},
 };
 
 const PatternWord* pattern_word(const Tok& t) {
@@ -95,8 +96,9 @@ PatternMapValue entry(double v, double r, double g, double b) {
   return {v, PigmentValue{{r, g, b, 0, 0}, nullptr}};
 }
 
-// The map POV-Ray 3.7 gives a pattern written without one.
+// The map POV-Ray 3.7 gives a pattern written without one (average has none: it needs its own).
 std::vector<PatternMapValue> default_map(std::string_view word) {
+  if (word == "average") return {};
   if (word == "checker") return {entry(0, 0, 0, 1), entry(1, 0, 1, 0)};
   if (word == "hexagon") return {entry(0, 0, 0, 1), entry(1, 0, 1, 0), entry(2, 1, 0, 0)};
   if (word == "brick") return {entry(0, 0.5, 0.5, 0.5), entry(1, 0.6, 0.15, 0.15)};
@@ -117,6 +119,12 @@ std::vector<PatternMapValue> default_map(std::string_view word) {
 constexpr size_t kMaxMapEntries = 256;
 // How deeply pigments may hold pigments (pigment_map, a list's pigment { }).
 constexpr int kMaxPigmentNesting = 64;
+
+// An average pigment's entry may begin with its weight, a float (1 without one).
+bool starts_weight(const Tok& t, const Symbol* named) {
+  if (t.is(ast::TokenKind::Identifier)) return named && named->kind == Kind::Float;
+  return t.is(ast::TokenKind::Number) || t.is_punct('(') || t.is_punct('-') || t.is_punct('+');
+}
 
 bool starts_colour_expression(const Tok& t) {
   if (t.is(ast::TokenKind::Number) || t.is_punct('<') || t.is_punct('(') || t.is_punct('-') ||
@@ -285,10 +293,11 @@ void Interpreter::read_colour_map(std::vector<PatternMapValue>& map,
   map = std::move(out);
 }
 
-// `pigment_map { [v PIGMENT_BODY] ... }`, after the keyword; false if an entry used a feature
-// povc lacks (recorded in `unsupported`), which leaves the rest of the pigment unread.
-bool Interpreter::read_pigment_map(std::vector<PatternMapValue>& map,
-                                   std::optional<Unsupported>& unsupported) {
+// `pigment_map { [v PIGMENT_BODY] ... }`, after the keyword (for an average pigment, `weights`:
+// v is a weight, 1 if left out); false if an entry used a feature povc lacks (recorded in
+// `unsupported`), which leaves the rest of the pigment unread.
+bool Interpreter::read_pigment_map(std::vector<PatternMapValue>& map, std::optional<Unsupported>& unsupported,
+                                   bool weights) {
   const Tok open = open_block("pigment_map");
   const bool had = unsupported.has_value();
   if (read_declared_map(peek(), Kind::PigmentMap, "pigment_map", map, unsupported))
@@ -304,7 +313,12 @@ bool Interpreter::read_pigment_map(std::vector<PatternMapValue>& map,
     const Tok bracket =
         expect_punct('[', "expected '[' to start an entry of the pigment_map, or '}' to close it");
     PatternMapValue e;
-    e.value = read_float("the entry's value (a float)");
+    const Tok first = peek();
+    const bool weight =
+        !weights ||
+        starts_weight(first, first.is(ast::TokenKind::Identifier) ? symbols_.find(first.text) : nullptr);
+    e.value =
+        weight ? read_float(weights ? "the entry's weight (a float)" : "the entry's value (a float)") : 1.0;
     accept_punct(',');
     const bool had_before = unsupported.has_value();
     read_pigment_body(bracket, e.pigment, unsupported, ']');
@@ -319,6 +333,17 @@ bool Interpreter::read_pigment_map(std::vector<PatternMapValue>& map,
   if (out.empty()) fail(open.range, "a pigment_map needs at least one entry");
   map = std::move(out);
   return true;
+}
+
+// An average pigment needs a pigment_map whose weights do not sum to 0 (POV-Ray divides by them).
+void Interpreter::check_average(const PatternValue& pat, const std::optional<SourceRange>& at) {
+  if (!at) return;  // a declared average pigment, checked where it was made
+  if (pat.map.empty())
+    fail(*at, "an average pigment needs a pigment_map",
+         "write 'pigment_map { [WEIGHT PIGMENT] ... }' after 'average'");
+  double total = 0;
+  for (const PatternMapValue& e : pat.map) total += e.value;
+  if (total == 0) fail(*at, "the weights of this average pigment's pigment_map sum to 0");
 }
 
 void Interpreter::read_pigment_body(const Tok& open, PigmentValue& target,
@@ -351,6 +376,7 @@ void Interpreter::read_pigment_body(const Tok& open, PigmentValue& target,
     }
   };
   bool go_on = true;
+  std::optional<SourceRange> average_at;  // where `average` was written, until its map is read
   read_block_items(open, "pigment", kPigmentItems, close, [&](const Tok& t) {
     if (t.is(ast::TokenKind::Identifier)) {
       // A declared pigment, or a colour expression (which may go on: `Red * 0.5`).
@@ -395,6 +421,7 @@ void Interpreter::read_pigment_body(const Tok& open, PigmentValue& target,
       if (w->kind == PatternKind::Agate) pat.params.has_turbulence = true;
       pat.map = default_map(w->word);
       patterned = changed = true;
+      if (w->kind == PatternKind::Average) average_at = t.range;
       if (w->kind == PatternKind::Gradient) {
         // POV-Ray uses the direction only: the vector is normalised.
         const Tok at = peek();
@@ -419,6 +446,9 @@ void Interpreter::read_pigment_body(const Tok& open, PigmentValue& target,
         case kw("colour_map"): {
           skip();
           need_pattern(t);
+          if (patterned && pat.params.kind == PatternKind::Average)
+            fail(t.range, "an average pigment takes a pigment_map, not a color_map",
+                 "write the colours as pigments: pigment_map { [1 rgb ...] ... }");
           const bool had = unsupported.has_value();
           read_colour_map(pat.map, unsupported);
           pat.list = false;
@@ -432,7 +462,7 @@ void Interpreter::read_pigment_body(const Tok& open, PigmentValue& target,
         case kw("pigment_map"): {
           skip();
           need_pattern(t);
-          if (!read_pigment_map(pat.map, unsupported)) {
+          if (!read_pigment_map(pat.map, unsupported, pat.params.kind == PatternKind::Average)) {
             go_on = false;
             return false;
           }
@@ -531,6 +561,7 @@ void Interpreter::read_pigment_body(const Tok& open, PigmentValue& target,
     go_on = !other_item(Context::Pigment, "pigment", kPigmentItems, unsupported, &open);
     return go_on;
   });
+  if (patterned && pat.params.kind == PatternKind::Average && !unsupported) check_average(pat, average_at);
   if (!patterned) {
     target.pattern = nullptr;
   } else if (changed || !target.pattern) {

@@ -165,6 +165,7 @@ enum class PatternKind : uint8_t {
   Leopard,
   Dents,
   Wrinkles,
+  Average,  // the pigment_map's pigments averaged, each entry's value its weight
 };
 enum class Wave : uint8_t { Ramp, Triangle, Sine, Scallop, Cubic, Poly };
 

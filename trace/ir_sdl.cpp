@@ -21,26 +21,31 @@ std::string num(double v) { return fmt::format("{}", tidy(v)); }
 std::string vec(const Vec3& v) { return fmt::format("<{}, {}, {}>", num(v.x), num(v.y), num(v.z)); }
 
 struct ShapeSdl {
-  std::string operator()(const Sphere& s) const { return fmt::format("sphere {{ {}, {}", vec(s.center), num(s.radius)); }
+  std::string operator()(const Sphere& s) const {
+    return fmt::format("sphere {{ {}, {}", vec(s.center), num(s.radius));
+  }
   std::string operator()(const Box& b) const { return fmt::format("box {{ {}, {}", vec(b.lo), vec(b.hi)); }
   std::string operator()(const Cylinder& c) const {
-    return fmt::format("cylinder {{ {}, {}, {}{}", vec(c.base), vec(c.cap), num(c.radius), c.open ? " open" : "");
-  }
-  std::string operator()(const Cone& c) const {
-    return fmt::format("cone {{ {}, {}, {}, {}{}", vec(c.base), num(c.base_radius), vec(c.cap), num(c.cap_radius),
+    return fmt::format("cylinder {{ {}, {}, {}{}", vec(c.base), vec(c.cap), num(c.radius),
                        c.open ? " open" : "");
   }
-  std::string operator()(const Plane& p) const { return fmt::format("plane {{ {}, {}", vec(p.normal), num(p.distance)); }
+  std::string operator()(const Cone& c) const {
+    return fmt::format("cone {{ {}, {}, {}, {}{}", vec(c.base), num(c.base_radius), vec(c.cap),
+                       num(c.cap_radius), c.open ? " open" : "");
+  }
+  std::string operator()(const Plane& p) const {
+    return fmt::format("plane {{ {}, {}", vec(p.normal), num(p.distance));
+  }
   std::string operator()(const Quadric& q) const {
-    return fmt::format("quadric {{ <{}, {}, {}>, <{}, {}, {}>, <{}, {}, {}>, {}", num(q.a), num(q.b), num(q.c),
-                       num(q.d), num(q.e), num(q.f), num(q.g), num(q.h), num(q.i), num(q.j));
+    return fmt::format("quadric {{ <{}, {}, {}>, <{}, {}, {}>, <{}, {}, {}>, {}", num(q.a), num(q.b),
+                       num(q.c), num(q.d), num(q.e), num(q.f), num(q.g), num(q.h), num(q.i), num(q.j));
   }
   std::string operator()(const Triangle& t) const {
     return fmt::format("triangle {{ {}, {}, {}", vec(t.p[0]), vec(t.p[1]), vec(t.p[2]));
   }
   std::string operator()(const SmoothTriangle& t) const {
-    return fmt::format("smooth_triangle {{ {}, {}, {}, {}, {}, {}", vec(t.p[0]), vec(t.n[0]), vec(t.p[1]), vec(t.n[1]),
-                       vec(t.p[2]), vec(t.n[2]));
+    return fmt::format("smooth_triangle {{ {}, {}, {}, {}, {}, {}", vec(t.p[0]), vec(t.n[0]), vec(t.p[1]),
+                       vec(t.n[1]), vec(t.p[2]), vec(t.n[2]));
   }
   std::string operator()(const Csg& c) const {
     static constexpr const char* kOp[] = {"union", "intersection", "merge"};
@@ -77,6 +82,7 @@ const char* pattern_word(PatternKind k) {
     case PatternKind::Leopard: return "leopard";
     case PatternKind::Dents: return "dents";
     case PatternKind::Wrinkles: return "wrinkles";
+    case PatternKind::Average: return "average";
   }
   return "bozo";
 }
@@ -165,9 +171,10 @@ std::string print_sdl(const Scene& scene, const std::string& source) {
       "#version 3.7;\n",
       source);
   const Settings& s = scene.settings;
-  out += fmt::format("global_settings {{ assumed_gamma {} ambient_light rgb {} max_trace_level {} adc_bailout {} }}\n",
-                     s.output_gamma == 1 ? "1.0" : num(s.output_gamma), vec(s.ambient_light), s.max_depth,
-                     num(s.min_weight));
+  out += fmt::format(
+      "global_settings {{ assumed_gamma {} ambient_light rgb {} max_trace_level {} adc_bailout {} }}\n",
+      s.output_gamma == 1 ? "1.0" : num(s.output_gamma), vec(s.ambient_light), s.max_depth,
+      num(s.min_weight));
   out += fmt::format("background {{ rgb {} }}\n", vec(s.background));
   const Camera& c = scene.camera;
   out += "camera { ";

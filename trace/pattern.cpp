@@ -180,6 +180,7 @@ double pattern_raw(const ir::Pattern& p, const Vec3& q) {
       return n * n * n;
     }
     case K::Wrinkles: return wrinkles(q, p.noise_generator);
+    case K::Average: return 0.0;  // no value: its pigments are averaged (evaluate_pigment)
   }
   return 0.0;
 }
@@ -209,10 +210,32 @@ Vec3 pattern_point(const ir::Pattern& p, const Vec3& world) {
   return glm::clamp(q, Vec3(-1e17), Vec3(1e17));
 }
 
+namespace {
+
+// POV-Ray's average pigment: each entry's pigment at q, weighted by the entry's value.
+ir::Pigment average_pigment(const ir::Scene& scene, const ir::Pattern& p, const Vec3& q) {
+  ir::Pigment out;
+  double total = 0;
+  for (const ir::PatternMapEntry& e : p.map) {
+    const ir::Pigment c = evaluate_pigment(scene, e.pigment, q);
+    out.color += c.color * e.value;
+    out.filter += c.filter * e.value;
+    out.transmit += c.transmit * e.value;
+    total += e.value;
+  }
+  out.color /= total;
+  out.filter /= total;
+  out.transmit /= total;
+  return out;
+}
+
+}  // namespace
+
 ir::Pigment evaluate_pigment(const ir::Scene& scene, const ir::Pigment& pigment, const Vec3& point) {
   if (pigment.pattern == ir::kNoPattern || pigment.pattern >= scene.patterns.size()) return pigment;
   const ir::Pattern& p = scene.patterns[pigment.pattern];
   const Vec3 q = pattern_point(p, point);
+  if (p.kind == ir::PatternKind::Average && !p.map.empty()) return average_pigment(scene, p, q);
   const double v = pattern_value(p, q);
   const std::vector<ir::PatternMapEntry>& map = p.map;
   if (map.empty()) return {};
