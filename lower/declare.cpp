@@ -29,6 +29,13 @@ Symbol unsupported_symbol(Unsupported u) {
   return s;
 }
 
+Symbol map_symbol(Kind kind, MapValue map) {
+  Symbol s;
+  s.kind = kind;
+  s.value = Boxed<MapValue>(std::move(map));
+  return s;
+}
+
 // A copy of an array, its elements copied too (arrays of arrays included).
 std::shared_ptr<ArrayValue> copy_array(const ArrayValue& a) {
   auto out = std::make_shared<ArrayValue>();
@@ -135,6 +142,33 @@ Symbol Interpreter::read_rvalue() {
         Symbol s;
         s.kind = Kind::Interior;
         s.value = i;
+        return finish(std::move(s));
+      }
+      case kw("color_map"):
+      case kw("colour_map"): {
+        skip();
+        MapValue m;
+        read_colour_map(m.entries, unsupported);
+        return finish(map_symbol(Kind::ColourMap, std::move(m)));
+      }
+      case kw("pigment_map"): {
+        skip();
+        MapValue m;
+        read_pigment_map(m.entries, unsupported);
+        return finish(map_symbol(Kind::PigmentMap, std::move(m)));
+      }
+      case kw("sky_sphere"): {
+        auto sky = read_sky_sphere_value(unsupported);
+        Symbol s;
+        s.kind = sky ? Kind::SkySphere : Kind::Invalid;
+        if (sky) s.value = Boxed<SkySphereValue>(std::move(*sky));
+        return finish(std::move(s));
+      }
+      case kw("fog"): {
+        auto fog = read_fog_value(unsupported);
+        Symbol s;
+        s.kind = fog ? Kind::Fog : Kind::Invalid;
+        if (fog) s.value = Boxed<ir::Fog>(*fog);
         return finish(std::move(s));
       }
       case kw("transform"): {

@@ -94,10 +94,10 @@ constexpr std::string_view kPatternModifiers[] = {"color_map",
                                                   "tolerance"};
 
 // What povc's pigments read (lower/surface.cpp): no longer features it lacks there.
-constexpr std::string_view kPigmentPatterns[] = {"agate",   "boxed",       "bozo",    "brick",    "bumps",
-                                                 "checker", "cylindrical", "dents",   "gradient", "granite",
-                                                 "hexagon", "leopard",     "marble",  "onion",    "planar",
-                                                 "radial",  "spherical",   "spotted", "wood",     "wrinkles"};
+constexpr std::string_view kPigmentPatterns[] = {
+    "average",     "agate",  "boxed",    "bozo",      "brick",   "bumps",   "checker",
+    "cylindrical", "dents",  "gradient", "granite",   "hexagon", "leopard", "marble",
+    "onion",       "planar", "radial",   "spherical", "spotted", "wood",    "wrinkles"};
 constexpr std::string_view kPigmentPatternModifiers[] = {
     "color_map", "colour_map",      "pigment_map", "turbulence",    "octaves",   "omega",        "lambda",
     "frequency", "phase",           "ramp_wave",   "triangle_wave", "sine_wave", "scallop_wave", "cubic_wave",
@@ -121,15 +121,12 @@ std::vector<Entry> make_entries() {
     add(Context::Statement, s, "");
     add(Context::Value, s, "");
   }
-  add(Context::Value, "sky_sphere", "'sky_sphere'");
-  add(Context::Value, "fog", "'fog'");
   for (Context c : {Context::Statement, Context::Value}) {
     add(c, "rainbow", "'rainbow'");
     add(c, "media", "'media'");
   }
-  for (std::string_view v :
-       {"color_map", "colour_map", "pigment_map", "normal_map", "slope_map", "texture_map", "density_map",
-        "normal", "density", "material", "function", "spline"}) {
+  for (std::string_view v : {"normal_map", "slope_map", "texture_map", "density_map", "normal", "density",
+                             "material", "function", "spline"}) {
     add(Context::Value, v, "");
   }
   // Object modifiers.

@@ -153,6 +153,8 @@ class Interpreter {
   Tok open_block(std::string_view name);
   // "unexpected end of file: expected '}' to close the NAME", with a note at its '{'.
   [[noreturn]] void fail_unclosed(const Tok& open, std::string_view name);
+  // A map entry opened at `open` meets `brace`, its map's '}', before its ']'.
+  [[noreturn]] void fail_entry_unclosed(const Tok& open, const Tok& brace);
   // Skips to the '}' that closes a block whose '{' has been read, running its directives.
   void skip_block_rest();
   // A balanced (...) group or a block: the tokens are read (running directives) and dropped.
@@ -161,23 +163,25 @@ class Interpreter {
   // passed over, up to the next of the block's `items` or its '}', and `failed` is set: every
   // error of a statement is reported, not only its first.
   template <class F>
-  void item(bool& failed, std::span<const std::string_view> items, F&& read) {
+  void item(bool& failed, std::span<const std::string_view> items, F&& read, uint16_t close = '}') {
     const SourceRange before = last_range_;
     try {
       read();
     } catch (const StatementFailed&) {
       failed = true;
-      skip_to_item(items);
+      skip_to_item(items, close);
       // An item word that failed before anything was read: passed, or it would fail again.
       try {
-        if (last_range_.begin == before.begin && last_range_.file == before.file && !at_punct('}') &&
-            !peek().is_end())
+        if (last_range_.begin == before.begin && last_range_.file == before.file && !at_punct(close) &&
+            !at_punct('}') && !peek().is_end())
           skip();
       } catch (const StatementFailed&) {
       }
     }
   }
-  void skip_to_item(std::span<const std::string_view> items);
+  // Passes tokens up to the next of `items`, a '}' or `close` (a map entry's ']'), nested
+  // brackets skipped whole.
+  void skip_to_item(std::span<const std::string_view> items, uint16_t close = '}');
   // Reads the items of a block whose '{' has been read through its '}': `read_item(t)` reads
   // the item that starts at `t` (false: the block is given up, as an unsupported item leaves
   // the rest unreadable). A macro call among the items is run; a failed item is passed over as
@@ -200,8 +204,10 @@ class Interpreter {
         return;
       }
       if (t.is_end()) fail_unclosed(open, block);
+      if (close != '}' && t.is_punct('}')) fail_entry_unclosed(open, t);
       bool go_on = true;
-      item(failed, items, [&] { go_on = macro_item(t) || read_item(t); });
+      item(
+          failed, items, [&] { go_on = macro_item(t) || read_item(t); }, close);
       if (!go_on) return;
     }
   }
@@ -299,7 +305,11 @@ class Interpreter {
                          uint16_t close = '}');
   bool read_list_item(PigmentValue& item, std::optional<Unsupported>& unsupported);
   void read_colour_map(std::vector<PatternMapValue>& map, std::optional<Unsupported>& unsupported);
-  bool read_pigment_map(std::vector<PatternMapValue>& map, std::optional<Unsupported>& unsupported);
+  bool read_pigment_map(std::vector<PatternMapValue>& map, std::optional<Unsupported>& unsupported,
+                        bool weights = false);
+  void check_average(const PatternValue& pat, const std::optional<SourceRange>& at);
+  bool read_declared_map(const Tok& t, Kind kind, std::string_view block, std::vector<PatternMapValue>& map,
+                         std::optional<Unsupported>& unsupported);
   int pigment_nesting_ = 0;
   void read_finish_body(const Tok& open, FinishValue& target, std::optional<Unsupported>& unsupported);
   void read_texture_body(const Tok& open, TextureValue& target, std::optional<Unsupported>& unsupported);
@@ -449,8 +459,13 @@ class Interpreter {
   void clamp_surface(TextureValue& texture, InteriorValue& interior, const SourceRange& where);
   void read_global_settings(std::optional<Unsupported>& unsupported);
   void read_background(std::optional<Unsupported>& unsupported);
+  // The statements, and the values they read from their keyword on (nothing if one used a
+  // feature povc lacks, recorded in `unsupported`).
   void read_sky_sphere(std::optional<Unsupported>& unsupported);
   void read_fog(std::optional<Unsupported>& unsupported);
+  std::optional<SkySphereValue> read_sky_sphere_value(std::optional<Unsupported>& unsupported);
+  std::optional<ir::Fog> read_fog_value(std::optional<Unsupported>& unsupported);
+  bool read_fog_turbulence(const Tok& t, ir::Fog& fog);
 
   // Blocks (objects.cpp, surface.cpp).
   std::optional<ObjectValue> read_object_reference_or_inline(std::optional<Unsupported>& unsupported);

@@ -39,8 +39,9 @@ constexpr std::string_view kFinishItems[] = {"ambient",    "diffuse",    "brilli
 constexpr std::string_view kTextureItems[] = {"pigment", "finish", "normal", "translate",
                                               "rotate",  "scale",  "matrix"};
 constexpr std::string_view kInteriorItems[] = {"ior"};
-constexpr std::string_view kFogItems[] = {"fog_type", "distance", "color",      "colour",  "rgb", "rgbf",
-                                          "rgbt",     "rgbft",    "fog_offset", "fog_alt", "up",  "rotate"};
+constexpr std::string_view kFogItems[] = {
+    "fog_type", "distance", "color",      "colour",     "rgb",     "rgbf",  "rgbt",   "rgbft", "fog_offset",
+    "fog_alt",  "up",       "turbulence", "turb_depth", "octaves", "omega", "lambda", "rotate"};
 constexpr std::string_view kSkySphereItems[] = {"pigment", "translate", "rotate",
                                                 "scale",   "matrix",    "transform"};
 
@@ -71,6 +72,7 @@ constexpr PatternWord kPatternWords[] = {
     {"leopard", PatternKind::Leopard},
     {"dents", PatternKind::Dents},
     {"wrinkles", PatternKind::Wrinkles},
+    {"average", PatternKind::Average},
 };
 
 const PatternWord* pattern_word(const Tok& t) {
@@ -94,8 +96,9 @@ PatternMapValue entry(double v, double r, double g, double b) {
   return {v, PigmentValue{{r, g, b, 0, 0}, nullptr}};
 }
 
-// The map POV-Ray 3.7 gives a pattern written without one.
+// The map POV-Ray 3.7 gives a pattern written without one (average has none: it needs its own).
 std::vector<PatternMapValue> default_map(std::string_view word) {
+  if (word == "average") return {};
   if (word == "checker") return {entry(0, 0, 0, 1), entry(1, 0, 1, 0)};
   if (word == "hexagon") return {entry(0, 0, 0, 1), entry(1, 0, 1, 0), entry(2, 1, 0, 0)};
   if (word == "brick") return {entry(0, 0.5, 0.5, 0.5), entry(1, 0.6, 0.15, 0.15)};
@@ -116,6 +119,12 @@ std::vector<PatternMapValue> default_map(std::string_view word) {
 constexpr size_t kMaxMapEntries = 256;
 // How deeply pigments may hold pigments (pigment_map, a list's pigment { }).
 constexpr int kMaxPigmentNesting = 64;
+
+// An average pigment's entry may begin with its weight, a float (1 without one).
+bool starts_weight(const Tok& t, const Symbol* named) {
+  if (t.is(ast::TokenKind::Identifier)) return named && named->kind == Kind::Float;
+  return t.is(ast::TokenKind::Number) || t.is_punct('(') || t.is_punct('-') || t.is_punct('+');
+}
 
 bool starts_colour_expression(const Tok& t) {
   if (t.is(ast::TokenKind::Number) || t.is_punct('<') || t.is_punct('(') || t.is_punct('-') ||
@@ -221,10 +230,39 @@ bool Interpreter::read_list_item(PigmentValue& item, std::optional<Unsupported>&
   return true;
 }
 
-// `colour_map { [v C] ... }` (also `[v1, v2 C1 C2]`), after the keyword.
+// `color_map { NAME }`, `pigment_map { NAME }`: the first item of a map may name a declared map of
+// its kind, which is then the whole map (POV-Ray 3.7 takes nothing else in the braces). False if
+// `t` is not a name; else the block is read through its '}' (passed over if the name's value is
+// unusable, recorded in `unsupported`).
+bool Interpreter::read_declared_map(const Tok& t, Kind kind, std::string_view block,
+                                    std::vector<PatternMapValue>& map,
+                                    std::optional<Unsupported>& unsupported) {
+  if (!t.is(ast::TokenKind::Identifier)) return false;
+  skip();
+  const Symbol* s = block_base(t, kind, unsupported);
+  if (!s) {
+    skip_block_rest();
+    return true;
+  }
+  map = std::get<Boxed<MapValue>>(s->value).get().entries;
+  const Tok after = peek();
+  if (after.is_punct('}')) {
+    skip();
+    return true;
+  }
+  error(after.range,
+        fmt::format("expected '}}' after the declared {} '{}': it stands alone in its braces", block, t.text))
+      .with_help(fmt::format(
+          "POV-Ray 3.7 takes a declared {} alone; write all the entries in a new one instead", block));
+  skip_block_rest();  // the map's other items are not read again as the pigment's
+  throw StatementFailed{};
+}
+
+// `colour_map { [v C] ... }` (also `[v1, v2 C1 C2]`, or a declared map), after the keyword.
 void Interpreter::read_colour_map(std::vector<PatternMapValue>& map,
                                   std::optional<Unsupported>& unsupported) {
   const Tok open = open_block("color_map");
+  if (read_declared_map(peek(), Kind::ColourMap, "color_map", map, unsupported)) return;
   std::vector<PatternMapValue> out;
   for (;;) {
     const Tok t = peek();
@@ -233,19 +271,6 @@ void Interpreter::read_colour_map(std::vector<PatternMapValue>& map,
       break;
     }
     if (t.is_end()) fail_unclosed(open, "color_map");
-    if (t.is(ast::TokenKind::Identifier)) {
-      Symbol* s = symbols_.find(t.text);
-      if (s && s->kind == Kind::Unsupported) {
-        skip();
-        if (!unsupported) {
-          unsupported = std::get<Boxed<Unsupported>>(s->value);
-          unsupported->trail.push_back({t.range, fmt::format("'{}' is used here", t.text)});
-        }
-        skip_block_rest();
-        return;
-      }
-      fail(t.range, fmt::format("expected '[' to start an entry of the color_map but found {}", describe(t)));
-    }
     expect_punct('[', "expected '[' to start an entry of the color_map, or '}' to close it");
     const double v1 = read_float("the entry's value (a float)");
     accept_punct(',');
@@ -268,11 +293,15 @@ void Interpreter::read_colour_map(std::vector<PatternMapValue>& map,
   map = std::move(out);
 }
 
-// `pigment_map { [v PIGMENT_BODY] ... }`, after the keyword; false if an entry used a feature
-// povc lacks (recorded in `unsupported`), which leaves the rest of the pigment unread.
-bool Interpreter::read_pigment_map(std::vector<PatternMapValue>& map,
-                                   std::optional<Unsupported>& unsupported) {
+// `pigment_map { [v PIGMENT_BODY] ... }`, after the keyword (for an average pigment, `weights`:
+// v is a weight, 1 if left out); false if an entry used a feature povc lacks (recorded in
+// `unsupported`), which leaves the rest of the pigment unread.
+bool Interpreter::read_pigment_map(std::vector<PatternMapValue>& map, std::optional<Unsupported>& unsupported,
+                                   bool weights) {
   const Tok open = open_block("pigment_map");
+  const bool had = unsupported.has_value();
+  if (read_declared_map(peek(), Kind::PigmentMap, "pigment_map", map, unsupported))
+    return had || !unsupported;
   std::vector<PatternMapValue> out;
   for (;;) {
     const Tok t = peek();
@@ -284,11 +313,16 @@ bool Interpreter::read_pigment_map(std::vector<PatternMapValue>& map,
     const Tok bracket =
         expect_punct('[', "expected '[' to start an entry of the pigment_map, or '}' to close it");
     PatternMapValue e;
-    e.value = read_float("the entry's value (a float)");
+    const Tok first = peek();
+    const bool weight =
+        !weights ||
+        starts_weight(first, first.is(ast::TokenKind::Identifier) ? symbols_.find(first.text) : nullptr);
+    e.value =
+        weight ? read_float(weights ? "the entry's weight (a float)" : "the entry's value (a float)") : 1.0;
     accept_punct(',');
-    const bool had = unsupported.has_value();
+    const bool had_before = unsupported.has_value();
     read_pigment_body(bracket, e.pigment, unsupported, ']');
-    if (!had && unsupported) {
+    if (!had_before && unsupported) {
       skip_block_rest();  // the entry's rest and the map's '}' are passed over: now the pigment's
       return false;
     }
@@ -299,6 +333,17 @@ bool Interpreter::read_pigment_map(std::vector<PatternMapValue>& map,
   if (out.empty()) fail(open.range, "a pigment_map needs at least one entry");
   map = std::move(out);
   return true;
+}
+
+// An average pigment needs a pigment_map whose weights do not sum to 0 (POV-Ray divides by them).
+void Interpreter::check_average(const PatternValue& pat, const std::optional<SourceRange>& at) {
+  if (!at) return;  // a declared average pigment, checked where it was made
+  if (pat.map.empty())
+    fail(*at, "an average pigment needs a pigment_map",
+         "write 'pigment_map { [WEIGHT PIGMENT] ... }' after 'average'");
+  double total = 0;
+  for (const PatternMapValue& e : pat.map) total += e.value;
+  if (total == 0) fail(*at, "the weights of this average pigment's pigment_map sum to 0");
 }
 
 void Interpreter::read_pigment_body(const Tok& open, PigmentValue& target,
@@ -331,6 +376,7 @@ void Interpreter::read_pigment_body(const Tok& open, PigmentValue& target,
     }
   };
   bool go_on = true;
+  std::optional<SourceRange> average_at;  // where `average` was written, until its map is read
   read_block_items(open, "pigment", kPigmentItems, close, [&](const Tok& t) {
     if (t.is(ast::TokenKind::Identifier)) {
       // A declared pigment, or a colour expression (which may go on: `Red * 0.5`).
@@ -375,6 +421,7 @@ void Interpreter::read_pigment_body(const Tok& open, PigmentValue& target,
       if (w->kind == PatternKind::Agate) pat.params.has_turbulence = true;
       pat.map = default_map(w->word);
       patterned = changed = true;
+      if (w->kind == PatternKind::Average) average_at = t.range;
       if (w->kind == PatternKind::Gradient) {
         // POV-Ray uses the direction only: the vector is normalised.
         const Tok at = peek();
@@ -399,6 +446,9 @@ void Interpreter::read_pigment_body(const Tok& open, PigmentValue& target,
         case kw("colour_map"): {
           skip();
           need_pattern(t);
+          if (patterned && pat.params.kind == PatternKind::Average)
+            fail(t.range, "an average pigment takes a pigment_map, not a color_map",
+                 "write the colours as pigments: pigment_map { [1 rgb ...] ... }");
           const bool had = unsupported.has_value();
           read_colour_map(pat.map, unsupported);
           pat.list = false;
@@ -412,7 +462,7 @@ void Interpreter::read_pigment_body(const Tok& open, PigmentValue& target,
         case kw("pigment_map"): {
           skip();
           need_pattern(t);
-          if (!read_pigment_map(pat.map, unsupported)) {
+          if (!read_pigment_map(pat.map, unsupported, pat.params.kind == PatternKind::Average)) {
             go_on = false;
             return false;
           }
@@ -511,6 +561,7 @@ void Interpreter::read_pigment_body(const Tok& open, PigmentValue& target,
     go_on = !other_item(Context::Pigment, "pigment", kPigmentItems, unsupported, &open);
     return go_on;
   });
+  if (patterned && pat.params.kind == PatternKind::Average && !unsupported) check_average(pat, average_at);
   if (!patterned) {
     target.pattern = nullptr;
   } else if (changed || !target.pattern) {
@@ -655,56 +706,96 @@ void Interpreter::read_texture_body(const Tok& open, TextureValue& target,
   });
 }
 
-// `sky_sphere { pigment { ... } ... transforms }`: its pigments, the first at the bottom.
-void Interpreter::read_sky_sphere(std::optional<Unsupported>& unsupported) {
-  const Tok keyword = next();
+// `sky_sphere { [NAME] pigment { ... } ... transforms }`: its pigments, the first at the bottom;
+// a declared sky_sphere's pigments and transform come first.
+std::optional<SkySphereValue> Interpreter::read_sky_sphere_value(std::optional<Unsupported>& unsupported) {
+  next();
   const Tok open = expect_punct('{', "expected '{' after 'sky_sphere'");
-  std::vector<PigmentValue> pigments;
-  Xform xf;
+  SkySphereValue sky;
+  bool first = true;
   read_block_items(open, "sky_sphere", kSkySphereItems, [&](const Tok& t) {
-    // A declared sky_sphere is a value povc does not have yet: reported where it is used.
-    if (t.is(ast::TokenKind::Identifier)) {
-      Symbol* s = symbols_.find(t.text);
-      if (s && s->kind == Kind::Unsupported) {
-        skip();
-        if (!unsupported) {
-          unsupported = std::get<Boxed<Unsupported>>(s->value);
-          unsupported->trail.push_back({t.range, fmt::format("'{}' is used here", t.text)});
-        }
-        skip_block_rest();
-        return false;
-      }
+    if (auto base = leading_base(t, first, Kind::SkySphere, kSkySphereItems, unsupported)) {
+      if (*base) sky = std::get<Boxed<SkySphereValue>>((*base)->value);
+      return true;
     }
     if (t.is_kw(kw("pigment"))) {
       skip();
       const Tok inner = open_block("pigment");
       PigmentValue p;
       read_pigment_body(inner, p, unsupported);
-      pigments.push_back(std::move(p));
+      sky.pigments.push_back(std::move(p));
       return true;
     }
     if (auto x = read_transform_item()) {
-      xf = then(xf, *x);
+      sky.transform = then(sky.transform, *x);
       return true;
     }
     return !other_item(Context::Statement, "sky_sphere", kSkySphereItems, unsupported, &open);
   });
-  if (unsupported) return;
-  if (pigments.empty()) {
+  if (unsupported) return std::nullopt;
+  return sky;
+}
+
+void Interpreter::read_sky_sphere(std::optional<Unsupported>& unsupported) {
+  const Tok keyword = peek();
+  const std::optional<SkySphereValue> sky = read_sky_sphere_value(unsupported);
+  if (!sky) return;
+  if (sky->pigments.empty()) {
     warning(keyword.range, "this sky_sphere has no pigment: it is left out");
     return;
   }
-  out_.set_sky_sphere(pigments, xf.to_local);
+  out_.set_sky_sphere(sky->pigments, sky->transform.to_local);
 }
 
-// `fog { fog_type N distance D color C fog_offset O fog_alt A up V transforms }`.
-void Interpreter::read_fog(std::optional<Unsupported>& unsupported) {
+// The fog's turbulence items (POV-Ray's classic turbulence, made by the first of them); false if
+// `t` is none of them.
+bool Interpreter::read_fog_turbulence(const Tok& t, ir::Fog& fog) {
+  if (!t.is(ast::TokenKind::Keyword)) return false;
+  const What name{"a value after '{}'", t.text};
+  switch (t.id) {
+    case kw("turbulence"): {
+      skip();
+      const Value v = read_numeric({"the turbulence (a float or a vector)"});
+      fog.turbulence = v.kind == NumKind::Float ? Vec3(v.c[0]) : Vec3(v.c[0], v.c[1], v.c[2]);
+      break;
+    }
+    case kw("octaves"): {
+      skip();
+      const double o = read_float(name);
+      fog.octaves = std::isnan(o) ? 1 : static_cast<int>(std::clamp(o, 1.0, 10.0));
+      break;
+    }
+    case kw("omega"):
+      skip();
+      fog.omega = static_cast<float>(read_float(name));
+      break;
+    case kw("lambda"):
+      skip();
+      fog.lambda = static_cast<float>(read_float(name));
+      break;
+    default: return false;
+  }
+  fog.turbulent = true;
+  return true;
+}
+
+// `fog { [NAME] fog_type N distance D color C fog_offset O fog_alt A up V turbulence ... transforms }`.
+std::optional<ir::Fog> Interpreter::read_fog_value(std::optional<Unsupported>& unsupported) {
   const Tok keyword = next();
   const Tok open = expect_punct('{', "expected '{' after 'fog'");
   ir::Fog fog;
   Xform xf;
+  bool first = true;
   read_block_items(open, "fog", kFogItems, [&](const Tok& t) {
+    // A declared fog to start from; a colour's name is the fog's colour.
+    const Symbol* named_here = t.is(ast::TokenKind::Identifier) ? symbols_.find(t.text) : nullptr;
+    if (named_here && kind_is_numeric(named_here->kind)) first = false;
+    if (auto base = leading_base(t, first, Kind::Fog, kFogItems, unsupported)) {
+      if (*base) fog = std::get<Boxed<ir::Fog>>((*base)->value);
+      return true;
+    }
     const What name{"a value after '{}'", t.text};
+    if (read_fog_turbulence(t, fog)) return true;
     if (t.is(ast::TokenKind::Keyword)) {
       switch (t.id) {
         case kw("fog_type"): {
@@ -727,6 +818,10 @@ void Interpreter::read_fog(std::optional<Unsupported>& unsupported) {
           skip();
           fog.alt = read_float(name);
           return true;
+        case kw("turb_depth"):
+          skip();
+          fog.turb_depth = read_float(name);
+          return true;
         case kw("up"): {
           skip();
           const Tok at = peek();
@@ -736,14 +831,6 @@ void Interpreter::read_fog(std::optional<Unsupported>& unsupported) {
           fog.up = up / len;
           return true;
         }
-        case kw("turbulence"):
-        case kw("turb_depth"):
-        case kw("octaves"):
-        case kw("omega"):
-        case kw("lambda"):
-          if (!unsupported) unsupported = Unsupported{fmt::format("'{}' in fog", t.text), t.range, {}};
-          skip_block_rest();
-          return false;
         default: break;
       }
     }
@@ -761,7 +848,7 @@ void Interpreter::read_fog(std::optional<Unsupported>& unsupported) {
     }
     return !other_item(Context::Statement, "fog", kFogItems, unsupported, &open);
   });
-  if (unsupported) return;
+  if (unsupported) return std::nullopt;
   if (fog.type == 2 && fog.alt == 0) {
     error(keyword.range, "a ground fog (fog_type 2) needs a non-zero fog_alt");
     throw StatementFailed{};
@@ -769,7 +856,11 @@ void Interpreter::read_fog(std::optional<Unsupported>& unsupported) {
   // The fog's transforms turn its up vector.
   const Vec3 up(xf.to_world * glm::dvec4(fog.up, 0.0));
   if (glm::length(up) > 0) fog.up = glm::normalize(up);
-  out_.add_fog(fog);
+  return fog;
+}
+
+void Interpreter::read_fog(std::optional<Unsupported>& unsupported) {
+  if (const std::optional<ir::Fog> fog = read_fog_value(unsupported)) out_.add_fog(*fog);
 }
 
 void Interpreter::read_interior_body(const Tok& open, InteriorValue& target,

@@ -108,6 +108,11 @@ struct FinishValue : ir::FinishItems {
   double refraction = 1;
 };
 
+// A declared `color_map { ... }` or `pigment_map { ... }`: its entries, as a pattern takes them.
+struct MapValue {
+  std::vector<PatternMapValue> entries;
+};
+
 struct TextureValue {
   PigmentValue pigment;
   FinishValue finish;
@@ -124,6 +129,12 @@ struct InteriorValue {
 struct Xform {
   Mat4 to_world{1.0};
   Mat4 to_local{1.0};
+};
+
+// A sky_sphere as read: its pigments (the first at the bottom) and its transform.
+struct SkySphereValue {
+  std::vector<PigmentValue> pigments;
+  Xform transform;
 };
 
 struct CsgValue;
@@ -216,6 +227,10 @@ enum class Kind {
   Finish,
   Texture,
   Interior,
+  ColourMap,
+  PigmentMap,
+  SkySphere,
+  Fog,
   Object,
   Light,
   Camera,
@@ -257,9 +272,9 @@ struct Symbol {
   Kind kind = Kind::Invalid;
   SourceRange declared;  // the name in its (latest) declaration
   std::variant<std::monostate, Value, std::string, std::shared_ptr<ArrayValue>, PigmentValue,
-               Boxed<FinishValue>, Boxed<TextureValue>, InteriorValue, std::shared_ptr<const ObjectValue>,
-               Boxed<LightValue>, Boxed<CameraSpec>, Boxed<Xform>, std::shared_ptr<const MacroDef>,
-               std::shared_ptr<FileHandle>, Boxed<Unsupported>>
+               Boxed<FinishValue>, Boxed<TextureValue>, InteriorValue, Boxed<MapValue>, Boxed<SkySphereValue>,
+               Boxed<ir::Fog>, std::shared_ptr<const ObjectValue>, Boxed<LightValue>, Boxed<CameraSpec>,
+               Boxed<Xform>, std::shared_ptr<const MacroDef>, std::shared_ptr<FileHandle>, Boxed<Unsupported>>
       value;
 };
 

@@ -180,6 +180,7 @@ double pattern_raw(const ir::Pattern& p, const Vec3& q) {
       return n * n * n;
     }
     case K::Wrinkles: return wrinkles(q, p.noise_generator);
+    case K::Average: return 0.0;  // no value: its pigments are averaged (evaluate_pigment)
   }
   return 0.0;
 }
@@ -209,10 +210,32 @@ Vec3 pattern_point(const ir::Pattern& p, const Vec3& world) {
   return glm::clamp(q, Vec3(-1e17), Vec3(1e17));
 }
 
+namespace {
+
+// POV-Ray's average pigment: each entry's pigment at q, weighted by the entry's value.
+ir::Pigment average_pigment(const ir::Scene& scene, const ir::Pattern& p, const Vec3& q) {
+  ir::Pigment out;
+  double total = 0;
+  for (const ir::PatternMapEntry& e : p.map) {
+    const ir::Pigment c = evaluate_pigment(scene, e.pigment, q);
+    out.color += c.color * e.value;
+    out.filter += c.filter * e.value;
+    out.transmit += c.transmit * e.value;
+    total += e.value;
+  }
+  out.color /= total;
+  out.filter /= total;
+  out.transmit /= total;
+  return out;
+}
+
+}  // namespace
+
 ir::Pigment evaluate_pigment(const ir::Scene& scene, const ir::Pigment& pigment, const Vec3& point) {
   if (pigment.pattern == ir::kNoPattern || pigment.pattern >= scene.patterns.size()) return pigment;
   const ir::Pattern& p = scene.patterns[pigment.pattern];
   const Vec3 q = pattern_point(p, point);
+  if (p.kind == ir::PatternKind::Average && !p.map.empty()) return average_pigment(scene, p, q);
   const double v = pattern_value(p, q);
   const std::vector<ir::PatternMapEntry>& map = p.map;
   if (map.empty()) return {};
@@ -262,11 +285,24 @@ Vec3 sky_colour(const ir::Scene& scene, const Vec3& direction) {
   return colour + scene.settings.background * (filter_rgb * filter + Vec3(transmit));
 }
 
+namespace {
+
+// The fog's thickness along a ray `depth` long, thinned by its turbulence at `middle`: the
+// nearer the fog, the more (POV-Ray's constant and ground fogs alike).
+double turbulent_width(const ir::Fog& f, const Vec3& middle, double depth) {
+  const double k = std::exp(-depth / f.distance);
+  const double t = turbulence(middle * f.turbulence, {f.lambda, f.omega, f.octaves}, f.noise_generator);
+  return depth * (1.0 - k * std::min(1.0, t * f.turb_depth));
+}
+
+}  // namespace
+
 Vec3 apply_fogs(const std::vector<ir::Fog>& fogs, const Vec3& origin, const Vec3& direction, double depth,
                 const Vec3& colour) {
   Vec3 sum_att(1.0), sum_col(0.0);
   for (const ir::Fog& f : fogs) {
     if (std::abs(f.distance) <= kEpsilon) continue;
+    const double width = f.turbulent ? turbulent_width(f, origin + 0.5 * depth * direction, depth) : depth;
     double att;
     if (f.type == 2) {
       // Ground fog: density 1 below the offset, 1 / (1 + h^2) above it (h in units of alt);
@@ -285,9 +321,9 @@ Vec3 apply_fogs(const std::vector<ir::Fog>& fogs, const Vec3& origin, const Vec3
         density = std::abs(delta) > kEpsilon ? (std::atan(start) - std::atan(end)) / delta
                                              : 1.0 / (start * start + 1.0);
       }
-      att = std::exp(-depth * density / f.distance);
+      att = std::exp(-width * density / f.distance);
     } else {
-      att = std::exp(-depth / f.distance);
+      att = std::exp(-width / f.distance);
     }
     att = std::max(att, f.transmit);
     sum_att *= att * ((1.0 - f.filter) + f.filter * f.color);
