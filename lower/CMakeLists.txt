@@ -15,6 +15,7 @@ add_library(povc_lower
   ranges.cpp
   scene.cpp
   scene_builder.cpp
+  shape/blob.cpp
   shape/disc.cpp
   shape/shapes.cpp
   shape/torus.cpp

@@ -11,6 +11,7 @@ add_library(povc_trace
   parallel.cpp
   progress.cpp
   render.cpp
+  shape/blob.cpp
   shape/disc.cpp
   shape/polynomial.cpp
   shape/torus.cpp

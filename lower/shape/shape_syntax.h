@@ -17,8 +17,7 @@ namespace povc::lower {
 // messages and the rule that a stand-in value (a feature povc lacks, read as 1) is not checked.
 class ShapeReader {
  public:
-  ShapeReader(Interpreter& in, const Tok& keyword, const char* help,
-              const std::optional<Unsupported>& unsupported)
+  ShapeReader(Interpreter& in, const Tok& keyword, const char* help, std::optional<Unsupported>& unsupported)
       : in_(in), keyword_(keyword), help_(help), unsupported_(unsupported) {}
 
   // A parameter, then an optional comma; "expected WHAT" (with the shape's form) if it is missing.
@@ -33,12 +32,17 @@ class ShapeReader {
   // An error at `where` that leaves the object out (the statement goes on).
   void reject(SourceRange where, std::string message);
   bool rejected() const { return rejected_; }
+  // A feature povc lacks, written at `where`: the object is left out and the scene reported as
+  // needing it (the first one counts).
+  void unsupported(std::string feature, SourceRange where) {
+    if (!unsupported_) unsupported_ = Unsupported{std::move(feature), where, {}};
+  }
 
  private:
   Interpreter& in_;
   Tok keyword_;
   const char* help_;
-  const std::optional<Unsupported>& unsupported_;
+  std::optional<Unsupported>& unsupported_;
   bool rejected_ = false;
 };
 

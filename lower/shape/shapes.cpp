@@ -5,11 +5,12 @@
 
 namespace povc::lower {
 
+extern const ShapeSyntax kBlobSyntax;
 extern const ShapeSyntax kDiscSyntax;
 extern const ShapeSyntax kTorusSyntax;
 
 namespace {
-constexpr const ShapeSyntax* kShapes[] = {&kDiscSyntax, &kTorusSyntax};
+constexpr const ShapeSyntax* kShapes[] = {&kBlobSyntax, &kDiscSyntax, &kTorusSyntax};
 }  // namespace
 
 const ShapeSyntax* find_shape_syntax(uint16_t keyword_id) {

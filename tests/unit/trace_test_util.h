@@ -56,6 +56,14 @@ inline Primitive prim(ir::Shape shape, ir::Transform xf = {}) {
   return p;
 }
 
+// A primitive of a shape model, the model kept alive for the test run (a Primitive only points
+// at its model, which an ir::Scene owns in a render).
+inline Primitive keep_model(const ir::ModelRef& m) {
+  static std::vector<ir::ModelRef> models;
+  models.push_back(m);
+  return prim(m);
+}
+
 inline Ray ray(Vec3 origin, Vec3 direction) { return {origin, glm::normalize(direction)}; }
 
 // The nearest hit past POV-Ray's 1e-4, or -1 for a miss.
