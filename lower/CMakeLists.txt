@@ -17,6 +17,7 @@ add_library(povc_lower
   scene_builder.cpp
   shape/blob.cpp
   shape/disc.cpp
+  shape/height_field.cpp
   shape/shapes.cpp
   shape/torus.cpp
   surface.cpp

@@ -23,9 +23,9 @@ struct Entry {
 
 // Words povc's later issues read: shapes and CSG, patterns and maps, lights, cameras, media.
 constexpr std::string_view kShapes[] = {
-    "bicubic_patch", "cubic", "height_field", "isosurface", "julia_fractal",  "lathe", "light_group",
-    "mesh",          "mesh2", "ovus",         "parametric", "poly",           "polygon", "prism",
-    "quartic",       "sor",   "sphere_sweep", "superellipsoid", "text"};
+    "bicubic_patch", "cubic",   "isosurface", "julia_fractal", "lathe",          "light_group",
+    "mesh",          "mesh2",   "ovus",       "parametric",    "poly",           "polygon",
+    "prism",         "quartic", "sor",        "sphere_sweep",  "superellipsoid", "text"};
 constexpr std::string_view kPatterns[] = {
     "agate",        "aoi",       "average",       "boxed",    "bozo",     "brick",
     "bumps",        "cells",     "checker",       "crackle",  "cubic",    "cylindrical",

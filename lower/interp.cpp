@@ -623,6 +623,22 @@ void Interpreter::call_macro(const Tok& name, const MacroDef& macro) {
   controls_.push_back(c);
 }
 
+std::filesystem::path Interpreter::find_input(const std::string& name, SourceRange where,
+                                              std::string_view what) {
+  const std::string& including = diags_.file(frames_.back().file->file).path();
+  std::vector<std::filesystem::path> tried;
+  const std::optional<std::filesystem::path> path = find_include(name, including, options_, tried);
+  if (!path) {
+    std::string folders;
+    for (const auto& t : tried) folders += (folders.empty() ? "" : ", ") + t.string();
+    error(where, fmt::format("cannot find the {} '{}'", what, name))
+        .with_help(fmt::format("looked in {}", folders.empty() ? "no folder" : folders));
+    throw StatementFailed{};
+  }
+  inputs_.push_back(*path);
+  return *path;
+}
+
 void Interpreter::run_include() {
   const Tok hash = take_directive();
   const Tok first = peek();

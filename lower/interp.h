@@ -303,6 +303,9 @@ class Interpreter {
 
   const CompileOptions& options() const { return options_; }
   const std::vector<std::filesystem::path>& inputs() const { return inputs_; }
+  // A data file the scene names (a height_field's image), found as #include finds files and
+  // recorded as an input; an error at `where` listing the folders tried if it is nowhere.
+  std::filesystem::path find_input(const std::string& name, SourceRange where, std::string_view what);
   double version() const { return version_; }
   uint64_t expressions_replayed() const { return replayed_; }
 

@@ -130,6 +130,8 @@ uint32_t SceneBuilder::add_object(const ObjectValue& v, bool part) {
   ir::Object& out = scene_.objects.emplace_back();
   out.shape = v.shape;
   out.transform = to_ir(v.transform);
+  if (const auto* model = std::get_if<ir::ModelRef>(&out.shape); model && *model && !out.transform->identity)
+    if (ir::ModelRef placed = (*model)->placed(out.transform->to_world)) out.shape = std::move(placed);
   const ir::Material m = make_material(v.texture, v.interior);
   out.pigment = m;
   if (v.texture.pigment.pattern) out.pigment = intern_pigment(v.texture.pigment);

@@ -85,6 +85,8 @@ for scene in "${scenes[@]}"; do
   read -r w h < <(scene_size "$scene")
   rm -rf "${work:?}"/*
   cp "$scene" "$work/$name.pov"
+  # Data files the scenes read (height-field images) lie in data/ beside them.
+  [ -d "$dir/data" ] && cp -r "$dir/data" "$work/data"
   if ! (cd "$work" && povray +I"$name.pov" +O"$name.png" +W"$w" +H"$h" -D -A -GA \
           File_Gamma=1.0 +WT2 +FN > "$work/log" 2>&1) || [ ! -s "$work/$name.png" ]; then
     echo "FAILED $name: povray did not render it; its messages:" >&2

@@ -4,6 +4,7 @@ add_library(povc_trace
   csg.cpp
   noise.cpp
   pattern.cpp
+  height_image.cpp
   image_file.cpp
   ir_dump.cpp
   ir_sdl.cpp
@@ -13,6 +14,7 @@ add_library(povc_trace
   render.cpp
   shape/blob.cpp
   shape/disc.cpp
+  shape/height_field.cpp
   shape/polynomial.cpp
   shape/torus.cpp
   tracer.cpp

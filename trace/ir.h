@@ -124,6 +124,9 @@ class ShapeModel {
   virtual std::string sdl() const = 0;
   // Every coordinate and size, for the range checks of lower/ranges.cpp.
   virtual std::vector<double> values() const = 0;
+  // The shape for an object placed by `to_world`, for the few shapes whose normals POV-Ray
+  // blends in world space (a smooth height_field); null when the placement changes nothing.
+  virtual std::shared_ptr<const ShapeModel> placed(const Mat4& /*to_world*/) const { return nullptr; }
 };
 using ModelRef = std::shared_ptr<const ShapeModel>;
 

@@ -7,10 +7,11 @@ namespace povc::lower {
 
 extern const ShapeSyntax kBlobSyntax;
 extern const ShapeSyntax kDiscSyntax;
+extern const ShapeSyntax kHeightFieldSyntax;
 extern const ShapeSyntax kTorusSyntax;
 
 namespace {
-constexpr const ShapeSyntax* kShapes[] = {&kBlobSyntax, &kDiscSyntax, &kTorusSyntax};
+constexpr const ShapeSyntax* kShapes[] = {&kBlobSyntax, &kDiscSyntax, &kHeightFieldSyntax, &kTorusSyntax};
 }  // namespace
 
 const ShapeSyntax* find_shape_syntax(uint16_t keyword_id) {

@@ -1,0 +1,130 @@
+// height_field { [png|pgm|ppm|tga|...] "file" [smooth] [water_level W] modifiers }, as POV-Ray 3.7
+// reads it: the image's type from its keyword or else from the file's extension, the file found
+// as #include finds files, `smooth` and `water_level` only right after the image.
+// `height_field { function W, H { ... } }` waits for functions and is reported as missing.
+#include "trace/shape/height_field.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+
+#include "grammar/keywords.h"
+#include "lower/shape/shape_syntax.h"
+#include "trace/height_image.h"
+
+namespace povc::lower {
+namespace {
+
+using grammar::kw;
+
+struct ImageType {
+  std::string_view word;
+  bool readable;
+  trace::HeightImageKind kind;
+};
+constexpr ImageType kTypes[] = {
+    {"png", true, trace::HeightImageKind::Png},   {"pgm", true, trace::HeightImageKind::Pgm},
+    {"ppm", true, trace::HeightImageKind::Ppm},   {"tga", true, trace::HeightImageKind::Tga},
+    {"gif", false, trace::HeightImageKind::Png},  {"iff", false, trace::HeightImageKind::Png},
+    {"jpeg", false, trace::HeightImageKind::Png}, {"tiff", false, trace::HeightImageKind::Png},
+    {"sys", false, trace::HeightImageKind::Png},  {"pot", false, trace::HeightImageKind::Png},
+    {"exr", false, trace::HeightImageKind::Png},  {"hdr", false, trace::HeightImageKind::Png},
+};
+
+const ImageType* type_named(std::string_view word) {
+  for (const ImageType& t : kTypes)
+    if (t.word == word) return &t;
+  return nullptr;
+}
+
+// POV-Ray's types by extension, for a file named without one.
+const ImageType* type_of_file(const std::string& name) {
+  std::string ext = std::filesystem::path(name).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  if (ext == ".jpg" || ext == ".jpeg") return type_named("jpeg");
+  if (ext == ".tif" || ext == ".tiff") return type_named("tiff");
+  if (ext == ".bmp") return type_named("sys");
+  if (ext.size() > 1) return type_named(std::string_view(ext).substr(1));
+  return nullptr;
+}
+
+struct Options {
+  bool smooth = false;
+  double water = 0;
+};
+
+// `smooth` and `water_level W`, in any order, right after the image.
+Options read_options(ShapeReader& r) {
+  Interpreter& in = r.in();
+  Options o;
+  for (int guard = 0; guard < 1000; ++guard) {
+    if (in.accept_kw(kw("smooth"))) {
+      o.smooth = true;
+    } else if (in.at_kw(kw("water_level"))) {
+      in.skip();
+      o.water = r.flt("the water level of the height field (a float, 0 to 1)");
+    } else {
+      break;
+    }
+  }
+  return o;
+}
+
+ir::ModelRef read_height_field(ShapeReader& r) {
+  Interpreter& in = r.in();
+  const Tok first = in.peek();
+  if (first.is_kw(kw("function"))) {
+    // Its size and body are passed over; the options after it are read as usual.
+    r.unsupported("'height_field { function ... }' (functions)", first.range);
+    in.skip();
+    for (int guard = 0; guard < 10000 && !in.at_punct('{') && !in.at_punct('}') && !in.peek().is_end();
+         ++guard)
+      in.skip();
+    if (in.at_punct('{')) in.skip_balanced();
+    read_options(r);
+    return trace::make_height_field({2, 2, {0, 0, 0, 0}}, false, 0, "function");
+  }
+  const ImageType* type = nullptr;
+  if (first.is(ast::TokenKind::Keyword)) {
+    type = type_named(first.text);
+    if (!type)
+      in.fail(first.range,
+              fmt::format("expected the image of the height field but found {}", in.describe(first)),
+              "write height_field { png \"file.png\" } (or pgm, ppm, tga, gif, jpeg, tiff, ...)");
+    in.skip();
+  }
+  const Tok name_tok = in.peek();
+  const std::string name = in.read_string("the name of the height field's image file (a string)");
+  if (!type) type = type_of_file(name);
+  if (!type)
+    r.reject(name_tok.range,
+             fmt::format("povc cannot tell the type of the image '{}': write png, pgm, ppm or tga before it",
+                         name));
+  const auto [smooth, water] = read_options(r);
+  if (r.rejected()) return nullptr;
+  if (!type->readable) {
+    r.unsupported(fmt::format("height_field from a '{}' image", type->word), first.range);
+    return trace::make_height_field({2, 2, {0, 0, 0, 0}}, false, 0, "unread");
+  }
+  if (r.standin()) return trace::make_height_field({2, 2, {0, 0, 0, 0}}, false, 0, "standin");
+  const std::filesystem::path path = in.find_input(name, name_tok.range, "image of the height field");
+  trace::HeightGrid grid;
+  std::string problem;
+  if (!trace::read_height_image(path.string(), type->kind, grid, problem)) {
+    r.reject(name_tok.range,
+             fmt::format("cannot read the height field's image '{}': {}", path.string(), problem));
+    return nullptr;
+  }
+  return trace::make_height_field(std::move(grid), smooth, water, fmt::format("{} \"{}\"", type->word, name));
+}
+
+}  // namespace
+
+extern const ShapeSyntax kHeightFieldSyntax{
+    kw("height_field"),
+    "a height field is made from an image: height_field { png \"heights.png\" [smooth] [water_level 0.1] }",
+    read_height_field};
+
+}  // namespace povc::lower
