@@ -17,7 +17,9 @@
 namespace povc::trace {
 namespace {
 
-constexpr int kMaxSide = 1 << 15;  // larger images are refused rather than allocated
+// Larger images are refused rather than allocated (a smooth field keeps 8 bytes a pixel).
+constexpr long kMaxSide = 1 << 15;
+constexpr long kMaxPixels = 1L << 26;
 
 // POV-Ray's conversions, in its single precision.
 uint16_t from_grey(float grey) { return static_cast<uint16_t>(grey * 65535.0f); }
@@ -50,8 +52,8 @@ bool check_size(long w, long h, HeightGrid& grid, std::string& problem) {
     problem = "a height field needs an image of at least 2 x 2 pixels";
     return false;
   }
-  if (w > kMaxSide || h > kMaxSide) {
-    problem = "the image is larger than povc takes for a height field (32768 pixels a side)";
+  if (w > kMaxSide || h > kMaxSide || w * h > kMaxPixels) {
+    problem = "the image is larger than povc takes for a height field (8192 x 8192 pixels)";
     return false;
   }
   grid.width = static_cast<int>(w);
