@@ -15,7 +15,9 @@ add_library(povc_lower
   ranges.cpp
   scene.cpp
   scene_builder.cpp
+  shape/blob.cpp
   shape/disc.cpp
+  shape/height_field.cpp
   shape/lathe.cpp
   shape/prism.cpp
   shape/shapes.cpp

@@ -4,6 +4,7 @@ add_library(povc_trace
   csg.cpp
   noise.cpp
   pattern.cpp
+  height_image.cpp
   image_file.cpp
   ir_dump.cpp
   ir_sdl.cpp
@@ -11,7 +12,9 @@ add_library(povc_trace
   parallel.cpp
   progress.cpp
   render.cpp
+  shape/blob.cpp
   shape/disc.cpp
+  shape/height_field.cpp
   shape/lathe.cpp
   shape/polynomial.cpp
   shape/prism.cpp

@@ -5,15 +5,17 @@
 
 namespace povc::lower {
 
+extern const ShapeSyntax kBlobSyntax;
 extern const ShapeSyntax kDiscSyntax;
+extern const ShapeSyntax kHeightFieldSyntax;
 extern const ShapeSyntax kLatheSyntax;
 extern const ShapeSyntax kPrismSyntax;
 extern const ShapeSyntax kSorSyntax;
 extern const ShapeSyntax kTorusSyntax;
 
 namespace {
-constexpr const ShapeSyntax* kShapes[] = {&kDiscSyntax, &kLatheSyntax, &kPrismSyntax, &kSorSyntax,
-                                          &kTorusSyntax};
+constexpr const ShapeSyntax* kShapes[] = {&kBlobSyntax, &kDiscSyntax, &kHeightFieldSyntax, &kLatheSyntax,
+                                          &kPrismSyntax, &kSorSyntax, &kTorusSyntax};
 }  // namespace
 
 const ShapeSyntax* find_shape_syntax(uint16_t keyword_id) {
