@@ -16,7 +16,9 @@ add_library(povc_lower
   scene.cpp
   scene_builder.cpp
   shape/disc.cpp
+  shape/poly.cpp
   shape/shapes.cpp
+  shape/superellipsoid.cpp
   shape/torus.cpp
   surface.cpp
   symbols.cpp

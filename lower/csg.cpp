@@ -87,36 +87,79 @@ std::optional<ObjectValue> Interpreter::read_csg(const Tok& keyword, const Tok& 
   return o;
 }
 
-void Interpreter::read_clipped_by(ObjectValue& o, std::optional<Unsupported>& unsupported) {
-  const Tok open = open_block("clipped_by");
-  auto clips = o.clips ? std::make_shared<std::vector<ObjectValue>>(*o.clips)
-                       : std::make_shared<std::vector<ObjectValue>>();
-  // The clip is written in the space the object has reached: held in the object's own space,
-  // it moves with the transforms written after it only.
+std::vector<ObjectValue> Interpreter::read_bound_clip(const ObjectValue& o, const Tok& open,
+                                                      std::string_view block,
+                                                      std::optional<Unsupported>& unsupported) {
+  // Written in the space the object has reached: held in the object's own space, they move with
+  // the transforms written after the block only.
   const Xform back{o.transform.to_local, o.transform.to_world};
+  std::vector<ObjectValue> out;
   std::optional<Unsupported> inner;
   bool failed = false;
   while (!at_punct('}')) {
     const Tok t = peek();
-    if (t.is_end()) fail_unclosed(open, "clipped_by");
-    if (t.is_kw(kw("bounded_by"))) fail(t.range, "'clipped_by { bounded_by }' is not supported by povc yet");
+    if (t.is_end()) fail_unclosed(open, block);
     if (!starts_object(t) && !t.is(ast::TokenKind::Identifier))
-      fail(t.range, fmt::format("expected an object in clipped_by but found {}", describe(t)),
-           "write clipped_by { plane { y, 0 } }");
+      fail(t.range, fmt::format("expected an object in {} but found {}", block, describe(t)),
+           fmt::format("write {} {{ sphere {{ 0, 1 }} }}", block));
     item(failed, kCsgItems, [&] {
       auto clip = starts_object(t) ? read_object(inner) : read_object_reference_or_inline(inner);
       if (!clip) return;
       clip->transform = then(clip->transform, back);
-      clips->push_back(std::move(*clip));
+      out.push_back(std::move(*clip));
     });
   }
   skip();
   if (failed) throw StatementFailed{};
   if (inner && !unsupported) unsupported = std::move(inner);
+  return out;
+}
+
+void Interpreter::read_clipped_by(ObjectValue& o, std::optional<Unsupported>& unsupported) {
+  const Tok open = open_block("clipped_by");
+  auto clips = o.clips ? std::make_shared<std::vector<ObjectValue>>(*o.clips)
+                       : std::make_shared<std::vector<ObjectValue>>();
+  if (at_kw(kw("bounded_by"))) {
+    // `clipped_by { bounded_by }`: the object's bounds clip it too.
+    const Tok word = next();
+    if (o.bounds) clips->insert(clips->end(), o.bounds->begin(), o.bounds->end());
+    if (!o.bounds) warning(word.range, "'clipped_by { bounded_by }' before any bounded_by clips nothing");
+    expect_closing('}', open, "expected '}' after 'clipped_by { bounded_by'");
+  } else {
+    std::vector<ObjectValue> more = read_bound_clip(o, open, "clipped_by", unsupported);
+    clips->insert(clips->end(), std::make_move_iterator(more.begin()), std::make_move_iterator(more.end()));
+  }
   o.clips = std::move(clips);
 }
 
+void Interpreter::read_bounded_by(ObjectValue& o, std::optional<Unsupported>& unsupported) {
+  const Tok open = open_block("bounded_by");
+  auto bounds = o.bounds ? std::make_shared<std::vector<ObjectValue>>(*o.bounds)
+                         : std::make_shared<std::vector<ObjectValue>>();
+  if (at_kw(kw("clipped_by"))) {
+    // `bounded_by { clipped_by }`: the clipping shapes bound it too.
+    const Tok word = next();
+    if (o.clips) bounds->insert(bounds->end(), o.clips->begin(), o.clips->end());
+    if (!o.clips) warning(word.range, "'bounded_by { clipped_by }' before any clipped_by bounds nothing");
+    expect_closing('}', open, "expected '}' after 'bounded_by { clipped_by'");
+  } else {
+    std::vector<ObjectValue> more = read_bound_clip(o, open, "bounded_by", unsupported);
+    bounds->insert(bounds->end(), std::make_move_iterator(more.begin()), std::make_move_iterator(more.end()));
+  }
+  o.bounds = std::move(bounds);
+}
+
 // ---- placing an object tree in the IR --------------------------------------------------------
+
+// Whether `v`'s bounded_by is kept: POV-Ray drops it from an object of the scene's top level
+// (its "Remove bounds" option, on by default) unless the object is CSG or a poly.
+bool Interpreter::keeps_bounds(const ObjectValue& v, const Inherited& from, bool part) {
+  if (part || from.in_csg || v.csg) return true;
+  const auto* model = std::get_if<ir::ModelRef>(&v.shape);
+  if (!model || !*model) return false;
+  const std::string_view k = (*model)->keyword();
+  return k == "poly" || k == "cubic" || k == "quartic";
+}
 
 // The texture `v` is placed with, in world space: its own, moved by the transforms above it (its
 // own transforms moved it as they were read), or the one it inherits, which is in world space.
@@ -140,7 +183,8 @@ std::optional<Interpreter::Placed> Interpreter::place(SceneBuilder& to, const Ob
   const bool no_shadow = v.no_shadow || from.no_shadow;
   const bool inverse = v.inverse != flip;
   const bool clipped = v.clips && !v.clips->empty();
-  if (!v.csg && !clipped) {
+  const bool bounded = v.bounds && !v.bounds->empty() && keeps_bounds(v, from, part);
+  if (!v.csg && !clipped && !bounded) {
     ObjectValue leaf = v;
     leaf.transform = xf;
     leaf.texture = texture;
@@ -154,7 +198,8 @@ std::optional<Interpreter::Placed> Interpreter::place(SceneBuilder& to, const Ob
     if (!part) share_medium(to, index, v, from);
     return Placed{index, m.ior};
   }
-  Inherited mine{&texture, &interior, no_shadow, v.interior.ior ? nullptr : from.medium};
+  Inherited mine{&texture, &interior, no_shadow, v.interior.ior ? nullptr : from.medium,
+                 from.in_csg || v.csg};
   if (v.csg && with_lights) {
     for (LightValue light : v.csg->lights) {
       move_light(light, xf);
@@ -162,7 +207,7 @@ std::optional<Interpreter::Placed> Interpreter::place(SceneBuilder& to, const Ob
     }
   }
   // A union at the top, as it is: its children are objects of the scene.
-  if (v.csg && v.csg->kind == CsgKind::Union && !part && !inverse && !clipped) {
+  if (v.csg && v.csg->kind == CsgKind::Union && !part && !inverse && !clipped && !bounded) {
     std::optional<uint32_t> medium;
     if (v.interior.ior) mine.medium = &medium;
     std::optional<Placed> first;
@@ -187,13 +232,13 @@ std::optional<Interpreter::Placed> Interpreter::place(SceneBuilder& to, const Ob
     for (size_t i = 0; i < children.size(); ++i) {
       const ObjectValue& c = children[i];
       const bool c_flip = of.csg->kind == CsgKind::Difference && i > 0;
-      const bool same =
-          c.csg && !c_flip && !c.inverse && !(c.clips && !c.clips->empty()) && op_of(c.csg->kind) == node.op;
+      const bool same = c.csg && !c_flip && !c.inverse && !(c.clips && !c.clips->empty()) &&
+                        !(c.bounds && !c.bounds->empty()) && op_of(c.csg->kind) == node.op;
       if (same) {
         const Xform cx = then(c.transform, at);
         TextureValue c_moved;
         const Inherited ci{&world_texture(c, at, inh, c_moved), c.interior.ior ? &c.interior : inh.interior,
-                           c.no_shadow || inh.no_shadow};
+                           c.no_shadow || inh.no_shadow, nullptr, true};
         if (with_lights)
           for (LightValue light : c.csg->lights) {
             move_light(light, cx);
@@ -214,6 +259,7 @@ std::optional<Interpreter::Placed> Interpreter::place(SceneBuilder& to, const Ob
     // A clipped shape: a node of one child.
     ObjectValue bare = v;
     bare.clips.reset();
+    bare.bounds.reset();
     bare.transform = Xform{};
     bare.inverse = false;
     bare.has_texture = false;  // `mine` holds its texture, in world space already
@@ -227,6 +273,9 @@ std::optional<Interpreter::Placed> Interpreter::place(SceneBuilder& to, const Ob
   if (clipped)
     for (const ObjectValue& c : *v.clips)
       if (auto p = place(to, c, xf, mine, true, false, depth + 1, false)) node.clips.push_back(p->index);
+  if (bounded)
+    for (const ObjectValue& c : *v.bounds)
+      if (auto p = place(to, c, xf, mine, true, false, depth + 1, false)) node.bounds.push_back(p->index);
   if (node.children.empty()) return std::nullopt;
   const double ior = interior.ior ? make_material(texture, interior).ior : child_ior.value_or(1.0);
   TextureValue surface = texture;  // only shown by --dump-ir: the children have their own

@@ -23,9 +23,8 @@ struct Entry {
 
 // Words povc's later issues read: shapes and CSG, patterns and maps, lights, cameras, media.
 constexpr std::string_view kShapes[] = {
-    "bicubic_patch", "blob",    "cubic", "height_field", "isosurface",     "julia_fractal", "lathe",
-    "light_group",   "mesh",    "mesh2", "ovus",         "parametric",     "poly",          "polygon",
-    "prism",         "quartic", "sor",   "sphere_sweep", "superellipsoid", "text"};
+    "bicubic_patch", "blob", "height_field", "isosurface", "julia_fractal", "lathe", "light_group",  "mesh",
+    "mesh2",         "ovus", "parametric",   "polygon",    "prism",         "sor",   "sphere_sweep", "text"};
 constexpr std::string_view kPatterns[] = {
     "agate",        "aoi",       "average",       "boxed",    "bozo",     "brick",
     "bumps",        "cells",     "checker",       "crackle",  "cubic",    "cylindrical",
@@ -141,7 +140,6 @@ std::vector<Entry> make_entries() {
   add(Context::Object, "cutaway_textures", "", true);
   add(Context::Object, "photons", "", true, A::Block);
   add(Context::Object, "radiosity", "", true, A::Block);
-  add(Context::Object, "bounded_by", "", true, A::Block);  // a hint: the picture is the same without it
   for (std::string_view m : {"no_image", "no_reflection", "double_illuminate", "normal", "material",
                              "interior_texture", "uv_mapping", "texture_list"}) {
     add(Context::Object, m, "");

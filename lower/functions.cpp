@@ -296,6 +296,15 @@ std::optional<Value> Interpreter::numeric_builtin(uint16_t id, std::span<const V
   }
 }
 
+namespace {
+// POV-Ray gives the box of an unbounded object as +-1e10 (half its BOUND_HUGE) on every axis.
+Vec3 pov_extent(Vec3 v) {
+  for (int i = 0; i < 3; ++i)
+    if (std::isinf(v[i])) v[i] = v[i] < 0 ? -1e10 : 1e10;
+  return v;
+}
+}  // namespace
+
 Interpreter::Expr Interpreter::apply_builtin(const Tok& name, std::span<const ArgValue> args,
                                              SourceRange where) {
   const size_t n = args.size();
@@ -383,7 +392,7 @@ Interpreter::Expr Interpreter::apply_builtin(const Tok& name, std::span<const Ar
         fail(args[0].e.range, fmt::format("'{}' needs an object, and '{}' is {}", name.text, args[0].name,
                                           kind_phrase(s->kind)));
       const auto& obj = std::get<std::shared_ptr<const ObjectValue>>(s->value);
-      if (obj->csg || obj->clips) {
+      if (obj->csg || obj->clips || obj->bounds) {
         out.num = csg_query(name, *object_world(obj), n >= 2 ? v3(1) : Vec3(0.0), n >= 3 ? v3(2) : Vec3(0.0),
                             n == 4 ? &args[3] : nullptr);
         return out;
@@ -393,7 +402,7 @@ Interpreter::Expr Interpreter::apply_builtin(const Tok& name, std::span<const Ar
       o.transform = ir::Transform{false, obj->transform.to_world, obj->transform.to_local};
       if (name.id == kw("min_extent") || name.id == kw("max_extent")) {
         const ir::Aabb box = ir::world_bounds(o);
-        return vector(name.id == kw("min_extent") ? box.lo : box.hi);
+        return vector(pov_extent(name.id == kw("min_extent") ? box.lo : box.hi));
       }
       // The tracer's own shapes answer, as POV-Ray's answer with its renderer's.
       trace::SmoothNormals smooth;
@@ -442,7 +451,8 @@ std::shared_ptr<Interpreter::ObjectWorld> Interpreter::object_world(const std::s
   w->object = obj;
   SceneBuilder builder(options_);
   const InteriorValue none;
-  place(builder, *obj, Xform{}, Inherited{&default_texture_, &none}, false, false, 0, false);
+  // A declared object keeps its bounded_by (POV-Ray drops one only from an object of the scene).
+  place(builder, *obj, Xform{}, Inherited{&default_texture_, &none, false, nullptr, true}, false, false, 0, false);
   w->scene = builder.finish();
   w->world = std::make_unique<trace::World>(w->scene, 1);
   object_world_ = w;
@@ -455,11 +465,19 @@ Value Interpreter::csg_query(const Tok& name, const ObjectWorld& w, const Vec3& 
     ir::Aabb box{Vec3(INFINITY), Vec3(-INFINITY)};
     for (uint32_t k = 0; k < w.scene.objects.size(); ++k) {
       if (w.scene.objects[k].part) continue;
-      const ir::Aabb b = ir::world_bounds(w.scene, k);
+      ir::Aabb b = ir::world_bounds(w.scene, k);
+      // As in POV-Ray, a bounded object's box is its bounds' (the tracer's boxes keep the
+      // object's own, which hold every point inside it).
+      if (const auto* c = std::get_if<ir::Csg>(&w.scene.objects[k].shape))
+        for (uint32_t j : c->bounds) {
+          const ir::Aabb bb = ir::world_bounds(w.scene, j);
+          b = {glm::max(b.lo, bb.lo), glm::min(b.hi, bb.hi)};
+          b.hi = glm::max(b.hi, b.lo);
+        }
       box = {glm::min(box.lo, b.lo), glm::max(box.hi, b.hi)};
     }
     if (w.scene.objects.empty()) box = {Vec3(0.0), Vec3(0.0)};
-    return Value::of_vec3(name.id == kw("min_extent") ? box.lo : box.hi);
+    return Value::of_vec3(pov_extent(name.id == kw("min_extent") ? box.lo : box.hi));
   }
   if (name.id == kw("inside")) return Value::of_float(w.world->containing(a).empty() ? 0 : 1);
   Vec3 point(0.0), normal(0.0);

@@ -404,6 +404,10 @@ class Interpreter {
   // CSG (csg.cpp): a union, merge, intersection or difference after its '{'; clipped_by's block.
   std::optional<ObjectValue> read_csg(const Tok& keyword, const Tok& open, std::optional<Unsupported>& unsupported);
   void read_clipped_by(ObjectValue& o, std::optional<Unsupported>& unsupported);
+  void read_bounded_by(ObjectValue& o, std::optional<Unsupported>& unsupported);
+  // The objects of a clipped_by or bounded_by block after its '{' (and through its '}').
+  std::vector<ObjectValue> read_bound_clip(const ObjectValue& o, const Tok& open, std::string_view block,
+                                           std::optional<Unsupported>& unsupported);
   // What a CSG object's children take from it when they have none of their own.
   struct Inherited {
     const TextureValue* texture = nullptr;
@@ -412,7 +416,9 @@ class Interpreter {
     // A top-level union's interior: the first child placed with it, whose medium the others
     // share (as POV-Ray's children share their union's interior); null where none is shared.
     std::optional<uint32_t>* medium = nullptr;
+    bool in_csg = false;  // below a CSG object (a bounded_by there is kept, as in POV-Ray)
   };
+  static bool keeps_bounds(const ObjectValue& v, const Inherited& from, bool part);
   struct Placed {
     uint32_t index;  // in the IR's objects
     double ior;      // of its medium

@@ -483,6 +483,10 @@ bool Interpreter::object_modifier(ObjectValue& o, const Tok& keyword, const Tok&
           skip();
           read_clipped_by(o, unsupported);
           return false;
+        case kw("bounded_by"):
+          skip();
+          read_bounded_by(o, unsupported);
+          return false;
         case kw("open"): {
           if (!has_open_modifiers(keyword)) break;  // not allowed here: reported below
           skip();
@@ -583,11 +587,15 @@ bool Interpreter::other_item(Context context, std::string_view block,
   throw StatementFailed{};
 }
 
-// A modifier only the object's shape takes (torus's `sturm`), read into a changed copy of it.
+// A modifier only the object's shape takes (torus's `sturm`), read into a changed copy of it;
+// also after `object { NAME`, as POV-Ray reads it.
 bool Interpreter::shape_modifier(ObjectValue& o, const Tok& keyword, std::optional<Unsupported>& unsupported) {
-  const ShapeSyntax* syntax = find_shape_syntax(keyword.id);
   const auto* model = std::get_if<ir::ModelRef>(&o.shape);
-  if (!syntax || !model || !*model) return false;
+  if (!model || !*model) return false;
+  // In `object { NAME sturm }` the word is the named shape's.
+  const std::optional<uint16_t> shape_keyword = grammar::find_keyword((*model)->keyword());
+  const ShapeSyntax* syntax = find_shape_syntax(shape_keyword ? *shape_keyword : keyword.id);
+  if (!syntax) return false;
   const Tok t = peek();
   if (std::find(syntax->modifiers.begin(), syntax->modifiers.end(), t.text) == syntax->modifiers.end())
     return false;

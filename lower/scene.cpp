@@ -241,7 +241,7 @@ void Interpreter::recover(size_t frames, size_t scopes, size_t controls, uint32_
 void Interpreter::object_statement(std::optional<Unsupported>& unsupported) {
   auto obj = read_object(unsupported);
   if (!obj || unsupported) return;
-  if (obj->csg || obj->clips) {
+  if (obj->csg || obj->clips || obj->bounds) {
     place_object(*obj);
     return;
   }

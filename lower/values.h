@@ -134,6 +134,8 @@ struct ObjectValue {
   std::shared_ptr<const CsgValue> csg;
   // clipped_by, each in this object's space (transforms written before it do not move it).
   std::shared_ptr<const std::vector<ObjectValue>> clips;
+  // bounded_by, likewise: a ray that meets none of them (and starts outside) misses the object.
+  std::shared_ptr<const std::vector<ObjectValue>> bounds;
   Xform transform;
   TextureValue texture;
   bool has_texture = false;  // a texture (or a pigment, finish) was applied

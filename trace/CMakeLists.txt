@@ -12,8 +12,10 @@ add_library(povc_trace
   progress.cpp
   render.cpp
   shape/disc.cpp
+  shape/poly.cpp
   shape/polynomial.cpp
   shape/pov_solver.cpp
+  shape/superellipsoid.cpp
   shape/torus.cpp
   tracer.cpp
   world.cpp)

@@ -25,11 +25,22 @@ bool keeps(const CsgNode& n, size_t from, const Vec3& p) {
   return true;
 }
 
+// POV-Ray's Ray_In_Bound: the ray, anywhere ahead, meets every bound or starts inside it.
+bool ray_in_bounds(const CsgNode& n, const Ray& ray) {
+  for (uint32_t b : n.bounds) {
+    ShapeHit h;
+    if (!intersect(n.prims[b], ray, kMinHitDistance, kMaxDistance, h) && !inside(n.prims[b], ray.origin))
+      return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 bool intersect(const CsgShape& s, const Vec3& o, const Vec3& d, double tmin, double tmax, ShapeHit& hit) {
   const CsgNode& n = *s.node;
   const Ray ray{o, d};
+  if (!n.bounds.empty() && !ray_in_bounds(n, ray)) return false;
   bool found = false;
   double best = tmax;
   for (size_t i = 0; i < n.children.size(); ++i) {

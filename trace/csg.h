@@ -21,6 +21,7 @@ struct CsgNode {
   const Primitive* prims = nullptr;  // World's primitives: children and clips index them
   std::vector<uint32_t> children;
   std::vector<uint32_t> clips;
+  std::vector<uint32_t> bounds;  // bounded_by
 };
 
 }  // namespace povc::trace

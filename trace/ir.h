@@ -97,6 +97,8 @@ struct Csg {
   CsgOp op = CsgOp::Union;
   std::vector<uint32_t> children;  // a crossing of one counts where the op's inside rule allows
   std::vector<uint32_t> clips;     // clipped_by: a crossing counts only inside all of them
+  // bounded_by: a ray that starts outside all of them and meets none misses the node
+  std::vector<uint32_t> bounds;
 };
 
 // Every shape beyond the eight above is described in one place, a file of its own under

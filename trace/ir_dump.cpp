@@ -48,6 +48,8 @@ struct ShapeText {
     for (uint32_t k : c.children) out += fmt::format(" {}", k);
     if (!c.clips.empty()) out += " clipped_by";
     for (uint32_t k : c.clips) out += fmt::format(" {}", k);
+    if (!c.bounds.empty()) out += " bounded_by";
+    for (uint32_t k : c.bounds) out += fmt::format(" {}", k);
     return out;
   }
 };

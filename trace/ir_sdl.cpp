@@ -140,6 +140,11 @@ void object_sdl(const Scene& scene, const Object& o, std::string& out) {
       for (uint32_t k : csg->clips) object_sdl(scene, scene.objects[k], out);
       out += "}\n";
     }
+    if (!csg->bounds.empty()) {
+      out += "bounded_by {\n";
+      for (uint32_t k : csg->bounds) object_sdl(scene, scene.objects[k], out);
+      out += "}\n";
+    }
   } else {
     const Finish& f = finish_of(scene, o);
     out += "\n";

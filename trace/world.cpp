@@ -118,6 +118,7 @@ void World::link_csg(const ir::Scene& scene, const std::vector<uint32_t>& object
     node.prims = prims_.data();
     for (uint32_t c : csg.children) node.children.push_back(prim_of[c]);
     for (uint32_t c : csg.clips) node.clips.push_back(prim_of[c]);
+    for (uint32_t c : csg.bounds) node.bounds.push_back(prim_of[c]);
     p.csg.node = &node;
   }
   // A node blocks light outright only if every child does; its children's medium is the
@@ -129,6 +130,7 @@ void World::link_csg(const ir::Scene& scene, const std::vector<uint32_t>& object
     bool opaque = true;
     for (uint32_t c : p.csg.node->children) opaque &= self(self, c, medium);
     for (uint32_t c : p.csg.node->clips) self(self, c, medium);
+    for (uint32_t c : p.csg.node->bounds) self(self, c, medium);
     p.opaque = opaque;
     return opaque;
   };

@@ -5,11 +5,16 @@
 
 namespace povc::lower {
 
+extern const ShapeSyntax kCubicSyntax;
 extern const ShapeSyntax kDiscSyntax;
+extern const ShapeSyntax kPolySyntax;
+extern const ShapeSyntax kQuarticSyntax;
+extern const ShapeSyntax kSuperellipsoidSyntax;
 extern const ShapeSyntax kTorusSyntax;
 
 namespace {
-constexpr const ShapeSyntax* kShapes[] = {&kDiscSyntax, &kTorusSyntax};
+constexpr const ShapeSyntax* kShapes[] = {&kCubicSyntax,   &kDiscSyntax,           &kPolySyntax,
+                                          &kQuarticSyntax, &kSuperellipsoidSyntax, &kTorusSyntax};
 }  // namespace
 
 const ShapeSyntax* find_shape_syntax(uint16_t keyword_id) {
