@@ -19,8 +19,10 @@ add_library(povc_lower
   shape/disc.cpp
   shape/height_field.cpp
   shape/lathe.cpp
+  shape/poly.cpp
   shape/prism.cpp
   shape/shapes.cpp
+  shape/superellipsoid.cpp
   shape/torus.cpp
   surface.cpp
   symbols.cpp

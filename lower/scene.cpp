@@ -246,7 +246,7 @@ void Interpreter::object_statement(std::optional<Unsupported>& unsupported) {
 }
 
 void Interpreter::add_scene_object(std::optional<ObjectValue> obj) {
-  if (obj->csg || obj->clips) {
+  if (obj->csg || obj->clips || obj->bounds) {
     place_object(*obj);
     return;
   }

@@ -16,10 +16,13 @@ add_library(povc_trace
   shape/disc.cpp
   shape/height_field.cpp
   shape/lathe.cpp
+  shape/poly.cpp
   shape/polynomial.cpp
+  shape/pov_solver.cpp
   shape/prism.cpp
   shape/sor.cpp
   shape/spline2d.cpp
+  shape/superellipsoid.cpp
   shape/torus.cpp
   tracer.cpp
   world.cpp)

@@ -6,16 +6,21 @@
 namespace povc::lower {
 
 extern const ShapeSyntax kBlobSyntax;
+extern const ShapeSyntax kCubicSyntax;
 extern const ShapeSyntax kDiscSyntax;
 extern const ShapeSyntax kHeightFieldSyntax;
 extern const ShapeSyntax kLatheSyntax;
+extern const ShapeSyntax kPolySyntax;
 extern const ShapeSyntax kPrismSyntax;
+extern const ShapeSyntax kQuarticSyntax;
 extern const ShapeSyntax kSorSyntax;
+extern const ShapeSyntax kSuperellipsoidSyntax;
 extern const ShapeSyntax kTorusSyntax;
 
 namespace {
-constexpr const ShapeSyntax* kShapes[] = {&kBlobSyntax, &kDiscSyntax, &kHeightFieldSyntax, &kLatheSyntax,
-                                          &kPrismSyntax, &kSorSyntax, &kTorusSyntax};
+constexpr const ShapeSyntax* kShapes[] = {&kBlobSyntax,  &kCubicSyntax,   &kDiscSyntax, &kHeightFieldSyntax,
+                                          &kLatheSyntax, &kPolySyntax,    &kPrismSyntax, &kQuarticSyntax,
+                                          &kSorSyntax,   &kSuperellipsoidSyntax, &kTorusSyntax};
 }  // namespace
 
 const ShapeSyntax* find_shape_syntax(uint16_t keyword_id) {
