@@ -13,6 +13,7 @@ add_library(povc_trace
   render.cpp
   shape/disc.cpp
   shape/polynomial.cpp
+  shape/text.cpp
   shape/torus.cpp
   tracer.cpp
   world.cpp)
