@@ -58,6 +58,7 @@ find_package(glm REQUIRED)
 find_package(doctest REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(PNG REQUIRED)
+find_package(Freetype REQUIRED)  # the text object's TrueType fonts: a well-kept font reader, not our own
 find_package(Threads REQUIRED)
 
 # One library per stage; data flows one way: grammar -> ast -> lower -> trace.

@@ -16,9 +16,13 @@ add_library(povc_lower
   scene.cpp
   scene_builder.cpp
   shape/disc.cpp
+  shape/font.cpp
   shape/shapes.cpp
+  shape/text.cpp
   shape/torus.cpp
   surface.cpp
   symbols.cpp
   transform.cpp)
 target_link_libraries(povc_lower PUBLIC povc_grammar povc_ast povc_trace Threads::Threads)
+# The text object reads TrueType fonts with FreeType.
+target_link_libraries(povc_lower PRIVATE Freetype::Freetype)
