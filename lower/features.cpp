@@ -25,7 +25,7 @@ struct Entry {
 constexpr std::string_view kShapes[] = {
     "bicubic_patch", "blob",    "cubic", "height_field", "isosurface",     "julia_fractal", "lathe",
     "light_group",   "mesh",    "mesh2", "ovus",         "parametric",     "poly",          "polygon",
-    "prism",         "quartic", "sor",   "sphere_sweep", "superellipsoid", "text"};
+    "prism",         "quartic", "sor",   "sphere_sweep", "superellipsoid"};
 constexpr std::string_view kPatterns[] = {
     "agate",        "aoi",       "average",       "boxed",    "bozo",     "brick",
     "bumps",        "cells",     "checker",       "crackle",  "cubic",    "cylindrical",
@@ -180,7 +180,6 @@ std::vector<Entry> make_entries() {
   add(Context::Light, "photons", "", true, A::Block);
   // Global settings.
   for (std::string_view g : {"radiosity", "photons", "subsurface"}) add(Context::Global, g, "");
-  add(Context::Global, "charset", "", true, A::Word);
   add(Context::Global, "max_intersections", "", true, A::Float);
   add(Context::Global, "number_of_waves", "", true, A::Float);  // only the waves and ripples patterns
   add(Context::Global, "hf_gray_16", "", true, A::OptionalFloat);

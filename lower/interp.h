@@ -303,7 +303,12 @@ class Interpreter {
 
   const CompileOptions& options() const { return options_; }
   const std::vector<std::filesystem::path>& inputs() const { return inputs_; }
+  // The file being read (an include file's path inside it), and a further file the scene reads.
+  const std::string& current_file() const { return diags_.file(frames_.back().file->file).path(); }
+  void add_input(const std::filesystem::path& p) { inputs_.push_back(p); }
   double version() const { return version_; }
+  // Whether a text's string is UTF-8 (`charset utf8` or `sys`) rather than ASCII, POV-Ray's default.
+  bool utf8_strings() const { return utf8_strings_; }
   uint64_t expressions_replayed() const { return replayed_; }
 
  private:
@@ -569,6 +574,7 @@ class Interpreter {
   SourceRange last_range_;
   std::optional<SourceRange> eof_reported_;  // the end of file already reported (fail_unclosed)
   double version_ = 3.62;                    // POV-Ray 3.7's version before any #version
+  bool utf8_strings_ = false;                // global_settings { charset utf8 } (or sys)
   bool version_seen_ = false;
   bool jitter_warned_ = false;  // the area-light jitter warning is given once
   int expr_depth_ = 0;

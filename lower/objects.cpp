@@ -332,6 +332,7 @@ std::optional<ObjectValue> Interpreter::read_object(std::optional<Unsupported>& 
                ok = false;
              } else {
                o.shape = std::move(model);
+               if (syntax->placed) syntax->placed(o);
              }
              break;
            }

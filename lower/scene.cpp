@@ -53,8 +53,8 @@ constexpr std::string_view kLightItems[] = {"color",
                                             "orient",
                                             "media_interaction",
                                             "media_attenuation"};
-constexpr std::string_view kGlobalItems[] = {"ambient_light", "max_trace_level", "adc_bailout",
-                                             "noise_generator", "assumed_gamma"};
+constexpr std::string_view kGlobalItems[] = {"ambient_light",   "max_trace_level", "adc_bailout",
+                                             "noise_generator", "assumed_gamma",   "charset"};
 constexpr std::string_view kBackgroundItems[] = {"color", "colour", "rgb",  "rgbf",   "rgbt",    "rgbft",
                                                  "red",   "green",  "blue", "filter", "transmit"};
 
@@ -578,6 +578,20 @@ void Interpreter::read_global_settings(std::optional<Unsupported>& unsupported) 
             n = 256;
           }
           out_.set_max_trace_level(n);
+          return true;
+        }
+        case kw("charset"): {
+          // How a text's string is read (POV-Ray's sys is its platform's text, UTF-8 here).
+          skip();
+          const Tok w = next();
+          if (w.is_kw(kw("ascii"))) {
+            utf8_strings_ = false;
+          } else if (w.is_kw(kw("utf8")) || w.is_kw(kw("sys"))) {
+            utf8_strings_ = true;
+          } else {
+            fail(w.range,
+                 fmt::format("expected ascii, utf8 or sys after 'charset' but found {}", describe(w)));
+          }
           return true;
         }
         case kw("noise_generator"): {

@@ -30,8 +30,8 @@ class ShapeReader {
   const Tok& keyword() const { return keyword_; }
   // Whether a value read so far stood in for a feature povc lacks: checks on it would mislead.
   bool standin() const { return unsupported_.has_value() || in_.unsupported_pending(); }
-  // An error at `where` that leaves the object out (the statement goes on).
-  void reject(SourceRange where, std::string message);
+  // An error at `where` that leaves the object out (the statement goes on); notes may be added.
+  Diagnostic& reject(SourceRange where, std::string message);
   bool rejected() const { return rejected_; }
 
  private:
@@ -51,6 +51,8 @@ struct ShapeSyntax {
   // `modify` (the word is at the read position), which returns the changed shape.
   std::span<const std::string_view> modifiers = {};
   ir::ModelRef (*modify)(ShapeReader&, const ir::ShapeModel& shape) = nullptr;
+  // What the shape does to its object before the modifiers are read (text: POV-Ray's tilt).
+  void (*placed)(ObjectValue& object) = nullptr;
 };
 
 // The shape a keyword makes, if it is one of these.

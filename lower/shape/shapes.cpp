@@ -6,10 +6,11 @@
 namespace povc::lower {
 
 extern const ShapeSyntax kDiscSyntax;
+extern const ShapeSyntax kTextSyntax;
 extern const ShapeSyntax kTorusSyntax;
 
 namespace {
-constexpr const ShapeSyntax* kShapes[] = {&kDiscSyntax, &kTorusSyntax};
+constexpr const ShapeSyntax* kShapes[] = {&kDiscSyntax, &kTextSyntax, &kTorusSyntax};
 }  // namespace
 
 const ShapeSyntax* find_shape_syntax(uint16_t keyword_id) {
@@ -37,9 +38,9 @@ double ShapeReader::flt(What what) {
   return v;
 }
 
-void ShapeReader::reject(SourceRange where, std::string message) {
-  in_.error(where, std::move(message));
+Diagnostic& ShapeReader::reject(SourceRange where, std::string message) {
   rejected_ = true;
+  return in_.error(where, std::move(message));
 }
 
 }  // namespace povc::lower
