@@ -28,7 +28,7 @@ cp "$ex/objects/sphere.pov" "$ex/noref.pov"
 printf '%s\nbackground { color rgb 1 }
 sphere { <0, 0, 0>, 1.1 pigment { color rgb <0.9, 0.45, 0.1> } }
 sphere { <1.2, 0.6, -1.8>, 0.25 pigment { color rgb 0.5 } finish { reflection 0.05 } }\n' "$sphere" > "$ex/close.pov"
-printf '%s\ntorus { 1, 0.3 pigment { color rgb 1 } }\n' "$sphere" > "$ex/objects/torus.pov"
+printf '%s\nlathe { linear_spline 3, <0, 0>, <1, 1>, <0, 2> pigment { color rgb 1 } }\n' "$sphere" > "$ex/objects/lathe.pov"
 printf 'sphere { <0, 0, 0>, 1 pigment { color Undeclared } }\n' > "$ex/bad/undeclared.pov"
 cp "$ex/objects/sphere.pov" "$ex/bad/crash.pov"
 cp "$ex/objects/sphere.pov" "$ex/bad/hang.pov"
@@ -85,11 +85,11 @@ tsv=$work/out/first.tsv
 [ -s "$work/out/first.md" ] || fail "no Markdown table written"
 [ -s "$tsv" ] || fail "no TSV written"
 for want in "objects/sphere.pov match" "close.pov close" "differs.pov differs" "noref.pov no reference" \
-  "bad/undeclared.pov error" "objects/torus.pov missing feature" "bad/hang.pov hang" "bad/crash.pov crash"; do
+  "bad/undeclared.pov error" "objects/lathe.pov missing feature" "bad/hang.pov hang" "bad/crash.pov crash"; do
   expect "$tsv" "${want%% *}" outcome "${want#* }"
 done
-expect "$tsv" objects/torus.pov detail torus
-expect "$tsv" objects/torus.pov where torus.pov:5
+expect "$tsv" objects/lathe.pov detail lathe
+expect "$tsv" objects/lathe.pov where lathe.pov:5
 expect "$tsv" bad/undeclared.pov detail "undeclared identifier 'Undeclared'"
 expect "$tsv" bad/crash.pov detail "check: killed by SIGSEGV"
 expect "$tsv" noref.pov detail "POV-Ray (exit status 1): File 'noref.pov' line 1: Parse Error: made up"
@@ -97,7 +97,7 @@ expect "$tsv" objects/sphere.pov bad_percent 0.00
 [ -n "$(field "$tsv" objects/sphere.pov povray_s)" ] || fail "no POV-Ray time for objects/sphere.pov"
 grep -q '^outcomes: match 1, close 1, differs 1, no reference 1, error 1, missing feature 1, hang 1, crash 1$' \
   "$work/first.out" || fail "summary: $(cat "$work/first.out")"
-grep -qF '| `torus` | 1 | objects/torus.pov |' "$work/out/first.md" || fail "no missing-feature table"
+grep -qF '| `lathe` | 1 | objects/lathe.pov |' "$work/out/first.md" || fail "no missing-feature table"
 grep -qF '| `undeclared identifier '"'Undeclared'"'` | 1 | bad/undeclared.pov |' "$work/out/first.md" ||
   fail "no table of errors"
 [ -s "$work/images/objects/sphere.diff.png" ] || fail "--images kept no difference image"

@@ -1,4 +1,0 @@
-union {
-  sphere { 0, 1 }
-  torus { 1, 0.25 }
-}
