@@ -17,14 +17,18 @@ add_library(povc_lower
   scene_builder.cpp
   shape/blob.cpp
   shape/disc.cpp
+  shape/font.cpp
   shape/height_field.cpp
   shape/lathe.cpp
   shape/poly.cpp
   shape/prism.cpp
   shape/shapes.cpp
   shape/superellipsoid.cpp
+  shape/text.cpp
   shape/torus.cpp
   surface.cpp
   symbols.cpp
   transform.cpp)
 target_link_libraries(povc_lower PUBLIC povc_grammar povc_ast povc_trace Threads::Threads)
+# The text object reads TrueType fonts with FreeType.
+target_link_libraries(povc_lower PRIVATE Freetype::Freetype)

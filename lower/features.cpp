@@ -24,7 +24,7 @@ struct Entry {
 // Words povc's later issues read: shapes and CSG, patterns and maps, lights, cameras, media.
 constexpr std::string_view kShapes[] = {
     "bicubic_patch", "isosurface", "julia_fractal", "light_group", "mesh", "mesh2", "ovus", "parametric",
-    "polygon", "sphere_sweep", "text"};
+    "polygon", "sphere_sweep"};
 constexpr std::string_view kPatterns[] = {
     "agate",        "aoi",       "average",       "boxed",    "bozo",     "brick",
     "bumps",        "cells",     "checker",       "crackle",  "cubic",    "cylindrical",
@@ -175,7 +175,6 @@ std::vector<Entry> make_entries() {
   add(Context::Light, "photons", "", true, A::Block);
   // Global settings.
   for (std::string_view g : {"radiosity", "photons", "subsurface"}) add(Context::Global, g, "");
-  add(Context::Global, "charset", "", true, A::Word);
   add(Context::Global, "max_intersections", "", true, A::Float);
   add(Context::Global, "number_of_waves", "", true, A::Float);  // only the waves and ripples patterns
   add(Context::Global, "hf_gray_16", "", true, A::OptionalFloat);

@@ -23,6 +23,7 @@ add_library(povc_trace
   shape/sor.cpp
   shape/spline2d.cpp
   shape/superellipsoid.cpp
+  shape/text.cpp
   shape/torus.cpp
   tracer.cpp
   world.cpp)

@@ -15,12 +15,13 @@ extern const ShapeSyntax kPrismSyntax;
 extern const ShapeSyntax kQuarticSyntax;
 extern const ShapeSyntax kSorSyntax;
 extern const ShapeSyntax kSuperellipsoidSyntax;
+extern const ShapeSyntax kTextSyntax;
 extern const ShapeSyntax kTorusSyntax;
 
 namespace {
-constexpr const ShapeSyntax* kShapes[] = {&kBlobSyntax,  &kCubicSyntax,   &kDiscSyntax, &kHeightFieldSyntax,
-                                          &kLatheSyntax, &kPolySyntax,    &kPrismSyntax, &kQuarticSyntax,
-                                          &kSorSyntax,   &kSuperellipsoidSyntax, &kTorusSyntax};
+constexpr const ShapeSyntax* kShapes[] = {&kBlobSyntax,  &kCubicSyntax, &kDiscSyntax,    &kHeightFieldSyntax,
+                                          &kLatheSyntax, &kPolySyntax,  &kPrismSyntax,   &kQuarticSyntax,
+                                          &kSorSyntax,   &kSuperellipsoidSyntax, &kTextSyntax, &kTorusSyntax};
 }  // namespace
 
 const ShapeSyntax* find_shape_syntax(uint16_t keyword_id) {
@@ -72,9 +73,9 @@ int ShapeReader::count(What what, int lo, int hi) {
   return static_cast<int>(v);
 }
 
-void ShapeReader::reject(SourceRange where, std::string message) {
-  in_.error(where, std::move(message));
+Diagnostic& ShapeReader::reject(SourceRange where, std::string message) {
   rejected_ = true;
+  return in_.error(where, std::move(message));
 }
 
 }  // namespace povc::lower
