@@ -7,6 +7,7 @@ add_library(povc_lower
   expr.cpp
   features.cpp
   fileio.cpp
+  normal.cpp
   files.cpp
   functions.cpp
   interp.cpp

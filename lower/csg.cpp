@@ -22,7 +22,7 @@ constexpr std::string_view kCsgItems[] = {
     "sphere",          "box",       "cylinder", "cone",       "plane",        "quadric",    "triangle",
     "smooth_triangle", "object",    "union",    "merge",      "intersection", "difference", "pigment",
     "finish",          "texture",   "interior", "translate",  "rotate",       "scale",      "matrix",
-    "transform",       "no_shadow", "inverse",  "clipped_by", "light_source"};
+    "transform",       "no_shadow", "inverse",  "clipped_by", "light_source", "normal"};
 
 // A light among a CSG's children, moved with them: its points and axes.
 void move_light(LightValue& light, const Xform& xf) {
@@ -123,9 +123,9 @@ void Interpreter::read_clipped_by(ObjectValue& o, std::optional<Unsupported>& un
 const TextureValue& Interpreter::world_texture(const ObjectValue& v, const Xform& parent,
                                                const Inherited& from, TextureValue& storage) {
   if (!v.has_texture) return *from.texture;
-  if (!v.texture.pigment.pattern) return v.texture;  // a plain colour does not move
+  if (!v.texture.pigment.pattern && !v.texture.normal) return v.texture;  // a plain colour does not move
   storage = v.texture;
-  transform_pigment(storage.pigment, parent.to_local);
+  transform_texture(storage, parent.to_local);
   return storage;
 }
 

@@ -127,6 +127,16 @@ Symbol Interpreter::read_rvalue() {
         s.value = tex;
         return finish(std::move(s));
       }
+      case kw("normal"): {
+        skip();
+        const Tok open = open_block("normal");
+        std::shared_ptr<const NormalValue> n = default_texture_.normal;
+        read_normal_body(open, n, unsupported);
+        Symbol s;
+        s.kind = Kind::Normal;
+        s.value = Boxed<NormalValue>(*n);
+        return finish(std::move(s));
+      }
       case kw("interior"): {
         skip();
         const Tok open = open_block("interior");

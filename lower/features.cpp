@@ -104,6 +104,9 @@ constexpr std::string_view kPigmentPatternModifiers[] = {
     "frequency", "phase",           "ramp_wave",   "triangle_wave", "sine_wave", "scallop_wave", "cubic_wave",
     "poly_wave", "noise_generator", "agate_turb",  "brick_size",    "mortar"};
 
+// What povc's normals read besides the pigment patterns (lower/normal.cpp).
+constexpr std::string_view kNormalPatterns[] = {"bumps", "dents", "wrinkles", "ripples", "waves", "quilted"};
+
 template <size_t N>
 bool is_in(const std::string_view (&list)[N], std::string_view word) {
   for (std::string_view w : list)
@@ -128,9 +131,8 @@ std::vector<Entry> make_entries() {
     add(c, "rainbow", "'rainbow'");
     add(c, "media", "'media'");
   }
-  for (std::string_view v :
-       {"color_map", "colour_map", "pigment_map", "normal_map", "slope_map", "texture_map", "density_map",
-        "normal", "density", "material", "function", "spline"}) {
+  for (std::string_view v : {"color_map", "colour_map", "pigment_map", "normal_map", "slope_map",
+                             "texture_map", "density_map", "density", "material", "function", "spline"}) {
     add(Context::Value, v, "");
   }
   // Object modifiers.
@@ -143,8 +145,8 @@ std::vector<Entry> make_entries() {
   add(Context::Object, "photons", "", true, A::Block);
   add(Context::Object, "radiosity", "", true, A::Block);
   add(Context::Object, "bounded_by", "", true, A::Block);  // a hint: the picture is the same without it
-  for (std::string_view m : {"no_image", "no_reflection", "double_illuminate",
-                             "normal", "material", "interior_texture", "uv_mapping", "texture_list"}) {
+  for (std::string_view m : {"no_image", "no_reflection", "double_illuminate", "material", "interior_texture",
+                             "uv_mapping", "texture_list"}) {
     add(Context::Object, m, "");
   }
   // Pigments.
@@ -154,13 +156,20 @@ std::vector<Entry> make_entries() {
     if (!is_in(kPigmentPatternModifiers, m)) add(Context::Pigment, m, "");
   add(Context::Pigment, "quick_color", "", true, A::Vector);  // POV-Ray uses it only at quality < 6
   add(Context::Pigment, "quick_colour", "", true, A::Vector);
+  // Normals (lower/normal.cpp): the normal-only patterns it reads, and every pigment pattern.
+  for (std::string_view p : kPatterns)
+    if (!is_in(kPigmentPatterns, p) && !is_in(kNormalPatterns, p)) add(Context::Normal, p, "pattern");
+  for (std::string_view m : kPatternModifiers)
+    if (!is_in(kPigmentPatternModifiers, m) && m != "slope_map" && m != "accuracy")
+      add(Context::Normal, m, "");
+  for (std::string_view m : {"normal_map", "bump_map"}) add(Context::Normal, m, "");
   // Finishes.
   for (std::string_view f : {"crand", "conserve_energy", "emission", "irid", "reflection_exponent",
                              "subsurface", "fresnel", "albedo"}) {
     add(Context::Finish, f, "");
   }
   // Textures.
-  for (std::string_view t : {"normal", "texture_map", "material_map", "tiles", "uv_mapping"})
+  for (std::string_view t : {"texture_map", "material_map", "tiles", "uv_mapping"})
     add(Context::Texture, t, "");
   for (std::string_view p : kPatterns) add(Context::Texture, p, "pattern");
   add(Context::Texture, "quick_color", "", true, A::Vector);
@@ -197,6 +206,7 @@ const char* block_phrase(Context c) {
     case Context::Finish: return "a finish";
     case Context::Texture: return "a texture";
     case Context::Interior: return "an interior";
+    case Context::Normal: return "a normal";
     case Context::Camera: return "a camera";
     case Context::Light: return "a light_source";
     case Context::Global: return "global_settings";

@@ -12,7 +12,19 @@
 namespace povc::lower {
 
 // The block a keyword is met in.
-enum class Context { Statement, Object, Pigment, Finish, Texture, Interior, Camera, Light, Global, Value };
+enum class Context {
+  Statement,
+  Object,
+  Pigment,
+  Finish,
+  Texture,
+  Interior,
+  Camera,
+  Light,
+  Global,
+  Value,
+  Normal
+};
 
 // What follows an item's keyword, so that a passed-over item can be read past.
 enum class ItemArg {

@@ -51,6 +51,9 @@ struct Tok {
   bool is_end() const { return kind == ast::TokenKind::End; }
 };
 
+// The pigment pattern a keyword names (surface.cpp's list), if any.
+std::optional<ir::PatternKind> pigment_pattern_kind(const Tok& t);
+
 // What a reader expects, for its messages, formatted only when a message needs it (the readers
 // name what they read at every step, and nearly always nothing goes wrong).
 class What {
@@ -293,6 +296,13 @@ class Interpreter {
   int pigment_nesting_ = 0;
   void read_finish_body(const Tok& open, FinishValue& target, std::optional<Unsupported>& unsupported);
   void read_texture_body(const Tok& open, TextureValue& target, std::optional<Unsupported>& unsupported);
+  // normal { ... }'s items (normal.cpp); `target` is shared, so a change makes a new value. Only
+  // #default's normal may lack a pattern (`pattern_optional`).
+  void read_normal_body(const Tok& open, std::shared_ptr<const NormalValue>& target,
+                        std::optional<Unsupported>& unsupported, bool pattern_optional = false);
+  bool read_normal_pattern(const Tok& t, NormalValue& target, std::optional<Unsupported>& unsupported);
+  bool read_normal_modifier(const Tok& t, NormalValue& target);
+  void read_slope_map(std::vector<ir::SlopeMapEntry>& map);
   void read_interior_body(const Tok& open, InteriorValue& target, std::optional<Unsupported>& unsupported);
   // A transform item at the read position (translate, rotate, scale, matrix, transform), if any.
   std::optional<Xform> read_transform_item();

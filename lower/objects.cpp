@@ -51,12 +51,12 @@ constexpr const char* kSmoothHelp =
     "<nb>, "
     "<c>, <nc> }";
 
-constexpr std::string_view kModifiers[] = {"pigment",   "finish",    "texture", "interior", "translate", "rotate",
-                                           "scale",     "matrix",    "transform", "no_shadow", "inverse",
-                                           "clipped_by"};
-constexpr std::string_view kCylinderModifiers[] = {"pigment", "finish",    "texture",   "interior", "translate",
-                                                   "rotate",  "scale",     "matrix",    "transform", "no_shadow",
-                                                   "inverse", "clipped_by", "open"};
+constexpr std::string_view kModifiers[] = {"pigment", "finish",     "texture", "interior",  "translate",
+                                           "rotate",  "scale",      "matrix",  "transform", "no_shadow",
+                                           "inverse", "clipped_by", "normal"};
+constexpr std::string_view kCylinderModifiers[] = {
+    "pigment", "finish",    "texture",   "interior", "translate",  "rotate", "scale",
+    "matrix",  "transform", "no_shadow", "inverse",  "clipped_by", "open",   "normal"};
 
 bool finite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
@@ -399,8 +399,7 @@ bool Interpreter::object_modifier(ObjectValue& o, const Tok& keyword, const Tok&
     const Tok t = peek();
     if (auto x = read_transform_item()) {
       o.transform = then(o.transform, *x);
-      if (o.has_texture)
-        transform_pigment(o.texture.pigment, x->to_local);  // a texture moves with its object
+      if (o.has_texture) transform_texture(o.texture, x->to_local);  // a texture moves with its object
       return false;
     }
     if (t.is(ast::TokenKind::Keyword)) {
@@ -419,6 +418,14 @@ bool Interpreter::object_modifier(ObjectValue& o, const Tok& keyword, const Tok&
           if (!o.has_texture) o.texture = default_texture_;
           o.has_texture = true;
           read_finish_body(open, o.texture.finish, unsupported);
+          return false;
+        }
+        case kw("normal"): {
+          skip();
+          const Tok open = open_block("normal");
+          if (!o.has_texture) o.texture = default_texture_;
+          o.has_texture = true;
+          read_normal_body(open, o.texture.normal, unsupported);
           return false;
         }
         case kw("texture"): {

@@ -687,8 +687,10 @@ void Interpreter::run_default() {
       if (!unsupported) default_texture_.finish = f;
     } else if (t.is_kw(kw("normal"))) {
       skip();
-      if (at_punct('{')) skip_balanced();
-      unsupported = Unsupported{"'normal' (in #default)", t.range, {}};
+      const Tok open = open_block("normal");
+      std::shared_ptr<const NormalValue> n = default_texture_.normal;
+      read_normal_body(open, n, unsupported, true);
+      if (!unsupported) default_texture_.normal = n;
     } else {
       fail(t.range,
            fmt::format("expected texture, pigment, finish or normal in #default but found {}", describe(t)));

@@ -133,6 +133,7 @@ uint32_t SceneBuilder::add_object(const ObjectValue& v, bool part) {
   const ir::Material m = make_material(v.texture, v.interior);
   out.pigment = m;
   if (v.texture.pigment.pattern) out.pigment = intern_pigment(v.texture.pigment);
+  if (v.texture.normal) out.normal = intern_normal(v.texture.normal);
   pending_.push_back(m);  // out.finish is set by intern_pending()
   if (pending_.size() == kPendingBatch) intern_pending();
   out.no_shadow = v.no_shadow;
@@ -151,6 +152,7 @@ uint32_t SceneBuilder::add_csg(ir::Csg node, const TextureValue& texture, double
   ir::Material m = make_material(texture, InteriorValue{});
   m.ior = ior;
   out.pigment = m;
+  if (texture.normal) out.normal = intern_normal(texture.normal);
   pending_.push_back(m);
   if (pending_.size() == kPendingBatch) intern_pending();
   out.no_shadow = no_shadow;
@@ -185,6 +187,22 @@ ir::Pigment SceneBuilder::intern_pigment(const PigmentValue& pigment) {
   return out;
 }
 
+uint32_t SceneBuilder::intern_normal(const std::shared_ptr<const NormalValue>& normal) {
+  if (!normal->has_pattern) return ir::kNoNormal;  // #default's normal before a pattern is named
+  if (auto it = normal_index_.find(normal.get()); it != normal_index_.end()) return it->second;
+  ir::Normal n = normal->params;
+  // Normals go into pattern space by the inverse transpose of the point's map, and back by its
+  // transpose.
+  const glm::dmat3 linear(n.pattern.to_pattern);
+  n.normal_to_world = glm::transpose(linear);
+  n.normal_to_pattern = glm::inverse(n.normal_to_world);
+  const auto index = static_cast<uint32_t>(scene_.normals.size());
+  scene_.normals.push_back(std::move(n));
+  normal_index_.emplace(normal.get(), index);
+  normals_held_.push_back(normal);
+  return index;
+}
+
 void SceneBuilder::set_sky_sphere(const std::vector<PigmentValue>& pigments, const Mat4& to_local) {
   scene_.sky.pigments.clear();
   for (const PigmentValue& p : pigments) scene_.sky.pigments.push_back(intern_pigment(p));
@@ -215,6 +233,8 @@ ir::Scene SceneBuilder::finish() {
   intern_pending();
   for (ir::Pattern& p : scene_.patterns)
     if (p.noise_generator == 0) p.noise_generator = noise_generator_;
+  for (ir::Normal& n : scene_.normals)
+    if (n.pattern.noise_generator == 0) n.pattern.noise_generator = noise_generator_;
   ir::Settings& s = scene_.settings;
   s.compat = options_.compat;
   if (ambient_light_) {

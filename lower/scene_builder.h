@@ -50,6 +50,10 @@ class SceneBuilder {
   void intern_pending();
   // The IR of a pigment: its patterns appended to the scene's (each pattern value once).
   ir::Pigment intern_pigment(const PigmentValue& pigment);
+  // The index of a texture's normal pattern in the scene's (each normal value once), or none.
+  uint32_t intern_normal(const std::shared_ptr<const NormalValue>& normal);
+  std::unordered_map<const NormalValue*, uint32_t> normal_index_;
+  std::vector<std::shared_ptr<const NormalValue>> normals_held_;  // keeps the keys alive
   std::unordered_map<const PatternValue*, uint32_t> pattern_index_;
   std::vector<std::shared_ptr<const PatternValue>> patterns_held_;  // keeps the keys alive
 

@@ -126,6 +126,11 @@ bool starts_colour_expression(const Tok& t) {
 
 }  // namespace
 
+std::optional<ir::PatternKind> pigment_pattern_kind(const Tok& t) {
+  if (const PatternWord* w = pattern_word(t)) return w->kind;
+  return std::nullopt;
+}
+
 // Uses of a declared name inside a block: the symbol if it is of `kind`, after reporting a name
 // that is missing, of another kind, or unusable (recorded in `unsupported`: null is returned).
 Symbol* Interpreter::named(const Tok& name) {
@@ -647,8 +652,14 @@ void Interpreter::read_texture_body(const Tok& open, TextureValue& target,
       read_finish_body(inner, target.finish, unsupported);
       return true;
     }
+    if (t.is_kw(kw("normal"))) {
+      skip();
+      const Tok inner = open_block("normal");
+      read_normal_body(inner, target.normal, unsupported);
+      return true;
+    }
     if (auto x = read_transform_item()) {
-      transform_pigment(target.pigment, x->to_local);
+      transform_texture(target, x->to_local);
       return true;
     }
     return !other_item(Context::Texture, "texture", kTextureItems, unsupported, &open);

@@ -18,6 +18,7 @@ const char* kind_phrase(Kind k) {
     case Kind::Finish: return "a finish";
     case Kind::Texture: return "a texture";
     case Kind::Interior: return "an interior";
+    case Kind::Normal: return "a normal";
     case Kind::Object: return "an object";
     case Kind::Light: return "a light_source";
     case Kind::Camera: return "a camera";

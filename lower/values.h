@@ -108,10 +108,25 @@ struct FinishValue : ir::FinishItems {
   double refraction = 1;
 };
 
+// A normal { ... } as read: the IR's normal pattern, its transforms still to be added to as it moves
+// with what it is on (shared, as a pigment's pattern: a change makes a new one).
+struct NormalValue {
+  ir::Normal params = [] {
+    ir::Normal n;
+    n.pattern.noise_generator = 0;  // the scene's, unless the normal says
+    return n;
+  }();
+  bool has_pattern = false;  // POV-Ray needs one (only #default's normal may lack it)
+};
+
 struct TextureValue {
   PigmentValue pigment;
   FinishValue finish;
+  std::shared_ptr<const NormalValue> normal;  // null: the surface's own normal
 };
+
+// A texture moved with what it is on: its pigment's and normal's patterns.
+void transform_texture(TextureValue& texture, const Mat4& to_local);
 
 struct InteriorValue {
   std::optional<double> ior;  // unset: 1 (or a finish's 3.1 ior)
@@ -211,6 +226,7 @@ enum class Kind {
   Finish,
   Texture,
   Interior,
+  Normal,
   Object,
   Light,
   Camera,
@@ -252,9 +268,9 @@ struct Symbol {
   Kind kind = Kind::Invalid;
   SourceRange declared;  // the name in its (latest) declaration
   std::variant<std::monostate, Value, std::string, std::shared_ptr<ArrayValue>, PigmentValue,
-               Boxed<FinishValue>, Boxed<TextureValue>, InteriorValue, std::shared_ptr<const ObjectValue>,
-               Boxed<LightValue>, Boxed<CameraSpec>, Boxed<Xform>, std::shared_ptr<const MacroDef>,
-               std::shared_ptr<FileHandle>, Boxed<Unsupported>>
+               Boxed<FinishValue>, Boxed<TextureValue>, InteriorValue, Boxed<NormalValue>,
+               std::shared_ptr<const ObjectValue>, Boxed<LightValue>, Boxed<CameraSpec>, Boxed<Xform>,
+               std::shared_ptr<const MacroDef>, std::shared_ptr<FileHandle>, Boxed<Unsupported>>
       value;
 };
 

@@ -3,6 +3,7 @@ add_library(povc_trace
   bvh.cpp
   csg.cpp
   noise.cpp
+  normal.cpp
   pattern.cpp
   image_file.cpp
   ir_dump.cpp

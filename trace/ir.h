@@ -195,6 +195,32 @@ struct Pattern {
   std::vector<PatternMapEntry> map;  // sorted by value, never empty
 };
 
+// A surface normal's pattern (trace/normal.cpp): POV-Ray 3.7's normal-only patterns, each with
+// its own formula, or `Slope`: a pigment pattern whose slope, sampled around the point, tilts it.
+enum class NormalKind : uint8_t { Bumps, Dents, Wrinkles, Ripples, Waves, Quilted, Slope };
+
+// One entry of a slope_map: at `value`, the surface's height and its slope.
+struct SlopeMapEntry {
+  double value = 0;
+  double height = 0, slope = 0;
+};
+
+// normal { PATTERN amount modifiers }: `pattern` holds the transform, turbulence, frequency,
+// phase and noise generator (and, for Slope, the pigment pattern itself; its map unused).
+struct Normal {
+  NormalKind kind = NormalKind::Bumps;
+  double amount = 0.5;     // bump_size
+  double accuracy = 0.02;  // the distance the slope is sampled at
+  bool no_bump_scale = false;
+  double control0 = 1, control1 = 1;  // quilted
+  Pattern pattern;
+  // A normal's way between world and pattern space (to_pattern's inverse transpose, and back).
+  glm::dmat3 normal_to_pattern{1.0};
+  glm::dmat3 normal_to_world{1.0};
+  std::vector<SlopeMapEntry> slope_map;  // empty: the pattern's value as it is
+};
+inline constexpr uint32_t kNoNormal = 0xffffffffu;
+
 // sky_sphere { pigment ... }: the pigments (layered, the first at the bottom) evaluated at the
 // direction of a ray that meets nothing, after the sky's inverse transform.
 struct SkySphere {
@@ -231,6 +257,7 @@ struct Object {
   ObjectTransform transform;
   Pigment pigment;
   uint32_t finish = 0;  // index into Scene::finishes
+  uint32_t normal = kNoNormal;  // index into Scene::normals: the surface normal's pattern, if any
   bool no_shadow = false;
   bool finite = true;    // false for plane and quadric: no bounding box, tested on every ray
   bool inverse = false;  // `inverse`: inside and outside swapped (a difference's later children)
@@ -306,6 +333,7 @@ struct Settings {
   // The exponent each clamped channel takes on its way to the file: POV-Ray 3.7's
   // assumed_gamma over the file's gamma (1: linear output, the assignment's rule).
   double output_gamma = 1;
+  int number_of_waves = 10;  // global_settings { number_of_waves }: the ripples and waves normals'
 };
 
 // fog { ... }: constant fog (type 1) or ground fog (type 2, denser below `offset` along `up`,
@@ -327,6 +355,7 @@ struct Scene {
   std::vector<std::pair<uint32_t, uint32_t>> shared_media;
   std::vector<Finish> finishes;
   std::vector<Pattern> patterns;  // the patterned pigments' patterns, indexed by Pigment::pattern
+  std::vector<Normal> normals;    // the surfaces' normal patterns, indexed by Object::normal
   SkySphere sky;                  // no pigments: no sky_sphere
   std::vector<Fog> fogs;
   std::vector<Light> lights;

@@ -7,6 +7,7 @@
 #include "ast/stack_limit.h"
 #include "trace/light.h"
 #include "trace/lighting.h"
+#include "trace/normal.h"
 #include "trace/pattern.h"
 #include "trace/refraction.h"
 
@@ -87,7 +88,14 @@ Vec3 Tracer::shade(const Ray& ray, const Hit& hit, const InteriorStack& media, i
   const ir::Pigment& pigment = object.pigment.pattern == ir::kNoPattern
                                    ? object.pigment
                                    : (evaluated = evaluate_pigment(scene_, object.pigment, p));
-  const Vec3 n = glm::dot(hit.normal, d) > 0 ? -hit.normal : hit.normal;
+  const Vec3 raw = glm::dot(hit.normal, d) > 0 ? -hit.normal : hit.normal;
+  // A normal pattern tilts the normal everything below is shaded with; the surface's own one
+  // still keeps reflected rays out of it.
+  const bool tilted = object.normal < scene_.normals.size();
+  const Vec3 n = tilted ? perturb_normal(scene_.normals[object.normal], p, raw, s.number_of_waves) : raw;
+  auto mirror_ray = [&](const Vec3& normal) {
+    return tilted ? reflect_tilted(d, normal, raw) : glm::normalize(mirror(d, normal));
+  };
 
   Vec3 colour = ambient_term(pigment, finish, s.ambient_light);
 
@@ -130,20 +138,21 @@ Vec3 Tracer::shade(const Ray& ray, const Hit& hit, const InteriorStack& media, i
       colour += fil * trace({p, d}, inner, level, true, w, RayKind::Refracted, nesting + 1);
     } else {
       Vec3 bent;
-      if (refract(d, n, eta, bent)) {
+      // A tilted normal may face away from the ray: POV-Ray refracts through its ray-facing side.
+      const Vec3 facing = tilted && glm::dot(d, n) > 0 ? -n : n;
+      if (refract(d, facing, eta, bent)) {
         colour += fil * trace({p, bent}, inner, level, false, w, RayKind::Refracted, nesting + 1);
       } else {
         // The mirror ray stays in the medium it came from, and is added unfiltered.
         total_internal_reflection = true;
-        colour +=
-            trace({p, glm::normalize(mirror(d, n))}, media, level, false, w, RayKind::Reflected, nesting + 1);
+        colour += trace({p, mirror_ray(n)}, media, level, false, w, RayKind::Reflected, nesting + 1);
       }
     }
   }
 
   // Reflection, unless total internal reflection already traced the mirror ray.
   if (!total_internal_reflection && finish.reflection != Vec3(0.0)) {
-    colour += finish.reflection * trace({p, glm::normalize(mirror(d, n))}, media, level, false,
+    colour += finish.reflection * trace({p, mirror_ray(n)}, media, level, false,
                                         weight * max3(finish.reflection), RayKind::Reflected, nesting + 1);
   }
   return colour;
