@@ -134,7 +134,7 @@ Symbol Interpreter::read_rvalue() {
         read_normal_body(open, n, unsupported);
         Symbol s;
         s.kind = Kind::Normal;
-        s.value = Boxed<NormalValue>(*n);
+        s.value = n;
         return finish(std::move(s));
       }
       case kw("interior"): {

@@ -192,7 +192,6 @@ std::vector<Entry> make_entries() {
   for (std::string_view g : {"radiosity", "photons", "subsurface"}) add(Context::Global, g, "");
   add(Context::Global, "charset", "", true, A::Word);
   add(Context::Global, "max_intersections", "", true, A::Float);
-  add(Context::Global, "number_of_waves", "", true, A::Float);  // only the waves and ripples patterns
   add(Context::Global, "hf_gray_16", "", true, A::OptionalFloat);
   add(Context::Global, "irid_wavelength", "", true, A::Vector);
   add(Context::Global, "mm_per_unit", "", true, A::Float);

@@ -227,13 +227,20 @@ bool Interpreter::read_normal_modifier(const Tok& t, NormalValue& target) {
 void Interpreter::read_normal_body(const Tok& open, std::shared_ptr<const NormalValue>& target,
                                    std::optional<Unsupported>& unsupported, bool pattern_optional) {
   NormalValue nv = target ? *target : NormalValue{};
+  // `normal { N }` alone shares N's value, as a scene's many objects of one normal should.
+  std::shared_ptr<const NormalValue> base_value;
+  bool changed = false;
   bool first = true;
   bool go_on = true;
   read_block_items(open, "normal", kNormalItems, [&](const Tok& t) {
     if (auto base = leading_base(t, first, Kind::Normal, kNormalItems, unsupported)) {
-      if (*base) nv = std::get<Boxed<NormalValue>>((*base)->value);
+      if (*base) {
+        base_value = std::get<std::shared_ptr<const NormalValue>>((*base)->value);
+        nv = *base_value;
+      }
       return true;
     }
+    changed = true;
     if (t.is(ast::TokenKind::Keyword)) {
       const bool had = unsupported.has_value();
       if (read_normal_pattern(t, nv, unsupported)) return true;
@@ -253,7 +260,7 @@ void Interpreter::read_normal_body(const Tok& open, std::shared_ptr<const Normal
   });
   if (go_on && !unsupported && !nv.has_pattern && !pattern_optional)
     fail(open.range, "this normal has no pattern", "name one first, as in 'normal { bumps 0.5 }'");
-  target = std::make_shared<const NormalValue>(std::move(nv));
+  target = base_value && !changed ? base_value : std::make_shared<const NormalValue>(std::move(nv));
 }
 
 }  // namespace povc::lower

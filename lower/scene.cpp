@@ -54,7 +54,7 @@ constexpr std::string_view kLightItems[] = {"color",
                                             "media_interaction",
                                             "media_attenuation"};
 constexpr std::string_view kGlobalItems[] = {"ambient_light", "max_trace_level", "adc_bailout",
-                                             "noise_generator", "assumed_gamma"};
+                                             "noise_generator", "assumed_gamma",   "number_of_waves"};
 constexpr std::string_view kBackgroundItems[] = {"color", "colour", "rgb",  "rgbf",   "rgbt",    "rgbft",
                                                  "red",   "green",  "blue", "filter", "transmit"};
 
@@ -578,6 +578,16 @@ void Interpreter::read_global_settings(std::optional<Unsupported>& unsupported) 
             n = 256;
           }
           out_.set_max_trace_level(n);
+          return true;
+        }
+        case kw("number_of_waves"): {
+          skip();
+          const Tok v = peek();
+          const double n = read_float("a value after 'number_of_waves'");
+          // POV-Ray refuses 0; povc bounds the work of a ripples or waves normal too.
+          if (!(n >= 1 && n <= 100000))
+            fail(v.range, fmt::format("the number_of_waves is 1 to 100000, not {}", n));
+          out_.set_number_of_waves(static_cast<int>(n));
           return true;
         }
         case kw("noise_generator"): {

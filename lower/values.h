@@ -268,7 +268,8 @@ struct Symbol {
   Kind kind = Kind::Invalid;
   SourceRange declared;  // the name in its (latest) declaration
   std::variant<std::monostate, Value, std::string, std::shared_ptr<ArrayValue>, PigmentValue,
-               Boxed<FinishValue>, Boxed<TextureValue>, InteriorValue, Boxed<NormalValue>,
+               Boxed<FinishValue>, Boxed<TextureValue>, InteriorValue,
+               std::shared_ptr<const NormalValue>,
                std::shared_ptr<const ObjectValue>, Boxed<LightValue>, Boxed<CameraSpec>, Boxed<Xform>,
                std::shared_ptr<const MacroDef>, std::shared_ptr<FileHandle>, Boxed<Unsupported>>
       value;

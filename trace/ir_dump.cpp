@@ -138,6 +138,16 @@ std::string dump(const Scene& scene) {
       }
     }
   }
+  if (!scene.normals.empty()) {
+    line(fmt::format("normals {}", scene.normals.size()));
+    for (size_t k = 0; k < scene.normals.size(); ++k) {
+      const Normal& n = scene.normals[k];
+      line(fmt::format("  normal {} kind {} pattern {} amount {} accuracy {} slope_map {}", k,
+                       static_cast<int>(n.kind), static_cast<int>(n.pattern.kind), num(n.amount),
+                       num(n.accuracy), n.slope_map.size()));
+      if (!n.pattern.identity) line(fmt::format("    to_pattern {}", matrix(n.pattern.to_pattern)));
+    }
+  }
   if (!scene.sky.pigments.empty()) {
     std::string sky = "sky_sphere";
     for (const Pigment& c : scene.sky.pigments)
@@ -153,6 +163,7 @@ std::string dump(const Scene& scene) {
                      num(p.transmit), o.finish, o.no_shadow ? " no_shadow" : "",
                      o.finite ? "" : " infinite", o.inverse ? " inverse" : "", o.part ? " part" : ""));
     if (p.pattern != kNoPattern) line(fmt::format("    pattern {}", p.pattern));
+    if (o.normal != kNoNormal) line(fmt::format("    normal {}", o.normal));
     if (!o.transform->identity) line(fmt::format("    to_world {}", matrix(o.transform->to_world)));
     if (o.finite) {
       const Aabb box = world_bounds(scene, static_cast<uint32_t>(k));

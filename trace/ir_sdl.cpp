@@ -127,6 +127,49 @@ std::string pigment_body(const Scene& scene, const Pigment& p) {
   return out;
 }
 
+const char* normal_word(NormalKind k) {
+  switch (k) {
+    case NormalKind::Bumps: return "bumps";
+    case NormalKind::Dents: return "dents";
+    case NormalKind::Wrinkles: return "wrinkles";
+    case NormalKind::Ripples: return "ripples";
+    case NormalKind::Waves: return "waves";
+    case NormalKind::Quilted: return "quilted";
+    case NormalKind::Slope: return "";
+  }
+  return "bumps";
+}
+
+// A normal's body (between its braces); like a pigment's, its transform is from world space.
+std::string normal_body(const Normal& n) {
+  const Pattern& t = n.pattern;
+  std::string out = n.kind == NormalKind::Slope ? pattern_word(t.kind) : normal_word(n.kind);
+  if (n.kind == NormalKind::Slope && t.kind == PatternKind::Gradient) out += " " + vec(t.gradient);
+  out += " " + num(n.amount);
+  if (n.kind == NormalKind::Slope) {
+    out += fmt::format(" accuracy {} {} frequency {} phase {}", num(n.accuracy), wave_word(t.wave),
+                       num(t.frequency), num(t.phase));
+    if (t.wave == Wave::Poly) out += fmt::format(" {}", num(t.exponent));
+    if (t.kind == PatternKind::Agate) out += fmt::format(" agate_turb {}", num(t.agate_turb));
+    if (!n.slope_map.empty()) {
+      out += " slope_map {";
+      for (const SlopeMapEntry& e : n.slope_map)
+        out += fmt::format(" [{} <{}, {}>]", num(e.value), num(e.height), num(e.slope));
+      out += " }";
+    }
+  }
+  if (n.kind == NormalKind::Ripples || n.kind == NormalKind::Waves)
+    out += fmt::format(" frequency {} phase {}", num(t.frequency), num(t.phase));
+  if (n.kind == NormalKind::Quilted) out += fmt::format(" control0 {} control1 {}", num(n.control0), num(n.control1));
+  if (t.noise_generator != 2) out += fmt::format(" noise_generator {}", t.noise_generator);
+  if (t.has_turbulence)
+    out += fmt::format(" turbulence {} octaves {} omega {} lambda {}", vec(t.turbulence), t.octaves,
+                       num(t.omega), num(t.lambda));
+  if (n.no_bump_scale) out += " no_bump_scale";
+  if (!t.identity) out += " " + matrix(glm::inverse(t.to_pattern));
+  return out;
+}
+
 // One object, a CSG node with its children and clips inside it (their transforms are whole, so
 // the node has none); a child's surface is its own, so the node's is not written.
 void object_sdl(const Scene& scene, const Object& o, std::string& out) {
@@ -144,6 +187,7 @@ void object_sdl(const Scene& scene, const Object& o, std::string& out) {
     out += "\n";
     if (!o.transform->identity) out += "  " + matrix(o.transform->to_world) + "\n";
     out += "  pigment { " + pigment_body(scene, o.pigment) + " }\n";
+    if (o.normal < scene.normals.size()) out += "  normal { " + normal_body(scene.normals[o.normal]) + " }\n";
     out += fmt::format(
         "  finish {{ ambient rgb {} diffuse {} brilliance {} phong {} phong_size {} specular {} roughness {}",
         vec(f.ambient), num(f.diffuse), num(f.brilliance), num(f.phong), num(f.phong_size), num(f.specular),
@@ -168,6 +212,7 @@ std::string print_sdl(const Scene& scene, const std::string& source) {
   out += fmt::format("global_settings {{ assumed_gamma {} ambient_light rgb {} max_trace_level {} adc_bailout {} }}\n",
                      s.output_gamma == 1 ? "1.0" : num(s.output_gamma), vec(s.ambient_light), s.max_depth,
                      num(s.min_weight));
+  if (s.number_of_waves != 10) out += fmt::format("global_settings {{ number_of_waves {} }}\n", s.number_of_waves);
   out += fmt::format("background {{ rgb {} }}\n", vec(s.background));
   const Camera& c = scene.camera;
   out += "camera { ";
