@@ -1,1 +1,1 @@
-sphere { 0, 1 normal { bumps 0.5 } }
+sphere { 0, 1 interior_texture { pigment { rgb 1 } } }
