@@ -162,7 +162,7 @@ std::vector<Entry> make_entries() {
   for (std::string_view m : kPatternModifiers)
     if (!is_in(kPigmentPatternModifiers, m) && m != "slope_map" && m != "accuracy")
       add(Context::Normal, m, "");
-  for (std::string_view m : {"normal_map", "bump_map"}) add(Context::Normal, m, "");
+  add(Context::Normal, "bump_map", "");
   // Finishes.
   for (std::string_view f : {"crand", "conserve_energy", "emission", "irid", "reflection_exponent",
                              "subsurface", "fresnel", "albedo"}) {

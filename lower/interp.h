@@ -299,10 +299,17 @@ class Interpreter {
   // normal { ... }'s items (normal.cpp); `target` is shared, so a change makes a new value. Only
   // #default's normal may lack a pattern (`pattern_optional`).
   void read_normal_body(const Tok& open, std::shared_ptr<const NormalValue>& target,
-                        std::optional<Unsupported>& unsupported, bool pattern_optional = false);
+                        std::optional<Unsupported>& unsupported, bool pattern_optional = false,
+                        uint16_t close = '}');
   bool read_normal_pattern(const Tok& t, NormalValue& target, std::optional<Unsupported>& unsupported);
   bool read_normal_modifier(const Tok& t, NormalValue& target);
+  bool read_normal_list(const Tok& word, ir::PatternKind kind, NormalValue& target,
+                        std::optional<Unsupported>& unsupported);
   void read_slope_map(std::vector<ir::SlopeMapEntry>& map);
+  // `normal_map { [v NORMAL_BODY] ... }` after its keyword; false if an entry used a feature povc
+  // lacks (recorded in `unsupported`). normal_nesting_: how deeply normals hold normals.
+  bool read_normal_map(std::vector<NormalValue::Entry>& map, std::optional<Unsupported>& unsupported);
+  int normal_nesting_ = 0;
   void read_interior_body(const Tok& open, InteriorValue& target, std::optional<Unsupported>& unsupported);
   // A transform item at the read position (translate, rotate, scale, matrix, transform), if any.
   std::optional<Xform> read_transform_item();

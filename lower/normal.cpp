@@ -17,14 +17,16 @@ using grammar::kw;
 namespace {
 
 constexpr std::string_view kNormalItems[] = {
-    "bumps",           "dents",     "wrinkles",      "ripples",    "waves",        "quilted",
-    "bump_size",       "accuracy",  "slope_map",     "frequency",  "phase",        "turbulence",
-    "octaves",         "omega",     "lambda",        "control0",   "control1",     "no_bump_scale",
-    "ramp_wave",       "sine_wave", "triangle_wave", "cubic_wave", "scallop_wave", "poly_wave",
-    "noise_generator", "translate", "rotate",        "scale",      "matrix",       "transform"};
+    "normal_map", "brick_size", "mortar",        "bumps",      "dents",        "wrinkles",  "ripples",
+    "waves",      "quilted",    "bump_size",     "accuracy",   "slope_map",    "frequency", "phase",
+    "turbulence", "octaves",    "omega",         "lambda",     "control0",     "control1",  "no_bump_scale",
+    "ramp_wave",  "sine_wave",  "triangle_wave", "cubic_wave", "scallop_wave", "poly_wave", "noise_generator",
+    "translate",  "rotate",     "scale",         "matrix",     "transform"};
 
 // POV-Ray's limit on a map's entries.
 constexpr size_t kMaxSlopeEntries = 256;
+// How deeply normal_maps may hold normal_maps.
+constexpr int kMaxNormalNesting = 64;
 
 // The normal-only patterns, with formulas of their own.
 std::optional<ir::NormalKind> normal_only_kind(uint16_t id) {
@@ -76,8 +78,8 @@ bool Interpreter::read_normal_pattern(const Tok& t, NormalValue& target,
     nm.kind = *kind;
     if (*kind == ir::NormalKind::Quilted) nm.control0 = nm.control1 = 1.0;
   } else if (const auto pigment = pigment_pattern_kind(t)) {
-    // A list pattern takes a list of normals, and average a normal_map: not read by povc yet.
-    if (is_list_pattern(*pigment) || t.id == kw("average")) {
+    // average takes a normal_map of its own kind: not read by povc yet.
+    if (t.id == kw("average")) {
       if (!unsupported)
         unsupported = Unsupported{fmt::format("pattern '{}' in a normal", t.text), t.range, {}};
       skip_block_rest();
@@ -86,6 +88,7 @@ bool Interpreter::read_normal_pattern(const Tok& t, NormalValue& target,
     skip();
     nm.kind = ir::NormalKind::Slope;
     p.kind = *pigment;
+    if (is_list_pattern(*pigment) && !read_normal_list(t, *pigment, target, unsupported)) return false;
     if (*pigment == ir::PatternKind::Marble || *pigment == ir::PatternKind::Wood) p.wave = ir::Wave::Triangle;
     if (*pigment == ir::PatternKind::Agate) p.has_turbulence = true;
     if (*pigment == ir::PatternKind::Gradient) {
@@ -101,6 +104,66 @@ bool Interpreter::read_normal_pattern(const Tok& t, NormalValue& target,
   target.has_pattern = true;
   accept_punct(',');
   if (optional_float_follows()) nm.amount = read_float("the normal's amount (a float)");
+  return true;
+}
+
+// A list pattern's normals, `normal { ... }` each (checker and brick take 2, hexagon 3), at the
+// values 0, 1, 2 the pattern gives; false if one used a feature povc lacks.
+bool Interpreter::read_normal_list(const Tok& word, ir::PatternKind kind, NormalValue& target,
+                                   std::optional<Unsupported>& unsupported) {
+  const int count = kind == ir::PatternKind::Hexagon ? 3 : 2;
+  std::vector<NormalValue::Entry> list;
+  while (static_cast<int>(list.size()) < count && peek().is_kw(kw("normal"))) {
+    skip();
+    const Tok open = open_block("normal");
+    NormalValue::Entry e{static_cast<double>(list.size()), default_texture_.normal};
+    const bool had = unsupported.has_value();
+    read_normal_body(open, e.normal, unsupported);
+    if (!had && unsupported) {
+      skip_block_rest();
+      return false;
+    }
+    list.push_back(std::move(e));
+    accept_punct(',');
+  }
+  if (static_cast<int>(list.size()) < count)
+    fail(word.range, fmt::format("povc reads '{}' in a normal with its {} normals written out, as in "
+                                 "'{} normal {{ bumps }} normal {{ dents }}{}'",
+                                 word.text, count, word.text, count == 3 ? " normal { wrinkles }" : ""));
+  target.map = std::move(list);
+  return true;
+}
+
+// `normal_map { [v NORMAL_BODY] ... }`, after the keyword.
+bool Interpreter::read_normal_map(std::vector<NormalValue::Entry>& map,
+                                  std::optional<Unsupported>& unsupported) {
+  const Tok open = open_block("normal_map");
+  std::vector<NormalValue::Entry> out;
+  for (;;) {
+    const Tok t = peek();
+    if (t.is_punct('}')) {
+      skip();
+      break;
+    }
+    if (t.is_end()) fail_unclosed(open, "normal_map");
+    const Tok bracket =
+        expect_punct('[', "expected '[' to start an entry of the normal_map, or '}' to close it");
+    NormalValue::Entry e;
+    e.value = read_float("the entry's value (a float)");
+    accept_punct(',');
+    e.normal = default_texture_.normal;
+    const bool had = unsupported.has_value();
+    read_normal_body(bracket, e.normal, unsupported, false, ']');
+    if (!had && unsupported) {
+      skip_block_rest();  // the entry's rest and the map's '}' are passed over: now the normal's
+      return false;
+    }
+    out.push_back(std::move(e));
+    if (out.size() > kMaxSlopeEntries)
+      fail(t.range, fmt::format("a normal_map holds at most {} entries", kMaxSlopeEntries));
+  }
+  if (out.empty()) fail(open.range, "a normal_map needs at least one entry");
+  map = std::move(out);
   return true;
 }
 
@@ -207,6 +270,19 @@ bool Interpreter::read_normal_modifier(const Tok& t, NormalValue& target) {
       skip();
       p.lambda = static_cast<float>(read_float(name));
       return true;
+    case kw("mortar"):
+      skip();
+      p.mortar = read_float(name);
+      return true;
+    case kw("brick_size"): {
+      skip();
+      const Value v = read_numeric({"the brick_size (a float or a vector)"});
+      const Vec3 size = v.kind == NumKind::Float ? Vec3(v.c[0]) : Vec3(v.c[0], v.c[1], v.c[2]);
+      if (!(size.x != 0 && size.y != 0 && size.z != 0))
+        fail(t.range, "the brick_size must not be zero in any direction");
+      p.brick_size = size;
+      return true;
+    }
     case kw("agate_turb"):
       skip();
       p.agate_turb = read_float(name);
@@ -225,14 +301,22 @@ bool Interpreter::read_normal_modifier(const Tok& t, NormalValue& target) {
 }
 
 void Interpreter::read_normal_body(const Tok& open, std::shared_ptr<const NormalValue>& target,
-                                   std::optional<Unsupported>& unsupported, bool pattern_optional) {
+                                   std::optional<Unsupported>& unsupported, bool pattern_optional,
+                                   uint16_t close) {
+  struct Depth {
+    int& d;
+    explicit Depth(int& v) : d(++v) {}
+    ~Depth() { --d; }
+  } depth(normal_nesting_);
+  if (normal_nesting_ > kMaxNormalNesting)
+    fail(open.range, fmt::format("normals are nested more than {} deep here", kMaxNormalNesting));
   NormalValue nv = target ? *target : NormalValue{};
   // `normal { N }` alone shares N's value, as a scene's many objects of one normal should.
   std::shared_ptr<const NormalValue> base_value;
   bool changed = false;
   bool first = true;
   bool go_on = true;
-  read_block_items(open, "normal", kNormalItems, [&](const Tok& t) {
+  read_block_items(open, "normal", kNormalItems, close, [&](const Tok& t) {
     if (auto base = leading_base(t, first, Kind::Normal, kNormalItems, unsupported)) {
       if (*base) {
         base_value = std::get<std::shared_ptr<const NormalValue>>((*base)->value);
@@ -247,6 +331,16 @@ void Interpreter::read_normal_body(const Tok& open, std::shared_ptr<const Normal
       if (!had && unsupported) {
         go_on = false;
         return false;
+      }
+      if (t.is_kw(kw("normal_map"))) {
+        skip();
+        if (nv.params.kind != ir::NormalKind::Slope || is_list_pattern(nv.params.pattern.kind))
+          fail(t.range, "a normal_map follows a pigment pattern (such as gradient or bozo), as in POV-Ray");
+        if (!read_normal_map(nv.map, unsupported)) {
+          go_on = false;
+          return false;
+        }
+        return true;
       }
       if (read_normal_modifier(t, nv)) return true;
     }

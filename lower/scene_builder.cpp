@@ -191,6 +191,7 @@ uint32_t SceneBuilder::intern_normal(const std::shared_ptr<const NormalValue>& n
   if (!normal->has_pattern) return ir::kNoNormal;  // #default's normal before a pattern is named
   if (auto it = normal_index_.find(normal.get()); it != normal_index_.end()) return it->second;
   ir::Normal n = normal->params;
+  for (const NormalValue::Entry& e : normal->map) n.normal_map.push_back({e.value, intern_normal(e.normal)});
   // Normals go into pattern space by the inverse transpose of the point's map, and back by its
   // transpose.
   const glm::dmat3 linear(n.pattern.to_pattern);

@@ -117,6 +117,11 @@ struct NormalValue {
     return n;
   }();
   bool has_pattern = false;  // POV-Ray needs one (only #default's normal may lack it)
+  struct Entry {
+    double value = 0;
+    std::shared_ptr<const NormalValue> normal;
+  };
+  std::vector<Entry> map;  // normal_map, or a list pattern's normals (params.normal_map is left empty)
 };
 
 struct TextureValue {

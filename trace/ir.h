@@ -205,6 +205,12 @@ struct SlopeMapEntry {
   double height = 0, slope = 0;
 };
 
+// One entry of a normal_map (a list pattern's normals are entries at 0, 1, 2).
+struct NormalMapEntry {
+  double value = 0;
+  uint32_t normal = 0;  // index into Scene::normals
+};
+
 // normal { PATTERN amount modifiers }: `pattern` holds the transform, turbulence, frequency,
 // phase and noise generator (and, for Slope, the pigment pattern itself; its map unused).
 struct Normal {
@@ -218,6 +224,9 @@ struct Normal {
   glm::dmat3 normal_to_pattern{1.0};
   glm::dmat3 normal_to_world{1.0};
   std::vector<SlopeMapEntry> slope_map;  // empty: the pattern's value as it is
+  // Not empty: the pattern's value picks or blends these normals (normal_map, or a list
+  // pattern's normals), each applied in this normal's pattern space; `amount` is unused.
+  std::vector<NormalMapEntry> normal_map;
 };
 inline constexpr uint32_t kNoNormal = 0xffffffffu;
 

@@ -145,6 +145,7 @@ std::string dump(const Scene& scene) {
       line(fmt::format("  normal {} kind {} pattern {} amount {} accuracy {} slope_map {}", k,
                        static_cast<int>(n.kind), static_cast<int>(n.pattern.kind), num(n.amount),
                        num(n.accuracy), n.slope_map.size()));
+      for (const NormalMapEntry& e : n.normal_map) line(fmt::format("    [{} normal {}]", num(e.value), e.normal));
       if (!n.pattern.identity) line(fmt::format("    to_pattern {}", matrix(n.pattern.to_pattern)));
     }
   }

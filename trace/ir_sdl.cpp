@@ -140,13 +140,29 @@ const char* normal_word(NormalKind k) {
   return "bumps";
 }
 
-// A normal's body (between its braces); like a pigment's, its transform is from world space.
-std::string normal_body(const Normal& n) {
+// A normal's body (between its braces); like a pigment's, its transform is from world space, and
+// a normal_map's entries are in its pattern's space.
+std::string normal_body(const Scene& scene, const Normal& n) {
   const Pattern& t = n.pattern;
   std::string out = n.kind == NormalKind::Slope ? pattern_word(t.kind) : normal_word(n.kind);
   if (n.kind == NormalKind::Slope && t.kind == PatternKind::Gradient) out += " " + vec(t.gradient);
+  const bool list =
+      t.kind == PatternKind::Checker || t.kind == PatternKind::Hexagon || t.kind == PatternKind::Brick;
+  auto entry = [&](const NormalMapEntry& e) {
+    return e.normal < scene.normals.size() ? normal_body(scene, scene.normals[e.normal]) : std::string("bumps 0");
+  };
+  if (list) {
+    for (const NormalMapEntry& e : n.normal_map) out += " normal { " + entry(e) + " }";
+  }
   out += " " + num(n.amount);
-  if (n.kind == NormalKind::Slope) {
+  if (!list && !n.normal_map.empty()) {
+    out += " normal_map {";
+    for (const NormalMapEntry& e : n.normal_map) out += fmt::format(" [{} {}]", num(e.value), entry(e));
+    out += " }";
+  }
+  if (t.kind == PatternKind::Brick && n.kind == NormalKind::Slope)
+    out += fmt::format(" brick_size {} mortar {}", vec(t.brick_size), num(t.mortar));
+  if (n.kind == NormalKind::Slope && !list) {
     out += fmt::format(" accuracy {} {} frequency {} phase {}", num(n.accuracy), wave_word(t.wave),
                        num(t.frequency), num(t.phase));
     if (t.wave == Wave::Poly) out += fmt::format(" {}", num(t.exponent));
@@ -187,7 +203,7 @@ void object_sdl(const Scene& scene, const Object& o, std::string& out) {
     out += "\n";
     if (!o.transform->identity) out += "  " + matrix(o.transform->to_world) + "\n";
     out += "  pigment { " + pigment_body(scene, o.pigment) + " }\n";
-    if (o.normal < scene.normals.size()) out += "  normal { " + normal_body(scene.normals[o.normal]) + " }\n";
+    if (o.normal < scene.normals.size()) out += "  normal { " + normal_body(scene, scene.normals[o.normal]) + " }\n";
     out += fmt::format(
         "  finish {{ ambient rgb {} diffuse {} brilliance {} phong {} phong_size {} specular {} roughness {}",
         vec(f.ambient), num(f.diffuse), num(f.brilliance), num(f.phong), num(f.phong_size), num(f.specular),

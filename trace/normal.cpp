@@ -122,6 +122,25 @@ Vec3 normalised(const Vec3& v) {
   return len > 0.0 ? v / len : v;
 }
 
+// A normal_map's normals at the pattern point q, the normal `local` in pattern space: the entry
+// the pattern's value picks, or the two around it blended by it, as POV-Ray's blend map search.
+Vec3 from_map(const std::vector<ir::Normal>& normals, const ir::Normal& nm, const Vec3& q, const Vec3& local,
+              int number_of_waves) {
+  const std::vector<ir::NormalMapEntry>& map = nm.normal_map;
+  const double v = pattern_value(nm.pattern, q);
+  auto entry = [&](const ir::NormalMapEntry& e) {
+    return e.normal < normals.size() ? perturb_normal(normals, e.normal, q, local, number_of_waves) : local;
+  };
+  if (v >= map.back().value) return entry(map.back());
+  size_t next = 0;
+  while (v > map[next].value) ++next;
+  if (next == 0 || v == map[next].value) return entry(map[next]);
+  const ir::NormalMapEntry& a = map[next - 1];
+  const ir::NormalMapEntry& b = map[next];
+  const double wb = (v - a.value) / (b.value - a.value);
+  return (1.0 - wb) * entry(a) + wb * entry(b);
+}
+
 }  // namespace
 
 double quilt_cubic(double t, double control0, double control1) {
@@ -145,13 +164,19 @@ double slope_map_value(const std::vector<ir::SlopeMapEntry>& map, double v) {
          t2 * (2.0 * a.slope + b.slope + 3.0 * (a.height - b.height)) + t * a.slope + a.height;
 }
 
-Vec3 perturb_normal(const ir::Normal& nm, const Vec3& point, const Vec3& n, int number_of_waves) {
+Vec3 perturb_normal(const std::vector<ir::Normal>& normals, uint32_t index, const Vec3& point, const Vec3& n,
+                    int number_of_waves) {
+  const ir::Normal& nm = normals[index];
   // Into pattern space (POV-Ray's Warp_Normal), tilted there, and back (UnWarp_Normal); both
   // ways normalised unless no_bump_scale keeps the transforms' stretch on the bumps.
   Vec3 local = nm.normal_to_pattern * n;
   if (!nm.no_bump_scale) local = normalised(local);
   const Vec3 q = pattern_point(nm.pattern, point);
-  local += tilt(nm, q, number_of_waves);
+  if (nm.normal_map.empty()) {
+    local += tilt(nm, q, number_of_waves);
+  } else {
+    local = from_map(normals, nm, q, local, number_of_waves);
+  }
   if (!nm.no_bump_scale) local = normalised(local);
   return normalised(nm.normal_to_world * local);
 }

@@ -8,9 +8,11 @@ namespace povc::trace {
 
 using Vec3 = ir::Vec3;
 
-// The normal `n` (unit, facing the ray) tilted by the normal pattern at the world point `point`;
-// unit length. `number_of_waves` is the scene's (ripples and waves sum that many).
-Vec3 perturb_normal(const ir::Normal& normal, const Vec3& point, const Vec3& n, int number_of_waves);
+// The normal `n` (unit, facing the ray) tilted by the normal pattern normals[index] at the world
+// point `point`; unit length. `number_of_waves` is the scene's (ripples and waves sum that many).
+// A normal_map's entries are normals of the same list.
+Vec3 perturb_normal(const std::vector<ir::Normal>& normals, uint32_t index, const Vec3& point, const Vec3& n,
+                    int number_of_waves);
 
 // The mirror direction of the unit ray direction `d` off the tilted normal `n`, kept on the
 // ray's side of the surface's own normal `raw` as POV-Ray does (a tilted normal could send it

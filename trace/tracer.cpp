@@ -92,7 +92,7 @@ Vec3 Tracer::shade(const Ray& ray, const Hit& hit, const InteriorStack& media, i
   // A normal pattern tilts the normal everything below is shaded with; the surface's own one
   // still keeps reflected rays out of it.
   const bool tilted = object.normal < scene_.normals.size();
-  const Vec3 n = tilted ? perturb_normal(scene_.normals[object.normal], p, raw, s.number_of_waves) : raw;
+  const Vec3 n = tilted ? perturb_normal(scene_.normals, object.normal, p, raw, s.number_of_waves) : raw;
   auto mirror_ray = [&](const Vec3& normal) {
     return tilted ? reflect_tilted(d, normal, raw) : glm::normalize(mirror(d, normal));
   };

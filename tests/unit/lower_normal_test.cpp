@@ -128,10 +128,36 @@ TEST_CASE("lower normal: a misspelt pattern is an error naming it, with the near
 TEST_CASE("lower normal: a pattern povc lacks is named as not supported yet") {
   auto r = run("sphere { 0, 1 normal { crackle 0.5 } }");
   CHECK(listing_has(*r, "pattern 'crackle' is not supported by povc yet"));
-  auto l = run("sphere { 0, 1 normal { checker normal { bumps } normal { dents } } }");
-  CHECK(listing_has(*l, "pattern 'checker' in a normal is not supported by povc yet"));
-  auto m = run("sphere { 0, 1 normal { bumps normal_map { [0 bumps] [1 dents] } } }");
-  CHECK(listing_has(*m, "'normal_map' in a normal is not supported by povc yet"));
+  auto b = run("sphere { 0, 1 normal { bump_map { png \"x.png\" } } }");
+  CHECK(listing_has(*b, "'bump_map' in a normal is not supported by povc yet"));
+}
+
+TEST_CASE("lower normal: normal_map entries and a list pattern's normals are normals of their own") {
+  auto r =
+      run("sphere { 0, 1 normal { gradient x normal_map { [0.3 bumps 0.2] [0.7, dents] } } }\n"
+          "sphere { 0, 1 normal { hexagon normal { bumps } normal { dents }, normal { ripples } } }");
+  const ir::Normal& m = only_normal(*r, 0);
+  REQUIRE(m.normal_map.size() == 2);
+  CHECK(m.normal_map[0].value == doctest::Approx(0.3));
+  CHECK(r->scene->normals.at(m.normal_map[0].normal).kind == ir::NormalKind::Bumps);
+  CHECK(r->scene->normals.at(m.normal_map[0].normal).amount == doctest::Approx(0.2));
+  CHECK(r->scene->normals.at(m.normal_map[1].normal).kind == ir::NormalKind::Dents);
+  const ir::Normal& h = only_normal(*r, 1);
+  CHECK(h.pattern.kind == ir::PatternKind::Hexagon);
+  REQUIRE(h.normal_map.size() == 3);
+  CHECK(h.normal_map[2].value == doctest::Approx(2));
+  CHECK(r->scene->normals.at(h.normal_map[2].normal).kind == ir::NormalKind::Ripples);
+}
+
+TEST_CASE("lower normal: a list pattern without its normals, a normal_map after a normal-only pattern") {
+  auto a = run("sphere { 0, 1 normal { checker 0.5 } }");
+  CHECK(listing_has(*a, "1:24: error: povc reads 'checker' in a normal with its 2 normals written out"));
+  auto b = run("sphere { 0, 1 normal { bumps normal_map { [0 bumps] [1 dents] } } }");
+  CHECK(listing_has(*b, "error: a normal_map follows a pigment pattern"));
+  auto c = run("sphere { 0, 1 normal { bozo normal_map { } } }");
+  CHECK(listing_has(*c, "error: a normal_map needs at least one entry"));
+  auto d = run("sphere { 0, 1 normal { bozo normal_map { [0 crackle] } } }");
+  CHECK(listing_has(*d, "pattern 'crackle' is not supported by povc yet"));
 }
 
 TEST_CASE("lower normal: wrong values are errors at their place") {

@@ -27,6 +27,11 @@ ir::Normal normal_of(const std::string& surface, const std::string& before = "")
   return s.normals[s.objects[0].normal];
 }
 
+// One normal, perturbed on its own.
+Vec3 tilted(const ir::Normal& nm, const Vec3& p, const Vec3& n, int waves) {
+  return trace::perturb_normal(std::vector<ir::Normal>{nm}, 0, p, n, waves);
+}
+
 void check_normal_vec(const Vec3& v, double x, double y, double z) {
   CHECK(v.x == doctest::Approx(x));
   CHECK(v.y == doctest::Approx(y));
@@ -85,7 +90,7 @@ TEST_CASE("normal: bumps adds bump_size times POV-Ray's vector noise, then norma
   CHECK(nm.amount == doctest::Approx(0.4));
   const Vec3 p(0.3, 1.7, -2.2);
   const Vec3 expected = glm::normalize(Vec3(0, 1, 0) + 0.4 * trace::dnoise(p));
-  const Vec3 got = trace::perturb_normal(nm, p, Vec3(0, 1, 0), 10);
+  const Vec3 got = tilted(nm, p, Vec3(0, 1, 0), 10);
   check_normal_vec(got, expected.x, expected.y, expected.z);
   CHECK(glm::length(got) == doctest::Approx(1.0));
 }
@@ -95,7 +100,7 @@ TEST_CASE("normal: a scaled bumps normal samples the noise at the point scaled d
   const Vec3 p(0.3, 1.7, -2.2);
   // A uniform scale leaves the normal's direction alone; the noise is read at p / 0.5.
   const Vec3 expected = glm::normalize(Vec3(0, 1, 0) + 0.4 * trace::dnoise(p * 2.0));
-  check_normal_vec(trace::perturb_normal(nm, p, Vec3(0, 1, 0), 10), expected.x, expected.y, expected.z);
+  check_normal_vec(tilted(nm, p, Vec3(0, 1, 0), 10), expected.x, expected.y, expected.z);
 }
 
 TEST_CASE("normal: a gradient's slope tilts the normal against the gradient, whatever the accuracy") {
@@ -106,12 +111,11 @@ TEST_CASE("normal: a gradient's slope tilts the normal against the gradient, wha
     const ir::Normal nm = normal_of(std::string("normal { gradient x 0.75") + accuracy + " }");
     CHECK(nm.kind == ir::NormalKind::Slope);
     const Vec3 expected = glm::normalize(Vec3(-0.1, 1, 0));
-    check_normal_vec(trace::perturb_normal(nm, Vec3(0.5, 0.2, 0.3), Vec3(0, 1, 0), 10), expected.x,
-                     expected.y, expected.z);
+    check_normal_vec(tilted(nm, Vec3(0.5, 0.2, 0.3), Vec3(0, 1, 0), 10), expected.x, expected.y, expected.z);
   }
 }
 
 TEST_CASE("normal: amount 0 leaves the normal as it is") {
   const ir::Normal nm = normal_of("normal { wrinkles 0 }");
-  check_normal_vec(trace::perturb_normal(nm, Vec3(1.1, 2.2, 3.3), Vec3(0, 0, -1), 10), 0, 0, -1);
+  check_normal_vec(tilted(nm, Vec3(1.1, 2.2, 3.3), Vec3(0, 0, -1), 10), 0, 0, -1);
 }
