@@ -54,8 +54,8 @@ constexpr std::string_view kLightItems[] = {"color",
                                             "looks_like",
                                             "media_interaction",
                                             "media_attenuation"};
-constexpr std::string_view kGlobalItems[] = {"ambient_light",   "max_trace_level", "adc_bailout",
-                                             "noise_generator", "assumed_gamma",   "charset"};
+constexpr std::string_view kGlobalItems[] = {"ambient_light", "max_trace_level", "adc_bailout", "noise_generator",
+                                             "assumed_gamma", "charset", "number_of_waves"};
 constexpr std::string_view kBackgroundItems[] = {"color", "colour", "rgb",  "rgbf",   "rgbt",    "rgbft",
                                                  "red",   "green",  "blue", "filter", "transmit"};
 
@@ -622,6 +622,16 @@ void Interpreter::read_global_settings(std::optional<Unsupported>& unsupported) 
           }
           return true;
         }
+        case kw("number_of_waves"): {
+          skip();
+          const Tok v = peek();
+          const double n = read_float("a value after 'number_of_waves'");
+          // POV-Ray refuses 0; povc bounds the work of a ripples or waves normal too.
+          if (!(n >= 1 && n <= 100000))
+            fail(v.range, fmt::format("the number_of_waves is 1 to 100000, not {}", n));
+          out_.set_number_of_waves(static_cast<int>(n));
+          return true;
+        }
         case kw("noise_generator"): {
           skip();
           const Tok v = peek();
@@ -729,8 +739,10 @@ void Interpreter::run_default() {
       if (!unsupported) default_texture_.finish = f;
     } else if (t.is_kw(kw("normal"))) {
       skip();
-      if (at_punct('{')) skip_balanced();
-      unsupported = Unsupported{"'normal' (in #default)", t.range, {}};
+      const Tok open = open_block("normal");
+      std::shared_ptr<const NormalValue> n = default_texture_.normal;
+      read_normal_body(open, n, unsupported, true);
+      if (!unsupported) default_texture_.normal = n;
     } else {
       fail(t.range,
            fmt::format("expected texture, pigment, finish or normal in #default but found {}", describe(t)));

@@ -38,6 +38,8 @@ class SceneBuilder {
   void add_fog(const ir::Fog& fog) { scene_.fogs.push_back(fog); }
   // global_settings { noise_generator N }: the patterns that do not choose their own.
   void set_noise_generator(int n) { noise_generator_ = n; }
+  // global_settings { number_of_waves N }: the ripples and waves normals' sources.
+  void set_number_of_waves(int n) { scene_.settings.number_of_waves = n; }
   void set_sky_sphere(const std::vector<PigmentValue>& pigments, const Mat4& to_local);
   void set_adc_bailout(double v) { adc_bailout_ = v; }
   void set_output_gamma(double v) { scene_.settings.output_gamma = v; }
@@ -50,6 +52,10 @@ class SceneBuilder {
   void intern_pending();
   // The IR of a pigment: its patterns appended to the scene's (each pattern value once).
   ir::Pigment intern_pigment(const PigmentValue& pigment);
+  // The index of a texture's normal pattern in the scene's (each normal value once), or none.
+  uint32_t intern_normal(const std::shared_ptr<const NormalValue>& normal);
+  std::unordered_map<const NormalValue*, uint32_t> normal_index_;
+  std::vector<std::shared_ptr<const NormalValue>> normals_held_;  // keeps the keys alive
   std::unordered_map<const PatternValue*, uint32_t> pattern_index_;
   std::vector<std::shared_ptr<const PatternValue>> patterns_held_;  // keeps the keys alive
 

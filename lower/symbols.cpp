@@ -22,6 +22,7 @@ const char* kind_phrase(Kind k) {
     case Kind::PigmentMap: return "a pigment_map";
     case Kind::SkySphere: return "a sky_sphere";
     case Kind::Fog: return "a fog";
+    case Kind::Normal: return "a normal";
     case Kind::Object: return "an object";
     case Kind::Light: return "a light_source";
     case Kind::Camera: return "a camera";

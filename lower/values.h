@@ -113,10 +113,30 @@ struct MapValue {
   std::vector<PatternMapValue> entries;
 };
 
+// A normal { ... } as read: the IR's normal pattern, its transforms still to be added to as it moves
+// with what it is on (shared, as a pigment's pattern: a change makes a new one).
+struct NormalValue {
+  ir::Normal params = [] {
+    ir::Normal n;
+    n.pattern.noise_generator = 0;  // the scene's, unless the normal says
+    return n;
+  }();
+  bool has_pattern = false;  // POV-Ray needs one (only #default's normal may lack it)
+  struct Entry {
+    double value = 0;
+    std::shared_ptr<const NormalValue> normal;
+  };
+  std::vector<Entry> map;  // normal_map, or a list pattern's normals (params.normal_map is left empty)
+};
+
 struct TextureValue {
   PigmentValue pigment;
   FinishValue finish;
+  std::shared_ptr<const NormalValue> normal;  // null: the surface's own normal
 };
+
+// A texture moved with what it is on: its pigment's and normal's patterns.
+void transform_texture(TextureValue& texture, const Mat4& to_local);
 
 struct InteriorValue {
   std::optional<double> ior;  // unset: 1 (or a finish's 3.1 ior)
@@ -233,6 +253,7 @@ enum class Kind {
   PigmentMap,
   SkySphere,
   Fog,
+  Normal,
   Object,
   Light,
   Camera,
@@ -274,7 +295,7 @@ struct Symbol {
   Kind kind = Kind::Invalid;
   SourceRange declared;  // the name in its (latest) declaration
   std::variant<std::monostate, Value, std::string, std::shared_ptr<ArrayValue>, PigmentValue,
-               Boxed<FinishValue>, Boxed<TextureValue>, InteriorValue, Boxed<MapValue>, Boxed<SkySphereValue>,
+               Boxed<FinishValue>, Boxed<TextureValue>, InteriorValue, std::shared_ptr<const NormalValue>, Boxed<MapValue>, Boxed<SkySphereValue>,
                Boxed<ir::Fog>, std::shared_ptr<const ObjectValue>, Boxed<LightValue>, Boxed<CameraSpec>,
                Boxed<Xform>, std::shared_ptr<const MacroDef>, std::shared_ptr<FileHandle>, Boxed<Unsupported>>
       value;

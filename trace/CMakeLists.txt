@@ -3,6 +3,7 @@ add_library(povc_trace
   bvh.cpp
   csg.cpp
   noise.cpp
+  normal.cpp
   pattern.cpp
   height_image.cpp
   image_file.cpp
