@@ -102,7 +102,7 @@ constexpr std::string_view kPigmentPatterns[] = {
 constexpr std::string_view kPigmentPatternModifiers[] = {
     "color_map", "colour_map",      "pigment_map", "turbulence",    "octaves",   "omega",        "lambda",
     "frequency", "phase",           "ramp_wave",   "triangle_wave", "sine_wave", "scallop_wave", "cubic_wave",
-    "poly_wave", "noise_generator", "agate_turb",  "brick_size",    "mortar"};
+    "poly_wave", "noise_generator", "agate_turb",  "brick_size",    "mortar",    "warp"};
 
 template <size_t N>
 bool is_in(const std::string_view (&list)[N], std::string_view word) {

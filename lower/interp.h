@@ -298,6 +298,7 @@ class Interpreter {
   bool read_pigment_map(std::vector<PatternMapValue>& map, std::optional<Unsupported>& unsupported,
                         bool weights = false);
   void check_average(const PatternValue& pat, const std::optional<SourceRange>& at);
+  std::optional<ir::Warp> read_warp(std::optional<Unsupported>& unsupported);
   bool read_declared_map(const Tok& t, Kind kind, std::string_view block, std::vector<PatternMapValue>& map,
                          std::optional<Unsupported>& unsupported);
   int pigment_nesting_ = 0;

@@ -335,6 +335,116 @@ bool Interpreter::read_pigment_map(std::vector<PatternMapValue>& map, std::optio
   return true;
 }
 
+// A warp goes before the transforms written so far (POV-Ray's chain runs from the latest item
+// written): they become a step after it, and the pattern's to_pattern starts again.
+void add_warp(ir::Pattern& p, const ir::Warp& w) {
+  if (!p.identity) {
+    ir::Warp moved;
+    moved.to_local = p.to_pattern;
+    p.warps.insert(p.warps.begin(), moved);
+    p.to_pattern = Mat4(1.0);
+    p.identity = true;
+  }
+  p.warps.insert(p.warps.begin(), w);
+}
+
+namespace {
+
+// POV-Ray's checks of a repeated black hole: its centre at least a radius from the cell's
+// origin, its cells large enough to hold it.
+void check_black_hole(ir::Warp& w) {
+  if (!w.repeat) return;
+  for (int k = 0; k < 3; ++k) {
+    if (!(w.repeat_vector[k] > 0)) continue;
+    if (w.center[k] < w.radius) w.center[k] = w.radius;
+    w.repeat_vector[k] = std::max(w.repeat_vector[k], w.center[k] + w.radius);
+    if (w.repeat_vector[k] < 1e-10) w.repeat_vector[k] = 0;
+  }
+}
+
+}  // namespace
+
+// The body of `warp { ... }` after the keyword: turbulence, repeat or black_hole; nothing if
+// it is another warp, which povc does not have yet (recorded in `unsupported`).
+std::optional<ir::Warp> Interpreter::read_warp(std::optional<Unsupported>& unsupported) {
+  const Tok open = open_block("warp");
+  const Tok kind = next();
+  ir::Warp w;
+  auto option = [&](uint16_t id) { return accept_kw(id); };
+  if (kind.is_kw(kw("turbulence"))) {
+    w.kind = ir::WarpKind::Turbulence;
+    const Value v = read_numeric({"the turbulence (a float or a vector)"});
+    w.turbulence = v.kind == NumKind::Float ? Vec3(v.c[0]) : Vec3(v.c[0], v.c[1], v.c[2]);
+    for (;;) {
+      if (option(kw("octaves"))) {
+        const double o = read_float("a value after 'octaves'");
+        w.octaves = std::isnan(o) ? 1 : static_cast<int>(std::clamp(o, 1.0, 10.0));
+      } else if (option(kw("omega"))) {
+        w.omega = static_cast<float>(read_float("a value after 'omega'"));
+      } else if (option(kw("lambda"))) {
+        w.lambda = static_cast<float>(read_float("a value after 'lambda'"));
+      } else {
+        break;
+      }
+    }
+  } else if (kind.is_kw(kw("repeat"))) {
+    w.kind = ir::WarpKind::Repeat;
+    const Tok at = peek();
+    const Vec3 r = read_vector("the repeat's direction and width (a vector)");
+    const int axes = (r.x != 0) + (r.y != 0) + (r.z != 0);
+    if (axes != 1)
+      fail(at.range, axes == 0 ? "no axis given in the repeat" : "a warp repeats along one axis only");
+    w.axis = r.x != 0 ? 0 : r.y != 0 ? 1 : 2;
+    w.width = r[w.axis];
+    for (;;) {
+      if (option(kw("offset"))) {
+        w.offset = read_vector("the repeat's offset (a vector)");
+      } else if (option(kw("flip"))) {
+        const Vec3 f = read_vector("the repeat's flip (a vector)");
+        w.flip = Vec3(f.x != 0 ? -1 : 1, f.y != 0 ? -1 : 1, f.z != 0 ? -1 : 1);
+      } else {
+        break;
+      }
+    }
+  } else if (kind.is_kw(kw("black_hole"))) {
+    w.kind = ir::WarpKind::BlackHole;
+    w.center = read_vector("the black hole's centre (a vector)");
+    accept_punct(',');
+    const Tok at = peek();
+    w.radius = read_float("the black hole's radius (a float)");
+    if (!(w.radius > 0))
+      fail(at.range, fmt::format("the black hole's radius must be positive, not {}", w.radius));
+    for (;;) {
+      const Tok t = peek();
+      if (option(kw("strength"))) {
+        w.strength = read_float("a value after 'strength'");
+      } else if (option(kw("falloff"))) {
+        w.power = read_float("a value after 'falloff'");
+      } else if (option(kw("inverse"))) {
+        w.inverted = true;
+      } else if (option(kw("type"))) {
+        w.type = static_cast<int>(read_float("a value after 'type'"));
+      } else if (option(kw("repeat"))) {
+        w.repeat_vector = read_vector("the black hole's repeat (a vector)");
+        w.repeat = true;
+      } else if (t.is_kw(kw("turbulence"))) {
+        if (!unsupported) unsupported = Unsupported{"'turbulence' in a black_hole warp", t.range, {}};
+        skip_block_rest();
+        return std::nullopt;
+      } else {
+        break;
+      }
+    }
+    check_black_hole(w);
+  } else {
+    if (!unsupported) unsupported = Unsupported{fmt::format("'warp {{ {} }}'", kind.text), kind.range, {}};
+    skip_block_rest();
+    return std::nullopt;
+  }
+  expect_closing('}', open, "expected '}' to close the warp");
+  return w;
+}
+
 // An average pigment needs a pigment_map whose weights do not sum to 0 (POV-Ray divides by them).
 void Interpreter::check_average(const PatternValue& pat, const std::optional<SourceRange>& at) {
   if (!at) return;  // a declared average pigment, checked where it was made
@@ -414,6 +524,7 @@ void Interpreter::read_pigment_body(const Tok& open, PigmentValue& target,
       pat.params.to_pattern = old.to_pattern;
       pat.params.has_turbulence = old.has_turbulence;
       pat.params.turbulence = old.turbulence;
+      pat.params.warps = old.warps;
       pat.params.kind = w->kind;
       pat.params.noise_generator = 0;  // the scene's, unless the pattern says
       if (w->kind == PatternKind::Marble || w->kind == PatternKind::Wood)
@@ -534,6 +645,18 @@ void Interpreter::read_pigment_body(const Tok& open, PigmentValue& target,
           if (!(size.x != 0 && size.y != 0 && size.z != 0))
             fail(t.range, "the brick_size must not be zero in any direction");
           pat.params.brick_size = size;
+          return true;
+        }
+        case kw("warp"): {
+          skip();
+          need_pattern(t);
+          const std::optional<ir::Warp> w = read_warp(unsupported);
+          if (!w) {
+            skip_block_rest();
+            go_on = false;
+            return false;
+          }
+          add_warp(pat.params, *w);
           return true;
         }
         case kw("noise_generator"): {

@@ -98,6 +98,8 @@ bool pigment_may_transmit(const PigmentValue& pigment);
 
 // A pigment moved with what it is on: its pattern's point goes through the inverse first.
 void transform_pigment(PigmentValue& pigment, const Mat4& to_local);
+// `warp { ... }` added to a pattern's chain, before the transforms written so far.
+void add_warp(ir::Pattern& pattern, const ir::Warp& warp);
 
 // A finish with every item at its value, from ir::FinishItems' defaults: `finish {}` is exactly
 // the default.

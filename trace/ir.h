@@ -169,6 +169,31 @@ enum class PatternKind : uint8_t {
 };
 enum class Wave : uint8_t { Ramp, Triangle, Sine, Scallop, Cubic, Poly };
 
+// `warp { ... }` in a pattern, and the transforms written before one (POV-Ray keeps both in
+// one chain: trace/pattern.cpp applies them in order, after the pattern's to_pattern).
+enum class WarpKind : uint8_t { Transform, Turbulence, Repeat, BlackHole };
+struct Warp {
+  WarpKind kind = WarpKind::Transform;
+  Mat4 to_local{1.0};  // Transform: the point goes through it
+  // Turbulence: the point moved by POV-Ray's DTurbulence times `turbulence`.
+  Vec3 turbulence{0.0};
+  float lambda = 2.0f, omega = 0.5f;
+  int octaves = 6;
+  // Repeat: the space between 0 and `width` along `axis` repeated, each copy moved by
+  // `offset`, every other one mirrored where `flip` is -1.
+  int axis = 0;
+  double width = 1;
+  Vec3 offset{0.0}, flip{1.0};
+  // BlackHole: points within `radius` of `center` pulled towards it (pushed if `inverted`),
+  // the more the nearer by (1 - d / radius)^power * strength; repeated every `repeat_vector`.
+  Vec3 center{0.0};
+  double radius = 1, strength = 1, power = 2;
+  bool inverted = false;
+  int type = 0;  // POV-Ray moves points only for type 0
+  bool repeat = false;
+  Vec3 repeat_vector{0.0};
+};
+
 // One entry of a colour_map or pigment_map (a list's items are entries at 0, 1, 2).
 struct PatternMapEntry {
   double value = 0;
@@ -193,6 +218,7 @@ struct Pattern {
   double agate_turb = 1;
   Vec3 brick_size{8.0, 3.0, 4.5};
   double mortar = 0.5;
+  std::vector<Warp> warps;           // after to_pattern, before the turbulence; the latest written first
   std::vector<PatternMapEntry> map;  // sorted by value, never empty
 };
 

@@ -99,6 +99,27 @@ const char* wave_word(Wave w) {
   return "ramp_wave";
 }
 
+// A warp of a pattern's chain as written: a transform as its matrix.
+std::string warp_sdl(const Warp& w) {
+  switch (w.kind) {
+    case WarpKind::Transform: return matrix(glm::inverse(w.to_local));
+    case WarpKind::Turbulence:
+      return fmt::format("warp {{ turbulence {} octaves {} omega {} lambda {} }}", vec(w.turbulence),
+                         w.octaves, num(w.omega), num(w.lambda));
+    case WarpKind::Repeat: {
+      Vec3 r(0.0);
+      r[w.axis] = w.width;
+      const Vec3 flip(w.flip.x < 0 ? 1 : 0, w.flip.y < 0 ? 1 : 0, w.flip.z < 0 ? 1 : 0);
+      return fmt::format("warp {{ repeat {} offset {} flip {} }}", vec(r), vec(w.offset), vec(flip));
+    }
+    case WarpKind::BlackHole:
+      return fmt::format("warp {{ black_hole {}, {} strength {} falloff {}{} type {}{} }}", vec(w.center),
+                         num(w.radius), num(w.strength), num(w.power), w.inverted ? " inverse" : "", w.type,
+                         w.repeat ? " repeat " + vec(w.repeat_vector) : "");
+  }
+  return "";
+}
+
 // A pigment's body (what goes between its braces). A pattern's transform is from world space,
 // so the pigment is written after the object's own transform.
 std::string pigment_body(const Scene& scene, const Pigment& p) {
@@ -129,6 +150,7 @@ std::string pigment_body(const Scene& scene, const Pigment& p) {
   if (t.has_turbulence)
     out += fmt::format(" turbulence {} octaves {} omega {} lambda {}", vec(t.turbulence), t.octaves,
                        num(t.omega), num(t.lambda));
+  for (auto w = t.warps.rbegin(); w != t.warps.rend(); ++w) out += " " + warp_sdl(*w);
   if (!t.identity) out += " " + matrix(glm::inverse(t.to_pattern));
   return out;
 }

@@ -202,8 +202,51 @@ double pattern_value(const ir::Pattern& p, const Vec3& q) {
   return v;
 }
 
+namespace {
+
+// POV-Ray's repeat warp. The copy's number is a float there, which shows for large ones.
+Vec3 repeat_warp(const ir::Warp& w, const Vec3& q) {
+  const int a = w.axis;
+  const float block = static_cast<float>(std::floor(q[a] / w.width));
+  Vec3 r = q;
+  r[a] = q[a] - block * w.width;
+  if (static_cast<int>(block) & 1) {
+    r *= w.flip;
+    if (w.flip[a] < 0) r[a] = w.width + r[a];
+  }
+  return r + static_cast<double>(block) * w.offset;
+}
+
+// POV-Ray's black_hole warp (its `turbulence`, the uncertain centre, is not read: lower/).
+Vec3 black_hole_warp(const ir::Warp& w, const Vec3& q) {
+  Vec3 center = w.center;
+  if (w.repeat) {
+    for (int k = 0; k < 3; ++k)
+      if (w.repeat_vector[k] >= kEpsilon)
+        center[k] += w.repeat_vector[k] * std::floor(q[k] / w.repeat_vector[k]);
+  }
+  const Vec3 delta = q - center;
+  const double length = glm::length(delta);
+  if (length >= w.radius || w.type != 0) return q;
+  const double strength = std::min(std::pow((w.radius - length) / w.radius, w.power) * w.strength, 1.0);
+  return q + delta * (w.inverted ? -strength : strength);
+}
+
+Vec3 apply_warp(const ir::Warp& w, const Vec3& q) {
+  switch (w.kind) {
+    case ir::WarpKind::Transform: return Vec3(w.to_local * glm::dvec4(q, 1.0));
+    case ir::WarpKind::Turbulence: return q + dturbulence(q, {w.lambda, w.omega, w.octaves}) * w.turbulence;
+    case ir::WarpKind::Repeat: return repeat_warp(w, q);
+    case ir::WarpKind::BlackHole: return black_hole_warp(w, q);
+  }
+  return q;
+}
+
+}  // namespace
+
 Vec3 pattern_point(const ir::Pattern& p, const Vec3& world) {
   Vec3 q = p.identity ? world : Vec3(p.to_pattern * glm::dvec4(world, 1.0));
+  for (const ir::Warp& w : p.warps) q = apply_warp(w, q);
   if (p.has_turbulence && !turbulence_in_pattern(p.kind) && p.turbulence != Vec3(0.0))
     q += dturbulence(q, turbulence_params(p)) * p.turbulence;
   // POV-Ray holds the point within +-1e17.
