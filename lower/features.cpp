@@ -100,7 +100,7 @@ constexpr std::string_view kPigmentPatterns[] = {
 constexpr std::string_view kPigmentPatternModifiers[] = {
     "color_map", "colour_map",      "pigment_map", "turbulence",    "octaves",   "omega",        "lambda",
     "frequency", "phase",           "ramp_wave",   "triangle_wave", "sine_wave", "scallop_wave", "cubic_wave",
-    "poly_wave", "noise_generator", "agate_turb",  "brick_size",    "mortar"};
+    "poly_wave", "noise_generator", "agate_turb",  "brick_size",    "mortar",    "warp"};
 
 // What povc's normals read besides the pigment patterns (lower/normal.cpp).
 constexpr std::string_view kNormalPatterns[] = {"bumps", "dents", "wrinkles", "ripples", "waves", "quilted"};
