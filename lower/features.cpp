@@ -158,6 +158,7 @@ std::vector<Entry> make_entries() {
     if (!is_in(kPigmentPatternModifiers, m) && m != "slope_map" && m != "accuracy")
       add(Context::Normal, m, "");
   add(Context::Normal, "bump_map", "");
+  add(Context::Normal, "warp", "");
   // Finishes.
   for (std::string_view f : {"crand", "conserve_energy", "emission", "irid", "reflection_exponent",
                              "subsurface", "fresnel", "albedo"}) {

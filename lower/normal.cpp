@@ -126,10 +126,13 @@ bool Interpreter::read_normal_list(const Tok& word, ir::PatternKind kind, Normal
     list.push_back(std::move(e));
     accept_punct(',');
   }
-  if (static_cast<int>(list.size()) < count)
-    fail(word.range, fmt::format("povc reads '{}' in a normal with its {} normals written out, as in "
-                                 "'{} normal {{ bumps }} normal {{ dents }}{}'",
-                                 word.text, count, word.text, count == 3 ? " normal { wrinkles }" : ""));
+  if (static_cast<int>(list.size()) < count) {
+    // POV-Ray then reads the pattern's default colour map as a slope map: not built.
+    if (!unsupported)
+      unsupported = Unsupported{fmt::format("'{}' in a normal without its {} normals", word.text, count), word.range, {}};
+    skip_block_rest();
+    return false;
+  }
   target.map = std::move(list);
   return true;
 }

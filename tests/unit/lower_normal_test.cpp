@@ -151,7 +151,7 @@ TEST_CASE("lower normal: normal_map entries and a list pattern's normals are nor
 
 TEST_CASE("lower normal: a list pattern without its normals, a normal_map after a normal-only pattern") {
   auto a = run("sphere { 0, 1 normal { checker 0.5 } }");
-  CHECK(listing_has(*a, "1:24: error: povc reads 'checker' in a normal with its 2 normals written out"));
+  CHECK(listing_has(*a, "1:24: error: 'checker' in a normal without its 2 normals is not supported by povc yet"));
   auto b = run("sphere { 0, 1 normal { bumps normal_map { [0 bumps] [1 dents] } } }");
   CHECK(listing_has(*b, "error: a normal_map follows a pigment pattern"));
   auto c = run("sphere { 0, 1 normal { bozo normal_map { } } }");
