@@ -9,7 +9,7 @@ namespace {
 // A polynomial of degree `n`, coefficients highest power first.
 struct Poly {
   int n = -1;
-  double c[kMaxPolynomialDegree + 1] = {};
+  double c[kMaxPolynomialDegree + 1];  // c[0..n]; left uninitialised: a chain holds 36 of these
 
   double at(double x) const {
     double v = c[0];
@@ -153,6 +153,19 @@ int real_roots(const double* c, int n, double lo, double hi, double* roots) {
     if (!(x > lo && x < hi)) return 0;
     roots[0] = x;
     return 1;
+  }
+  if (p.n == 2) {
+    // The quadratic formula in the form that loses no digits to cancellation.
+    const double a = p.c[0], b = p.c[1], c = p.c[2];
+    const double disc = b * b - 4 * a * c;
+    if (disc < 0) return 0;
+    const double q = -0.5 * (b + std::copysign(std::sqrt(disc), b));
+    double x0 = q / a, x1 = q != 0 ? c / q : x0;
+    if (x0 > x1) std::swap(x0, x1);
+    int found = 0;
+    if (x0 > lo && x0 < hi) roots[found++] = x0;
+    if (x1 != x0 && x1 > lo && x1 < hi) roots[found++] = x1;
+    return found;
   }
   // No root lies beyond Cauchy's bound 1 + max |c_i / c_0|.
   double bound = 0;
