@@ -598,7 +598,8 @@ bool Interpreter::other_item(Context context, std::string_view block,
 
 // A modifier only the object's shape takes (torus's `sturm`), read into a changed copy of it;
 // also after `object { NAME`, as POV-Ray reads it.
-bool Interpreter::shape_modifier(ObjectValue& o, const Tok& keyword, std::optional<Unsupported>& unsupported) {
+bool Interpreter::shape_modifier(ObjectValue& o, const Tok& keyword,
+                                 std::optional<Unsupported>& unsupported) {
   const auto* model = std::get_if<ir::ModelRef>(&o.shape);
   if (!model || !*model) return false;
   // In `object { NAME sturm }` the word is the named shape's.
@@ -688,6 +689,8 @@ std::optional<Xform> Interpreter::read_transform_item() {
         }
       }
       auto x = from_matrix(m);
+      // Made from a value povc could not compute (a stand-in): the feature is what gets reported.
+      if (!x && unsupported_pending()) return Xform{};
       if (!x) fail(where, "this matrix is singular (it has no inverse)");
       return x;
     }
@@ -704,6 +707,8 @@ Xform Interpreter::read_transform_block() {
   if (t.is(ast::TokenKind::Identifier)) {
     skip();
     Symbol* s = symbols_.find(t.text);
+    if (s && s->kind == Kind::Unsupported)
+      fail_unsupported_use(t.range, t.text, std::get<Boxed<Unsupported>>(s->value));
     if (!s || s->kind != Kind::Transform) {
       fail(t.range, s ? fmt::format("expected a transform but '{}' is {}", t.text, kind_phrase(s->kind))
                       : fmt::format("undeclared identifier '{}'", t.text));
@@ -726,6 +731,8 @@ Xform Interpreter::read_transform_block() {
     } else if (n.is(ast::TokenKind::Identifier)) {
       skip();
       Symbol* s = symbols_.find(n.text);
+      if (s && s->kind == Kind::Unsupported)
+        fail_unsupported_use(n.range, n.text, std::get<Boxed<Unsupported>>(s->value));
       if (!s || s->kind != Kind::Transform) {
         fail(n.range, s ? fmt::format("expected a transform but '{}' is {}", n.text, kind_phrase(s->kind))
                         : fmt::format("undeclared identifier '{}'", n.text));
