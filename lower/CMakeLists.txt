@@ -4,6 +4,7 @@ add_library(povc_lower
   compile.cpp
   csg.cpp
   declare.cpp
+  function.cpp
   expr.cpp
   features.cpp
   fileio.cpp

@@ -181,6 +181,14 @@ Symbol Interpreter::read_rvalue() {
         if (fog) s.value = Boxed<ir::Fog>(*fog);
         return finish(std::move(s));
       }
+      case kw("function"): {
+        skip();
+        auto f = read_function(t, unsupported);
+        Symbol s;
+        s.kind = Kind::Function;
+        s.value = std::move(f);
+        return finish(std::move(s));
+      }
       case kw("transform"): {
         skip();
         Symbol s;

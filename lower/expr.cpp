@@ -9,6 +9,7 @@
 
 #include "grammar/keywords.h"
 #include "lower/interp.h"
+#include "trace/function.h"
 
 namespace povc::lower {
 
@@ -767,6 +768,8 @@ Interpreter::Expr Interpreter::identifier_value(const Tok& name) {
   if (s->kind == Kind::Array) {
     if (Symbol* element = array_element(*s, name, ElementUse::Read)) s = element;  // else the whole array
   }
+  if (s->kind == Kind::Function && at_punct('('))
+    return call_function(name, *std::get<std::shared_ptr<const ir::Function>>(s->value));
   switch (s->kind) {
     case Kind::Float:
     case Kind::Vector:

@@ -292,6 +292,23 @@ class Interpreter {
   Vec3 to_vector(const Value& v, SourceRange where);
   Colour to_colour(const Value& v);
 
+  // ---- user-defined functions (function.cpp) -----------------------------------------------------
+  // `function [(PARAMS)] { BODY }` after its keyword `keyword`: a float expression, `pattern { ... }`
+  // or `pigment { ... }`. Null if it used a feature povc lacks (recorded in `unsupported`).
+  std::shared_ptr<const ir::Function> read_function(const Tok& keyword, std::optional<Unsupported>& unsupported);
+  // `F(a, b, c)` in an expression of the scene: F run on the arguments' values.
+  Expr call_function(const Tok& name, const ir::Function& f);
+  struct FunctionBuild;
+  void fn_logical(FunctionBuild& b);
+  void fn_and(FunctionBuild& b);
+  void fn_relation(FunctionBuild& b);
+  void fn_sum(FunctionBuild& b);
+  void fn_product(FunctionBuild& b);
+  void fn_unary(FunctionBuild& b);
+  void fn_primary(FunctionBuild& b);
+  void fn_name(FunctionBuild& b, const Tok& name);
+  size_t fn_arguments(FunctionBuild& b, const Tok& name);
+
   // ---- declarations (declare.cpp) -------------------------------------------------------------------
   // The value of a #declare, a macro argument or an array element: anything POV-Ray allows on
   // the right of '='. A value using a feature povc lacks is a Kind::Unsupported symbol.

@@ -166,7 +166,7 @@ uint32_t SceneBuilder::add_csg(ir::Csg node, const TextureValue& texture, double
   return index;
 }
 
-ir::Pigment SceneBuilder::intern_pigment(const PigmentValue& pigment) {
+ir::Pigment pigment_ir(const PigmentValue& pigment, std::vector<ir::Pattern>& patterns, PatternIndex* index) {
   ir::Pigment out;
   const Colour& c = pigment.colour;
   out.color = c.rgb();
@@ -174,19 +174,26 @@ ir::Pigment SceneBuilder::intern_pigment(const PigmentValue& pigment) {
   out.transmit = c.t;
   if (!pigment.pattern) return out;
   const PatternValue* key = pigment.pattern.get();
-  if (auto it = pattern_index_.find(key); it != pattern_index_.end()) {
-    out.pattern = it->second;
-    return out;
+  if (index) {
+    if (auto it = index->find(key); it != index->end()) {
+      out.pattern = it->second;
+      return out;
+    }
   }
   ir::Pattern p = key->params;
   p.map.clear();
-  for (const PatternMapValue& e : key->map) p.map.push_back({e.value, intern_pigment(e.pigment)});
+  for (const PatternMapValue& e : key->map) p.map.push_back({e.value, pigment_ir(e.pigment, patterns, index)});
   if (p.map.empty()) p.map.push_back({});
-  out.pattern = static_cast<uint32_t>(scene_.patterns.size());
-  scene_.patterns.push_back(std::move(p));
-  pattern_index_.emplace(key, out.pattern);
-  patterns_held_.push_back(pigment.pattern);
+  out.pattern = static_cast<uint32_t>(patterns.size());
+  patterns.push_back(std::move(p));
+  if (index) index->emplace(key, out.pattern);
   return out;
+}
+
+ir::Pigment SceneBuilder::intern_pigment(const PigmentValue& pigment) {
+  // The pattern values are kept alive, so that their addresses stay unique keys.
+  if (pigment.pattern && !pattern_index_.contains(pigment.pattern.get())) patterns_held_.push_back(pigment.pattern);
+  return pigment_ir(pigment, scene_.patterns, &pattern_index_);
 }
 
 uint32_t SceneBuilder::intern_normal(const std::shared_ptr<const NormalValue>& normal) {

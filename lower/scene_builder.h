@@ -14,6 +14,11 @@
 
 namespace povc::lower {
 
+using PatternIndex = std::unordered_map<const PatternValue*, uint32_t>;
+// The IR of a pigment: its patterns appended to `patterns` (with `index`, each pattern value once).
+ir::Pigment pigment_ir(const PigmentValue& pigment, std::vector<ir::Pattern>& patterns,
+                       PatternIndex* index = nullptr);
+
 class SceneBuilder {
  public:
   explicit SceneBuilder(const CompileOptions& options);
@@ -56,7 +61,7 @@ class SceneBuilder {
   uint32_t intern_normal(const std::shared_ptr<const NormalValue>& normal);
   std::unordered_map<const NormalValue*, uint32_t> normal_index_;
   std::vector<std::shared_ptr<const NormalValue>> normals_held_;  // keeps the keys alive
-  std::unordered_map<const PatternValue*, uint32_t> pattern_index_;
+  PatternIndex pattern_index_;
   std::vector<std::shared_ptr<const PatternValue>> patterns_held_;  // keeps the keys alive
 
   const CompileOptions& options_;

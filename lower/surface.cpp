@@ -10,6 +10,7 @@
 #include "grammar/keywords.h"
 #include "lower/features.h"
 #include "lower/interp.h"
+#include "trace/function.h"
 #include "lower/scene_builder.h"
 #include "lower/transform.h"
 
@@ -131,6 +132,19 @@ bool starts_colour_expression(const Tok& t) {
       t.is_punct('+'))
     return true;
   return t.is(ast::TokenKind::Keyword) && grammar::is_colour_keyword(t.id);
+}
+
+// A new pattern in `pat`, keeping the transform and turbulence written before it.
+void start_pattern(PatternValue& pat, PatternKind kind) {
+  const ir::Pattern old = pat.params;
+  pat = PatternValue{};
+  pat.params.identity = old.identity;
+  pat.params.to_pattern = old.to_pattern;
+  pat.params.has_turbulence = old.has_turbulence;
+  pat.params.turbulence = old.turbulence;
+  pat.params.warps = old.warps;
+  pat.params.kind = kind;
+  pat.params.noise_generator = 0;  // the scene's, unless the pattern says
 }
 
 }  // namespace
@@ -520,18 +534,27 @@ void Interpreter::read_pigment_body(const Tok& open, PigmentValue& target,
       colour_at = here;
       return true;
     }
+    if (t.is_kw(kw("function"))) {
+      // `function { ... }`: a user-defined function's value is the pattern's.
+      skip();
+      const std::shared_ptr<const ir::Function> f = read_function(t, unsupported);
+      if (!f) {
+        skip_block_rest();
+        go_on = false;
+        return false;
+      }
+      if (f->params.size() > 3)
+        fail(t.range, fmt::format("a function pattern is given x, y and z: this function takes {} parameters",
+                                  f->params.size()));
+      start_pattern(pat, PatternKind::Function);
+      pat.params.function = f;
+      pat.map = default_map("function");
+      patterned = changed = true;
+      return true;
+    }
     if (const PatternWord* w = pattern_word(t)) {
       skip();
-      const ir::Pattern old = pat.params;
-      pat = PatternValue{};
-      // A new pattern keeps the transform and turbulence written before it.
-      pat.params.identity = old.identity;
-      pat.params.to_pattern = old.to_pattern;
-      pat.params.has_turbulence = old.has_turbulence;
-      pat.params.turbulence = old.turbulence;
-      pat.params.warps = old.warps;
-      pat.params.kind = w->kind;
-      pat.params.noise_generator = 0;  // the scene's, unless the pattern says
+      start_pattern(pat, w->kind);
       if (w->kind == PatternKind::Marble || w->kind == PatternKind::Wood)
         pat.params.wave = ir::Wave::Triangle;
       if (w->kind == PatternKind::Agate) pat.params.has_turbulence = true;

@@ -28,6 +28,7 @@ const char* kind_phrase(Kind k) {
     case Kind::Camera: return "a camera";
     case Kind::Transform: return "a transform";
     case Kind::Macro: return "a macro";
+    case Kind::Function: return "a function";
     case Kind::File: return "a file handle";
     case Kind::Unsupported: return "a value povc cannot use yet";
     case Kind::Invalid: return "an invalid declaration";

@@ -261,6 +261,7 @@ enum class Kind {
   Camera,
   Transform,
   Macro,
+  Function,  // `function { ... }` (trace/function.h)
   File,
   Unsupported,  // a value that uses a feature povc does not have yet
   Invalid,      // a value whose declaration failed: its uses are not reported again
@@ -299,7 +300,7 @@ struct Symbol {
   std::variant<std::monostate, Value, std::string, std::shared_ptr<ArrayValue>, PigmentValue,
                Boxed<FinishValue>, Boxed<TextureValue>, InteriorValue, std::shared_ptr<const NormalValue>, Boxed<MapValue>, Boxed<SkySphereValue>,
                Boxed<ir::Fog>, std::shared_ptr<const ObjectValue>, Boxed<LightValue>, Boxed<CameraSpec>,
-               Boxed<Xform>, std::shared_ptr<const MacroDef>, std::shared_ptr<FileHandle>, Boxed<Unsupported>>
+               Boxed<Xform>, std::shared_ptr<const MacroDef>, std::shared_ptr<const ir::Function>, std::shared_ptr<FileHandle>, Boxed<Unsupported>>
       value;
 };
 

@@ -2,6 +2,7 @@ add_library(povc_trace
   bounds.cpp
   bvh.cpp
   csg.cpp
+  function.cpp
   noise.cpp
   normal.cpp
   pattern.cpp

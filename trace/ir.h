@@ -201,6 +201,7 @@ enum class PatternKind : uint8_t {
   Dents,
   Wrinkles,
   Average,  // the pigment_map's pigments averaged, each entry's value its weight
+  Function,  // `function { ... }`: a user-defined function's value (trace/function.h)
 };
 enum class Wave : uint8_t { Ramp, Triangle, Sine, Scallop, Cubic, Poly };
 
@@ -229,6 +230,8 @@ struct Warp {
   Vec3 repeat_vector{0.0};
 };
 
+struct Function;  // trace/function.h
+
 // One entry of a colour_map or pigment_map (a list's items are entries at 0, 1, 2).
 struct PatternMapEntry {
   double value = 0;
@@ -253,6 +256,7 @@ struct Pattern {
   double agate_turb = 1;
   Vec3 brick_size{8.0, 3.0, 4.5};
   double mortar = 0.5;
+  std::shared_ptr<const Function> function;  // Function: what it evaluates
   std::vector<Warp> warps;           // after to_pattern, before the turbulence; the latest written first
   std::vector<PatternMapEntry> map;  // sorted by value, never empty
 };

@@ -7,7 +7,9 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <unordered_map>
 
+#include "trace/function.h"
 #include "trace/ir.h"
 
 namespace povc::ir {
@@ -84,6 +86,7 @@ const char* pattern_word(PatternKind k) {
     case PatternKind::Dents: return "dents";
     case PatternKind::Wrinkles: return "wrinkles";
     case PatternKind::Average: return "average";
+    case PatternKind::Function: return "function";
   }
   return "bozo";
 }
@@ -121,6 +124,29 @@ std::string warp_sdl(const Warp& w) {
   return "";
 }
 
+// The names print_sdl declares its pattern and pigment functions by (a function's expression
+// calls them by name, as SDL has no other way to write them), for the one call that fills it.
+thread_local const std::unordered_map<const Function*, std::string>* g_function_names = nullptr;
+
+std::string function_name(const Function& f) {
+  if (g_function_names)
+    if (auto it = g_function_names->find(&f); it != g_function_names->end()) return it->second;
+  return "povc_function";
+}
+
+// A pattern's keyword and what follows it: `function { EXPRESSION }` for a function.
+std::string pattern_head(const Pattern& t) {
+  if (t.kind == PatternKind::Function && t.function) {
+    // A pattern gives the function x, y and z, whatever it names its parameters.
+    const std::vector<std::string> xyz{"x", "y", "z"};
+    const std::vector<std::string> args(xyz.begin(), xyz.begin() + std::min<std::ptrdiff_t>(3, std::ssize(t.function->params)));
+    return "function { " + function_expression(*t.function, args, function_name) + " }";
+  }
+  std::string out = pattern_word(t.kind);
+  if (t.kind == PatternKind::Gradient) out += " " + vec(t.gradient);
+  return out;
+}
+
 // A pigment's body (what goes between its braces). A pattern's transform is from world space,
 // so the pigment is written after the object's own transform.
 std::string pigment_body(const Scene& scene, const Pigment& p) {
@@ -128,10 +154,9 @@ std::string pigment_body(const Scene& scene, const Pigment& p) {
     return fmt::format("rgbft <{}, {}, {}, {}, {}>", num(p.color.x), num(p.color.y), num(p.color.z),
                        num(p.filter), num(p.transmit));
   const Pattern& t = scene.patterns[p.pattern];
-  std::string out = pattern_word(t.kind);
+  std::string out = pattern_head(t);
   const bool list =
       t.kind == PatternKind::Checker || t.kind == PatternKind::Hexagon || t.kind == PatternKind::Brick;
-  if (t.kind == PatternKind::Gradient) out += " " + vec(t.gradient);
   if (list) {
     for (const PatternMapEntry& e : t.map) out += " pigment { " + pigment_body(scene, e.pigment) + " }";
   } else {
@@ -173,8 +198,7 @@ const char* normal_word(NormalKind k) {
 // a normal_map's entries are in its pattern's space.
 std::string normal_body(const Scene& scene, const Normal& n) {
   const Pattern& t = n.pattern;
-  std::string out = n.kind == NormalKind::Slope ? pattern_word(t.kind) : normal_word(n.kind);
-  if (n.kind == NormalKind::Slope && t.kind == PatternKind::Gradient) out += " " + vec(t.gradient);
+  std::string out = n.kind == NormalKind::Slope ? pattern_head(t) : normal_word(n.kind);
   const bool list =
       t.kind == PatternKind::Checker || t.kind == PatternKind::Hexagon || t.kind == PatternKind::Brick;
   auto entry = [&](const NormalMapEntry& e) {
@@ -251,6 +275,35 @@ void object_sdl(const Scene& scene, const Object& o, std::string& out) {
   out += "}\n";
 }
 
+// The pattern and pigment functions the scene's function patterns call, each before its callers.
+void collect_functions(const Function& f, std::vector<const Function*>& out) {
+  for (const auto& g : f.callees) collect_functions(*g, out);
+  if (f.kind != FunctionKind::Expression && std::find(out.begin(), out.end(), &f) == out.end()) out.push_back(&f);
+}
+
+// `#declare NAME = function { pigment { ... } }` for each (a pattern function as a pigment of its
+// value in grey, which its calls take `.gray` of).
+std::string function_declarations(const Scene& scene, std::unordered_map<const Function*, std::string>& names) {
+  std::vector<const Function*> used;
+  for (const Pattern& p : scene.patterns)
+    if (p.function) collect_functions(*p.function, used);
+  for (const Normal& n : scene.normals)
+    if (n.pattern.function) collect_functions(*n.pattern.function, used);
+  std::string out;
+  for (const Function* f : used) {
+    const std::string name = fmt::format("povc_function_{}", names.size() + 1);
+    names.emplace(f, name);
+    Scene own = *f->own;
+    Pigment root = f->pigment;
+    if (f->kind == FunctionKind::Pattern) {
+      own.patterns[0].map = {{0, Pigment{}}, {1, Pigment{Vec3(1.0)}}};
+      root.pattern = 0;
+    }
+    out += fmt::format("#declare {} = function {{ pigment {{ {} }} }}\n", name, pigment_body(own, root));
+  }
+  return out;
+}
+
 }  // namespace
 
 std::string print_sdl(const Scene& scene, const std::string& source) {
@@ -258,6 +311,12 @@ std::string print_sdl(const Scene& scene, const std::string& source) {
       "// {}, as povc read it: includes, macros, loops and conditions done, names replaced by values.\n"
       "#version 3.7;\n",
       source);
+  std::unordered_map<const Function*, std::string> names;
+  out += function_declarations(scene, names);
+  g_function_names = &names;
+  struct Reset {
+    ~Reset() { g_function_names = nullptr; }
+  } reset;
   const Settings& s = scene.settings;
   out += fmt::format(
       "global_settings {{ assumed_gamma {} ambient_light rgb {} max_trace_level {} adc_bailout {} }}\n",

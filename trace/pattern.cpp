@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "trace/function.h"
 #include "trace/noise.h"
 
 namespace povc::trace {
@@ -181,6 +182,13 @@ double pattern_raw(const ir::Pattern& p, const Vec3& q) {
     }
     case K::Wrinkles: return wrinkles(q, p.noise_generator);
     case K::Average: return 0.0;  // no value: its pigments are averaged (evaluate_pigment)
+    case K::Function: {
+      if (!p.function) return 0.0;
+      const double args[3] = {q.x, q.y, q.z};
+      // POV-Ray keeps a function's value below 1 so: 1.5 gives 0.5, 1 stays 1.
+      const double v = ir::evaluate(*p.function, args);
+      return v > 1.0 ? std::fmod(v, 1.0) : v;
+    }
   }
   return 0.0;
 }
