@@ -21,6 +21,7 @@ add_library(povc_lower
   shape/disc.cpp
   shape/font.cpp
   shape/height_field.cpp
+  shape/isosurface.cpp
   shape/lathe.cpp
   shape/poly.cpp
   shape/prism.cpp

@@ -291,9 +291,20 @@ void Interpreter::fn_primary(FunctionBuild& b) {
         const Tok open = expect_punct('(', "expected '(' after 'internal'");
         const double n = read_float("the internal function's number");
         expect_closing(')', open, "expected ')'");
-        if (!b.unsupported)
-          b.unsupported = Unsupported{fmt::format("functions.inc's internal function {}", n), t.range, {}};
-        b.constant(0);
+        const int id = n >= 0 && n < 1000 ? static_cast<int>(n) : -1;
+        const int count = id == n ? ir::internal_params(id) : 0;
+        if (count == 0) {
+          if (!b.unsupported)
+            b.unsupported = Unsupported{fmt::format("functions.inc's internal function {}", n), t.range, {}};
+          b.constant(0);
+          return;
+        }
+        // `function { internal(N) }`, as functions.inc declares them: x, y, z and its own parameters.
+        if (!b.f.code.empty() || b.f.params.size() != 3)
+          fail(t.range, "'internal' is a function's whole body: function { internal(61) }");
+        for (int k = 3; k < count; ++k) b.f.params.push_back(fmt::format("P{}", k - 3));
+        for (int k = 0; k < count; ++k) b.emit(ir::FnOp::Arg, 0, static_cast<uint16_t>(k));
+        b.emit(ir::FnOp::Internal, count, static_cast<uint16_t>(id));
         return;
       }
       if (t.id == kw("sum") || t.id == kw("prod")) {

@@ -17,6 +17,7 @@ add_library(povc_trace
   shape/blob.cpp
   shape/disc.cpp
   shape/height_field.cpp
+  shape/isosurface.cpp
   shape/lathe.cpp
   shape/poly.cpp
   shape/polynomial.cpp

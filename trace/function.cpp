@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "trace/noise.h"
 #include "trace/pattern.h"
 
 namespace povc::ir {
@@ -37,6 +38,72 @@ double unary(FnUnary f, double a) {
     case FnUnary::Tanh: return std::tanh(a);
   }
   return a;
+}
+
+int generator_of(double p) {
+  const int g = static_cast<int>(p) & 3;
+  return g == 0 ? 2 : g;
+}
+
+// functions.inc's internal functions, as POV-Ray 3.7.0.10's fnintern.cpp defines them; a[0..2] are
+// x, y, z, then their own parameters.
+double internal(int id, const double* a) {
+  const double x = a[0], y = a[1], z = a[2];
+  switch (id) {
+    case 17:  // f_ellipsoid
+      return std::sqrt(x * x * a[3] * a[3] + y * y * a[4] * a[4] + z * z * a[5] * a[5]);
+    case 57: return std::sqrt(x * x + y * y + z * z);  // f_r
+    case 59: {  // f_ridged_mf: H, lacunarity, octaves, offset, gain, noise generator
+      const int gen = generator_of(a[8]);
+      Vec3 v(x, y, z);
+      std::vector<double> weights;
+      double freq = 1.0;
+      for (int i = 0; i <= a[5]; ++i) {
+        weights.push_back(std::pow(freq, -a[3]));
+        freq *= a[4];
+      }
+      auto ridge = [&](const Vec3& q) {
+        double s = povc::trace::noise(q, gen) * 2.0 - 1.0;
+        if (s < 0.0) s = -s;
+        s = a[6] - s;
+        return s * s;
+      };
+      double signal = ridge(v);
+      double result = signal;
+      for (int i = 1; i < a[5]; ++i) {
+        v *= a[4];
+        const double weight = std::clamp(signal * a[7], 0.0, 1.0);
+        signal = ridge(v) * weight;
+        result += signal * weights[static_cast<size_t>(i)];
+      }
+      return result;
+    }
+    case 60: {  // f_rounded_box: radius, then the box's half sizes
+      const double r = a[3];
+      auto out = [&](double p, double half) {
+        const double above = p < half - r ? 0.0 : p - (half - r);
+        const double below = p > r - half ? 0.0 : (r - half) - p;
+        return std::max(below, above);
+      };
+      const double dx = out(x, a[4]), dy = out(y, a[5]), dz = out(z, a[6]);
+      return -r + std::sqrt(dx * dx + dy * dy + dz * dz) - 1e-6;
+    }
+    case 61: return -a[3] + std::sqrt(x * x + y * y + z * z);  // f_sphere
+    case 68: {  // f_superellipsoid: e, n
+      const double p = 2 / a[3], n = 1 / a[4];
+      return 1 - std::pow(std::pow(std::pow(std::abs(x), p) + std::pow(std::abs(y), p), a[3] * n) +
+                              std::pow(std::abs(z), 2 * n),
+                          a[4] * 0.5);
+    }
+    case 69: return std::atan2(x, z);  // f_th
+    case 70: {  // f_torus: major, minor radius
+      const double ring = std::sqrt(x * x + z * z) - a[3];
+      return -a[4] + std::sqrt(ring * ring + y * y);
+    }
+    case 76: return povc::trace::noise({x, y, z}, 2);  // f_noise3d (the default generator)
+    case 78: return povc::trace::noise({x, y, z}, generator_of(a[3]));  // f_noise_generator
+    default: return 0.0;
+  }
 }
 
 double channel(const std::array<double, 5>& c, int sub) {
@@ -90,6 +157,12 @@ double run(const Function& f, const double* args, double* stack) {
         *top++ = v;
         break;
       }
+      case FnOp::Internal: {
+        top -= internal_params(in.index);
+        const double v = internal(in.index, top);
+        *top++ = v;
+        break;
+      }
       default: {
         const double b = *--top;
         double& a = top[-1];
@@ -118,6 +191,23 @@ double run(const Function& f, const double* args, double* stack) {
 }
 
 }  // namespace
+
+int internal_id(const Function& f) {
+  if (f.kind != FunctionKind::Expression || f.code.empty() || f.code.back().op != FnOp::Internal) return -1;
+  return f.code.back().index;
+}
+
+int internal_params(int id) {
+  switch (id) {
+    case 57: case 69: case 76: return 3;
+    case 61: case 78: return 4;
+    case 68: case 70: return 5;
+    case 17: return 6;
+    case 60: return 7;
+    case 59: return 9;
+    default: return 0;
+  }
+}
 
 const char* fn_unary_name(FnUnary f) {
   constexpr const char* kNames[] = {"abs",   "acos", "acosh", "asin",  "asinh", "atan",    "atanh", "ceil",
@@ -165,7 +255,7 @@ std::string number(double v) {
 // The program written back as an expression, each argument in brackets.
 std::string expression(const Function& f, const std::vector<std::string>& args,
                        const std::function<std::string(const Function&)>& name_of) {
-  if (f.kind != FunctionKind::Expression) {
+  if (f.kind != FunctionKind::Expression || internal_id(f) >= 0) {
     const std::string name = name_of ? name_of(f) : std::string("povc_function");
     return fmt::format("{}({}){}", name, fmt::join(args, ", "), f.kind == FunctionKind::Pattern ? ".gray" : "");
   }

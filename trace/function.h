@@ -43,6 +43,7 @@ enum class FnOp : uint8_t {
   Select4,  // select(a, b, c, d): b if a < 0, c if a is 0, else d
   Call,     // callees[index] of the top values, one per its parameter
   Member,   // callees[index] (a pigment function) of the top 3 values, its channel `sub` (5: grey)
+  Internal,  // functions.inc's internal(index) of the top internal_params(index) values
 };
 
 enum class FnUnary : uint8_t {
@@ -51,6 +52,13 @@ enum class FnUnary : uint8_t {
 };
 // The language's name of a one-argument function ("abs", ...).
 const char* fn_unary_name(FnUnary f);
+
+// The id of functions.inc's internal function that `f` is (`function { internal(61) }`), or -1.
+int internal_id(const Function& f);
+
+// How many arguments functions.inc's `internal(id)` takes (x, y, z and its own), or 0 for one
+// povc does not compute yet.
+int internal_params(int id);
 
 struct FnInstr {
   FnOp op = FnOp::Const;
@@ -86,5 +94,8 @@ std::array<double, 5> evaluate_colour(const Function& f, const double* args);
 // them before the scene).
 std::string function_expression(const Function& f, const std::vector<std::string>& args,
                                  const std::function<std::string(const Function&)>& name_of);
+// The name `--dump-expanded` declares a pattern or pigment function by (ir_sdl.cpp), while it
+// writes a scene.
+std::string sdl_function_name(const Function& f);
 
 }  // namespace povc::ir

@@ -106,6 +106,8 @@ struct Csg {
 // call per question, small beside what such shapes cost to intersect. The eight keep their
 // switch in trace/primitive.h, where a call would be a measurable share of a sphere's test.
 // A model is immutable once made and shared by every copy of its object.
+struct Function;  // trace/function.h
+
 class ShapeModel {
  public:
   virtual ~ShapeModel() = default;
@@ -129,6 +131,8 @@ class ShapeModel {
   // The shape for an object placed by `to_world`, for the few shapes whose normals POV-Ray
   // blends in world space (a smooth height_field); null when the placement changes nothing.
   virtual std::shared_ptr<const ShapeModel> placed(const Mat4& /*to_world*/) const { return nullptr; }
+  // The user-defined functions it evaluates (an isosurface's), for the listings.
+  virtual std::vector<std::shared_ptr<const Function>> functions() const { return {}; }
 };
 using ModelRef = std::shared_ptr<const ShapeModel>;
 
@@ -229,8 +233,6 @@ struct Warp {
   bool repeat = false;
   Vec3 repeat_vector{0.0};
 };
-
-struct Function;  // trace/function.h
 
 // One entry of a colour_map or pigment_map (a list's items are entries at 0, 1, 2).
 struct PatternMapEntry {

@@ -128,11 +128,15 @@ std::string warp_sdl(const Warp& w) {
 // calls them by name, as SDL has no other way to write them), for the one call that fills it.
 thread_local const std::unordered_map<const Function*, std::string>* g_function_names = nullptr;
 
-std::string function_name(const Function& f) {
+}  // namespace
+
+std::string sdl_function_name(const Function& f) {
   if (g_function_names)
     if (auto it = g_function_names->find(&f); it != g_function_names->end()) return it->second;
   return "povc_function";
 }
+
+namespace {
 
 // A pattern's keyword and what follows it: `function { EXPRESSION }` for a function.
 std::string pattern_head(const Pattern& t) {
@@ -140,7 +144,7 @@ std::string pattern_head(const Pattern& t) {
     // A pattern gives the function x, y and z, whatever it names its parameters.
     const std::vector<std::string> xyz{"x", "y", "z"};
     const std::vector<std::string> args(xyz.begin(), xyz.begin() + std::min<std::ptrdiff_t>(3, std::ssize(t.function->params)));
-    return "function { " + function_expression(*t.function, args, function_name) + " }";
+    return "function { " + function_expression(*t.function, args, sdl_function_name) + " }";
   }
   std::string out = pattern_word(t.kind);
   if (t.kind == PatternKind::Gradient) out += " " + vec(t.gradient);
@@ -278,7 +282,8 @@ void object_sdl(const Scene& scene, const Object& o, std::string& out) {
 // The pattern and pigment functions the scene's function patterns call, each before its callers.
 void collect_functions(const Function& f, std::vector<const Function*>& out) {
   for (const auto& g : f.callees) collect_functions(*g, out);
-  if (f.kind != FunctionKind::Expression && std::find(out.begin(), out.end(), &f) == out.end()) out.push_back(&f);
+  const bool named = f.kind != FunctionKind::Expression || internal_id(f) >= 0;
+  if (named && std::find(out.begin(), out.end(), &f) == out.end()) out.push_back(&f);
 }
 
 // `#declare NAME = function { pigment { ... } }` for each (a pattern function as a pigment of its
@@ -289,10 +294,17 @@ std::string function_declarations(const Scene& scene, std::unordered_map<const F
     if (p.function) collect_functions(*p.function, used);
   for (const Normal& n : scene.normals)
     if (n.pattern.function) collect_functions(*n.pattern.function, used);
+  for (const Object& o : scene.objects)
+    if (const auto* m = std::get_if<ModelRef>(&o.shape))
+      for (const auto& f : (*m)->functions()) collect_functions(*f, used);
   std::string out;
   for (const Function* f : used) {
     const std::string name = fmt::format("povc_function_{}", names.size() + 1);
     names.emplace(f, name);
+    if (const int id = internal_id(*f); id >= 0) {
+      out += fmt::format("#declare {} = function {{ internal({}) }}\n", name, id);
+      continue;
+    }
     Scene own = *f->own;
     Pigment root = f->pigment;
     if (f->kind == FunctionKind::Pattern) {

@@ -9,6 +9,7 @@ extern const ShapeSyntax kBlobSyntax;
 extern const ShapeSyntax kCubicSyntax;
 extern const ShapeSyntax kDiscSyntax;
 extern const ShapeSyntax kHeightFieldSyntax;
+extern const ShapeSyntax kIsosurfaceSyntax;
 extern const ShapeSyntax kLatheSyntax;
 extern const ShapeSyntax kPolySyntax;
 extern const ShapeSyntax kPrismSyntax;
@@ -19,7 +20,7 @@ extern const ShapeSyntax kTextSyntax;
 extern const ShapeSyntax kTorusSyntax;
 
 namespace {
-constexpr const ShapeSyntax* kShapes[] = {&kBlobSyntax,  &kCubicSyntax, &kDiscSyntax,    &kHeightFieldSyntax,
+constexpr const ShapeSyntax* kShapes[] = {&kBlobSyntax,  &kCubicSyntax, &kDiscSyntax,    &kHeightFieldSyntax, &kIsosurfaceSyntax,
                                           &kLatheSyntax, &kPolySyntax,  &kPrismSyntax,   &kQuarticSyntax,
                                           &kSorSyntax,   &kSuperellipsoidSyntax, &kTextSyntax, &kTorusSyntax};
 }  // namespace

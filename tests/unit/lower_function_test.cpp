@@ -3,6 +3,7 @@
 // printed them (its #debug output for the same scene, `povray +Iscene.pov -D`).
 #include <doctest/doctest.h>
 
+#include <cmath>
 #include <string>
 
 #include "lower_test_util.h"
@@ -75,9 +76,27 @@ TEST_CASE("functions: errors") {
 }
 
 TEST_CASE("functions: what povc does not compute yet is named where it is used") {
-  auto r = run("#declare F = function { internal(61) };\nsphere { <F(1, 2, 3), 0, 0>, 1 }\n");
-  CHECK(r->listing().find("functions.inc's internal function 61") != std::string::npos);
+  auto r = run("#declare F = function { internal(64) };\nsphere { <F(1, 2, 3), 0, 0>, 1 }\n");
+  CHECK(r->listing().find("functions.inc's internal function 64") != std::string::npos);
   r = run("#declare F = function { spline { linear_spline 0, <0,0,0> 1, <1,1,1> } };\n"
           "sphere { <F(0.5).x, 0, 0>, 1 }\n");
   CHECK(r->listing().find("a 'spline' function") != std::string::npos);
+}
+
+TEST_CASE("functions: functions.inc's internal functions, by hand from their definitions") {
+  const std::string inc =
+      "#declare f_sphere = function { internal(61) }; #declare f_torus = function { internal(70) };"
+      "#declare f_rounded_box = function { internal(60) }; #declare f_r = function { internal(57) };"
+      "#declare f_th = function { internal(69) }; #declare f_ellipsoid = function { internal(17) };";
+  CHECK(value("f_sphere(3, 4, 0, 2)", inc) == 3.0);           // 5 - 2
+  CHECK(value("f_torus(3, 0.5, 0, 2, 0.25)", inc) == doctest::Approx(std::sqrt(1.25) - 0.25));
+  CHECK(value("f_r(2, 3, 6)", inc) == 7.0);
+  CHECK(value("f_th(1, 2, 1)", inc) == doctest::Approx(std::atan2(1.0, 1.0)));
+  CHECK(value("f_ellipsoid(1, 1, 1, 2, 1, 2)", inc) == 3.0);  // sqrt(4 + 1 + 4)
+  // A rounded box of half size 1 and radius 0.25: a point 0.5 beyond a face is 0.5 off, less 1e-6.
+  CHECK(value("f_rounded_box(1.5, 0, 0, 0.25, 1, 1, 1)", inc) == doctest::Approx(0.5 - 1e-6));
+  // Inside, the distance to the inner box less the radius: -0.25 less 1e-6.
+  CHECK(value("f_rounded_box(0, 0, 0, 0.25, 1, 1, 1)", inc) == doctest::Approx(-0.25 - 1e-6));
+  auto r = run(inc + "\nsphere { <f_sphere(1, 2, 3), 0, 0>, 1 }\n");
+  CHECK(r->listing().find("'f_sphere' takes 4 arguments, not 3") != std::string::npos);
 }
