@@ -95,7 +95,7 @@ constexpr std::string_view kPatternModifiers[] = {"color_map",
 // What povc's pigments read (lower/surface.cpp): no longer features it lacks there.
 constexpr std::string_view kPigmentPatterns[] = {
     "average",     "agate",  "boxed",    "bozo",      "brick",   "bumps",   "checker",
-    "cylindrical", "dents",  "function", "gradient", "granite",   "hexagon", "leopard", "marble",
+    "cylindrical", "dents",  "function", "gradient", "granite", "pigment_pattern",   "hexagon", "leopard", "marble",
     "onion",       "planar", "radial",   "spherical", "spotted", "wood",    "wrinkles"};
 constexpr std::string_view kPigmentPatternModifiers[] = {
     "color_map", "colour_map",      "pigment_map", "turbulence",    "octaves",   "omega",        "lambda",

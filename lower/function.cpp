@@ -125,13 +125,13 @@ std::shared_ptr<const ir::Function> Interpreter::read_function(const Tok& keywor
       if (!pigment.pattern) fail(t.range, "a pattern function needs a pattern: function { pattern { bozo } }");
       b.f.kind = ir::FunctionKind::Pattern;
       ir::Pattern p = pigment.pattern->params;
-      if (p.noise_generator == 0) p.noise_generator = 2;  // POV-Ray's default
+      if (p.noise_generator == 0) p.noise_generator = out_.noise_generator();
       own->patterns.push_back(std::move(p));
     } else {
       b.f.kind = ir::FunctionKind::Pigment;
       b.f.pigment = pigment_ir(pigment, own->patterns);
       for (ir::Pattern& p : own->patterns)
-        if (p.noise_generator == 0) p.noise_generator = 2;
+        if (p.noise_generator == 0) p.noise_generator = out_.noise_generator();
     }
     b.f.params = {"x", "y", "z"};
     b.f.own = std::move(own);
@@ -304,7 +304,8 @@ void Interpreter::fn_primary(FunctionBuild& b) {
           fail(t.range, "'internal' is a function's whole body: function { internal(61) }");
         for (int k = 3; k < count; ++k) b.f.params.push_back(fmt::format("P{}", k - 3));
         for (int k = 0; k < count; ++k) b.emit(ir::FnOp::Arg, 0, static_cast<uint16_t>(k));
-        b.emit(ir::FnOp::Internal, count, static_cast<uint16_t>(id));
+        // f_noise3d's generator: the scene's, as set so far.
+        b.emit(ir::FnOp::Internal, count, static_cast<uint16_t>(id), static_cast<uint8_t>(out_.noise_generator()));
         return;
       }
       if (t.id == kw("sum") || t.id == kw("prod")) {
@@ -406,6 +407,37 @@ void Interpreter::fn_name(FunctionBuild& b, const Tok& name) {
                                    name.text, kind_phrase(s->kind)))
           ;
   }
+}
+
+std::shared_ptr<const ir::Function> Interpreter::read_pigment_pattern(std::optional<Unsupported>& unsupported) {
+  const Tok open = open_block("pigment_pattern");
+  PigmentValue pigment;
+  read_pigment_body(open, pigment, unsupported);
+  if (unsupported) return nullptr;
+  auto colour = std::make_shared<ir::Function>();
+  auto own = std::make_shared<ir::Scene>();
+  colour->kind = ir::FunctionKind::Pigment;
+  colour->pigment = pigment_ir(pigment, own->patterns);
+  for (ir::Pattern& p : own->patterns)
+    if (p.noise_generator == 0) p.noise_generator = out_.noise_generator();
+  colour->own = std::move(own);
+  // gray(P(x, y, z)): POV-Ray's value of a pigment_pattern.
+  FunctionBuild b{{}, unsupported};
+  for (uint16_t k = 0; k < 3; ++k) b.emit(ir::FnOp::Arg, 0, k);
+  b.emit(ir::FnOp::Member, 3, b.callee(std::move(colour)), 5);
+  return std::make_shared<const ir::Function>(std::move(b.f));
+}
+
+std::shared_ptr<const ir::Function> Interpreter::read_pattern_function(const Tok& t,
+                                                                        std::optional<Unsupported>& unsupported) {
+  std::shared_ptr<const ir::Function> f =
+      t.is_kw(kw("pigment_pattern")) ? read_pigment_pattern(unsupported) : read_function(t, unsupported);
+  if (f && f->params.size() > 3)
+    fail(t.range, fmt::format("a function pattern is given x, y and z: this function takes {} parameters",
+                              f->params.size()));
+  if (f && f->kind == ir::FunctionKind::Pigment)
+    fail(t.range, "a pattern's function gives a float: take one channel of a pigment function, F(x, y, z).gray");
+  return f;
 }
 
 // `F(a, b, c)` in an expression of the scene: the function run on the arguments' values.

@@ -296,6 +296,12 @@ class Interpreter {
   // `function [(PARAMS)] { BODY }` after its keyword `keyword`: a float expression, `pattern { ... }`
   // or `pigment { ... }`. Null if it used a feature povc lacks (recorded in `unsupported`).
   std::shared_ptr<const ir::Function> read_function(const Tok& keyword, std::optional<Unsupported>& unsupported);
+  // `pigment_pattern { PIGMENT }` after its keyword: the pigment's grey value as a function of
+  // (x, y, z), as POV-Ray takes it. Null if the pigment used a feature povc lacks.
+  std::shared_ptr<const ir::Function> read_pigment_pattern(std::optional<Unsupported>& unsupported);
+  // The pattern function a pattern keyword at `t` starts (`function` or `pigment_pattern`),
+  // after the keyword; null if it used a feature povc lacks.
+  std::shared_ptr<const ir::Function> read_pattern_function(const Tok& t, std::optional<Unsupported>& unsupported);
   // `F(a, b, c)` in an expression of the scene: F run on the arguments' values.
   Expr call_function(const Tok& name, const ir::Function& f);
   struct FunctionBuild;

@@ -78,17 +78,14 @@ bool Interpreter::read_normal_pattern(const Tok& t, NormalValue& target,
     skip();
     nm.kind = *kind;
     if (*kind == ir::NormalKind::Quilted) nm.control0 = nm.control1 = 1.0;
-  } else if (t.is_kw(kw("function"))) {
-    // A user-defined function's value, its slope tilting the normal.
+  } else if (t.is_kw(kw("function")) || t.is_kw(kw("pigment_pattern"))) {
+    // A function's value (a pigment_pattern's: its pigment's grey), its slope tilting the normal.
     skip();
-    std::shared_ptr<const ir::Function> f = read_function(t, unsupported);
+    std::shared_ptr<const ir::Function> f = read_pattern_function(t, unsupported);
     if (!f) {
       skip_block_rest();
       return false;
     }
-    if (f->params.size() > 3)
-      fail(t.range, fmt::format("a function pattern is given x, y and z: this function takes {} parameters",
-                                f->params.size()));
     nm.kind = ir::NormalKind::Slope;
     p.kind = ir::PatternKind::Function;
     p.function = std::move(f);

@@ -43,6 +43,7 @@ class SceneBuilder {
   void add_fog(const ir::Fog& fog) { scene_.fogs.push_back(fog); }
   // global_settings { noise_generator N }: the patterns that do not choose their own.
   void set_noise_generator(int n) { noise_generator_ = n; }
+  int noise_generator() const { return noise_generator_; }
   // global_settings { number_of_waves N }: the ripples and waves normals' sources.
   void set_number_of_waves(int n) { scene_.settings.number_of_waves = n; }
   void set_sky_sphere(const std::vector<PigmentValue>& pigments, const Mat4& to_local);

@@ -534,18 +534,15 @@ void Interpreter::read_pigment_body(const Tok& open, PigmentValue& target,
       colour_at = here;
       return true;
     }
-    if (t.is_kw(kw("function"))) {
-      // `function { ... }`: a user-defined function's value is the pattern's.
+    if (t.is_kw(kw("function")) || t.is_kw(kw("pigment_pattern"))) {
+      // `function { ... }`, `pigment_pattern { ... }`: a function's value is the pattern's.
       skip();
-      const std::shared_ptr<const ir::Function> f = read_function(t, unsupported);
+      const std::shared_ptr<const ir::Function> f = read_pattern_function(t, unsupported);
       if (!f) {
         skip_block_rest();
         go_on = false;
         return false;
       }
-      if (f->params.size() > 3)
-        fail(t.range, fmt::format("a function pattern is given x, y and z: this function takes {} parameters",
-                                  f->params.size()));
       start_pattern(pat, PatternKind::Function);
       pat.params.function = f;
       pat.map = default_map("function");

@@ -47,7 +47,7 @@ int generator_of(double p) {
 
 // functions.inc's internal functions, as POV-Ray 3.7.0.10's fnintern.cpp defines them; a[0..2] are
 // x, y, z, then their own parameters.
-double internal(int id, const double* a) {
+double internal(int id, int generator, const double* a) {
   const double x = a[0], y = a[1], z = a[2];
   switch (id) {
     case 17:  // f_ellipsoid
@@ -100,7 +100,7 @@ double internal(int id, const double* a) {
       const double ring = std::sqrt(x * x + z * z) - a[3];
       return -a[4] + std::sqrt(ring * ring + y * y);
     }
-    case 76: return povc::trace::noise({x, y, z}, 2);  // f_noise3d (the default generator)
+    case 76: return povc::trace::noise({x, y, z}, generator_of(generator));  // f_noise3d: the scene's
     case 78: return povc::trace::noise({x, y, z}, generator_of(a[3]));  // f_noise_generator
     default: return 0.0;
   }
@@ -159,7 +159,7 @@ double run(const Function& f, const double* args, double* stack) {
       }
       case FnOp::Internal: {
         top -= internal_params(in.index);
-        const double v = internal(in.index, top);
+        const double v = internal(in.index, in.sub, top);
         *top++ = v;
         break;
       }

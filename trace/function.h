@@ -43,7 +43,7 @@ enum class FnOp : uint8_t {
   Select4,  // select(a, b, c, d): b if a < 0, c if a is 0, else d
   Call,     // callees[index] of the top values, one per its parameter
   Member,   // callees[index] (a pigment function) of the top 3 values, its channel `sub` (5: grey)
-  Internal,  // functions.inc's internal(index) of the top internal_params(index) values
+  Internal,  // functions.inc's internal(index) of the top internal_params(index) values (`sub`: the noise generator)
 };
 
 enum class FnUnary : uint8_t {
