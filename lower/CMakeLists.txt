@@ -23,6 +23,7 @@ add_library(povc_lower
   shape/height_field.cpp
   shape/isosurface.cpp
   shape/lathe.cpp
+  shape/mesh.cpp
   shape/poly.cpp
   shape/prism.cpp
   shape/shapes.cpp

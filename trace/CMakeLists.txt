@@ -19,6 +19,7 @@ add_library(povc_trace
   shape/height_field.cpp
   shape/isosurface.cpp
   shape/lathe.cpp
+  shape/mesh.cpp
   shape/poly.cpp
   shape/polynomial.cpp
   shape/pov_solver.cpp

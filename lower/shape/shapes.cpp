@@ -11,6 +11,8 @@ extern const ShapeSyntax kDiscSyntax;
 extern const ShapeSyntax kHeightFieldSyntax;
 extern const ShapeSyntax kIsosurfaceSyntax;
 extern const ShapeSyntax kLatheSyntax;
+extern const ShapeSyntax kMeshSyntax;
+extern const ShapeSyntax kMesh2Syntax;
 extern const ShapeSyntax kPolySyntax;
 extern const ShapeSyntax kPrismSyntax;
 extern const ShapeSyntax kQuarticSyntax;
@@ -21,7 +23,7 @@ extern const ShapeSyntax kTorusSyntax;
 
 namespace {
 constexpr const ShapeSyntax* kShapes[] = {&kBlobSyntax,  &kCubicSyntax, &kDiscSyntax,    &kHeightFieldSyntax, &kIsosurfaceSyntax,
-                                          &kLatheSyntax, &kPolySyntax,  &kPrismSyntax,   &kQuarticSyntax,
+                                          &kLatheSyntax, &kMeshSyntax, &kMesh2Syntax, &kPolySyntax,  &kPrismSyntax,   &kQuarticSyntax,
                                           &kSorSyntax,   &kSuperellipsoidSyntax, &kTextSyntax, &kTorusSyntax};
 }  // namespace
 
