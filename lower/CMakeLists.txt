@@ -25,6 +25,7 @@ add_library(povc_lower
   shape/lathe.cpp
   shape/mesh.cpp
   shape/poly.cpp
+  shape/polygon.cpp
   shape/prism.cpp
   shape/shapes.cpp
   shape/superellipsoid.cpp

@@ -24,7 +24,7 @@ struct Entry {
 // Words povc's later issues read: shapes and CSG, patterns and maps, lights, cameras, media.
 constexpr std::string_view kShapes[] = {
     "bicubic_patch", "julia_fractal", "light_group", "ovus", "parametric",
-    "polygon", "sphere_sweep"};
+    "sphere_sweep"};
 constexpr std::string_view kPatterns[] = {
     "agate",        "aoi",       "average",       "boxed",    "bozo",     "brick",
     "bumps",        "cells",     "checker",       "crackle",  "cubic",    "cylindrical",

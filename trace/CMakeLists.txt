@@ -21,6 +21,7 @@ add_library(povc_trace
   shape/lathe.cpp
   shape/mesh.cpp
   shape/poly.cpp
+  shape/polygon.cpp
   shape/polynomial.cpp
   shape/pov_solver.cpp
   shape/prism.cpp

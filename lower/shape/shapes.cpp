@@ -14,6 +14,7 @@ extern const ShapeSyntax kLatheSyntax;
 extern const ShapeSyntax kMeshSyntax;
 extern const ShapeSyntax kMesh2Syntax;
 extern const ShapeSyntax kPolySyntax;
+extern const ShapeSyntax kPolygonSyntax;
 extern const ShapeSyntax kPrismSyntax;
 extern const ShapeSyntax kQuarticSyntax;
 extern const ShapeSyntax kSorSyntax;
@@ -23,7 +24,7 @@ extern const ShapeSyntax kTorusSyntax;
 
 namespace {
 constexpr const ShapeSyntax* kShapes[] = {&kBlobSyntax,  &kCubicSyntax, &kDiscSyntax,    &kHeightFieldSyntax, &kIsosurfaceSyntax,
-                                          &kLatheSyntax, &kMeshSyntax, &kMesh2Syntax, &kPolySyntax,  &kPrismSyntax,   &kQuarticSyntax,
+                                          &kLatheSyntax, &kMeshSyntax, &kMesh2Syntax, &kPolySyntax, &kPolygonSyntax,  &kPrismSyntax,   &kQuarticSyntax,
                                           &kSorSyntax,   &kSuperellipsoidSyntax, &kTextSyntax, &kTorusSyntax};
 }  // namespace
 
