@@ -1,4 +1,0 @@
-union {
-  sphere { 0, 1 }
-  isosurface { function { x } }
-}
