@@ -17,6 +17,7 @@ add_library(povc_lower
   ranges.cpp
   scene.cpp
   scene_builder.cpp
+  shape/bicubic_patch.cpp
   shape/blob.cpp
   shape/disc.cpp
   shape/font.cpp

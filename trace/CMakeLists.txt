@@ -14,6 +14,7 @@ add_library(povc_trace
   parallel.cpp
   progress.cpp
   render.cpp
+  shape/bicubic_patch.cpp
   shape/blob.cpp
   shape/disc.cpp
   shape/height_field.cpp

@@ -5,6 +5,7 @@
 
 namespace povc::lower {
 
+extern const ShapeSyntax kBicubicPatchSyntax;
 extern const ShapeSyntax kBlobSyntax;
 extern const ShapeSyntax kCubicSyntax;
 extern const ShapeSyntax kDiscSyntax;
@@ -23,7 +24,7 @@ extern const ShapeSyntax kTextSyntax;
 extern const ShapeSyntax kTorusSyntax;
 
 namespace {
-constexpr const ShapeSyntax* kShapes[] = {&kBlobSyntax,  &kCubicSyntax, &kDiscSyntax,    &kHeightFieldSyntax, &kIsosurfaceSyntax,
+constexpr const ShapeSyntax* kShapes[] = {&kBicubicPatchSyntax, &kBlobSyntax,  &kCubicSyntax, &kDiscSyntax,    &kHeightFieldSyntax, &kIsosurfaceSyntax,
                                           &kLatheSyntax, &kMeshSyntax, &kMesh2Syntax, &kPolySyntax, &kPolygonSyntax,  &kPrismSyntax,   &kQuarticSyntax,
                                           &kSorSyntax,   &kSuperellipsoidSyntax, &kTextSyntax, &kTorusSyntax};
 }  // namespace
