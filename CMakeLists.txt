@@ -58,6 +58,8 @@ find_package(glm REQUIRED)
 find_package(doctest REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(PNG REQUIRED)
+# Scenes' JPEG images: libjpeg(-turbo), as a JPEG decoder of our own would be large and risky.
+find_package(JPEG REQUIRED)
 find_package(Freetype REQUIRED)  # the text object's TrueType fonts: a well-kept font reader, not our own
 find_package(Threads REQUIRED)
 

@@ -10,6 +10,7 @@ add_library(povc_lower
   normal.cpp
   files.cpp
   functions.cpp
+  image_file.cpp
   interp.cpp
   expr_cache.cpp
   objects.cpp

@@ -1,13 +1,17 @@
 #!/usr/bin/env python3
-"""Writes the small height-field images of the conformance suite (tests/conformance/data/).
+"""Writes the small images of the conformance suite (tests/conformance/data/): the height-field
+images, and those of image_map, image_pattern and bump_map (img_*).
 
 Run from anywhere: python3 tools/make-height-images.py. The images are committed; rerunning
 gives the same bytes. PNGs are written by hand (zlib + struct) so no imaging library is needed,
-with no gAMA or sRGB chunk (the heights are the stored values).
+with no gAMA or sRGB chunk unless one is asked for. The JPEG is made from the PPM of the same
+pixels by libjpeg's cjpeg (Debian's libjpeg-turbo-progs), if it is installed.
 """
 import math
 import os
+import shutil
 import struct
+import subprocess
 import zlib
 
 OUT = os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'tests', 'conformance', 'data')
@@ -17,11 +21,15 @@ def chunk(kind, body):
     return struct.pack('>I', len(body)) + kind + body + struct.pack('>I', zlib.crc32(kind + body) & 0xffffffff)
 
 
-def write_png(name, width, height, depth, ctype, rows, palette=None):
+def write_png(name, width, height, depth, ctype, rows, palette=None, trns=None, gama=None):
     raw = b''.join(b'\x00' + row for row in rows)
     data = b'\x89PNG\r\n\x1a\n' + chunk(b'IHDR', struct.pack('>IIBBBBB', width, height, depth, ctype, 0, 0, 0))
+    if gama:
+        data += chunk(b'gAMA', struct.pack('>I', int(round(gama * 100000))))
     if palette:
         data += chunk(b'PLTE', b''.join(bytes(c) for c in palette))
+    if trns:
+        data += chunk(b'tRNS', bytes(trns))
     data += chunk(b'IDAT', zlib.compress(raw, 9)) + chunk(b'IEND', b'')
     with open(os.path.join(OUT, name), 'wb') as f:
         f.write(data)
@@ -56,6 +64,41 @@ def main():
     palette = [(255 - i, i, (i * 7) % 256) for i in range(256)]
     write_png('hf_palette.png', w, h, 8, 3,
               [bytes(int(200 * hills(x, z, w, h)) for x in range(w)) for z in range(h)], palette)
+
+    write_mapped_images()
+
+
+def colours(x, y, w, h):
+    """A picture whose every pixel differs: red across, green down, blue in a checker."""
+    return (int(255 * x / (w - 1)), int(255 * y / (h - 1)), 230 if (x + y) % 2 else 40)
+
+
+def write_mapped_images():
+    w, h = 8, 6  # RGB without gamma chunks (sRGB to POV-Ray 3.7), its PPM, and a JPEG of it
+    pixels = [[colours(x, y, w, h) for x in range(w)] for y in range(h)]
+    write_png('img_rgb.png', w, h, 8, 2, [bytes(c for p in row for c in p) for row in pixels])
+    with open(os.path.join(OUT, 'img_rgb.ppm'), 'wb') as f:
+        f.write(b'P6\n%d %d\n255\n' % (w, h) + b''.join(bytes(c for p in row for c in p) for row in pixels))
+    w, h = 16, 12
+    smooth = [[(int(255 * x / (w - 1)), int(255 * (1 - y / (h - 1))), int(127 + 120 * math.sin(x + y)))
+               for x in range(w)] for y in range(h)]
+    with open(os.path.join(OUT, 'img_smooth.ppm'), 'wb') as f:
+        f.write(b'P6\n%d %d\n255\n' % (w, h) + b''.join(bytes(c for p in row for c in p) for row in smooth))
+    if shutil.which('cjpeg'):
+        with open(os.path.join(OUT, 'img_smooth.jpg'), 'wb') as f:
+            subprocess.run(['cjpeg', '-quality', '95', os.path.join(OUT, 'img_smooth.ppm')], stdout=f, check=True)
+    write_png('img_gamma.png', w, h, 8, 2, [bytes(c for p in row for c in p) for row in smooth], gama=1 / 2.2)
+    w, h = 6, 4  # RGBA: alpha from opaque (left) to clear (right)
+    write_png('img_rgba.png', w, h, 8, 6,
+              [bytes(c for x in range(w) for c in (200, 40 * y, 255 - 40 * x, 255 - 51 * x)) for y in range(h)])
+    w, h = 4, 4  # a palette of four, the last entry half transparent
+    palette = [(255, 0, 0), (0, 160, 0), (20, 40, 255), (250, 250, 250)]
+    write_png('img_palette.png', w, h, 8, 3, [bytes((x + 2 * y) % 4 for x in range(w)) for y in range(h)],
+              palette, trns=[255, 255, 255, 128])
+    w, h = 24, 16  # grey: a ramp across with a bump, for image_pattern and bump_map
+    write_png('img_grey.png', w, h, 8, 0,
+              [bytes(min(255, int(200 * x / (w - 1) + 55 * math.exp(-((x - 12) ** 2 + (y - 8) ** 2) / 10)))
+                     for x in range(w)) for y in range(h)])
 
 
 main()

@@ -4,7 +4,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-packages=(g++ cmake make tao-pegtl-dev libfmt-dev libglm-dev doctest-dev libcli11-dev libpng-dev libfreetype-dev povray povray-includes python3)
+packages=(g++ cmake make tao-pegtl-dev libfmt-dev libglm-dev doctest-dev libcli11-dev libpng-dev libjpeg62-turbo-dev libfreetype-dev povray povray-includes python3)
 missing=()
 for p in "${packages[@]}"; do
   status="$(dpkg-query -W -f='${Status}' "$p" 2>/dev/null || true)"

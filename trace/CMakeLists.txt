@@ -6,6 +6,7 @@ add_library(povc_trace
   normal.cpp
   pattern.cpp
   height_image.cpp
+  image_read.cpp
   image_file.cpp
   ir_dump.cpp
   ir_sdl.cpp
@@ -29,4 +30,4 @@ add_library(povc_trace
   tracer.cpp
   world.cpp)
 target_include_directories(povc_trace PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(povc_trace PUBLIC glm::glm fmt::fmt PNG::PNG Threads::Threads)
+target_link_libraries(povc_trace PUBLIC glm::glm fmt::fmt PNG::PNG JPEG::JPEG Threads::Threads)

@@ -6,13 +6,15 @@
 
 #include <string>
 
+#include "trace/image_read.h"
 #include "trace/shape/height_field.h"
 
 namespace povc::trace {
 
-enum class HeightImageKind { Png, Pgm, Ppm, Tga };
+// The heights of a decoded image; false with `problem` set if it is too small for a field.
+bool height_grid_of(const DecodedImage& image, HeightGrid& grid, std::string& problem);
 
-// Reads the file; false with `problem` set ("not a PNG file", ...) if it cannot.
-bool read_height_image(const std::string& path, HeightImageKind kind, HeightGrid& grid, std::string& problem);
+// Reads the file (trace/image_read.h) and makes its heights.
+bool read_height_image(const std::string& path, ImageFileKind kind, HeightGrid& grid, std::string& problem);
 
 }  // namespace povc::trace

@@ -12,43 +12,13 @@
 
 #include "grammar/keywords.h"
 #include "lower/shape/shape_syntax.h"
+#include "lower/image_file.h"
 #include "trace/height_image.h"
 
 namespace povc::lower {
 namespace {
 
 using grammar::kw;
-
-struct ImageType {
-  std::string_view word;
-  bool readable;
-  trace::HeightImageKind kind;
-};
-constexpr ImageType kTypes[] = {
-    {"png", true, trace::HeightImageKind::Png},   {"pgm", true, trace::HeightImageKind::Pgm},
-    {"ppm", true, trace::HeightImageKind::Ppm},   {"tga", true, trace::HeightImageKind::Tga},
-    {"gif", false, trace::HeightImageKind::Png},  {"iff", false, trace::HeightImageKind::Png},
-    {"jpeg", false, trace::HeightImageKind::Png}, {"tiff", false, trace::HeightImageKind::Png},
-    {"sys", false, trace::HeightImageKind::Png},  {"pot", false, trace::HeightImageKind::Png},
-    {"exr", false, trace::HeightImageKind::Png},  {"hdr", false, trace::HeightImageKind::Png},
-};
-
-const ImageType* type_named(std::string_view word) {
-  for (const ImageType& t : kTypes)
-    if (t.word == word) return &t;
-  return nullptr;
-}
-
-// POV-Ray's types by extension, for a file named without one.
-const ImageType* type_of_file(const std::string& name) {
-  std::string ext = std::filesystem::path(name).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-  if (ext == ".jpg" || ext == ".jpeg") return type_named("jpeg");
-  if (ext == ".tif" || ext == ".tiff") return type_named("tiff");
-  if (ext == ".bmp") return type_named("sys");
-  if (ext.size() > 1) return type_named(std::string_view(ext).substr(1));
-  return nullptr;
-}
 
 struct Options {
   bool smooth = false;
@@ -88,19 +58,19 @@ ir::ModelRef read_height_field(ShapeReader& r) {
   }
   const ImageType* type = nullptr;
   if (first.is(ast::TokenKind::Keyword)) {
-    type = type_named(first.text);
+    type = image_type_named(first.text);
     if (!type)
       in.fail(first.range,
               fmt::format("expected the image of the height field but found {}", in.describe(first)),
-              "write height_field { png \"file.png\" } (or pgm, ppm, tga, gif, jpeg, tiff, ...)");
+              "write height_field { png \"file.png\" } (or pgm, ppm, tga, jpeg, gif, tiff, ...)");
     in.skip();
   }
   const Tok name_tok = in.peek();
   const std::string name = in.read_string("the name of the height field's image file (a string)");
-  if (!type) type = type_of_file(name);
+  if (!type) type = image_type_of_file(name);
   if (!type)
     r.reject(name_tok.range,
-             fmt::format("povc cannot tell the type of the image '{}': write png, pgm, ppm or tga before it",
+             fmt::format("povc cannot tell the type of the image '{}': write png, jpeg, pgm, ppm or tga before it",
                          name));
   const auto [smooth, water] = read_options(r);
   if (r.rejected()) return nullptr;

@@ -67,19 +67,19 @@ TEST_CASE("height images: POV-Ray's heights from grey and colour pixels") {
   std::ofstream(ppm) << "P3 2 2 255\n10 200 0  10 200 0  0 0 0  255 255 255\n";
   HeightGrid g;
   std::string problem;
-  REQUIRE(read_height_image(pgm, HeightImageKind::Pgm, g, problem));
+  REQUIRE(read_height_image(pgm, ImageFileKind::Pgm, g, problem));
   CHECK(g.width == 2);
   CHECK(g.depth == 2);
   CHECK(g.heights[0] == 19789);
   CHECK(g.heights[2] == 0);
   CHECK(g.heights[3] == 65535);
-  REQUIRE(read_height_image(ppm, HeightImageKind::Ppm, g, problem));
+  REQUIRE(read_height_image(ppm, ImageFileKind::Ppm, g, problem));
   CHECK(g.heights[0] == 2760);
   CHECK(g.heights[3] == 65535);  // white: (256 + 1) * 255
-  CHECK_FALSE(read_height_image(pgm, HeightImageKind::Png, g, problem));
+  CHECK_FALSE(read_height_image(pgm, ImageFileKind::Png, g, problem));
   CHECK(problem == "it is not a PNG file");
   std::ofstream(pgm) << "P2 1 1 255 7\n";
-  CHECK_FALSE(read_height_image(pgm, HeightImageKind::Pgm, g, problem));
+  CHECK_FALSE(read_height_image(pgm, ImageFileKind::Pgm, g, problem));
   CHECK(problem == "a height field needs an image of at least 2 x 2 pixels");
   std::filesystem::remove(pgm);
   std::filesystem::remove(ppm);
