@@ -11,6 +11,7 @@ add_library(povc_lower
   files.cpp
   functions.cpp
   image_file.cpp
+  image_map.cpp
   interp.cpp
   expr_cache.cpp
   objects.cpp

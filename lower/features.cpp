@@ -96,7 +96,7 @@ constexpr std::string_view kPatternModifiers[] = {"color_map",
 constexpr std::string_view kPigmentPatterns[] = {
     "average",     "agate",  "boxed",    "bozo",      "brick",   "bumps",   "checker",
     "cylindrical", "dents",  "gradient", "granite",   "hexagon", "leopard", "marble",
-    "onion",       "planar", "radial",   "spherical", "spotted", "wood",    "wrinkles"};
+    "onion",       "planar", "radial",   "spherical", "spotted", "wood",    "wrinkles", "image_map", "image_pattern"};
 constexpr std::string_view kPigmentPatternModifiers[] = {
     "color_map", "colour_map",      "pigment_map", "turbulence",    "octaves",   "omega",        "lambda",
     "frequency", "phase",           "ramp_wave",   "triangle_wave", "sine_wave", "scallop_wave", "cubic_wave",
@@ -157,7 +157,6 @@ std::vector<Entry> make_entries() {
   for (std::string_view m : kPatternModifiers)
     if (!is_in(kPigmentPatternModifiers, m) && m != "slope_map" && m != "accuracy")
       add(Context::Normal, m, "");
-  add(Context::Normal, "bump_map", "");
   add(Context::Normal, "warp", "");
   // Finishes.
   for (std::string_view f : {"crand", "conserve_energy", "emission", "irid", "reflection_exponent",

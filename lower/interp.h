@@ -32,6 +32,7 @@
 #include "lower/scene_builder.h"
 #include "lower/symbols.h"
 #include "lower/values.h"
+#include "trace/image_read.h"
 
 namespace povc::lower {
 
@@ -323,6 +324,18 @@ class Interpreter {
                         std::optional<Unsupported>& unsupported, bool pattern_optional = false,
                         uint16_t close = '}');
   bool read_normal_pattern(const Tok& t, NormalValue& target, std::optional<Unsupported>& unsupported);
+  // The block of image_map, image_pattern or bump_map after its keyword (image_map.cpp); null if
+  // it used a feature povc lacks (recorded in `unsupported`; the block passed over). bump_map's
+  // bump_size goes to `bump_size`.
+  enum class ImageBlock { Map, Pattern, Bump };
+  std::shared_ptr<const ir::ImageMap> read_image_block(ImageBlock block, double* bump_size,
+                                                       std::optional<Unsupported>& unsupported);
+  // The image files read so far, by type and path: a scene that maps one image many times reads it once.
+  std::unordered_map<std::string, std::shared_ptr<const trace::DecodedImage>> decoded_images_;
+  // global_settings { assumed_gamma }, and whether it was written under a #version before 3.7
+  // (POV-Ray's 3.6 gamma rule for images: a file that says nothing is in the working gamma).
+  std::optional<double> assumed_gamma_;
+  bool gamma_mode_36_ = false;
   bool read_normal_modifier(const Tok& t, NormalValue& target);
   bool read_normal_list(const Tok& word, ir::PatternKind kind, NormalValue& target,
                         std::optional<Unsupported>& unsupported);

@@ -17,7 +17,7 @@ using grammar::kw;
 namespace {
 
 constexpr std::string_view kNormalItems[] = {
-    "normal_map", "brick_size", "mortar",        "bumps",      "dents",        "wrinkles",  "ripples",
+    "normal_map", "bump_map", "image_pattern", "brick_size", "mortar",        "bumps",      "dents",        "wrinkles",  "ripples",
     "waves",      "quilted",    "bump_size",     "accuracy",   "slope_map",    "frequency", "phase",
     "turbulence", "octaves",    "omega",         "lambda",     "control0",     "control1",  "no_bump_scale",
     "ramp_wave",  "sine_wave",  "triangle_wave", "cubic_wave", "scallop_wave", "poly_wave", "noise_generator",
@@ -77,6 +77,17 @@ bool Interpreter::read_normal_pattern(const Tok& t, NormalValue& target,
     skip();
     nm.kind = *kind;
     if (*kind == ir::NormalKind::Quilted) nm.control0 = nm.control1 = 1.0;
+  } else if (t.is_kw(kw("bump_map"))) {
+    skip();
+    nm.kind = ir::NormalKind::BumpMap;
+    p.frequency = 0;
+    p.image = read_image_block(ImageBlock::Bump, &nm.amount, unsupported);
+    if (!p.image) {
+      skip_block_rest();
+      return false;
+    }
+  } else if (t.is_kw(kw("image_map"))) {
+    fail(t.range, "image_map is a pigment: a normal takes bump_map { ... } or image_pattern { ... }");
   } else if (const auto pigment = pigment_pattern_kind(t)) {
     // average takes a normal_map of its own kind: not read by povc yet.
     if (t.id == kw("average")) {
@@ -91,6 +102,14 @@ bool Interpreter::read_normal_pattern(const Tok& t, NormalValue& target,
     if (is_list_pattern(*pigment) && !read_normal_list(t, *pigment, target, unsupported)) return false;
     if (*pigment == ir::PatternKind::Marble || *pigment == ir::PatternKind::Wood) p.wave = ir::Wave::Triangle;
     if (*pigment == ir::PatternKind::Agate) p.has_turbulence = true;
+    if (*pigment == ir::PatternKind::ImagePattern) {
+      p.frequency = 0;
+      p.image = read_image_block(ImageBlock::Pattern, nullptr, unsupported);
+      if (!p.image) {
+        skip_block_rest();
+        return false;
+      }
+    }
     if (*pigment == ir::PatternKind::Gradient) {
       const Tok at = peek();
       const Vec3 g = read_vector("the gradient's direction (a vector)");

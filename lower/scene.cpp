@@ -663,6 +663,11 @@ void Interpreter::read_global_settings(std::optional<Unsupported>& unsupported) 
           const Tok v = peek();
           const double g = read_float("a value after 'assumed_gamma'");
           const SourceRange where{t.range.file, t.range.begin, last_range_.end};
+          if (g > 0 && std::isfinite(g)) {
+            // The images' working gamma (lower/image_map.cpp); the assignment's rules are linear.
+            assumed_gamma_ = options_.compat == ir::Compat::Povray37 ? g : 1.0;
+            gamma_mode_36_ = version_ < 3.7;
+          }
           if (!(g > 0) || !std::isfinite(g)) {
             error(v.range, fmt::format("assumed_gamma must be a positive number, not {}", g));
           } else if (options_.compat == ir::Compat::Povray37) {

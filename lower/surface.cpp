@@ -73,6 +73,8 @@ constexpr PatternWord kPatternWords[] = {
     {"dents", PatternKind::Dents},
     {"wrinkles", PatternKind::Wrinkles},
     {"average", PatternKind::Average},
+    {"image_map", PatternKind::ImageMap},
+    {"image_pattern", PatternKind::ImagePattern},
 };
 
 const PatternWord* pattern_word(const Tok& t) {
@@ -538,6 +540,16 @@ void Interpreter::read_pigment_body(const Tok& open, PigmentValue& target,
       pat.map = default_map(w->word);
       patterned = changed = true;
       if (w->kind == PatternKind::Average) average_at = t.range;
+      if (w->kind == PatternKind::ImageMap || w->kind == PatternKind::ImagePattern) {
+        pat.params.frequency = 0;  // POV-Ray's: the image's value is not repeated
+        pat.params.image = read_image_block(
+            w->kind == PatternKind::ImageMap ? ImageBlock::Map : ImageBlock::Pattern, nullptr, unsupported);
+        if (!pat.params.image) {
+          skip_block_rest();
+          go_on = false;
+          return false;
+        }
+      }
       if (w->kind == PatternKind::Gradient) {
         // POV-Ray uses the direction only: the vector is normalised.
         const Tok at = peek();

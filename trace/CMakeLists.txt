@@ -6,6 +6,7 @@ add_library(povc_trace
   normal.cpp
   pattern.cpp
   height_image.cpp
+  image_map.cpp
   image_read.cpp
   image_file.cpp
   ir_dump.cpp

@@ -201,6 +201,8 @@ enum class PatternKind : uint8_t {
   Dents,
   Wrinkles,
   Average,  // the pigment_map's pigments averaged, each entry's value its weight
+  ImageMap,      // image_map: the image's own colours (Pattern::image)
+  ImagePattern,  // image_pattern: the image's grey, index or alpha as the value (Pattern::image)
 };
 enum class Wave : uint8_t { Ramp, Triangle, Sine, Scallop, Cubic, Poly };
 
@@ -229,6 +231,31 @@ struct Warp {
   Vec3 repeat_vector{0.0};
 };
 
+// An image mapped onto space (image_map, image_pattern, bump_map), as POV-Ray 3.7 holds it:
+// each pixel's colour already decoded to the scene's working gamma, row 0 the image's top.
+struct ImagePixel {
+  float r = 0, g = 0, b = 0, filter = 0, transmit = 0;
+};
+struct ImageData {
+  int width = 1, height = 1;
+  std::vector<ImagePixel> pixels;  // width * height
+  // A palette image's indices (POV-Ray's "indexed" images): filter/transmit all do not add to
+  // its pixels (they are in its palette), and image_pattern and bump_map may use the index.
+  std::vector<uint8_t> indices;  // empty unless indexed
+  bool has_alpha = false;        // the file had an alpha channel or transparent palette entries
+  std::string source;            // the file as SDL names it, for listings: png "/path/file.png"
+};
+enum class ImageMapType : uint8_t { Planar = 0, Spherical = 1, Cylindrical = 2, Torus = 5 };
+enum class ImageUse : uint8_t { Colour, Index, Alpha };
+struct ImageMap {
+  std::shared_ptr<const ImageData> data;
+  ImageMapType map_type = ImageMapType::Planar;
+  int interpolate = 0;  // 0 none, 2 bilinear, 4 normalised distance
+  bool once = false;
+  ImageUse use = ImageUse::Colour;
+  float filter_all = 0, transmit_all = 0;  // added to every pixel of an image without a palette
+};
+
 // One entry of a colour_map or pigment_map (a list's items are entries at 0, 1, 2).
 struct PatternMapEntry {
   double value = 0;
@@ -255,11 +282,12 @@ struct Pattern {
   double mortar = 0.5;
   std::vector<Warp> warps;           // after to_pattern, before the turbulence; the latest written first
   std::vector<PatternMapEntry> map;  // sorted by value, never empty
+  std::shared_ptr<const ImageMap> image;  // ImageMap, ImagePattern (and a BumpMap normal's)
 };
 
 // A surface normal's pattern (trace/normal.cpp): POV-Ray 3.7's normal-only patterns, each with
 // its own formula, or `Slope`: a pigment pattern whose slope, sampled around the point, tilts it.
-enum class NormalKind : uint8_t { Bumps, Dents, Wrinkles, Ripples, Waves, Quilted, Slope };
+enum class NormalKind : uint8_t { Bumps, Dents, Wrinkles, Ripples, Waves, Quilted, Slope, BumpMap };
 
 // One entry of a slope_map: at `value`, the surface's height and its slope.
 struct SlopeMapEntry {

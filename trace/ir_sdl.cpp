@@ -84,6 +84,8 @@ const char* pattern_word(PatternKind k) {
     case PatternKind::Dents: return "dents";
     case PatternKind::Wrinkles: return "wrinkles";
     case PatternKind::Average: return "average";
+    case PatternKind::ImageMap: return "image_map";
+    case PatternKind::ImagePattern: return "image_pattern";
   }
   return "bozo";
 }
@@ -121,6 +123,19 @@ std::string warp_sdl(const Warp& w) {
   return "";
 }
 
+// An image's block after its keyword: `{ png "file" map_type 1 ... }`.
+std::string image_block(const ImageMap& m, const char* extra) {
+  std::string out = "{ " + (m.data ? m.data->source : std::string("png \"\""));
+  out += fmt::format(" map_type {}", static_cast<int>(m.map_type));
+  if (m.once) out += " once";
+  if (m.interpolate) out += fmt::format(" interpolate {}", m.interpolate);
+  if (m.filter_all != 0) out += fmt::format(" filter all {}", num(m.filter_all));
+  if (m.transmit_all != 0) out += fmt::format(" transmit all {}", num(m.transmit_all));
+  if (m.use == ImageUse::Index) out += " use_index";
+  if (m.use == ImageUse::Alpha) out += " use_alpha";
+  return out + extra + " }";
+}
+
 // A pigment's body (what goes between its braces). A pattern's transform is from world space,
 // so the pigment is written after the object's own transform.
 std::string pigment_body(const Scene& scene, const Pigment& p) {
@@ -129,6 +144,13 @@ std::string pigment_body(const Scene& scene, const Pigment& p) {
                        num(p.filter), num(p.transmit));
   const Pattern& t = scene.patterns[p.pattern];
   std::string out = pattern_word(t.kind);
+  if (t.kind == PatternKind::ImageMap) {
+    out += " " + (t.image ? image_block(*t.image, "") : std::string("{ }"));
+    for (auto w = t.warps.rbegin(); w != t.warps.rend(); ++w) out += " " + warp_sdl(*w);
+    if (!t.identity) out += " " + matrix(glm::inverse(t.to_pattern));
+    return out;
+  }
+  if (t.kind == PatternKind::ImagePattern && t.image) out += " " + image_block(*t.image, "");
   const bool list =
       t.kind == PatternKind::Checker || t.kind == PatternKind::Hexagon || t.kind == PatternKind::Brick;
   if (t.kind == PatternKind::Gradient) out += " " + vec(t.gradient);
@@ -165,6 +187,7 @@ const char* normal_word(NormalKind k) {
     case NormalKind::Waves: return "waves";
     case NormalKind::Quilted: return "quilted";
     case NormalKind::Slope: return "";
+    case NormalKind::BumpMap: return "bump_map";
   }
   return "bumps";
 }
@@ -174,6 +197,15 @@ const char* normal_word(NormalKind k) {
 std::string normal_body(const Scene& scene, const Normal& n) {
   const Pattern& t = n.pattern;
   std::string out = n.kind == NormalKind::Slope ? pattern_word(t.kind) : normal_word(n.kind);
+  if (n.kind == NormalKind::BumpMap) {
+    out += " " + (t.image ? image_block(*t.image, fmt::format(" bump_size {}", num(n.amount)).c_str())
+                          : std::string("{ }"));
+    for (auto w = t.warps.rbegin(); w != t.warps.rend(); ++w) out += " " + warp_sdl(*w);
+    if (!t.identity) out += " " + matrix(glm::inverse(t.to_pattern));
+    return out;
+  }
+  if (n.kind == NormalKind::Slope && t.kind == PatternKind::ImagePattern && t.image)
+    out += " " + image_block(*t.image, "");
   if (n.kind == NormalKind::Slope && t.kind == PatternKind::Gradient) out += " " + vec(t.gradient);
   const bool list =
       t.kind == PatternKind::Checker || t.kind == PatternKind::Hexagon || t.kind == PatternKind::Brick;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <vector>
 
+#include "trace/image_map.h"
 #include "trace/noise.h"
 #include "trace/pattern.h"
 
@@ -113,6 +114,7 @@ Vec3 tilt(const ir::Normal& nm, const Vec3& q, int number_of_waves) {
     case K::Waves: return ripples(nm, q, number_of_waves, true);
     case K::Quilted: return quilted(nm, q);
     case K::Slope: return slope(nm, q);
+    case K::BumpMap: return Vec3(0.0);  // replaces the normal rather than tilting it (perturb_normal)
   }
   return Vec3(0.0);
 }
@@ -172,7 +174,9 @@ Vec3 perturb_normal(const std::vector<ir::Normal>& normals, uint32_t index, cons
   Vec3 local = nm.normal_to_pattern * n;
   if (!nm.no_bump_scale) local = normalised(local);
   const Vec3 q = pattern_point(nm.pattern, point);
-  if (nm.normal_map.empty()) {
+  if (nm.kind == ir::NormalKind::BumpMap) {
+    if (nm.pattern.image) local = bump_map_normal(*nm.pattern.image, nm.amount, q, local);
+  } else if (nm.normal_map.empty()) {
     local += tilt(nm, q, number_of_waves);
   } else {
     local = from_map(normals, nm, q, local, number_of_waves);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "trace/image_map.h"
 #include "trace/noise.h"
 
 namespace povc::trace {
@@ -181,6 +182,8 @@ double pattern_raw(const ir::Pattern& p, const Vec3& q) {
     }
     case K::Wrinkles: return wrinkles(q, p.noise_generator);
     case K::Average: return 0.0;  // no value: its pigments are averaged (evaluate_pigment)
+    case K::ImageMap: return 0.0;  // no value: the image's colour is the pigment (evaluate_pigment)
+    case K::ImagePattern: return p.image ? image_pattern_value(*p.image, q) : 0.0;
   }
   return 0.0;
 }
@@ -279,6 +282,7 @@ ir::Pigment evaluate_pigment(const ir::Scene& scene, const ir::Pigment& pigment,
   const ir::Pattern& p = scene.patterns[pigment.pattern];
   const Vec3 q = pattern_point(p, point);
   if (p.kind == ir::PatternKind::Average && !p.map.empty()) return average_pigment(scene, p, q);
+  if (p.kind == ir::PatternKind::ImageMap) return p.image ? image_map_pigment(*p.image, q) : ir::Pigment{};
   const double v = pattern_value(p, q);
   const std::vector<ir::PatternMapEntry>& map = p.map;
   if (map.empty()) return {};
@@ -304,6 +308,8 @@ ir::Pigment evaluate_pigment(const ir::Scene& scene, const ir::Pigment& pigment,
 bool may_transmit(const ir::Scene& scene, const ir::Pigment& pigment) {
   if (pigment.pattern == ir::kNoPattern || pigment.pattern >= scene.patterns.size())
     return pigment.filter != 0 || pigment.transmit != 0;
+  // An image map may be clear off the image, or have alpha: not worth telling apart.
+  if (scene.patterns[pigment.pattern].kind == ir::PatternKind::ImageMap) return true;
   for (const ir::PatternMapEntry& e : scene.patterns[pigment.pattern].map)
     if (may_transmit(scene, e.pigment)) return true;
   return false;
