@@ -117,6 +117,7 @@ std::shared_ptr<const ir::ImageMap> Interpreter::read_image_block(ImageBlock blo
     double value;
   };
   std::vector<PaletteEdit> edits;
+  std::pair<double, double> repeat{1, 1}, offset{0, 0};
   for (;;) {
     const Tok t = peek();
     if (t.is_punct('}')) break;
@@ -178,7 +179,16 @@ std::shared_ptr<const ir::ImageMap> Interpreter::read_image_block(ImageBlock blo
         edits.push_back({at.range, static_cast<int>(index + 0.01), filter,
                          read_float(fmt::format("the {} of the palette entry (a float)", t.text))});
       }
-    } else if (t.is_kw(kw("repeat")) || t.is_kw(kw("offset")) || t.is_kw(kw("premultiplied"))) {
+    } else if (accept_kw(kw("repeat"))) {
+      const Tok at = peek();
+      const Vec3 r = read_vector("the number of images across and up the unit square (<u, v>)");
+      if (!(r.x > 0 && r.y > 0))
+        fail(at.range, "the repeat must be positive both ways", "POV-Ray 3.7 stops at \"Zero or Negative Image Repeat Vector\"");
+      repeat = {r.x, r.y};
+    } else if (accept_kw(kw("offset"))) {
+      const Vec3 o = read_vector("the image's offset in images (<u, v>)");
+      offset = {o.x, o.y};
+    } else if (t.is_kw(kw("premultiplied"))) {
       if (!unsupported) unsupported = Unsupported{fmt::format("'{}' in {}", t.text, name), t.range, {}};
       skip_block_rest();
       return nullptr;
@@ -257,6 +267,10 @@ std::shared_ptr<const ir::ImageMap> Interpreter::read_image_block(ImageBlock blo
       if (img.alpha) p.transmit = 1.0f - static_cast<float>(s[channels - 1] / m);
     }
   }
+  map->width = img.width * repeat.first;
+  map->height = img.height * repeat.second;
+  map->offset_x = -offset.first * img.width;
+  map->offset_y = -offset.second * img.height;
   map->data = std::move(data);
   return map;
 }

@@ -79,6 +79,9 @@ def write_mapped_images():
     write_png('img_rgb.png', w, h, 8, 2, [bytes(c for p in row for c in p) for row in pixels])
     with open(os.path.join(OUT, 'img_rgb.ppm'), 'wb') as f:
         f.write(b'P6\n%d %d\n255\n' % (w, h) + b''.join(bytes(c for p in row for c in p) for row in pixels))
+    with open(os.path.join(OUT, 'img_rgb.tga'), 'wb') as f:  # uncompressed, rows bottom up, BGR
+        f.write(bytes([0, 0, 2, 0, 0, 0, 0, 0, 0, 0, 0, 0, w, 0, h, 0, 24, 0]) +
+                b''.join(bytes((p[2], p[1], p[0])) for row in reversed(pixels) for p in row))
     w, h = 16, 12
     smooth = [[(int(255 * x / (w - 1)), int(255 * (1 - y / (h - 1))), int(127 + 120 * math.sin(x + y)))
                for x in range(w)] for y in range(h)]

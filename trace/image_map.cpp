@@ -17,8 +17,8 @@ double longitude(double x, double z, double len) {
 }
 
 // The unit square's (u, v) scaled to pixels; false where the map type places nothing.
-bool map_uv(const ir::ImageMap& map, const ir::ImageData& image, const Vec3& q, double& u, double& v) {
-  const double w = image.width, h = image.height;
+bool map_uv(const ir::ImageMap& map, const Vec3& q, double& u, double& v) {
+  const double w = map.width, h = map.height;
   double x = q.x, y = q.y, z = q.z;
   switch (map.map_type) {
     case ir::ImageMapType::Planar:
@@ -141,10 +141,10 @@ double grey(const ir::ImagePixel& p) {
 bool image_position(const ir::ImageMap& map, const Vec3& q, double& x, double& y) {
   const ir::ImageData& image = *map.data;
   double u = 0, v = 0;
-  if (!map_uv(map, image, q, u, v)) return false;
+  if (!map_uv(map, q, u, v)) return false;
   const double w = image.width, h = image.height;
-  u += kEpsilon;
-  v += kEpsilon;
+  u += map.offset_x + kEpsilon;
+  v += map.offset_y + kEpsilon;
   const double uu = u / w, vv = v / h;
   if (map.once && (uu > 1.0 || vv > 1.0 || uu < 0.0 || vv < 0.0)) return false;
   u -= static_cast<int>(uu) * w;

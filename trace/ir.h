@@ -254,6 +254,10 @@ struct ImageMap {
   bool once = false;
   ImageUse use = ImageUse::Colour;
   float filter_all = 0, transmit_all = 0;  // added to every pixel of an image without a palette
+  // The unit square's size in pixels (`repeat <a, b>` makes it a by b images), and `offset <u, v>`
+  // as POV-Ray holds it (-u and -v images, in pixels).
+  double width = 1, height = 1;
+  double offset_x = 0, offset_y = 0;
 };
 
 // One entry of a colour_map or pigment_map (a list's items are entries at 0, 1, 2).

@@ -131,6 +131,10 @@ std::string image_block(const ImageMap& m, const char* extra) {
   if (m.interpolate) out += fmt::format(" interpolate {}", m.interpolate);
   if (m.filter_all != 0) out += fmt::format(" filter all {}", num(m.filter_all));
   if (m.transmit_all != 0) out += fmt::format(" transmit all {}", num(m.transmit_all));
+  if (m.data && (m.width != m.data->width || m.height != m.data->height))
+    out += fmt::format(" repeat <{}, {}>", num(m.width / m.data->width), num(m.height / m.data->height));
+  if (m.data && (m.offset_x != 0 || m.offset_y != 0))
+    out += fmt::format(" offset <{}, {}>", num(-m.offset_x / m.data->width), num(-m.offset_y / m.data->height));
   if (m.use == ImageUse::Index) out += " use_index";
   if (m.use == ImageUse::Alpha) out += " use_alpha";
   return out + extra + " }";

@@ -20,6 +20,8 @@ ir::ImageMap ramp(bool once = false, int interpolate = 0) {
     for (int x = 0; x < 4; ++x) data->pixels.push_back({x / 4.0f, y / 2.0f, 0.5f, 0, 0});
   ir::ImageMap m;
   m.data = data;
+  m.width = 4;
+  m.height = 2;
   m.once = once;
   m.interpolate = interpolate;
   return m;
@@ -41,6 +43,16 @@ TEST_CASE("image_map planar: the unit square in x and y, the top row at y = 1") 
   CHECK(bottom_right.color.y == doctest::Approx(0.5));  // row 1
   // Repeated: x = -0.1 is x = 0.9.
   CHECK(image_map_pigment(m, Vec3(-0.1, 0.1, 0)).color.x == doctest::Approx(0.75));
+}
+
+TEST_CASE("image_map repeat and offset: the square holds 2 x 1 images, moved a quarter image") {
+  ir::ImageMap m = ramp();
+  m.width = 8;            // repeat <2, 1>
+  m.offset_x = -0.25 * 4;  // offset <0.25, 0>
+  double x = 0, y = 0;
+  // u = 0.3 * 8 = 2.4, less the offset's pixel: 1.4.
+  REQUIRE(image_position(m, Vec3(0.3, 0.5, 0), x, y));
+  CHECK(x == doctest::Approx(1.4));
 }
 
 TEST_CASE("image_map once: clear white off the square") {
@@ -84,6 +96,7 @@ TEST_CASE("bump_map: a flat image leaves the normal as it is") {
   data->pixels.assign(9, {0.5f, 0.5f, 0.5f, 0, 0});
   ir::ImageMap m;
   m.data = data;
+  m.width = m.height = 3;
   const Vec3 n = bump_map_normal(m, 2.0, Vec3(0.5, 0.5, 0), Vec3(0, 0, -1));
   CHECK(n.x == doctest::Approx(0.0));
   CHECK(n.y == doctest::Approx(0.0));
