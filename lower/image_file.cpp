@@ -8,10 +8,10 @@ namespace povc::lower {
 namespace {
 
 using K = trace::ImageFileKind;
-// GIF and the rest are not read yet: each is reported as a missing feature where it is named.
+// IFF, TIFF, BMP (sys), POT, EXR and HDR are not read yet: each is reported as a missing feature where it is named.
 constexpr ImageType kTypes[] = {
     {"png", true, K::Png},   {"pgm", true, K::Pgm},   {"ppm", true, K::Ppm},   {"tga", true, K::Tga},
-    {"jpeg", true, K::Jpeg}, {"gif", false, K::Png},  {"iff", false, K::Png},  {"tiff", false, K::Png},
+    {"jpeg", true, K::Jpeg}, {"gif", true, K::Gif},  {"iff", false, K::Png},  {"tiff", false, K::Png},
     {"sys", false, K::Png},  {"pot", false, K::Png},  {"exr", false, K::Png},  {"hdr", false, K::Png},
     {"bmp", false, K::Png},
 };

@@ -68,6 +68,39 @@ def main():
     write_mapped_images()
 
 
+def write_gif(name, width, height, palette, indices, transparent=None, interlaced=False):
+    """A GIF89a of 8-bit LZW codes without compression: a clear code every 250 codes keeps
+    the codes 9 bits wide."""
+    bits = max(1, (len(palette) - 1).bit_length())
+    table = b''.join(bytes(c) for c in palette) + bytes(3 * ((1 << bits) - len(palette)))
+    data = b'GIF89a' + struct.pack('<HHBBB', width, height, 0x80 | (bits - 1), 0, 0) + table
+    if transparent is not None:
+        data += b'\x21\xf9\x04\x01\x00\x00' + bytes([transparent]) + b'\x00'
+    rows = list(range(height))
+    if interlaced:
+        rows = list(range(0, height, 8)) + list(range(4, height, 8)) + list(range(2, height, 4)) + list(range(1, height, 2))
+    pixels = [indices[y][x] for y in rows for x in range(width)]
+    codes = []
+    for k in range(0, len(pixels), 250):
+        codes += [256] + pixels[k:k + 250]
+    codes.append(257)
+    acc, nbits, out = 0, 0, bytearray()
+    for c in codes:
+        acc |= c << nbits
+        nbits += 9
+        while nbits >= 8:
+            out.append(acc & 255)
+            acc >>= 8
+            nbits -= 8
+    if nbits:
+        out.append(acc & 255)
+    blocks = b''.join(bytes([len(out[k:k + 255])]) + bytes(out[k:k + 255]) for k in range(0, len(out), 255))
+    data += b'\x2c' + struct.pack('<HHHHB', 0, 0, width, height, 0x40 if interlaced else 0)
+    data += b'\x08' + blocks + b'\x00\x3b'
+    with open(os.path.join(OUT, name), 'wb') as f:
+        f.write(data)
+
+
 def colours(x, y, w, h):
     """A picture whose every pixel differs: red across, green down, blue in a checker."""
     return (int(255 * x / (w - 1)), int(255 * y / (h - 1)), 230 if (x + y) % 2 else 40)
@@ -98,6 +131,11 @@ def write_mapped_images():
     palette = [(255, 0, 0), (0, 160, 0), (20, 40, 255), (250, 250, 250)]
     write_png('img_palette.png', w, h, 8, 3, [bytes((x + 2 * y) % 4 for x in range(w)) for y in range(h)],
               palette, trns=[255, 255, 255, 128])
+    w, h = 12, 10  # GIF: four colours, one transparent; and interlaced
+    gif_palette = [(255, 0, 0), (0, 160, 0), (20, 40, 255), (250, 250, 250)]
+    gif_indices = [[(x // 3 + y // 2) % 4 for x in range(w)] for y in range(h)]
+    write_gif('img_palette.gif', w, h, gif_palette, gif_indices, transparent=3)
+    write_gif('img_interlaced.gif', w, h, gif_palette, gif_indices, interlaced=True)
     w, h = 24, 16  # grey: a ramp across with a bump, for image_pattern and bump_map
     write_png('img_grey.png', w, h, 8, 0,
               [bytes(min(255, int(200 * x / (w - 1) + 55 * math.exp(-((x - 12) ** 2 + (y - 8) ** 2) / 10)))

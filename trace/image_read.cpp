@@ -6,6 +6,7 @@
 #include <jpeglib.h>
 #include <png.h>
 
+#include <algorithm>
 #include <cctype>
 #include <csetjmp>
 #include <cstdint>
@@ -210,6 +211,118 @@ bool read_jpeg(const std::string& path, DecodedImage& image, std::string& proble
   return true;
 }
 
+// ---- GIF -----------------------------------------------------------------------------------
+
+// The first image of a GIF file (87a or 89a): its palette (the local one, else the global one),
+// its LZW-coded indices, and a graphic control block's transparent index as an entry of alpha 0.
+bool read_gif(const std::vector<unsigned char>& d, DecodedImage& image, std::string& problem) {
+  auto bad = [&](const char* why) {
+    problem = std::string("a bad GIF file: ") + why;
+    return false;
+  };
+  if (d.size() < 13 || d[0] != 'G' || d[1] != 'I' || d[2] != 'F') {
+    problem = "it is not a GIF file";
+    return false;
+  }
+  size_t pos = 13;
+  auto read_table = [&](int flags, std::vector<std::array<uint8_t, 4>>& table) {
+    if (!(flags & 0x80)) return true;
+    const size_t n = size_t{2} << (flags & 7);
+    if (pos + 3 * n > d.size()) return false;
+    table.clear();
+    for (size_t k = 0; k < n; ++k, pos += 3) table.push_back({d[pos], d[pos + 1], d[pos + 2], 255});
+    return true;
+  };
+  std::vector<std::array<uint8_t, 4>> global, local;
+  if (!read_table(d[10], global)) return bad("its colour table is cut short");
+  int transparent = -1;
+  for (;;) {
+    if (pos >= d.size()) return bad("it holds no image");
+    const int kind = d[pos++];
+    if (kind == 0x21) {  // an extension: its label, then sub-blocks
+      if (pos >= d.size()) return bad("it ends in an extension");
+      const int label = d[pos++];
+      if (label == 0xF9 && pos + 5 <= d.size() && d[pos] >= 4 && (d[pos + 1] & 1)) transparent = d[pos + 4];
+      while (pos < d.size() && d[pos] != 0) pos += d[pos] + 1;
+      ++pos;
+      continue;
+    }
+    if (kind != 0x2C) return bad(kind == 0x3B ? "it holds no image" : "an unknown block");
+    break;
+  }
+  if (pos + 9 > d.size()) return bad("its image descriptor is cut short");
+  const long w = d[pos + 4] | (d[pos + 5] << 8), h = d[pos + 6] | (d[pos + 7] << 8);
+  const int flags = d[pos + 8];
+  pos += 9;
+  local = global;
+  if (!read_table(flags, local)) return bad("its colour table is cut short");
+  if (local.empty()) return bad("it has no colour table");
+  if (transparent >= 0 && transparent < static_cast<int>(local.size())) local[transparent][3] = 0;
+  image.source = DecodedImage::Source::Gif;
+  image.layout = DecodedImage::Layout::Palette;
+  image.alpha = false;
+  image.max_value = 255;
+  image.palette = local;
+  if (!check_size(w, h, image, problem)) return false;
+  if (pos >= d.size()) return bad("it ends before its pixels");
+  const int min_size = d[pos++];
+  if (min_size < 2 || min_size > 11) return bad("its code size is out of range");
+  // The sub-blocks' bytes, joined.
+  std::vector<unsigned char> codes;
+  while (pos < d.size() && d[pos] != 0) {
+    const size_t n = d[pos++];
+    if (pos + n > d.size()) break;
+    codes.insert(codes.end(), d.begin() + static_cast<long>(pos), d.begin() + static_cast<long>(pos + n));
+    pos += n;
+  }
+  // LZW: each code is a prefix code and a last byte; the first byte of a string is kept too.
+  const int clear = 1 << min_size, stop = clear + 1;
+  std::vector<uint16_t> prefix(4096);
+  std::vector<uint8_t> suffix(4096), first(4096);
+  for (int k = 0; k < clear; ++k) suffix[k] = first[k] = static_cast<uint8_t>(k);
+  int size = min_size + 1, next = clear + 2, previous = -1;
+  size_t bit = 0, out = 0;
+  const size_t total = image.samples.size();
+  std::vector<uint8_t> stack;
+  std::vector<uint8_t> indices(total, 0);
+  while (out < total && bit + size <= codes.size() * 8) {
+    int code = 0;
+    for (int k = 0; k < size; ++k, ++bit) code |= ((codes[bit >> 3] >> (bit & 7)) & 1) << k;
+    if (code == clear) {
+      size = min_size + 1;
+      next = clear + 2;
+      previous = -1;
+      continue;
+    }
+    if (code == stop) break;
+    int c = code;
+    stack.clear();
+    if (code >= next) {  // the string being defined: the previous one and its own first byte
+      if (previous < 0 || code > next) return bad("a code out of sequence");
+      stack.push_back(first[previous]);
+      c = previous;
+    }
+    while (c >= clear) {
+      stack.push_back(suffix[c]);
+      c = prefix[c];
+    }
+    stack.push_back(static_cast<uint8_t>(c));
+    for (auto it = stack.rbegin(); it != stack.rend() && out < total; ++it) indices[out++] = *it;
+    if (previous >= 0 && next < 4096) {
+      prefix[next] = static_cast<uint16_t>(previous);
+      suffix[next] = stack.back();
+      first[next] = first[previous];
+      ++next;
+      if (next == (1 << size) && size < 12) ++size;
+    }
+    previous = code;
+  }
+  // POV-Ray 3.7.0.10 keeps an interlaced image's rows in the order the file holds them (its four
+  // passes one after another), as measured; so does povc, for the same picture.
+  std::copy(indices.begin(), indices.end(), image.samples.begin());
+  return true;
+}
+
 // ---- PGM and PPM ---------------------------------------------------------------------------
 
 struct Bytes {
@@ -388,6 +501,10 @@ bool read_image_file(const std::string& path, ImageFileKind kind, DecodedImage& 
     case ImageFileKind::Pgm: return read_pnm(path, false, image, problem);
     case ImageFileKind::Ppm: return read_pnm(path, true, image, problem);
     case ImageFileKind::Tga: return read_tga(path, image, problem);
+    case ImageFileKind::Gif: {
+      Bytes b;
+      return read_file_bytes(path, b, problem) && read_gif(b.data, image, problem);
+    }
   }
   return false;
 }

@@ -1,5 +1,5 @@
 // The one reader of image files that scenes name (height_field, image_map, image_pattern,
-// bump_map): PNG (libpng), JPEG (libjpeg), PGM and PPM (plain and raw), TGA (uncompressed and
+// bump_map): PNG (libpng), JPEG (libjpeg), GIF (its LZW decoded here), PGM and PPM (plain and raw), TGA (uncompressed and
 // run-length, palette, grey and colour). It gives the samples as the file holds them; what a
 // height or a colour is made of them is for its user (trace/height_image.h, trace/image_map.h).
 #pragma once
@@ -11,13 +11,13 @@
 
 namespace povc::trace {
 
-enum class ImageFileKind { Png, Pgm, Ppm, Tga, Jpeg };
+enum class ImageFileKind { Png, Pgm, Ppm, Tga, Jpeg, Gif };
 
 struct DecodedImage {
   enum class Layout : uint8_t { Palette, Grey, Colour };
   // Where the pixels came from, where POV-Ray treats them differently: an 8-bit (or fewer bits)
   // grey PNG is a grey palette to POV-Ray (trace/height_image.cpp, trace/image_map.cpp).
-  enum class Source : uint8_t { Png, Pnm, Tga, Jpeg };
+  enum class Source : uint8_t { Png, Pnm, Tga, Jpeg, Gif };
   // The file's word on its encoding: none, an sRGB chunk, or a gAMA chunk's encoding gamma.
   enum class FileGamma : uint8_t { Unknown, Srgb, Power };
 

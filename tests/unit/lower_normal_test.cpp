@@ -128,8 +128,8 @@ TEST_CASE("lower normal: a misspelt pattern is an error naming it, with the near
 TEST_CASE("lower normal: a pattern povc lacks is named as not supported yet") {
   auto r = run("sphere { 0, 1 normal { crackle 0.5 } }");
   CHECK(listing_has(*r, "pattern 'crackle' is not supported by povc yet"));
-  auto b = run("sphere { 0, 1 normal { bump_map { gif \"x.gif\" } } }");
-  CHECK(listing_has(*b, "a 'gif' image in bump_map is not supported by povc yet"));
+  auto b = run("sphere { 0, 1 normal { bump_map { iff \"x.iff\" } } }");
+  CHECK(listing_has(*b, "a 'iff' image in bump_map is not supported by povc yet"));
 }
 
 TEST_CASE("lower normal: normal_map entries and a list pattern's normals are normals of their own") {
