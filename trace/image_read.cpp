@@ -317,6 +317,7 @@ bool read_gif(const std::vector<unsigned char>& d, DecodedImage& image, std::str
     }
     previous = code;
   }
+  if (out < total) return bad("it ends before its last pixel");
   // POV-Ray 3.7.0.10 keeps an interlaced image's rows in the order the file holds them (its four
   // passes one after another), as measured; so does povc, for the same picture.
   std::copy(indices.begin(), indices.end(), image.samples.begin());

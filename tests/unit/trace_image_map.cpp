@@ -3,8 +3,11 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 
 #include "trace/image_map.h"
+#include "trace/image_read.h"
 
 using namespace povc;
 using namespace povc::trace;
@@ -101,4 +104,31 @@ TEST_CASE("bump_map: a flat image leaves the normal as it is") {
   CHECK(n.x == doctest::Approx(0.0));
   CHECK(n.y == doctest::Approx(0.0));
   CHECK(n.z == doctest::Approx(-1.0));
+}
+
+TEST_CASE("GIF: the LZW codes give the palette indices; a file cut short is an error") {
+  // 2 x 2, a palette of black and white, 9-bit codes clear, 0, 1, 1, 0, end (by hand).
+  const unsigned char gif[] = {'G', 'I', 'F', '8', '9', 'a', 2, 0, 2, 0, 0x80, 0, 0, 0, 0, 0, 255, 255, 255,
+                               0x2c, 0, 0, 0, 0, 2, 0, 2, 0, 0, 8, 7, 0x00, 0x01, 0x04, 0x08, 0x00, 0x20,
+                               0x20, 0, 0x3b};
+  const std::string path = std::filesystem::temp_directory_path().string() + "/povc_unit_image.gif";
+  auto write = [&](size_t n) {
+    std::ofstream out(path, std::ios::binary);
+    out.write(reinterpret_cast<const char*>(gif), static_cast<std::streamsize>(n));
+  };
+  write(sizeof gif);
+  DecodedImage img;
+  std::string problem;
+  REQUIRE(read_image_file(path, ImageFileKind::Gif, img, problem));
+  CHECK(img.layout == DecodedImage::Layout::Palette);
+  REQUIRE(img.samples.size() == 4);
+  CHECK(img.samples[0] == 0);
+  CHECK(img.samples[1] == 1);
+  CHECK(img.samples[2] == 1);
+  CHECK(img.samples[3] == 0);
+  CHECK(img.palette.at(1)[0] == 255);
+  write(sizeof gif - 7);  // the codes after the first pixel cut off
+  CHECK_FALSE(read_image_file(path, ImageFileKind::Gif, img, problem));
+  CHECK(problem == "a bad GIF file: it ends before its last pixel");
+  std::filesystem::remove(path);
 }
