@@ -11,6 +11,8 @@ add_library(povc_lower
   normal.cpp
   files.cpp
   functions.cpp
+  image_file.cpp
+  image_map.cpp
   interp.cpp
   expr_cache.cpp
   objects.cpp

@@ -95,8 +95,9 @@ constexpr std::string_view kPatternModifiers[] = {"color_map",
 // What povc's pigments read (lower/surface.cpp): no longer features it lacks there.
 constexpr std::string_view kPigmentPatterns[] = {
     "average",     "agate",  "boxed",    "bozo",      "brick",   "bumps",   "checker",
-    "cylindrical", "dents",  "function", "gradient", "granite", "pigment_pattern",   "hexagon", "leopard", "marble",
-    "onion",       "planar", "radial",   "spherical", "spotted", "wood",    "wrinkles"};
+    "cylindrical", "dents",  "function", "gradient", "granite",   "hexagon", "image_map", "image_pattern",
+    "leopard",     "marble", "onion",    "pigment_pattern", "planar", "radial", "spherical", "spotted",
+    "wood",        "wrinkles"};
 constexpr std::string_view kPigmentPatternModifiers[] = {
     "color_map", "colour_map",      "pigment_map", "turbulence",    "octaves",   "omega",        "lambda",
     "frequency", "phase",           "ramp_wave",   "triangle_wave", "sine_wave", "scallop_wave", "cubic_wave",
@@ -157,7 +158,6 @@ std::vector<Entry> make_entries() {
   for (std::string_view m : kPatternModifiers)
     if (!is_in(kPigmentPatternModifiers, m) && m != "slope_map" && m != "accuracy")
       add(Context::Normal, m, "");
-  add(Context::Normal, "bump_map", "");
   add(Context::Normal, "warp", "");
   // Finishes.
   for (std::string_view f : {"crand", "conserve_energy", "emission", "irid", "reflection_exponent",

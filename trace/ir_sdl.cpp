@@ -87,6 +87,8 @@ const char* pattern_word(PatternKind k) {
     case PatternKind::Wrinkles: return "wrinkles";
     case PatternKind::Average: return "average";
     case PatternKind::Function: return "function";
+    case PatternKind::ImageMap: return "image_map";
+    case PatternKind::ImagePattern: return "image_pattern";
   }
   return "bozo";
 }
@@ -138,6 +140,23 @@ std::string sdl_function_name(const Function& f) {
 
 namespace {
 
+// An image's block after its keyword: `{ png "file" map_type 1 ... }`.
+std::string image_block(const ImageMap& m, const char* extra) {
+  std::string out = "{ " + (m.data ? m.data->source : std::string("png \"\""));
+  out += fmt::format(" map_type {}", static_cast<int>(m.map_type));
+  if (m.once) out += " once";
+  if (m.interpolate) out += fmt::format(" interpolate {}", m.interpolate);
+  if (m.filter_all != 0) out += fmt::format(" filter all {}", num(m.filter_all));
+  if (m.transmit_all != 0) out += fmt::format(" transmit all {}", num(m.transmit_all));
+  if (m.data && (m.width != m.data->width || m.height != m.data->height))
+    out += fmt::format(" repeat <{}, {}>", num(m.width / m.data->width), num(m.height / m.data->height));
+  if (m.data && (m.offset_x != 0 || m.offset_y != 0))
+    out += fmt::format(" offset <{}, {}>", num(-m.offset_x / m.data->width), num(-m.offset_y / m.data->height));
+  if (m.use == ImageUse::Index) out += " use_index";
+  if (m.use == ImageUse::Alpha) out += " use_alpha";
+  return out + extra + " }";
+}
+
 // A pattern's keyword and what follows it: `function { EXPRESSION }` for a function.
 std::string pattern_head(const Pattern& t) {
   if (t.kind == PatternKind::Function && t.function) {
@@ -148,6 +167,7 @@ std::string pattern_head(const Pattern& t) {
   }
   std::string out = pattern_word(t.kind);
   if (t.kind == PatternKind::Gradient) out += " " + vec(t.gradient);
+  if (t.kind == PatternKind::ImagePattern && t.image) out += " " + image_block(*t.image, "");
   return out;
 }
 
@@ -158,6 +178,12 @@ std::string pigment_body(const Scene& scene, const Pigment& p) {
     return fmt::format("rgbft <{}, {}, {}, {}, {}>", num(p.color.x), num(p.color.y), num(p.color.z),
                        num(p.filter), num(p.transmit));
   const Pattern& t = scene.patterns[p.pattern];
+  if (t.kind == PatternKind::ImageMap) {
+    std::string out = std::string(pattern_word(t.kind)) + " " + (t.image ? image_block(*t.image, "") : std::string("{ }"));
+    for (auto w = t.warps.rbegin(); w != t.warps.rend(); ++w) out += " " + warp_sdl(*w);
+    if (!t.identity) out += " " + matrix(glm::inverse(t.to_pattern));
+    return out;
+  }
   std::string out = pattern_head(t);
   const bool list =
       t.kind == PatternKind::Checker || t.kind == PatternKind::Hexagon || t.kind == PatternKind::Brick;
@@ -194,6 +220,7 @@ const char* normal_word(NormalKind k) {
     case NormalKind::Waves: return "waves";
     case NormalKind::Quilted: return "quilted";
     case NormalKind::Slope: return "";
+    case NormalKind::BumpMap: return "bump_map";
   }
   return "bumps";
 }
@@ -203,6 +230,13 @@ const char* normal_word(NormalKind k) {
 std::string normal_body(const Scene& scene, const Normal& n) {
   const Pattern& t = n.pattern;
   std::string out = n.kind == NormalKind::Slope ? pattern_head(t) : normal_word(n.kind);
+  if (n.kind == NormalKind::BumpMap) {
+    out += " " + (t.image ? image_block(*t.image, fmt::format(" bump_size {}", num(n.amount)).c_str())
+                          : std::string("{ }"));
+    for (auto w = t.warps.rbegin(); w != t.warps.rend(); ++w) out += " " + warp_sdl(*w);
+    if (!t.identity) out += " " + matrix(glm::inverse(t.to_pattern));
+    return out;
+  }
   const bool list =
       t.kind == PatternKind::Checker || t.kind == PatternKind::Hexagon || t.kind == PatternKind::Brick;
   auto entry = [&](const NormalMapEntry& e) {
