@@ -94,13 +94,15 @@ constexpr std::string_view kPatternModifiers[] = {"color_map",
 
 // What povc's pigments read (lower/surface.cpp): no longer features it lacks there.
 constexpr std::string_view kPigmentPatterns[] = {
-    "average",     "agate",  "boxed",    "bozo",      "brick",   "bumps",   "checker",
-    "cylindrical", "dents",  "gradient", "granite",   "hexagon", "leopard", "marble",
-    "onion",       "planar", "radial",   "spherical", "spotted", "wood",    "wrinkles"};
+    "average", "agate",   "boxed",  "bozo",   "brick",  "bumps",   "cells",     "checker", "crackle",
+    "cylindrical", "dents", "gradient", "granite", "hexagon", "julia", "leopard", "magnet", "mandel",
+    "marble",  "onion",   "planar", "radial", "spherical", "spiral1", "spiral2", "spotted", "wood",
+    "wrinkles"};
 constexpr std::string_view kPigmentPatternModifiers[] = {
     "color_map", "colour_map",      "pigment_map", "turbulence",    "octaves",   "omega",        "lambda",
     "frequency", "phase",           "ramp_wave",   "triangle_wave", "sine_wave", "scallop_wave", "cubic_wave",
-    "poly_wave", "noise_generator", "agate_turb",  "brick_size",    "mortar",    "warp"};
+    "poly_wave", "noise_generator", "agate_turb",  "brick_size",    "mortar",    "warp",
+    "form",      "metric",          "offset",      "solid",         "exponent"};
 
 // What povc's normals read besides the pigment patterns (lower/normal.cpp).
 constexpr std::string_view kNormalPatterns[] = {"bumps", "dents", "wrinkles", "ripples", "waves", "quilted"};

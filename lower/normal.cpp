@@ -21,7 +21,8 @@ constexpr std::string_view kNormalItems[] = {
     "waves",      "quilted",    "bump_size",     "accuracy",   "slope_map",    "frequency", "phase",
     "turbulence", "octaves",    "omega",         "lambda",     "control0",     "control1",  "no_bump_scale",
     "ramp_wave",  "sine_wave",  "triangle_wave", "cubic_wave", "scallop_wave", "poly_wave", "noise_generator",
-    "translate",  "rotate",     "scale",         "matrix",     "transform"};
+    "translate",  "rotate",     "scale",         "matrix",     "transform",  "form",      "metric",
+    "offset",     "solid",      "exponent",      "interior",   "exterior"};
 
 // POV-Ray's limit on a map's entries.
 constexpr size_t kMaxSlopeEntries = 256;
@@ -98,6 +99,7 @@ bool Interpreter::read_normal_pattern(const Tok& t, NormalValue& target,
       if (!(len > 0) || !std::isfinite(len)) fail(at.range, "the gradient's direction must not be zero");
       p.gradient = g / len;
     }
+    read_pattern_arguments(t, p);
   } else {
     return false;
   }
@@ -346,6 +348,7 @@ void Interpreter::read_normal_body(const Tok& open, std::shared_ptr<const Normal
         return true;
       }
       if (read_normal_modifier(t, nv)) return true;
+      if (read_pattern_option(t, nv.params.pattern)) return true;
     }
     if (auto x = read_transform_item()) {
       nv.params.pattern.to_pattern = nv.params.pattern.to_pattern * x->to_local;

@@ -73,6 +73,13 @@ constexpr PatternWord kPatternWords[] = {
     {"dents", PatternKind::Dents},
     {"wrinkles", PatternKind::Wrinkles},
     {"average", PatternKind::Average},
+    {"crackle", PatternKind::Crackle},
+    {"cells", PatternKind::Cells},
+    {"spiral1", PatternKind::Spiral1},
+    {"spiral2", PatternKind::Spiral2},
+    {"mandel", PatternKind::Fractal},
+    {"julia", PatternKind::Fractal},
+    {"magnet", PatternKind::Fractal},
 };
 
 const PatternWord* pattern_word(const Tok& t) {
@@ -112,6 +119,9 @@ std::vector<PatternMapValue> default_map(std::string_view word) {
   if (word == "radial")
     return {entry(0, 0, 1, 1), entry(0.333, 1, 1, 0), entry(0.666, 1, 0, 1), entry(1, 0, 1, 1)};
   if (word == "wood") return {entry(0.6, 0.666, 0.312, 0.2), entry(0.6, 0.4, 0.1333, 0.066)};
+  if (word == "mandel")
+    return {entry(0.001, 0, 0, 0), entry(0.001, 0, 1, 1), entry(0.012, 1, 1, 0), entry(0.015, 1, 0, 1),
+            entry(0.1, 0, 1, 1)};
   return {entry(0, 0, 0, 0), entry(1, 1, 1, 1)};
 }
 
@@ -536,6 +546,7 @@ void Interpreter::read_pigment_body(const Tok& open, PigmentValue& target,
         pat.params.wave = ir::Wave::Triangle;
       if (w->kind == PatternKind::Agate) pat.params.has_turbulence = true;
       pat.map = default_map(w->word);
+      pat.default_map = true;
       patterned = changed = true;
       if (w->kind == PatternKind::Average) average_at = t.range;
       if (w->kind == PatternKind::Gradient) {
@@ -546,6 +557,7 @@ void Interpreter::read_pigment_body(const Tok& open, PigmentValue& target,
         if (!(len > 0) || !std::isfinite(len)) fail(at.range, "the gradient's direction must not be zero");
         pat.params.gradient = g / len;
       }
+      read_pattern_arguments(t, pat.params);
       if (const int n = list_size(w->kind)) {
         pat.list = true;
         for (int k = 0; k < n; ++k) {
@@ -556,6 +568,10 @@ void Interpreter::read_pigment_body(const Tok& open, PigmentValue& target,
       return true;
     }
     if (t.is(ast::TokenKind::Keyword)) {
+      if (read_pattern_option(t, pat.params)) {
+        changed = true;
+        return true;
+      }
       const What name{"a value after '{}'", t.text};
       switch (t.id) {
         case kw("color_map"):
@@ -568,6 +584,7 @@ void Interpreter::read_pigment_body(const Tok& open, PigmentValue& target,
           const bool had = unsupported.has_value();
           read_colour_map(pat.map, unsupported);
           pat.list = false;
+          pat.default_map = false;
           if (!had && unsupported) {
             skip_block_rest();
             go_on = false;
@@ -583,6 +600,7 @@ void Interpreter::read_pigment_body(const Tok& open, PigmentValue& target,
             return false;
           }
           pat.list = false;
+          pat.default_map = false;
           return true;
         }
         case kw("frequency"):
@@ -690,6 +708,11 @@ void Interpreter::read_pigment_body(const Tok& open, PigmentValue& target,
     return go_on;
   });
   if (patterned && pat.params.kind == PatternKind::Average && !unsupported) check_average(pat, average_at);
+  // POV-Ray picks a pattern's default map by its final kind: only mandel of exponent 2 has its own.
+  if (patterned && pat.default_map && pat.params.kind == PatternKind::Fractal) {
+    const ir::Fractal& f = pat.params.fractal;
+    pat.map = default_map(f.kind == ir::FractalKind::Mandel && f.exponent == 2 ? "mandel" : "julia");
+  }
   if (!patterned) {
     target.pattern = nullptr;
   } else if (changed || !target.pattern) {

@@ -91,6 +91,7 @@ struct PatternValue {
   ir::Pattern params;
   std::vector<PatternMapValue> map;  // colour_map, pigment_map or list; empty: the pattern's default
   bool list = false;                 // the entries are a list (checker, hexagon, brick)
+  bool default_map = false;          // the map is the pattern's default, none having been written
 };
 
 // Whether any colour the pigment can give has a filter or transmit channel.

@@ -1,7 +1,9 @@
 add_library(povc_trace
   bounds.cpp
   bvh.cpp
+  cells.cpp
   csg.cpp
+  fractal.cpp
   noise.cpp
   normal.cpp
   pattern.cpp

@@ -201,6 +201,11 @@ enum class PatternKind : uint8_t {
   Dents,
   Wrinkles,
   Average,  // the pigment_map's pigments averaged, each entry's value its weight
+  Crackle,  // the distances to the nearest of POV-Ray's random points, one per unit cube
+  Cells,    // one random value per unit cube
+  Spiral1,
+  Spiral2,
+  Fractal,  // mandel, julia and magnet: Pattern::fractal says which
 };
 enum class Wave : uint8_t { Ramp, Triangle, Sine, Scallop, Cubic, Poly };
 
@@ -229,6 +234,26 @@ struct Warp {
   Vec3 repeat_vector{0.0};
 };
 
+// crackle's options: the three nearest points' distances weighted by `form`, measured with the
+// `metric` (2: Euclid's), each raised by `offset`; `solid` gives each cell one noise value.
+struct Crackle {
+  Vec3 form{-1.0, 1.0, 0.0};
+  double metric = 2, offset = 0;
+  bool solid = false;
+};
+
+// mandel, julia and magnet: the iteration of z and what the value is where it escapes
+// (exterior) or does not within `iterations` (interior).
+enum class FractalKind : uint8_t { Mandel, Julia, Magnet1Mandel, Magnet1Julia, Magnet2Mandel, Magnet2Julia };
+struct Fractal {
+  FractalKind kind = FractalKind::Mandel;
+  int iterations = 1;
+  int exponent = 2;          // mandel and julia: z^exponent + c, 2 to 33
+  double julia_re = 0, julia_im = 0;  // julia's c
+  int interior_type = 0, exterior_type = 1;
+  double interior_factor = 1, exterior_factor = 1;
+};
+
 // One entry of a colour_map or pigment_map (a list's items are entries at 0, 1, 2).
 struct PatternMapEntry {
   double value = 0;
@@ -253,6 +278,9 @@ struct Pattern {
   double agate_turb = 1;
   Vec3 brick_size{8.0, 3.0, 4.5};
   double mortar = 0.5;
+  Crackle crackle;
+  Fractal fractal;
+  int arms = 0;  // spiral1, spiral2
   std::vector<Warp> warps;           // after to_pattern, before the turbulence; the latest written first
   std::vector<PatternMapEntry> map;  // sorted by value, never empty
 };

@@ -84,8 +84,45 @@ const char* pattern_word(PatternKind k) {
     case PatternKind::Dents: return "dents";
     case PatternKind::Wrinkles: return "wrinkles";
     case PatternKind::Average: return "average";
+    case PatternKind::Crackle: return "crackle";
+    case PatternKind::Cells: return "cells";
+    case PatternKind::Spiral1: return "spiral1";
+    case PatternKind::Spiral2: return "spiral2";
+    case PatternKind::Fractal: return "mandel";
   }
   return "bozo";
+}
+
+// The pattern keyword with what it takes right after it (spiral's arms, a fractal's kind,
+// julia's constant and the iterations).
+std::string pattern_head(const Pattern& t) {
+  if (t.kind == PatternKind::Spiral1 || t.kind == PatternKind::Spiral2)
+    return fmt::format("{} {}", pattern_word(t.kind), t.arms);
+  if (t.kind != PatternKind::Fractal) return pattern_word(t.kind);
+  const Fractal& f = t.fractal;
+  const std::string c = fmt::format("<{}, {}>, ", num(f.julia_re), num(f.julia_im));
+  switch (f.kind) {
+    case FractalKind::Mandel: return fmt::format("mandel {}", f.iterations);
+    case FractalKind::Julia: return fmt::format("julia {}{}", c, f.iterations);
+    case FractalKind::Magnet1Mandel: return fmt::format("magnet 1 mandel {}", f.iterations);
+    case FractalKind::Magnet1Julia: return fmt::format("magnet 1 julia {}{}", c, f.iterations);
+    case FractalKind::Magnet2Mandel: return fmt::format("magnet 2 mandel {}", f.iterations);
+    case FractalKind::Magnet2Julia: return fmt::format("magnet 2 julia {}{}", c, f.iterations);
+  }
+  return "mandel 1";
+}
+
+// The modifiers only some patterns take: crackle's and the fractals'.
+std::string pattern_options(const Pattern& t) {
+  if (t.kind == PatternKind::Crackle)
+    return fmt::format(" form {} metric {} offset {}{}", vec(t.crackle.form), num(t.crackle.metric),
+                       num(t.crackle.offset), t.crackle.solid ? " solid" : "");
+  if (t.kind != PatternKind::Fractal) return "";
+  const Fractal& f = t.fractal;
+  std::string out = fmt::format(" interior {}, {} exterior {}, {}", f.interior_type, num(f.interior_factor),
+                                f.exterior_type, num(f.exterior_factor));
+  if (f.kind == FractalKind::Mandel || f.kind == FractalKind::Julia) out += fmt::format(" exponent {}", f.exponent);
+  return out;
 }
 
 const char* wave_word(Wave w) {
@@ -128,7 +165,7 @@ std::string pigment_body(const Scene& scene, const Pigment& p) {
     return fmt::format("rgbft <{}, {}, {}, {}, {}>", num(p.color.x), num(p.color.y), num(p.color.z),
                        num(p.filter), num(p.transmit));
   const Pattern& t = scene.patterns[p.pattern];
-  std::string out = pattern_word(t.kind);
+  std::string out = pattern_head(t);
   const bool list =
       t.kind == PatternKind::Checker || t.kind == PatternKind::Hexagon || t.kind == PatternKind::Brick;
   if (t.kind == PatternKind::Gradient) out += " " + vec(t.gradient);
@@ -143,6 +180,7 @@ std::string pigment_body(const Scene& scene, const Pigment& p) {
   if (t.kind == PatternKind::Brick)
     out += fmt::format(" brick_size {} mortar {}", vec(t.brick_size), num(t.mortar));
   if (t.kind == PatternKind::Agate) out += fmt::format(" agate_turb {}", num(t.agate_turb));
+  out += pattern_options(t);
   if (!list) {
     out += fmt::format(" {} frequency {} phase {}", wave_word(t.wave), num(t.frequency), num(t.phase));
     if (t.wave == Wave::Poly) out += fmt::format(" {}", num(t.exponent));
@@ -173,7 +211,7 @@ const char* normal_word(NormalKind k) {
 // a normal_map's entries are in its pattern's space.
 std::string normal_body(const Scene& scene, const Normal& n) {
   const Pattern& t = n.pattern;
-  std::string out = n.kind == NormalKind::Slope ? pattern_word(t.kind) : normal_word(n.kind);
+  std::string out = n.kind == NormalKind::Slope ? pattern_head(t) : normal_word(n.kind);
   if (n.kind == NormalKind::Slope && t.kind == PatternKind::Gradient) out += " " + vec(t.gradient);
   const bool list =
       t.kind == PatternKind::Checker || t.kind == PatternKind::Hexagon || t.kind == PatternKind::Brick;
@@ -196,6 +234,7 @@ std::string normal_body(const Scene& scene, const Normal& n) {
                        num(t.frequency), num(t.phase));
     if (t.wave == Wave::Poly) out += fmt::format(" {}", num(t.exponent));
     if (t.kind == PatternKind::Agate) out += fmt::format(" agate_turb {}", num(t.agate_turb));
+    out += pattern_options(t);
     if (!n.slope_map.empty()) {
       out += " slope_map {";
       for (const SlopeMapEntry& e : n.slope_map)

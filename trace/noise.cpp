@@ -270,6 +270,11 @@ double clamp01(double x) {
 
 }  // namespace
 
+int lattice_hash(int x, int y, int z) {
+  const auto& h = lattice_tables().hash;
+  return h[h[h[x & 0xFFF] ^ (y & 0xFFF)] ^ (z & 0xFFF)];
+}
+
 double noise(const glm::dvec3& p, int generator) {
   // The constants are POV-Ray's corrections for the ranges the tables actually produce.
   if (generator == 3) return clamp01(0.5 * (1.59 * perlin_noise(p) + 0.985));

@@ -18,6 +18,10 @@ double noise(const glm::dvec3& p, int generator);
 // clamped. It takes no generator: POV-Ray uses the lattice noise whatever the setting.
 glm::dvec3 dnoise(const glm::dvec3& p);
 
+// POV-Ray's Hash3d(): the lattice's permutation applied to each integer coordinate's low 12
+// bits in turn, a number in 0..4095 (the crackle and cells patterns pick their random values by it).
+int lattice_hash(int x, int y, int z);
+
 // The fractal sum turbulence makes of octaves of noise, each scaled by lambda in frequency and by
 // omega in amplitude from the one before. POV-Ray keeps lambda and omega in single precision,
 // which shows in the results' seventh digit, so they are floats here too.

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "trace/cells.h"
+#include "trace/fractal.h"
 #include "trace/noise.h"
 
 namespace povc::trace {
@@ -119,6 +121,21 @@ double wrinkles(const Vec3& q, int generator) {
   return value / 2.0;
 }
 
+// The spirals' angle about the z axis, 0 to 2 pi, as POV-Ray finds it from asin.
+double spiral_angle(double x, double y, double rad) {
+  if (rad == 0.0) return 0.0;
+  const double half_pi = std::numbers::pi / 2;
+  return x < 0.0 ? 3.0 * half_pi - std::asin(y / rad) : half_pi + std::asin(y / rad);
+}
+
+// spiral1's ramp before its wave: height, distance from the z axis and the arms' turn, plus the
+// classic turbulence's value (as marble, on top of the displaced point).
+double spiral_ramp(const ir::Pattern& p, const Vec3& q, double rad) {
+  const double t =
+      p.has_turbulence ? p.turbulence.x * turbulence(q, turbulence_params(p), p.noise_generator) : 0.0;
+  return q.z + rad + static_cast<double>(p.arms) * spiral_angle(q.x, q.y, rad) / kTwoPi + t;
+}
+
 }  // namespace
 
 double cycloidal(double v) {
@@ -181,6 +198,14 @@ double pattern_raw(const ir::Pattern& p, const Vec3& q) {
     }
     case K::Wrinkles: return wrinkles(q, p.noise_generator);
     case K::Average: return 0.0;  // no value: its pigments are averaged (evaluate_pigment)
+    case K::Crackle: return crackle(p.crackle, q, p.noise_generator);
+    case K::Cells: return cells(q);
+    case K::Spiral1: return spiral_ramp(p, q, std::sqrt(q.x * q.x + q.y * q.y));
+    case K::Spiral2: {
+      const double rad = std::sqrt(q.x * q.x + q.y * q.y);
+      return triangle_wave(rad) + triangle_wave(spiral_ramp(p, q, rad));
+    }
+    case K::Fractal: return fractal(p.fractal, q);
   }
   return 0.0;
 }
