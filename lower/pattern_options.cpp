@@ -53,13 +53,13 @@ void Interpreter::read_pattern_arguments(const Tok& word, ir::Pattern& p) {
     case kw("mandel"):
       p.fractal = ir::Fractal{};
       p.fractal.kind = ir::FractalKind::Mandel;
-      p.fractal.iterations = read_int_at_least(1, "mandel's iterations (a float)");
+      p.fractal.iterations = read_int_at_least(1, "mandel's iterations");
       return;
     case kw("julia"):
       p.fractal = ir::Fractal{};
       p.fractal.kind = ir::FractalKind::Julia;
       read_julia_constant(p.fractal);
-      p.fractal.iterations = read_int_at_least(1, "julia's iterations (a float)");
+      p.fractal.iterations = read_int_at_least(1, "julia's iterations");
       return;
     case kw("magnet"): {
       p.fractal = ir::Fractal{};
@@ -77,7 +77,7 @@ void Interpreter::read_pattern_arguments(const Tok& word, ir::Pattern& p) {
       } else {
         fail(form.range, "expected 'mandel' or 'julia' after the magnet's type", "write 'magnet 1 mandel 50'");
       }
-      p.fractal.iterations = read_int_at_least(1, "the magnet's iterations (a float)");
+      p.fractal.iterations = read_int_at_least(1, "the magnet's iterations");
       return;
     }
     default: (void)K::Crackle; return;
