@@ -96,8 +96,8 @@ constexpr std::string_view kPatternModifiers[] = {"color_map",
 constexpr std::string_view kPigmentPatterns[] = {
     "average", "agate",   "boxed",  "bozo",   "brick",  "bumps",   "cells",     "checker", "crackle",
     "cylindrical", "dents", "gradient", "granite", "hexagon", "julia", "leopard", "magnet", "mandel",
-    "marble",  "onion",   "planar", "radial", "spherical", "spiral1", "spiral2", "spotted", "wood",
-    "wrinkles"};
+    "marble",  "onion",   "planar", "radial", "spherical", "spiral1", "spiral2", "spotted", "tiling",
+    "wood",    "wrinkles"};
 constexpr std::string_view kPigmentPatternModifiers[] = {
     "color_map", "colour_map",      "pigment_map", "turbulence",    "octaves",   "omega",        "lambda",
     "frequency", "phase",           "ramp_wave",   "triangle_wave", "sine_wave", "scallop_wave", "cubic_wave",

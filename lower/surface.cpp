@@ -80,6 +80,7 @@ constexpr PatternWord kPatternWords[] = {
     {"mandel", PatternKind::Fractal},
     {"julia", PatternKind::Fractal},
     {"magnet", PatternKind::Fractal},
+    {"tiling", PatternKind::Tiling},
 };
 
 const PatternWord* pattern_word(const Tok& t) {
@@ -557,7 +558,11 @@ void Interpreter::read_pigment_body(const Tok& open, PigmentValue& target,
         if (!(len > 0) || !std::isfinite(len)) fail(at.range, "the gradient's direction must not be zero");
         pat.params.gradient = g / len;
       }
-      read_pattern_arguments(t, pat.params);
+      if (!read_pattern_arguments(t, pat.params, unsupported)) {
+        skip_block_rest();
+        go_on = false;
+        return false;
+      }
       if (const int n = list_size(w->kind)) {
         pat.list = true;
         for (int k = 0; k < n; ++k) {

@@ -28,6 +28,7 @@ add_library(povc_trace
   shape/superellipsoid.cpp
   shape/text.cpp
   shape/torus.cpp
+  tiling.cpp
   tracer.cpp
   world.cpp)
 target_include_directories(povc_trace PUBLIC ${PROJECT_SOURCE_DIR})

@@ -206,6 +206,7 @@ enum class PatternKind : uint8_t {
   Spiral1,
   Spiral2,
   Fractal,  // mandel, julia and magnet: Pattern::fractal says which
+  Tiling,   // Pattern::tiling says which of POV-Ray's tilings
 };
 enum class Wave : uint8_t { Ramp, Triangle, Sine, Scallop, Cubic, Poly };
 
@@ -280,7 +281,8 @@ struct Pattern {
   double mortar = 0.5;
   Crackle crackle;
   Fractal fractal;
-  int arms = 0;  // spiral1, spiral2
+  int arms = 0;    // spiral1, spiral2
+  int tiling = 1;  // 1 to 27; another number is tiling 1
   std::vector<Warp> warps;           // after to_pattern, before the turbulence; the latest written first
   std::vector<PatternMapEntry> map;  // sorted by value, never empty
 };

@@ -89,6 +89,7 @@ const char* pattern_word(PatternKind k) {
     case PatternKind::Spiral1: return "spiral1";
     case PatternKind::Spiral2: return "spiral2";
     case PatternKind::Fractal: return "mandel";
+    case PatternKind::Tiling: return "tiling";
   }
   return "bozo";
 }
@@ -98,6 +99,7 @@ const char* pattern_word(PatternKind k) {
 std::string pattern_head(const Pattern& t) {
   if (t.kind == PatternKind::Spiral1 || t.kind == PatternKind::Spiral2)
     return fmt::format("{} {}", pattern_word(t.kind), t.arms);
+  if (t.kind == PatternKind::Tiling) return fmt::format("tiling {}", t.tiling);
   if (t.kind != PatternKind::Fractal) return pattern_word(t.kind);
   const Fractal& f = t.fractal;
   const std::string c = fmt::format("<{}, {}>, ", num(f.julia_re), num(f.julia_im));

@@ -7,6 +7,7 @@
 #include "trace/cells.h"
 #include "trace/fractal.h"
 #include "trace/noise.h"
+#include "trace/tiling.h"
 
 namespace povc::trace {
 
@@ -206,6 +207,7 @@ double pattern_raw(const ir::Pattern& p, const Vec3& q) {
       return triangle_wave(rad) + triangle_wave(spiral_ramp(p, q, rad));
     }
     case K::Fractal: return fractal(p.fractal, q);
+    case K::Tiling: return tiling(p.tiling, q);
   }
   return 0.0;
 }

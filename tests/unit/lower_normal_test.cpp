@@ -126,8 +126,8 @@ TEST_CASE("lower normal: a misspelt pattern is an error naming it, with the near
 }
 
 TEST_CASE("lower normal: a pattern povc lacks is named as not supported yet") {
-  auto r = run("sphere { 0, 1 normal { crackle 0.5 } }");
-  CHECK(listing_has(*r, "pattern 'crackle' is not supported by povc yet"));
+  auto r = run("sphere { 0, 1 normal { pavement 0.5 } }");
+  CHECK(listing_has(*r, "pattern 'pavement' is not supported by povc yet"));
   auto b = run("sphere { 0, 1 normal { bump_map { png \"x.png\" } } }");
   CHECK(listing_has(*b, "'bump_map' in a normal is not supported by povc yet"));
 }
@@ -156,8 +156,8 @@ TEST_CASE("lower normal: a list pattern without its normals, a normal_map after 
   CHECK(listing_has(*b, "error: a normal_map follows a pigment pattern"));
   auto c = run("sphere { 0, 1 normal { bozo normal_map { } } }");
   CHECK(listing_has(*c, "error: a normal_map needs at least one entry"));
-  auto d = run("sphere { 0, 1 normal { bozo normal_map { [0 crackle] } } }");
-  CHECK(listing_has(*d, "pattern 'crackle' is not supported by povc yet"));
+  auto d = run("sphere { 0, 1 normal { bozo normal_map { [0 pavement] } } }");
+  CHECK(listing_has(*d, "pattern 'pavement' is not supported by povc yet"));
 }
 
 TEST_CASE("lower normal: wrong values are errors at their place") {

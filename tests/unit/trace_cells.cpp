@@ -13,6 +13,7 @@
 #include "trace/fractal.h"
 #include "trace/noise.h"
 #include "trace/pattern.h"
+#include "trace/tiling.h"
 
 using namespace povc;
 using namespace povc::lower::test;
@@ -148,4 +149,19 @@ TEST_CASE("lower cells: the options' errors are positioned and name the pattern 
         "7:36: error: 'exterior' applies only to mandel, julia or magnet, as in POV-Ray\n");
   auto w = run("sphere { 0, 1 pigment { mandel 9 exponent 40 } }\n");
   CHECK(w->listing() == "1:43: warning: the exponent 40 is not one of 2 to 33: the default 2 is used, as in POV-Ray\n");
+}
+
+TEST_CASE("trace tiling: hand values, and the tilings povc lacks named where they are used") {
+  // Tiling 1: the distance to the unit square's centre line, the larger of x and z: at
+  // <0.25, 0, 0.5> x gives 2 |0.25 - 0.5| = 0.5, z gives 0.
+  CHECK(trace::tiling(1, Vec3(0.25, 0, 0.5)) == 0.5);
+  CHECK(trace::tiling(1, Vec3(-0.25, 0, 0.5)) == 0.5);  // mirrored about 0 (POV-Ray's fabs)
+  CHECK(trace::tiling(0, Vec3(0.25, 0, 0.9)) == trace::tiling(1, Vec3(0.25, 0, 0.9)));
+  // Tiling 10, squares offset by half a square every other row: z in [1, 2) moves x by 0.5.
+  CHECK(trace::tiling(10, Vec3(0.0, 0, 1.5)) == 0.0);
+  CHECK(trace::tiling(10, Vec3(0.5, 0, 0.5)) == 0.0);
+  auto r = run("sphere { 0, 1 pigment { tiling 20 } }\n");
+  CHECK(r->listing().find("pattern 'tiling 20' is not supported by povc yet") != std::string::npos);
+  auto e = run("sphere { 0, 1 pigment { tiling -3 } }\n");
+  CHECK(e->listing() == "1:32: error: the tiling's number is 1 to 27, not -3\n");
 }

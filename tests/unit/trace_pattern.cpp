@@ -205,9 +205,9 @@ TEST_CASE("pattern: bad pattern input is an error, an unsupported pattern says s
   CHECK(r->errors() == 1);
   r = run("sphere { 0, 1 pigment { gradient x color_map { } } }\n");
   CHECK(r->errors() == 1);
-  r = run("sphere { 0, 1 pigment { crackle } }\n");
-  CHECK(r->listing().find("crackle") != std::string::npos);
-  CHECK(r->listing().find("pattern 'crackle' is not supported by povc yet") != std::string::npos);
+  r = run("sphere { 0, 1 pigment { pavement } }\n");
+  CHECK(r->listing().find("pavement") != std::string::npos);
+  CHECK(r->listing().find("pattern 'pavement' is not supported by povc yet") != std::string::npos);
 }
 
 TEST_CASE("fog: constant and ground fog attenuate as POV-Ray's do_fog") {
