@@ -48,24 +48,41 @@ ir::Vec3 cube_point(int x, int y, int z) {
   return {x + pattern_random(seed), y + pattern_random(seed + 1), z + pattern_random(seed + 2)};
 }
 
-// The 81 candidate points of a cube, kept for the last cube a thread asked about: neighbouring
-// hits mostly fall in the same cube (POV-Ray caches them per thread too).
+// The 81 candidate points around a cube, by axis (so their distances are computed in a
+// vectorised loop), in POV-Ray's order.
 struct CubePoints {
   int x = 0, y = 0, z = 0;
   bool valid = false;
-  std::array<ir::Vec3, 81> points;
+  alignas(64) std::array<double, 81> px, py, pz;
 };
 
-const std::array<ir::Vec3, 81>& points_around(int x, int y, int z) {
-  thread_local CubePoints cache;
-  if (!cache.valid || cache.x != x || cache.y != y || cache.z != z) {
+// Each thread keeps the points of the cubes it asked about last, 64 of them by a hash of the
+// cube (POV-Ray caches them per thread too): a normal's samples and the next rows' hits mostly
+// fall in cubes met just before.
+const CubePoints& points_around(int x, int y, int z) {
+  constexpr size_t kSlots = 64;
+  thread_local std::vector<CubePoints> cache(kSlots);
+  const uint32_t h = (static_cast<uint32_t>(x) * 73856093u) ^ (static_cast<uint32_t>(y) * 19349663u) ^
+                     (static_cast<uint32_t>(z) * 83492791u);
+  CubePoints& e = cache[(h ^ (h >> 13)) % kSlots];
+  if (!e.valid || e.x != x || e.y != y || e.z != z) {
     const auto& cubes = neighbour_cubes();
-    for (size_t i = 0; i < cubes.size(); ++i)
-      cache.points[i] = cube_point(x + cubes[i][0], y + cubes[i][1], z + cubes[i][2]);
-    cache.x = x, cache.y = y, cache.z = z;
-    cache.valid = true;
+    for (size_t i = 0; i < cubes.size(); ++i) {
+      const ir::Vec3 p = cube_point(x + cubes[i][0], y + cubes[i][1], z + cubes[i][2]);
+      e.px[i] = p.x, e.py[i] = p.y, e.pz[i] = p.z;
+    }
+    e.x = x, e.y = y, e.z = z;
+    e.valid = true;
   }
-  return cache.points;
+  return e;
+}
+
+// The cube a coordinate falls in, held within +-1e9 (and NaN taken there) so that the
+// neighbours' numbers cannot overflow.
+int cube_of(double v) {
+  const double f = std::floor(v);
+  if (!(f > -1e9)) return -1000000000;
+  return f < 1e9 ? static_cast<int>(f) : 1000000000;
 }
 
 // A distance in the metric before its root: squared for 2, the sum of |d| for 1.
@@ -89,26 +106,33 @@ double pattern_random(size_t index) {
 }
 
 double crackle(const ir::Crackle& c, const ir::Vec3& q, int noise_generator) {
-  const int x = static_cast<int>(std::floor(q.x - kEpsilon));
-  const int y = static_cast<int>(std::floor(q.y - kEpsilon));
-  const int z = static_cast<int>(std::floor(q.z - kEpsilon));
-  const std::array<ir::Vec3, 81>& points = points_around(x, y, z);
+  const int x = cube_of(q.x - kEpsilon), y = cube_of(q.y - kEpsilon), z = cube_of(q.z - kEpsilon);
+  const CubePoints& pts = points_around(x, y, z);
+  std::array<double, 81> dist;
+  if (c.metric == 2) {
+    for (size_t i = 0; i < 81; ++i) {
+      const double dx = pts.px[i] - q.x, dy = pts.py[i] - q.y, dz = pts.pz[i] - q.z;
+      dist[i] = dx * dx + dy * dy + dz * dz;
+    }
+  } else {
+    for (size_t i = 0; i < 81; ++i)
+      dist[i] = metric_sum(ir::Vec3(pts.px[i], pts.py[i], pts.pz[i]) - q, c.metric);
+  }
   // The three smallest distances, the first three sorted as POV-Ray does, then the rest.
-  double d1 = metric_sum(points[0] - q, c.metric);
-  double d2 = metric_sum(points[1] - q, c.metric);
-  double d3 = metric_sum(points[2] - q, c.metric);
+  double d1 = dist[0], d2 = dist[1], d3 = dist[2];
   size_t nearest = 0;
   if (d2 < d1) std::swap(d1, d2), nearest = 1;
   if (d3 < d1) std::swap(d1, d3), nearest = 2;
   if (d3 < d2) std::swap(d2, d3);
-  for (size_t i = 3; i < points.size(); ++i) {
-    const double d = metric_sum(points[i] - q, c.metric);
+  for (size_t i = 3; i < 81; ++i) {
+    const double d = dist[i];
+    if (d >= d3) continue;
     if (d < d1) {
       d3 = d2, d2 = d1, d1 = d;
       nearest = i;
     } else if (d < d2) {
       d3 = d2, d2 = d;
-    } else if (d < d3) {
+    } else {
       d3 = d;
     }
   }
@@ -118,7 +142,7 @@ double crackle(const ir::Crackle& c, const ir::Vec3& q, int noise_generator) {
   }
   double v;
   if (c.solid) {
-    v = noise(points[nearest], noise_generator);
+    v = noise(ir::Vec3(pts.px[nearest], pts.py[nearest], pts.pz[nearest]), noise_generator);
   } else {
     v = c.form.x * metric_root(d1, c.metric) + c.form.y * metric_root(d2, c.metric) +
         c.form.z * metric_root(d3, c.metric);
@@ -127,9 +151,7 @@ double crackle(const ir::Crackle& c, const ir::Vec3& q, int noise_generator) {
 }
 
 double cells(const ir::Vec3& q) {
-  const int x = static_cast<int>(std::floor(q.x + kEpsilon));
-  const int y = static_cast<int>(std::floor(q.y + kEpsilon));
-  const int z = static_cast<int>(std::floor(q.z + kEpsilon));
+  const int x = cube_of(q.x + kEpsilon), y = cube_of(q.y + kEpsilon), z = cube_of(q.z + kEpsilon);
   return std::min(pattern_random(static_cast<size_t>(lattice_hash(x, y, z))), 1.0);
 }
 
