@@ -160,8 +160,8 @@ TEST_CASE("trace tiling: hand values, and the tilings povc lacks named where the
   // Tiling 10, squares offset by half a square every other row: z in [1, 2) moves x by 0.5.
   CHECK(trace::tiling(10, Vec3(0.0, 0, 1.5)) == 0.0);
   CHECK(trace::tiling(10, Vec3(0.5, 0, 0.5)) == 0.0);
-  auto r = run("sphere { 0, 1 pigment { tiling 20 } }\n");
-  CHECK(r->listing().find("pattern 'tiling 20' is not supported by povc yet") != std::string::npos);
+  auto r = run("sphere { 0, 1 pigment { tiling 25 } }\n");
+  CHECK(r->listing().find("pattern 'tiling 25' is not supported by povc yet") != std::string::npos);
   auto e = run("sphere { 0, 1 pigment { tiling -3 } }\n");
   CHECK(e->listing() == "1:32: error: the tiling's number is 1 to 27, not -3\n");
 }
