@@ -50,7 +50,7 @@ bool Interpreter::read_pattern_arguments(const Tok& word, ir::Pattern& p, std::o
       const double v = read_float("the tiling's number (1 to 27)");
       if (!(v > -1 && v < 256)) fail(at.range, fmt::format("the tiling's number is 1 to 27, not {}", v));
       p.tiling = static_cast<int>(v);
-      if (p.tiling > trace::kTilingsBuilt && p.tiling <= 27) {
+      if (!trace::tiling_built(p.tiling)) {
         if (!unsupported) unsupported = Unsupported{fmt::format("pattern 'tiling {}'", p.tiling), at.range, {}};
         return false;
       }

@@ -13,6 +13,26 @@ constexpr double kSqrt3Half = 0.86602540378443864676372317075294;
 constexpr double kSqrt2 = 1.4142135623730950488016887242097;
 constexpr double kSqrt2Half = 0.70710678118654752440084436210485;
 
+// The Penrose tilings' golden ratio and angles, as POV-Ray's literals round.
+constexpr double kPhi = 1.6180339887498948482045868343656;
+constexpr double kInvPhi = 0.61803398874989484820458683436564;
+constexpr double kSqrPhi = 2.6180339887498948482045868343656;
+constexpr double kInvSqrPhi = 0.38196601125010515179541316563436;
+constexpr double kSin18 = 0.30901699437494742410229341718282;
+constexpr double kSin36 = 0.58778525229247312916870595463907;
+constexpr double kSin54 = 0.80901699437494742410229341718282;
+constexpr double kSin72 = 0.95105651629515357211643933337938;
+constexpr double kSin108 = kSin72, kSin144 = kSin36;
+constexpr double kCos18 = kSin72, kCos36 = kSin54, kCos72 = kSin18;
+constexpr double kCos108 = -kCos72, kCos144 = -kCos36;
+constexpr double kTan72 = 3.0776835371752534025702905760369;
+constexpr double kTan36 = 0.72654252800536088589546675748062;
+constexpr double kTan108 = -kTan72, kTan144 = -kTan36;
+constexpr double kTilingEpsilon = 1e-6;
+constexpr double kEpsilon = 1e-10;  // POV-Ray's EPSILON
+
+double max3(double a, double b, double c) { return std::max(std::max(a, b), c); }
+
 // v moved into [0, period).
 double wrap(double v, double period) { return v - period * std::floor(v / period); }
 
@@ -620,34 +640,44 @@ double dodeca_tri(double x, double z) {
   return (3.0000001 - d) / 3.0;
 }
 
-double dodeca_hex(double x, double z) {
+// Dodecagons among hexagons and squares (23); `five` (24) gives the squares two colours by the
+// folds' mirrors and the dodecagons their own fifth.
+double dodeca_hex(double x, double z, bool five) {
+  int mirror_x = 0, mirror_z = 0;
   x = wrap(x, 3.0 + kSqrt3);
   z = wrap(z, 3.0 + 3.0 * kSqrt3);
   if (z > 1.5 * kSqrt3 + 1.5) {
     z -= 1.5 * kSqrt3 + 1.5;
     x += (x < (1.5 + kSqrt3Half) ? 1.0 : -1.0) * (1.5 + kSqrt3Half);
   }
-  if (x > 1.5 + kSqrt3Half) x = 3.0 + kSqrt3 - x;
-  if (z > 1.0 + kSqrt3) z = 2.0 + 2.0 * kSqrt3 - z;
+  if (x > 1.5 + kSqrt3Half) {
+    x = 3.0 + kSqrt3 - x;
+    mirror_x = 1;
+  }
+  if (z > 1.0 + kSqrt3) {
+    z = 2.0 + 2.0 * kSqrt3 - z;
+    mirror_z = 1;
+  }
   if (x - kSqrt3Half - 1.5 + z * kSqrt3 < 0.0) {
     const double tx = x, tz = z;
     x = (3.0 + kSqrt3) / 4.0 + 0.5 * tx - kSqrt3Half * tz;
     z = (3.0 + 3.0 * kSqrt3) / 4.0 - kSqrt3Half * tx - 0.5 * tz;
   }
-  double d2 = x - kSqrt3Half - 2.5 + z * kSqrt3;
-  double d1 = (z * 2.0) - kSqrt3;
-  double d3 = z - 1.5 * kSqrt3 - 0.5 + x * kSqrt3;
-  double d4 = (x - 0.5) * 2.0;
+  const double d2 = x - kSqrt3Half - 2.5 + z * kSqrt3;
+  const double d1 = (z * 2.0) - kSqrt3;
+  const double d3 = z - 1.5 * kSqrt3 - 0.5 + x * kSqrt3;
+  const double d4 = (x - 0.5) * 2.0;
   double v;
   if (d2 >= 0.0 && d1 >= 0.0 && d3 >= 0.0 && d4 >= 0.0) {
-    v = 3.000001 - std::min(std::min(std::min(std::min(d1, d2), d3), d4), 1.0);  // the dodecagon
+    const double d = std::min(std::min(std::min(std::min(d1, d2), d3), d4), 1.0);  // the dodecagon
+    v = (five ? 5.000001 : 3.000001) - d;
   } else {
-    double d5 = 2 * z - 2 * kSqrt3 - 1.0;
+    const double d5 = 2 * z - 2 * kSqrt3 - 1.0;
     if (d5 >= 0) {
       v = 2.0 - std::min(d5, -d4);
     } else {
-      double d6 = kSqrt3 * x - z - kSqrt3Half + 0.5;
-      double d7 = d6 - 2.0;
+      const double d6 = kSqrt3 * x - z - kSqrt3Half + 0.5;
+      const double d7 = d6 - 2.0;
       switch ((d6 >= 0 ? 0 : 1) + (d7 >= 0.0 ? 2 : 0)) {
         case 1:  // the left hexagon
           v = 1.0 - std::min(std::min(std::min(-d6, -d3), -d5), 1.0);
@@ -655,13 +685,104 @@ double dodeca_hex(double x, double z) {
         case 2:  // the bottom hexagon
           v = 1.0 - std::min(std::min(d7, -d1), 1.0);
           break;
-        default:  // a slanted square
-          v = 2.0 - std::min(std::min(d6, -d2), -d7);
+        default: {  // a slanted square
+          const double d = std::min(std::min(d6, -d2), -d7);
+          v = five ? (mirror_z + mirror_x) % 2 + 3.0 - d : 2.0 - d;
           break;
+        }
       }
     }
   }
-  return v / 3.0;
+  return v / (five ? 5.0 : 3.0);
+}
+
+
+// Penrose's kite and dart (26) and rhombs (27): the point in a half kite or half dart is taken
+// down `depth` levels of the tiles' deflation, each scaled by the golden ratio, to the tile it
+// is in; kites (or wide rhombs) get the upper half of [0, 1], darts (narrow rhombs) the lower.
+double penrose_halfdart(double x, double z, int depth, bool rhombs);
+
+double penrose_halfkite(double x, double z, int depth, bool rhombs) {
+  z = std::abs(z);
+  if (depth > 0) {
+    if (z < (x - kInvPhi) * kTan144) return penrose_halfdart(x * kPhi, z * kPhi, depth - 1, rhombs);
+    x -= kCos36;
+    z -= kSin36;
+    const double rx = x * kCos108 - z * kSin108;
+    const double rz = z * kCos108 + x * kSin108;
+    return penrose_halfkite(rx * kPhi, rz * kPhi, depth - 1, rhombs);
+  }
+  if (rhombs) {
+    if (z < (x - kInvPhi) * kTan72) {
+      const double d1 = std::abs(kSin72 * (x - kInvPhi) - kCos72 * z) * 5.55;
+      const double d2 = std::abs(kSin108 * (x - 1) - kCos108 * z) * 5.55;
+      return max3(1.0 - d1 / 2, 1.0 - d2 / 2, 0.5 + kTilingEpsilon);
+    }
+    const double d1 = std::abs(z) * 5.55;
+    const double d2 = std::abs(kSin72 * (x - kInvPhi) - kCos72 * z) * 5.55;
+    return std::min(max3(0.5 - d1 / 2, 0.5 - d2 / 2, 0.0), 0.5 - kTilingEpsilon);
+  }
+  const double d1 = std::abs(kSin36 * x - kCos36 * z) * 4.46;
+  const double d2 = std::abs(kSin108 * (x - 1) - kCos108 * z) * 4.46;
+  return std::min(max3(0.5 - d1 / 2, 0.5 - d2 / 2, 0.0), 0.5 - kTilingEpsilon);
+}
+
+double penrose_halfdart(double x, double z, int depth, bool rhombs) {
+  z = std::abs(z);
+  if (depth > 0) {
+    if (z < (x - kInvPhi) * kTan108) {
+      const double rx = x * kCos36 + z * kSin36;
+      const double rz = z * kCos36 - x * kSin36;
+      return penrose_halfkite(rx * kPhi, rz * kPhi, depth - 1, rhombs);
+    }
+    x -= 1;
+    const double rx = x * kCos144 + z * kSin144;
+    const double rz = z * kCos144 - x * kSin144;
+    return penrose_halfdart(rx * kPhi, rz * kPhi, depth - 1, rhombs);
+  }
+  if (rhombs) {
+    const double d1 = std::abs(kSin36 * x - kCos36 * z) * 5.55;
+    const double d2 = std::abs(kSin144 * (x - 1) - kCos144 * z) * 5.55;
+    return std::min(max3(0.5 - d1 / 2, 0.5 - d2 / 2, 0.0), 0.5 - kTilingEpsilon);
+  }
+  const double d1 = std::abs(z) * 4.46;
+  const double d2 = std::abs(kSin144 * (x - 1) - kCos144 * z) * 4.46;
+  return max3(1.0 - d1 / 2, 1.0 - d2 / 2, 0.5 + kTilingEpsilon);
+}
+
+// The point turned into the tenth of the plane (a mirrored fifth) the deflation starts from.
+void penrose_fold(double& x, double& z, double r) {
+  z = std::abs(z);
+  if (x < r * kCos36) {
+    const bool far = x < r * kCos108;
+    const double s = far ? kSin144 : kSin72;
+    const double c = far ? kCos144 : kCos72;
+    const double rx = x * c + z * s;
+    const double rz = z * c - x * s;
+    x = rx;
+    z = std::abs(rz);
+  }
+}
+
+double penrose(double x, double z, bool rhombs) {
+  const double r = std::sqrt(x * x + z * z);
+  if (r <= kEpsilon) return 1.0;
+  penrose_fold(x, z, r);
+  if (rhombs) {
+    x *= kInvPhi;
+    z *= kInvPhi;
+  }
+  const double dist = std::abs(kSin108 * x - kCos108 * z) / kCos18;
+  int depth = std::max(0, static_cast<int>(std::ceil(std::log(dist) / std::log(kSqrPhi))));
+  x *= std::pow(kInvSqrPhi, depth);
+  z *= std::pow(kInvSqrPhi, depth);
+  if (depth % 2) {
+    const double rx = x * kCos36 + z * kSin36;
+    const double rz = z * kCos36 - x * kSin36;
+    x = rx;
+    z = std::abs(rz);
+  }
+  return penrose_halfkite(x, z, depth * 2, rhombs);
 }
 
 }  // namespace
@@ -690,7 +811,10 @@ double tiling(int number, const ir::Vec3& q) {
     case 20: return hexa_tri(x, z, false);
     case 21: return square_tri(x, z);
     case 22: return dodeca_tri(x, z);
-    case 23: return dodeca_hex(x, z);
+    case 23: return dodeca_hex(x, z, false);
+    case 24: return dodeca_hex(x, z, true);
+    case 26: return penrose(x, z, false);
+    case 27: return penrose(x, z, true);
     default: return square(x, z);  // 1, and the numbers POV-Ray has no tiling for
   }
 }
