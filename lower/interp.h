@@ -323,10 +323,9 @@ class Interpreter {
                         std::optional<Unsupported>& unsupported, bool pattern_optional = false,
                         uint16_t close = '}');
   bool read_normal_pattern(const Tok& t, NormalValue& target, std::optional<Unsupported>& unsupported);
-  // After a pattern's keyword `word`: what it takes there (pattern_options.cpp; false if it
-  // names a feature povc lacks, recorded in `unsupported`), and the modifiers only some
-  // patterns take (false if `t` is none of them).
-  bool read_pattern_arguments(const Tok& word, ir::Pattern& p, std::optional<Unsupported>& unsupported);
+  // After a pattern's keyword `word`: what it takes there (pattern_options.cpp), and the
+  // modifiers only some patterns take (false if `t` is none of them).
+  void read_pattern_arguments(const Tok& word, ir::Pattern& p);
   bool read_pattern_option(const Tok& t, ir::Pattern& p);
   void read_julia_constant(ir::Fractal& f);
   int read_int_at_least(int least, What what);

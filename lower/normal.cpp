@@ -99,10 +99,7 @@ bool Interpreter::read_normal_pattern(const Tok& t, NormalValue& target,
       if (!(len > 0) || !std::isfinite(len)) fail(at.range, "the gradient's direction must not be zero");
       p.gradient = g / len;
     }
-    if (!read_pattern_arguments(t, p, unsupported)) {
-      skip_block_rest();
-      return false;
-    }
+    read_pattern_arguments(t, p);
   } else {
     return false;
   }

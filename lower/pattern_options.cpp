@@ -8,7 +8,6 @@
 
 #include "grammar/keywords.h"
 #include "lower/interp.h"
-#include "trace/tiling.h"
 
 namespace povc::lower {
 
@@ -41,38 +40,34 @@ void Interpreter::read_julia_constant(ir::Fractal& f) {
   accept_punct(',');
 }
 
-bool Interpreter::read_pattern_arguments(const Tok& word, ir::Pattern& p, std::optional<Unsupported>& unsupported) {
+void Interpreter::read_pattern_arguments(const Tok& word, ir::Pattern& p) {
   switch (word.id) {
-    case kw("crackle"): p.crackle = ir::Crackle{}; return true;
+    case kw("crackle"): p.crackle = ir::Crackle{}; return;
     case kw("tiling"): {
       // POV-Ray keeps the number in a byte; a number it has no tiling for is tiling 1.
       const Tok at = peek();
       const double v = read_float("the tiling's number (1 to 27)");
       if (!(v > -1 && v < 256)) fail(at.range, fmt::format("the tiling's number is 1 to 27, not {}", v));
       p.tiling = static_cast<int>(v);
-      if (!trace::tiling_built(p.tiling)) {
-        if (!unsupported) unsupported = Unsupported{fmt::format("pattern 'tiling {}'", p.tiling), at.range, {}};
-        return false;
-      }
-      return true;
+      return;
     }
     case kw("spiral1"):
     case kw("spiral2"):
       // POV-Ray keeps the arms in a short and gives the spirals a triangle wave.
       p.arms = static_cast<int>(static_cast<short>(read_float("the spiral's number of arms (a float)")));
       p.wave = ir::Wave::Triangle;
-      return true;
+      return;
     case kw("mandel"):
       p.fractal = ir::Fractal{};
       p.fractal.kind = ir::FractalKind::Mandel;
       p.fractal.iterations = read_int_at_least(1, "mandel's iterations");
-      return true;
+      return;
     case kw("julia"):
       p.fractal = ir::Fractal{};
       p.fractal.kind = ir::FractalKind::Julia;
       read_julia_constant(p.fractal);
       p.fractal.iterations = read_int_at_least(1, "julia's iterations");
-      return true;
+      return;
     case kw("magnet"): {
       p.fractal = ir::Fractal{};
       const Tok at = peek();
@@ -90,9 +85,9 @@ bool Interpreter::read_pattern_arguments(const Tok& word, ir::Pattern& p, std::o
         fail(form.range, "expected 'mandel' or 'julia' after the magnet's type", "write 'magnet 1 mandel 50'");
       }
       p.fractal.iterations = read_int_at_least(1, "the magnet's iterations");
-      return true;
+      return;
     }
-    default: return true;
+    default: return;
   }
 }
 

@@ -558,11 +558,7 @@ void Interpreter::read_pigment_body(const Tok& open, PigmentValue& target,
         if (!(len > 0) || !std::isfinite(len)) fail(at.range, "the gradient's direction must not be zero");
         pat.params.gradient = g / len;
       }
-      if (!read_pattern_arguments(t, pat.params, unsupported)) {
-        skip_block_rest();
-        go_on = false;
-        return false;
-      }
+      read_pattern_arguments(t, pat.params);
       if (const int n = list_size(w->kind)) {
         pat.list = true;
         for (int k = 0; k < n; ++k) {

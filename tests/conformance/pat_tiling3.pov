@@ -1,6 +1,7 @@
 #version 3.7;
 // pat_tiling3: POV-Ray's tiling 24 (dodecagons, hexagons and two colours of squares) and the
-// Penrose tilings 26 (kites and darts) and 27 (rhombs), about the origin and far from it.
+// Penrose tilings 25 (pentagons, stars, boats, diamonds), 26 (kites and darts) and 27 (rhombs),
+// about the origin and far from it.
 // povc-test: width=320 height=192
 global_settings { assumed_gamma 1.0 }
 camera { orthographic location <0, 10, 0> look_at <0, 0, 0> right <8, 0, 0> up <0, 0, 4.8> }
@@ -12,5 +13,6 @@ light_source { <0, 20, 0> color rgb 1 }
 box { <-4, -1, 0.05>, <-1.38, 0, 2.4> pigment { tiling 24 color_map { M } scale 0.25 } finish { ambient 1 diffuse 0 } }
 box { <-1.33, -1, 0.05>, <1.33, 0, 2.4> pigment { tiling 26 color_map { M } scale 0.6 translate <0, 0, 1.2> } finish { ambient 1 diffuse 0 } }
 box { <1.38, -1, 0.05>, <4, 0, 2.4> pigment { tiling 27 color_map { M } scale 0.5 translate <2.7, 0, 1.2> } finish { ambient 1 diffuse 0 } }
-box { <-4, -1, -2.4>, <-0.02, 0, -0.05> pigment { tiling 26 color_map { M } scale 0.3 translate <-20, 0, -15> } finish { ambient 1 diffuse 0 } }
-box { <0.02, -1, -2.4>, <4, 0, -0.05> pigment { tiling 27 color_map { M } scale 0.3 translate <31, 0, 12> } finish { ambient 1 diffuse 0 } }
+box { <-4, -1, -2.4>, <-1.38, 0, -0.05> pigment { tiling 26 color_map { M } scale 0.3 translate <-20, 0, -15> } finish { ambient 1 diffuse 0 } }
+box { <-1.33, -1, -2.4>, <1.33, 0, -0.05> pigment { tiling 25 color_map { M } scale 0.5 translate <0, 0, -1.2> } finish { ambient 1 diffuse 0 } }
+box { <1.38, -1, -2.4>, <4, 0, -0.05> pigment { tiling 27 color_map { M } scale 0.3 translate <31, 0, 12> } finish { ambient 1 diffuse 0 } }

@@ -151,7 +151,7 @@ TEST_CASE("lower cells: the options' errors are positioned and name the pattern 
   CHECK(w->listing() == "1:43: warning: the exponent 40 is not one of 2 to 33: the default 2 is used, as in POV-Ray\n");
 }
 
-TEST_CASE("trace tiling: hand values, and the tilings povc lacks named where they are used") {
+TEST_CASE("trace tiling: hand values, and a bad tiling number is an error") {
   // Tiling 1: the distance to the unit square's centre line, the larger of x and z: at
   // <0.25, 0, 0.5> x gives 2 |0.25 - 0.5| = 0.5, z gives 0.
   CHECK(trace::tiling(1, Vec3(0.25, 0, 0.5)) == 0.5);
@@ -160,8 +160,9 @@ TEST_CASE("trace tiling: hand values, and the tilings povc lacks named where the
   // Tiling 10, squares offset by half a square every other row: z in [1, 2) moves x by 0.5.
   CHECK(trace::tiling(10, Vec3(0.0, 0, 1.5)) == 0.0);
   CHECK(trace::tiling(10, Vec3(0.5, 0, 0.5)) == 0.0);
-  auto r = run("sphere { 0, 1 pigment { tiling 25 } }\n");
-  CHECK(r->listing().find("pattern 'tiling 25' is not supported by povc yet") != std::string::npos);
+  CHECK(pattern_of("tiling 25").tiling == 25);
+  CHECK(pattern_of("tiling 40").tiling == 40);  // no such tiling: POV-Ray's square one
+  CHECK(trace::tiling(40, Vec3(0.3, 0, 0.1)) == trace::tiling(1, Vec3(0.3, 0, 0.1)));
   auto e = run("sphere { 0, 1 pigment { tiling -3 } }\n");
   CHECK(e->listing() == "1:32: error: the tiling's number is 1 to 27, not -3\n");
 }
