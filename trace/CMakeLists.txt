@@ -29,6 +29,7 @@ add_library(povc_trace
   shape/text.cpp
   shape/torus.cpp
   tiling.cpp
+  tiling_penrose.cpp
   tracer.cpp
   world.cpp)
 target_include_directories(povc_trace PUBLIC ${PROJECT_SOURCE_DIR})
