@@ -359,6 +359,12 @@ class Interpreter {
   // (POV-Ray's 3.6 gamma rule for images: a file that says nothing is in the working gamma).
   std::optional<double> assumed_gamma_;
   bool gamma_mode_36_ = false;
+  // After a pattern's keyword `word`: what it takes there (pattern_options.cpp), and the
+  // modifiers only some patterns take (false if `t` is none of them).
+  void read_pattern_arguments(const Tok& word, ir::Pattern& p);
+  bool read_pattern_option(const Tok& t, ir::Pattern& p);
+  void read_julia_constant(ir::Fractal& f);
+  int read_int_at_least(int least, What what);
   bool read_normal_modifier(const Tok& t, NormalValue& target);
   bool read_normal_list(const Tok& word, ir::PatternKind kind, NormalValue& target,
                         std::optional<Unsupported>& unsupported);

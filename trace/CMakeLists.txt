@@ -1,8 +1,10 @@
 add_library(povc_trace
   bounds.cpp
   bvh.cpp
+  cells.cpp
   csg.cpp
   function.cpp
+  fractal.cpp
   noise.cpp
   normal.cpp
   pattern.cpp
@@ -33,6 +35,8 @@ add_library(povc_trace
   shape/superellipsoid.cpp
   shape/text.cpp
   shape/torus.cpp
+  tiling.cpp
+  tiling_penrose.cpp
   tracer.cpp
   world.cpp)
 target_include_directories(povc_trace PUBLIC ${PROJECT_SOURCE_DIR})
