@@ -26,6 +26,8 @@ add_library(povc_trace
   shape/superellipsoid.cpp
   shape/text.cpp
   shape/torus.cpp
+  texture.cpp
+  texture_shade.cpp
   tracer.cpp
   world.cpp)
 target_include_directories(povc_trace PUBLIC ${PROJECT_SOURCE_DIR})

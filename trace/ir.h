@@ -323,12 +323,41 @@ struct Finish : FinishItems {
 // an object's pigment with its finish.
 struct Material : Pigment, Finish {};
 
+// A texture of several layers or a pattern of textures, held in Scene::textures. One layer of
+// one colour, finish and normal needs none: an object holds that itself.
+inline constexpr uint32_t kNoTexture = 0xffffffffu;
+
+// One layer of a texture: its pigment, finish and normal, as an object's own.
+struct TextureLayer {
+  Pigment pigment;
+  uint32_t finish = 0;          // index into Scene::finishes
+  uint32_t normal = kNoNormal;  // index into Scene::normals
+};
+
+// A texture as POV-Ray 3.7 shades it: either layers, the top one first, each seen through the
+// filter and transmit of those above it; or (`pattern` not empty) a pattern whose map entries
+// are whole textures (texture_map, or checker/hexagon/brick of textures), blended as lit.
+struct Texture {
+  std::vector<TextureLayer> layers;  // the top layer first
+  // A texture pattern: the pattern (its map's values used, their pigments not) and, for each of
+  // its map's entries, the index of that entry's texture in Scene::textures.
+  std::vector<Pattern> pattern;  // empty, or one pattern
+  std::vector<uint32_t> entries;
+  // The pattern's way for normals from the space it is evaluated in into its own (the inverse
+  // transpose of its transforms' linear part) and back: an entry's normals are applied there.
+  glm::dmat3 normal_to_pattern{1.0};
+  glm::dmat3 normal_to_world{1.0};
+};
+
 struct Object {
   Shape shape;
   ObjectTransform transform;
   Pigment pigment;
   uint32_t finish = 0;  // index into Scene::finishes
   uint32_t normal = kNoNormal;  // index into Scene::normals: the surface normal's pattern, if any
+  // Several layers or a texture pattern (Scene::textures), shading the object instead of
+  // `pigment` and `normal`; `finish` still holds the object's ior.
+  uint32_t texture = kNoTexture;
   bool no_shadow = false;
   bool finite = true;    // false for plane and quadric: no bounding box, tested on every ray
   bool inverse = false;  // `inverse`: inside and outside swapped (a difference's later children)
@@ -435,6 +464,7 @@ struct Scene {
   std::vector<Finish> finishes;
   std::vector<Pattern> patterns;  // the patterned pigments' patterns, indexed by Pigment::pattern
   std::vector<Normal> normals;    // the surfaces' normal patterns, indexed by Object::normal
+  std::vector<Texture> textures;  // layered and patterned textures, indexed by Object::texture
   SkySphere sky;                  // no pigments: no sky_sphere
   std::vector<Fog> fogs;
   std::vector<Light> lights;

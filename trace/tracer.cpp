@@ -10,6 +10,7 @@
 #include "trace/normal.h"
 #include "trace/pattern.h"
 #include "trace/refraction.h"
+#include "trace/texture.h"
 
 namespace povc::trace {
 namespace {
@@ -80,6 +81,7 @@ Vec3 Tracer::trace(const Ray& ray, const InteriorStack& media, int parent_level,
 Vec3 Tracer::shade(const Ray& ray, const Hit& hit, const InteriorStack& media, int level, double weight,
                    int nesting) {
   const ir::Object& object = scene_.objects[hit.object];
+  if (object.texture != ir::kNoTexture) return shade_texture(ray, hit, media, level, weight, nesting);
   const ir::Finish& finish = ir::finish_of(scene_, object);
   const ir::Settings& s = scene_.settings;
   const Vec3& d = ray.direction;
@@ -159,7 +161,9 @@ Vec3 Tracer::shade(const Ray& ray, const Hit& hit, const InteriorStack& media, i
 }
 
 Vec3 Tracer::filter_of(uint32_t prim, const Ray& ray, double t) const {
-  const ir::Pigment& pigment = scene_.objects[world_.primitives()[prim].object].pigment;
+  const ir::Object& object = scene_.objects[world_.primitives()[prim].object];
+  if (object.texture != ir::kNoTexture) return texture_filter(scene_, object.texture, ray.at(t));
+  const ir::Pigment& pigment = object.pigment;
   if (pigment.pattern == ir::kNoPattern) return filter_colour(pigment);
   return filter_colour(evaluate_pigment(scene_, pigment, ray.at(t)));
 }

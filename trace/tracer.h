@@ -83,6 +83,21 @@ class Tracer {
   bool tick();
   // What a primitive's surface lets through (its object's pigment's filter colour).
   Vec3 filter_of(uint32_t prim, const Ray& ray, double t) const;
+
+  // An object with a layered or patterned texture (ir::Texture), shaded as POV-Ray 3.7's
+  // ComputeOneTextureColour and ComputeLightedTexture do (trace/texture_shade.cpp).
+  struct TextureShading;
+  Vec3 shade_texture(const Ray& ray, const Hit& hit, const InteriorStack& media, int level, double weight,
+                     int nesting);
+  // Texture number `index` at the point `q` of the space it is evaluated in.
+  Vec3 texture_colour(TextureShading& ts, uint32_t index, const Vec3& q);
+  // A texture's layers, lit one by one, then what they let through and reflect.
+  Vec3 layers_colour(TextureShading& ts, const ir::Texture& texture, const Vec3& q);
+  // The normal of a layer whose normal pattern is normals[index], through the texture patterns
+  // the point went through.
+  Vec3 layer_normal(const TextureShading& ts, uint32_t index, const Vec3& q) const;
+  // Light number k as it arrives at the point, shadows included, computed once per point.
+  Vec3 light_at(TextureShading& ts, size_t k, const LightRay& r, const Vec3& colour);
   Vec3 area_subset(size_t light, const Vec3& point, const Vec3& colour, const Vec3& a1, const Vec3& a2,
                    int u1, int v1, int u2, int v2, int level);
 

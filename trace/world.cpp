@@ -5,6 +5,7 @@
 
 #include "trace/parallel.h"
 #include "trace/pattern.h"
+#include "trace/texture.h"
 
 namespace povc::trace {
 
@@ -24,7 +25,9 @@ World::World(const ir::Scene& scene, Workers& workers) { build(scene, workers); 
 void World::build(const ir::Scene& scene, Workers& workers) {
   auto primitive = [&](uint32_t k, SmoothNormals* smooth = nullptr) {
     Primitive p = make_primitive(scene.objects[k], k, smooth);
-    if (scene.objects[k].pigment.pattern != ir::kNoPattern)
+    if (scene.objects[k].texture != ir::kNoTexture)
+      p.opaque = !texture_may_transmit(scene, scene.objects[k].texture);
+    else if (scene.objects[k].pigment.pattern != ir::kNoPattern)
       p.opaque = !may_transmit(scene, scene.objects[k].pigment);
     return p;
   };
