@@ -171,7 +171,9 @@ bool Interpreter::keeps_bounds(const ObjectValue& v, const Inherited& from, bool
 const TextureValue& Interpreter::world_texture(const ObjectValue& v, const Xform& parent,
                                                const Inherited& from, TextureValue& storage) {
   if (!v.has_texture) return *from.texture;
-  if (!v.texture.pigment.pattern && !v.texture.normal) return v.texture;  // a plain colour does not move
+  // A plain colour does not move.
+  if (!v.texture.pigment.pattern && !v.texture.normal && !v.texture.pattern && !v.texture.layered())
+    return v.texture;
   storage = v.texture;
   transform_texture(storage, parent.to_local);
   return storage;

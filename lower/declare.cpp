@@ -117,18 +117,16 @@ Symbol Interpreter::read_rvalue() {
       case kw("texture"): {
         TextureValue tex = default_texture_;
         int layers = 0;
-        SourceRange second;
-        // A layered texture: `texture { ... } texture { ... }`, looked for without running the
-        // directives after the first one (they may use the texture).
+        // A layered texture: `texture { ... } texture { ... }`, each over the ones before, looked
+        // for without running the directives after the first one (they may use the texture).
         while (raw_is_kw(kw("texture"))) {
           const Tok k = next();
           const Tok open = open_block("texture");
-          if (++layers == 2) second = k.range;
           TextureValue layer = default_texture_;
           read_texture_body(open, layer, unsupported);
-          if (layers == 1) tex = layer;
+          tex = ++layers == 1 ? std::move(layer) : layer_over(std::move(layer), tex);
+          check_layers(tex, k.range, unsupported);
         }
-        if (layers > 1 && !unsupported) unsupported = Unsupported{"layered textures", second, {}};
         Symbol s;
         s.kind = Kind::Texture;
         s.value = tex;
@@ -152,6 +150,16 @@ Symbol Interpreter::read_rvalue() {
         Symbol s;
         s.kind = Kind::Interior;
         s.value = i;
+        return finish(std::move(s));
+      }
+      case kw("material"): {
+        skip();
+        const Tok open = open_block("material");
+        MaterialValue m;
+        read_material_body(open, m.texture, m.has_texture, m.interior, unsupported);
+        Symbol s;
+        s.kind = Kind::Material;
+        s.value = Boxed<MaterialValue>(std::move(m));
         return finish(std::move(s));
       }
       case kw("color_map"):

@@ -127,7 +127,7 @@ std::vector<Entry> make_entries() {
     add(c, "rainbow", "'rainbow'");
     add(c, "media", "'media'");
   }
-  for (std::string_view v : {"normal_map", "slope_map", "texture_map", "density_map", "density", "material",
+  for (std::string_view v : {"normal_map", "slope_map", "texture_map", "density_map", "density",
                              "function", "spline"}) {
     add(Context::Value, v, "");
   }
@@ -140,7 +140,7 @@ std::vector<Entry> make_entries() {
   add(Context::Object, "cutaway_textures", "", true);
   add(Context::Object, "photons", "", true, A::Block);
   add(Context::Object, "radiosity", "", true, A::Block);
-  for (std::string_view m : {"no_image", "no_reflection", "double_illuminate", "material", "interior_texture",
+  for (std::string_view m : {"no_image", "no_reflection", "double_illuminate", "interior_texture",
                              "uv_mapping", "texture_list"}) {
     add(Context::Object, m, "");
   }
@@ -164,8 +164,9 @@ std::vector<Entry> make_entries() {
                              "subsurface", "fresnel", "albedo"}) {
     add(Context::Finish, f, "");
   }
+  add(Context::Material, "interior_texture", "");
   // Textures.
-  for (std::string_view t : {"texture_map", "material_map", "tiles", "uv_mapping"})
+  for (std::string_view t : {"material_map", "uv_mapping"})
     add(Context::Texture, t, "");
   for (std::string_view p : kPatterns) add(Context::Texture, p, "pattern");
   add(Context::Texture, "quick_color", "", true, A::Vector);
@@ -200,6 +201,7 @@ const char* block_phrase(Context c) {
     case Context::Finish: return "a finish";
     case Context::Texture: return "a texture";
     case Context::Interior: return "an interior";
+    case Context::Material: return "a material";
     case Context::Normal: return "a normal";
     case Context::Camera: return "a camera";
     case Context::Light: return "a light_source";

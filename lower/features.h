@@ -19,6 +19,7 @@ enum class Context {
   Finish,
   Texture,
   Interior,
+  Material,
   Camera,
   Light,
   Global,

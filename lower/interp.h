@@ -316,7 +316,19 @@ class Interpreter {
                          std::optional<Unsupported>& unsupported);
   int pigment_nesting_ = 0;
   void read_finish_body(const Tok& open, FinishValue& target, std::optional<Unsupported>& unsupported);
-  void read_texture_body(const Tok& open, TextureValue& target, std::optional<Unsupported>& unsupported);
+  void read_texture_body(const Tok& open, TextureValue& target, std::optional<Unsupported>& unsupported,
+                         uint16_t close = '}');
+  enum class PatternItem { None, Read, Stop };
+  PatternItem read_pattern_modifier(const Tok& t, ir::Pattern& p, std::optional<Unsupported>& unsupported);
+  // A texture pattern from its keyword `word` (just read) to the end of the texture's block:
+  // the pattern, its list of textures or texture_map, its modifiers and transforms.
+  void read_texture_pattern(const Tok& word, TexturePatternValue& pat, std::optional<Unsupported>& unsupported);
+  // Layers with a texture pattern among them (over or under another layer) are not built yet:
+  // recorded in `unsupported`, at `where`.
+  void check_layers(const TextureValue& texture, const SourceRange& where, std::optional<Unsupported>& unsupported);
+  // The layer an object's pigment, finish or normal goes to: the top one, a new one over a
+  // texture pattern (as POV-Ray lays a default texture over it), the default texture at first.
+  void surface_layer(ObjectValue& o);
   // normal { ... }'s items (normal.cpp); `target` is shared, so a change makes a new value. Only
   // #default's normal may lack a pattern (`pattern_optional`).
   void read_normal_body(const Tok& open, std::shared_ptr<const NormalValue>& target,
@@ -332,6 +344,11 @@ class Interpreter {
   bool read_normal_map(std::vector<NormalValue::Entry>& map, std::optional<Unsupported>& unsupported);
   int normal_nesting_ = 0;
   void read_interior_body(const Tok& open, InteriorValue& target, std::optional<Unsupported>& unsupported);
+  // The body of material { ... } after its '{': its textures layered over `texture` (an object's
+  // so far; `has_texture` says if it has one), its interior changing `interior`, its transforms
+  // moving the texture, as POV-Ray's Parse_Material does.
+  void read_material_body(const Tok& open, TextureValue& texture, bool& has_texture, InteriorValue& interior,
+                          std::optional<Unsupported>& unsupported);
   // A transform item at the read position (translate, rotate, scale, matrix, transform), if any.
   std::optional<Xform> read_transform_item();
   std::optional<LightValue> read_light(std::optional<Unsupported>& unsupported);

@@ -441,24 +441,21 @@ bool Interpreter::object_modifier(ObjectValue& o, const Tok& keyword, const Tok&
         case kw("pigment"): {
           skip();
           const Tok open = open_block("pigment");
-          if (!o.has_texture) o.texture = default_texture_;
-          o.has_texture = true;
+          surface_layer(o);
           read_pigment_body(open, o.texture.pigment, unsupported);
           return false;
         }
         case kw("finish"): {
           skip();
           const Tok open = open_block("finish");
-          if (!o.has_texture) o.texture = default_texture_;
-          o.has_texture = true;
+          surface_layer(o);
           read_finish_body(open, o.texture.finish, unsupported);
           return false;
         }
         case kw("normal"): {
           skip();
           const Tok open = open_block("normal");
-          if (!o.has_texture) o.texture = default_texture_;
-          o.has_texture = true;
+          surface_layer(o);
           read_normal_body(open, o.texture.normal, unsupported);
           return false;
         }
@@ -469,16 +466,21 @@ bool Interpreter::object_modifier(ObjectValue& o, const Tok& keyword, const Tok&
           // it over the earlier one, which it hides unless it is transparent.
           TextureValue tex = default_texture_;
           read_texture_body(open, tex, unsupported);
-          if (o.has_texture && pigment_may_transmit(tex.pigment) && !unsupported)
-            unsupported = Unsupported{"layered textures (a transparent texture over another)", t.range, {}};
-          o.texture = tex;
+          o.texture = o.has_texture ? layer_over(std::move(tex), o.texture) : std::move(tex);
           o.has_texture = true;
+          check_layers(o.texture, t.range, unsupported);
           return false;
         }
         case kw("interior"): {
           skip();
           const Tok open = open_block("interior");
           read_interior_body(open, o.interior, unsupported);
+          return false;
+        }
+        case kw("material"): {
+          skip();
+          const Tok open = open_block("material");
+          read_material_body(open, o.texture, o.has_texture, o.interior, unsupported);
           return false;
         }
         case kw("no_shadow"):

@@ -136,6 +136,7 @@ uint32_t SceneBuilder::add_object(const ObjectValue& v, bool part) {
   out.pigment = m;
   if (v.texture.pigment.pattern) out.pigment = intern_pigment(v.texture.pigment);
   if (v.texture.normal) out.normal = intern_normal(v.texture.normal);
+  if (v.texture.pattern || v.texture.layered()) out.texture = intern_texture(v.texture);
   pending_.push_back(m);  // out.finish is set by intern_pending()
   if (pending_.size() == kPendingBatch) intern_pending();
   out.no_shadow = v.no_shadow;
@@ -206,6 +207,43 @@ uint32_t SceneBuilder::intern_normal(const std::shared_ptr<const NormalValue>& n
   return index;
 }
 
+ir::TextureLayer SceneBuilder::intern_layer(const TextureValue& layer) {
+  ir::TextureLayer out;
+  out.pigment = intern_pigment(layer.pigment);
+  if (layer.normal) out.normal = intern_normal(layer.normal);
+  const ir::Finish f = make_material(layer, InteriorValue{});
+  out.finish = finishes_->intern(f, FinishTable::tag_of(f), scene_.finishes);
+  return out;
+}
+
+uint32_t SceneBuilder::intern_texture(const TextureValue& texture) {
+  ir::Texture t;
+  if (texture.pattern) {
+    const TexturePatternValue& pv = *texture.pattern;
+    ir::Pattern p = pv.params;
+    p.map.clear();
+    for (const TexturePatternValue::Entry& e : pv.map) {
+      p.map.push_back({e.value, {}});
+      t.entries.push_back(intern_texture(e.texture));
+    }
+    // An entry's normals go into the pattern's space as a normal pattern's do (intern_normal),
+    // through the linear part of its transforms, the warps' among them.
+    glm::dmat3 linear(p.to_pattern);
+    for (const ir::Warp& w : p.warps)
+      if (w.kind == ir::WarpKind::Transform) linear = glm::dmat3(w.to_local) * linear;
+    t.normal_to_world = glm::transpose(linear);
+    t.normal_to_pattern = glm::inverse(t.normal_to_world);
+    t.pattern.push_back(std::move(p));
+  } else {
+    t.layers.push_back(intern_layer(texture));
+    if (texture.under)
+      for (const TextureValue& layer : *texture.under) t.layers.push_back(intern_layer(layer));
+  }
+  const auto index = static_cast<uint32_t>(scene_.textures.size());
+  scene_.textures.push_back(std::move(t));
+  return index;
+}
+
 void SceneBuilder::set_sky_sphere(const std::vector<PigmentValue>& pigments, const Mat4& to_local) {
   scene_.sky.pigments.clear();
   for (const PigmentValue& p : pigments) scene_.sky.pigments.push_back(intern_pigment(p));
@@ -240,6 +278,9 @@ ir::Scene SceneBuilder::finish() {
     if (f.noise_generator == 0) f.noise_generator = noise_generator_;
   for (ir::Normal& n : scene_.normals)
     if (n.pattern.noise_generator == 0) n.pattern.noise_generator = noise_generator_;
+  for (ir::Texture& t : scene_.textures)
+    for (ir::Pattern& p : t.pattern)
+      if (p.noise_generator == 0) p.noise_generator = noise_generator_;
   ir::Settings& s = scene_.settings;
   s.compat = options_.compat;
   if (ambient_light_) {

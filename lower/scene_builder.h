@@ -54,6 +54,9 @@ class SceneBuilder {
   ir::Pigment intern_pigment(const PigmentValue& pigment);
   // The index of a texture's normal pattern in the scene's (each normal value once), or none.
   uint32_t intern_normal(const std::shared_ptr<const NormalValue>& normal);
+  // The index in the scene's textures of a layered or patterned texture.
+  uint32_t intern_texture(const TextureValue& texture);
+  ir::TextureLayer intern_layer(const TextureValue& layer);
   std::unordered_map<const NormalValue*, uint32_t> normal_index_;
   std::vector<std::shared_ptr<const NormalValue>> normals_held_;  // keeps the keys alive
   std::unordered_map<const PatternValue*, uint32_t> pattern_index_;

@@ -39,6 +39,8 @@ constexpr std::string_view kFinishItems[] = {"ambient",    "diffuse",    "brilli
 constexpr std::string_view kTextureItems[] = {"pigment", "finish", "normal", "translate",
                                               "rotate",  "scale",  "matrix"};
 constexpr std::string_view kInteriorItems[] = {"ior"};
+constexpr std::string_view kMaterialItems[] = {"texture", "interior", "translate", "rotate",
+                                               "scale",   "matrix",   "transform"};
 constexpr std::string_view kFogItems[] = {
     "fog_type", "distance", "color",      "colour",     "rgb",     "rgbf",  "rgbt",   "rgbft", "fog_offset",
     "fog_alt",  "up",       "turbulence", "turb_depth", "octaves", "omega", "lambda", "rotate"};
@@ -461,6 +463,96 @@ void Interpreter::check_average(const PatternValue& pat, const std::optional<Sou
   if (total == 0) fail(*at, "the weights of this average pigment's pigment_map sum to 0");
 }
 
+// A pattern's modifier at `t` (frequency, phase, a wave, turbulence and its octaves, omega and
+// lambda, agate_turb, mortar, brick_size, a warp, noise_generator), read into `p`, as pigments,
+// texture patterns (and normals) take them. Stop: a warp povc lacks, recorded in `unsupported`,
+// the block's rest passed over.
+Interpreter::PatternItem Interpreter::read_pattern_modifier(const Tok& t, ir::Pattern& p,
+                                                            std::optional<Unsupported>& unsupported) {
+  if (!t.is(ast::TokenKind::Keyword)) return PatternItem::None;
+  const What name{"a value after '{}'", t.text};
+  switch (t.id) {
+    case kw("frequency"):
+      skip();
+      p.frequency = read_float(name);
+      return PatternItem::Read;
+    case kw("phase"):
+      skip();
+      p.phase = read_float(name);
+      return PatternItem::Read;
+    case kw("ramp_wave"):
+    case kw("triangle_wave"):
+    case kw("sine_wave"):
+    case kw("scallop_wave"):
+    case kw("cubic_wave"):
+    case kw("poly_wave"):
+      skip();
+      p.wave = wave_of(t.id);
+      if (p.wave == ir::Wave::Poly)
+        p.exponent = optional_float_follows() ? read_float("the poly_wave's exponent") : 1.0;
+      return PatternItem::Read;
+    case kw("turbulence"): {
+      skip();
+      const Value v = read_numeric({"the turbulence (a float or a vector)"});
+      p.turbulence = v.kind == NumKind::Float ? Vec3(v.c[0]) : Vec3(v.c[0], v.c[1], v.c[2]);
+      p.has_turbulence = true;
+      return PatternItem::Read;
+    }
+    case kw("octaves"): {
+      skip();
+      const double o = read_float(name);
+      p.octaves = std::isnan(o) ? 1 : static_cast<int>(std::clamp(o, 1.0, 10.0));
+      return PatternItem::Read;
+    }
+    case kw("omega"):
+      skip();
+      p.omega = static_cast<float>(read_float(name));
+      return PatternItem::Read;
+    case kw("lambda"):
+      skip();
+      p.lambda = static_cast<float>(read_float(name));
+      return PatternItem::Read;
+    case kw("agate_turb"):
+      skip();
+      p.agate_turb = read_float(name);
+      return PatternItem::Read;
+    case kw("mortar"):
+      skip();
+      p.mortar = read_float(name);
+      return PatternItem::Read;
+    case kw("brick_size"): {
+      skip();
+      const Value v = read_numeric({"the brick_size (a float or a vector)"});
+      const Vec3 size = v.kind == NumKind::Float ? Vec3(v.c[0]) : Vec3(v.c[0], v.c[1], v.c[2]);
+      if (!(size.x != 0 && size.y != 0 && size.z != 0))
+        fail(t.range, "the brick_size must not be zero in any direction");
+      p.brick_size = size;
+      return PatternItem::Read;
+    }
+    case kw("warp"): {
+      skip();
+      const std::optional<ir::Warp> w = read_warp(unsupported);
+      if (!w) {
+        skip_block_rest();
+        return PatternItem::Stop;
+      }
+      add_warp(p, *w);
+      return PatternItem::Read;
+    }
+    case kw("noise_generator"): {
+      skip();
+      const Tok at = peek();
+      const double g = read_float(name);
+      if (!(g == 1 || g == 2 || g == 3))
+        fail(at.range, fmt::format("the noise_generator is 1, 2 or 3, not {}", g));
+      p.noise_generator = static_cast<int>(g);
+      return PatternItem::Read;
+    }
+    default: break;
+  }
+  return PatternItem::None;
+}
+
 void Interpreter::read_pigment_body(const Tok& open, PigmentValue& target,
                                     std::optional<Unsupported>& unsupported, uint16_t close) {
   struct Depth {
@@ -585,96 +677,17 @@ void Interpreter::read_pigment_body(const Tok& open, PigmentValue& target,
           pat.list = false;
           return true;
         }
-        case kw("frequency"):
-          skip();
-          need_pattern(t);
-          pat.params.frequency = read_float(name);
-          return true;
-        case kw("phase"):
-          skip();
-          need_pattern(t);
-          pat.params.phase = read_float(name);
-          return true;
-        case kw("ramp_wave"):
-        case kw("triangle_wave"):
-        case kw("sine_wave"):
-        case kw("scallop_wave"):
-        case kw("cubic_wave"):
-        case kw("poly_wave"):
-          skip();
-          need_pattern(t);
-          pat.params.wave = wave_of(t.id);
-          if (pat.params.wave == ir::Wave::Poly)
-            pat.params.exponent = optional_float_follows() ? read_float("the poly_wave's exponent") : 1.0;
-          return true;
-        case kw("turbulence"): {
-          skip();
-          need_pattern(t);
-          const Value v = read_numeric({"the turbulence (a float or a vector)"});
-          pat.params.turbulence = v.kind == NumKind::Float ? Vec3(v.c[0]) : Vec3(v.c[0], v.c[1], v.c[2]);
-          pat.params.has_turbulence = true;
-          return true;
-        }
-        case kw("octaves"): {
-          skip();
-          need_pattern(t);
-          const double o = read_float(name);
-          pat.params.octaves = std::isnan(o) ? 1 : static_cast<int>(std::clamp(o, 1.0, 10.0));
-          return true;
-        }
-        case kw("omega"):
-          skip();
-          need_pattern(t);
-          pat.params.omega = static_cast<float>(read_float(name));
-          return true;
-        case kw("lambda"):
-          skip();
-          need_pattern(t);
-          pat.params.lambda = static_cast<float>(read_float(name));
-          return true;
-        case kw("agate_turb"):
-          skip();
-          need_pattern(t);
-          pat.params.agate_turb = read_float(name);
-          return true;
-        case kw("mortar"):
-          skip();
-          need_pattern(t);
-          pat.params.mortar = read_float(name);
-          return true;
-        case kw("brick_size"): {
-          skip();
-          need_pattern(t);
-          const Value v = read_numeric({"the brick_size (a float or a vector)"});
-          const Vec3 size = v.kind == NumKind::Float ? Vec3(v.c[0]) : Vec3(v.c[0], v.c[1], v.c[2]);
-          if (!(size.x != 0 && size.y != 0 && size.z != 0))
-            fail(t.range, "the brick_size must not be zero in any direction");
-          pat.params.brick_size = size;
-          return true;
-        }
-        case kw("warp"): {
-          skip();
-          need_pattern(t);
-          const std::optional<ir::Warp> w = read_warp(unsupported);
-          if (!w) {
-            skip_block_rest();
-            go_on = false;
-            return false;
-          }
-          add_warp(pat.params, *w);
-          return true;
-        }
-        case kw("noise_generator"): {
-          skip();
-          need_pattern(t);
-          const Tok at = peek();
-          const double g = read_float(name);
-          if (!(g == 1 || g == 2 || g == 3))
-            fail(at.range, fmt::format("the noise_generator is 1, 2 or 3, not {}", g));
-          pat.params.noise_generator = static_cast<int>(g);
-          return true;
-        }
         default: break;
+      }
+      const PatternItem item = read_pattern_modifier(t, pat.params, unsupported);
+      if (item == PatternItem::Read) {
+        need_pattern(t);
+        return true;
+      }
+      if (item == PatternItem::Stop) {
+        need_pattern(t);
+        go_on = false;
+        return false;
       }
     }
     if (auto x = read_transform_item()) {
@@ -806,38 +819,204 @@ void Interpreter::read_finish_body(const Tok& open, FinishValue& target,
   });
 }
 
+void Interpreter::check_layers(const TextureValue& texture, const SourceRange& where,
+                               std::optional<Unsupported>& unsupported) {
+  if (unsupported || !texture.layered()) return;
+  bool patterned = static_cast<bool>(texture.pattern);
+  for (const TextureValue& layer : *texture.under) patterned |= static_cast<bool>(layer.pattern);
+  if (patterned) unsupported = Unsupported{"layered textures with a texture pattern among the layers", where, {}};
+}
+
+void Interpreter::surface_layer(ObjectValue& o) {
+  if (!o.has_texture) {
+    o.texture = default_texture_;
+  } else if (o.texture.pattern) {
+    o.texture = layer_over(default_texture_, o.texture);
+  }
+  o.has_texture = true;
+}
+
 void Interpreter::read_texture_body(const Tok& open, TextureValue& target,
-                                    std::optional<Unsupported>& unsupported) {
+                                    std::optional<Unsupported>& unsupported, uint16_t close) {
+  struct Depth {
+    int& d;
+    explicit Depth(int& v) : d(++v) {}
+    ~Depth() { --d; }
+  } depth(pigment_nesting_);  // a texture pattern's textures nest as pigments do, in the same bound
+  if (pigment_nesting_ > kMaxPigmentNesting)
+    fail(open.range, fmt::format("textures and pigments are nested more than {} deep here", kMaxPigmentNesting));
   bool first = true;
-  read_block_items(open, "texture", kTextureItems, [&](const Tok& t) {
+  // A pattern may open the body only (POV-Ray: not after a declared texture, a pigment, finish or
+  // normal), and then takes the rest of it.
+  bool plain = false;
+  std::optional<TexturePatternValue> pat;
+  std::optional<SourceRange> pattern_at;
+  read_block_items(open, "texture", kTextureItems, close, [&](const Tok& t) {
     if (auto base = leading_base(t, first, Kind::Texture, kTextureItems, unsupported)) {
       if (*base) target = std::get<Boxed<TextureValue>>((*base)->value);
+      plain = true;
       return true;
     }
+    if (pat) {
+      read_texture_pattern(t, *pat, unsupported);
+      return !unsupported;
+    }
+    if (!plain && (pattern_word(t) || t.is_kw(kw("tiles")))) {
+      pat.emplace();
+      pattern_at = t.range;
+      read_texture_pattern(t, *pat, unsupported);
+      return !unsupported;
+    }
+    if (target.pattern && (t.is_kw(kw("pigment")) || t.is_kw(kw("finish")) || t.is_kw(kw("normal"))))
+      fail(t.range, fmt::format("a declared texture pattern takes no '{}': only transforms", t.text),
+           "lay a new texture over it instead: texture { NAME } texture { ... }");
     if (t.is_kw(kw("pigment"))) {
       skip();
+      plain = true;
       const Tok inner = open_block("pigment");
       read_pigment_body(inner, target.pigment, unsupported);
       return true;
     }
     if (t.is_kw(kw("finish"))) {
       skip();
+      plain = true;
       const Tok inner = open_block("finish");
       read_finish_body(inner, target.finish, unsupported);
       return true;
     }
     if (t.is_kw(kw("normal"))) {
       skip();
+      plain = true;
       const Tok inner = open_block("normal");
       read_normal_body(inner, target.normal, unsupported);
       return true;
     }
     if (auto x = read_transform_item()) {
+      plain = true;
       transform_texture(target, x->to_local);
       return true;
     }
     return !other_item(Context::Texture, "texture", kTextureItems, unsupported, &open);
   });
+  if (!pat || unsupported) return;
+  if (pat->map.empty())
+    fail(*pattern_at, "a texture pattern needs a texture_map (or, for checker, hexagon and brick, its textures)",
+         "write 'texture_map { [VALUE texture body] ... }' after the pattern");
+  if (pat->params.kind == PatternKind::Average) {
+    double total = 0;
+    for (const TexturePatternValue::Entry& e : pat->map) total += e.value;
+    if (total == 0) fail(*pattern_at, "the weights of this average texture's texture_map sum to 0");
+  }
+  target = TextureValue{};
+  target.pattern = std::make_shared<const TexturePatternValue>(std::move(*pat));
+}
+
+// One item of a texture pattern, its keyword first (the pattern's own, tiles, a list's textures,
+// texture_map, a modifier, a transform).
+void Interpreter::read_texture_pattern(const Tok& t, TexturePatternValue& pat,
+                                       std::optional<Unsupported>& unsupported) {
+  ir::Pattern& p = pat.params;
+  auto texture_block = [&](TextureValue& into) {
+    const Tok k = next();
+    if (!k.is_kw(kw("texture"))) fail(k.range, "expected 'texture { ... }'");
+    const Tok open = open_block("texture");
+    read_texture_body(open, into, unsupported);
+  };
+  if (t.is_kw(kw("tiles"))) {
+    // tiles { texture {...} ... tile2 texture {...} ... }: a checker, the first tiles' textures
+    // at 1 and the second's at 0, the textures of each layered as written.
+    skip();
+    const Tok open = open_block("tiles");
+    p.kind = PatternKind::Checker;
+    pat.map = {{0, default_texture_}, {1, default_texture_}};
+    for (size_t tile : {1u, 0u}) {
+      bool any = false;
+      while (peek().is_kw(kw("texture"))) {
+        TextureValue layer = default_texture_;
+        const Tok at = peek();
+        texture_block(layer);
+        pat.map[tile].texture = any ? layer_over(std::move(layer), pat.map[tile].texture) : std::move(layer);
+        check_layers(pat.map[tile].texture, at.range, unsupported);
+        any = true;
+      }
+      if (!any) fail(peek().range, tile == 1 ? "expected the first tile's 'texture { ... }'"
+                                             : "expected the second tile's 'texture { ... }' after 'tile2'");
+      if (tile == 1) {
+        const Tok k = next();
+        if (!k.is_kw(kw("tile2"))) fail(k.range, "expected 'tile2' between the two tiles' textures");
+      }
+    }
+    expect_closing('}', open, "expected '}' to close the tiles");
+    return;
+  }
+  if (const PatternWord* w = pattern_word(t)) {
+    skip();
+    p.kind = w->kind;
+    p.noise_generator = 0;  // the scene's, unless the pattern says
+    if (w->kind == PatternKind::Marble || w->kind == PatternKind::Wood) p.wave = ir::Wave::Triangle;
+    if (w->kind == PatternKind::Agate) p.has_turbulence = true;
+    if (w->kind == PatternKind::Gradient) {
+      const Tok at = peek();
+      const Vec3 g = read_vector("the gradient's direction (a vector)");
+      const double len = glm::length(g);
+      if (!(len > 0) || !std::isfinite(len)) fail(at.range, "the gradient's direction must not be zero");
+      p.gradient = g / len;
+    }
+    if (const int n = list_size(w->kind)) {
+      pat.map.clear();
+      for (int k = 0; k < n; ++k) {
+        if (!peek().is_kw(kw("texture"))) {
+          if (k == 0) break;  // a texture_map may follow instead
+          fail(peek().range, fmt::format("'{}' takes {} textures: expected 'texture {{ ... }}'", w->word, n));
+        }
+        TextureValue entry = default_texture_;
+        texture_block(entry);
+        pat.map.push_back({static_cast<double>(k), std::move(entry)});
+        accept_punct(',');
+      }
+    }
+    return;
+  }
+  if (t.is_kw(kw("texture_map"))) {
+    skip();
+    const Tok open = open_block("texture_map");
+    std::vector<TexturePatternValue::Entry> out;
+    for (;;) {
+      const Tok e = peek();
+      if (e.is_punct('}')) {
+        skip();
+        break;
+      }
+      if (e.is_end()) fail_unclosed(open, "texture_map");
+      const Tok bracket =
+          expect_punct('[', "expected '[' to start an entry of the texture_map, or '}' to close it");
+      TexturePatternValue::Entry entry;
+      entry.value = read_float("the entry's value (a float)");
+      accept_punct(',');
+      entry.texture = default_texture_;
+      read_texture_body(bracket, entry.texture, unsupported, ']');
+      if (unsupported) {
+        skip_block_rest();
+        return;
+      }
+      out.push_back(std::move(entry));
+      if (out.size() > kMaxMapEntries)
+        fail(e.range, fmt::format("a texture_map holds at most {} entries", kMaxMapEntries));
+    }
+    if (out.empty()) fail(open.range, "a texture_map needs at least one entry");
+    pat.map = std::move(out);
+    return;
+  }
+  if (read_pattern_modifier(t, p, unsupported) != PatternItem::None) return;
+  if (auto x = read_transform_item()) {
+    p.to_pattern = p.to_pattern * x->to_local;
+    p.identity = false;
+    return;
+  }
+  if (t.is_kw(kw("pigment")) || t.is_kw(kw("finish")) || t.is_kw(kw("normal")))
+    fail(t.range, fmt::format("a texture pattern takes no '{}': its textures have their own", t.text),
+         "put it in the textures of the pattern's list or texture_map");
+  other_item(Context::Texture, "texture", kTextureItems, unsupported, nullptr);
 }
 
 // `sky_sphere { [NAME] pigment { ... } ... transforms }`: its pigments, the first at the bottom;
@@ -995,6 +1174,45 @@ std::optional<ir::Fog> Interpreter::read_fog_value(std::optional<Unsupported>& u
 
 void Interpreter::read_fog(std::optional<Unsupported>& unsupported) {
   if (const std::optional<ir::Fog> fog = read_fog_value(unsupported)) out_.add_fog(*fog);
+}
+
+void Interpreter::read_material_body(const Tok& open, TextureValue& texture, bool& has_texture,
+                                     InteriorValue& interior, std::optional<Unsupported>& unsupported) {
+  bool first = true;
+  auto lay = [&](TextureValue top, const SourceRange& where) {
+    texture = has_texture ? layer_over(std::move(top), texture) : std::move(top);
+    has_texture = true;
+    check_layers(texture, where, unsupported);
+  };
+  read_block_items(open, "material", kMaterialItems, [&](const Tok& t) {
+    if (auto base = leading_base(t, first, Kind::Material, kMaterialItems, unsupported)) {
+      if (*base) {
+        const MaterialValue& m = std::get<Boxed<MaterialValue>>((*base)->value);
+        if (m.has_texture) lay(m.texture, t.range);
+        interior = m.interior;
+      }
+      return true;
+    }
+    if (t.is_kw(kw("texture"))) {
+      skip();
+      const Tok inner = open_block("texture");
+      TextureValue top = default_texture_;
+      read_texture_body(inner, top, unsupported);
+      lay(std::move(top), t.range);
+      return true;
+    }
+    if (t.is_kw(kw("interior"))) {
+      skip();
+      const Tok inner = open_block("interior");
+      read_interior_body(inner, interior, unsupported);
+      return true;
+    }
+    if (auto x = read_transform_item()) {
+      if (has_texture) transform_texture(texture, x->to_local);
+      return true;
+    }
+    return !other_item(Context::Material, "material", kMaterialItems, unsupported, &open);
+  });
 }
 
 void Interpreter::read_interior_body(const Tok& open, InteriorValue& target,

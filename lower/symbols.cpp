@@ -18,6 +18,7 @@ const char* kind_phrase(Kind k) {
     case Kind::Finish: return "a finish";
     case Kind::Texture: return "a texture";
     case Kind::Interior: return "an interior";
+    case Kind::Material: return "a material";
     case Kind::ColourMap: return "a color_map";
     case Kind::PigmentMap: return "a pigment_map";
     case Kind::SkySphere: return "a sky_sphere";

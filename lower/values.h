@@ -131,17 +131,53 @@ struct NormalValue {
   std::vector<Entry> map;  // normal_map, or a list pattern's normals (params.normal_map is left empty)
 };
 
+struct TexturePatternValue;
+
+// A texture: its top layer's pigment, finish and normal, or (`pattern` set) a pattern of
+// textures; and the layers under it (POV-Ray's texture list). Shared parts, as pigments' patterns.
 struct TextureValue {
   PigmentValue pigment;
   FinishValue finish;
   std::shared_ptr<const NormalValue> normal;  // null: the surface's own normal
+  // texture_map, or checker/hexagon/brick of textures: pigment, finish and normal are unused.
+  std::shared_ptr<const TexturePatternValue> pattern;
+  // The layers under this one, the nearest first (`texture { A } texture { B }` is B over A).
+  std::shared_ptr<const std::vector<TextureValue>> under;
+
+  bool layered() const { return under && !under->empty(); }
 };
 
-// A texture moved with what it is on: its pigment's and normal's patterns.
+// A texture pattern as read: the IR's pattern (its map's pigments unused) and its textures.
+struct TexturePatternValue {
+  ir::Pattern params;
+  struct Entry {
+    double value = 0;
+    TextureValue texture;
+  };
+  std::vector<Entry> map;
+};
+
+// A texture moved with what it is on: its pigment's and normal's patterns (a texture pattern's
+// own pattern only, as POV-Ray moves it), and every layer under it.
 void transform_texture(TextureValue& texture, const Mat4& to_local);
+
+// Whether any point of the texture may let light through to what is under it: each of its
+// layers may (a texture pattern: one of its textures may).
+bool texture_may_transmit(const TextureValue& texture);
+
+// `top` laid over `below` (a later `texture { }` on an object): top's layers, then below's, unless
+// top lets nothing through, which hides below (POV-Ray stops at such a layer).
+TextureValue layer_over(TextureValue top, const TextureValue& below);
 
 struct InteriorValue {
   std::optional<double> ior;  // unset: 1 (or a finish's 3.1 ior)
+};
+
+// material { [NAME] texture { ... } ... interior { ... } transforms }: what it puts on an object.
+struct MaterialValue {
+  TextureValue texture;
+  bool has_texture = false;
+  InteriorValue interior;
 };
 
 // ---- transforms, objects, lights, cameras ----------------------------------------------------
@@ -251,6 +287,7 @@ enum class Kind {
   Finish,
   Texture,
   Interior,
+  Material,
   ColourMap,
   PigmentMap,
   SkySphere,
@@ -297,7 +334,7 @@ struct Symbol {
   Kind kind = Kind::Invalid;
   SourceRange declared;  // the name in its (latest) declaration
   std::variant<std::monostate, Value, std::string, std::shared_ptr<ArrayValue>, PigmentValue,
-               Boxed<FinishValue>, Boxed<TextureValue>, InteriorValue, std::shared_ptr<const NormalValue>, Boxed<MapValue>, Boxed<SkySphereValue>,
+               Boxed<FinishValue>, Boxed<TextureValue>, InteriorValue, Boxed<MaterialValue>, std::shared_ptr<const NormalValue>, Boxed<MapValue>, Boxed<SkySphereValue>,
                Boxed<ir::Fog>, std::shared_ptr<const ObjectValue>, Boxed<LightValue>, Boxed<CameraSpec>,
                Boxed<Xform>, std::shared_ptr<const MacroDef>, std::shared_ptr<FileHandle>, Boxed<Unsupported>>
       value;

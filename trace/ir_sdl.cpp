@@ -121,6 +121,8 @@ std::string warp_sdl(const Warp& w) {
   return "";
 }
 
+std::string pattern_modifiers(const Pattern& t);
+
 // A pigment's body (what goes between its braces). A pattern's transform is from world space,
 // so the pigment is written after the object's own transform.
 std::string pigment_body(const Scene& scene, const Pigment& p) {
@@ -140,6 +142,14 @@ std::string pigment_body(const Scene& scene, const Pigment& p) {
       out += fmt::format(" [{} {}]", num(e.value), pigment_body(scene, e.pigment));
     out += " }";
   }
+  return out + pattern_modifiers(t);
+}
+
+// What follows a pattern's map or list: its own items, waves, turbulence, warps and transform.
+std::string pattern_modifiers(const Pattern& t) {
+  const bool list =
+      t.kind == PatternKind::Checker || t.kind == PatternKind::Hexagon || t.kind == PatternKind::Brick;
+  std::string out;
   if (t.kind == PatternKind::Brick)
     out += fmt::format(" brick_size {} mortar {}", vec(t.brick_size), num(t.mortar));
   if (t.kind == PatternKind::Agate) out += fmt::format(" agate_turb {}", num(t.agate_turb));
@@ -217,6 +227,61 @@ std::string normal_body(const Scene& scene, const Normal& n) {
 
 // One object, a CSG node with its children and clips inside it (their transforms are whole, so
 // the node has none); a child's surface is its own, so the node's is not written.
+std::string finish_sdl(const Finish& f) {
+  std::string out = fmt::format(
+      "finish {{ ambient rgb {} diffuse {} brilliance {} phong {} phong_size {} specular {} roughness {}",
+      vec(f.ambient), num(f.diffuse), num(f.brilliance), num(f.phong), num(f.phong_size), num(f.specular),
+      num(f.roughness));
+  if (f.metallic != 0) out += fmt::format(" metallic {}", num(f.metallic));
+  return out + fmt::format(" reflection rgb {} }}", vec(f.reflection));
+}
+
+// One layer's body: its pigment, normal and finish.
+std::string layer_body(const Scene& scene, const TextureLayer& layer) {
+  static const Finish kDefault;
+  std::string out = "pigment { " + pigment_body(scene, layer.pigment) + " }";
+  if (layer.normal < scene.normals.size()) out += " normal { " + normal_body(scene, scene.normals[layer.normal]) + " }";
+  return out + " " + finish_sdl(layer.finish < scene.finishes.size() ? scene.finishes[layer.finish] : kDefault);
+}
+
+// A texture pattern's body. An entry of several layers cannot be written in a texture_map
+// without a declared name: its top layer stands for it (a comment says so).
+std::string texture_pattern_body(const Scene& scene, const Texture& t) {
+  const Pattern& p = t.pattern.front();
+  auto entry = [&](uint32_t k) -> std::string {
+    if (k >= scene.textures.size()) return "pigment { rgb 0 }";
+    const Texture& e = scene.textures[k];
+    if (!e.pattern.empty()) return texture_pattern_body(scene, e);
+    if (e.layers.empty()) return "pigment { rgb 0 }";
+    std::string body = layer_body(scene, e.layers.front());
+    if (e.layers.size() > 1) body += " /* povc: only its top layer is written */";
+    return body;
+  };
+  std::string out = pattern_word(p.kind);
+  const bool list =
+      p.kind == PatternKind::Checker || p.kind == PatternKind::Hexagon || p.kind == PatternKind::Brick;
+  if (p.kind == PatternKind::Gradient) out += " " + vec(p.gradient);
+  if (list) {
+    for (uint32_t k : t.entries) out += " texture { " + entry(k) + " }";
+  } else {
+    out += " texture_map {";
+    for (size_t i = 0; i < t.entries.size(); ++i)
+      out += fmt::format(" [{} {}]", num(p.map[i].value), entry(t.entries[i]));
+    out += " }";
+  }
+  return out + pattern_modifiers(p);
+}
+
+// A layered or patterned texture: its layers from the bottom up, as they are written.
+std::string texture_sdl(const Scene& scene, uint32_t index, const std::string& indent) {
+  const Texture& t = scene.textures[index];
+  if (!t.pattern.empty()) return indent + "texture { " + texture_pattern_body(scene, t) + " }\n";
+  std::string out;
+  for (auto it = t.layers.rbegin(); it != t.layers.rend(); ++it)
+    out += indent + "texture { " + layer_body(scene, *it) + " }\n";
+  return out;
+}
+
 void object_sdl(const Scene& scene, const Object& o, std::string& out) {
   out += std::visit(ShapeSdl{}, o.shape);
   if (const auto* csg = std::get_if<Csg>(&o.shape)) {
@@ -236,14 +301,13 @@ void object_sdl(const Scene& scene, const Object& o, std::string& out) {
     const Finish& f = finish_of(scene, o);
     out += "\n";
     if (!o.transform->identity) out += "  " + matrix(o.transform->to_world) + "\n";
-    out += "  pigment { " + pigment_body(scene, o.pigment) + " }\n";
-    if (o.normal < scene.normals.size()) out += "  normal { " + normal_body(scene, scene.normals[o.normal]) + " }\n";
-    out += fmt::format(
-        "  finish {{ ambient rgb {} diffuse {} brilliance {} phong {} phong_size {} specular {} roughness {}",
-        vec(f.ambient), num(f.diffuse), num(f.brilliance), num(f.phong), num(f.phong_size), num(f.specular),
-        num(f.roughness));
-    if (f.metallic != 0) out += fmt::format(" metallic {}", num(f.metallic));
-    out += fmt::format(" reflection rgb {} }}\n", vec(f.reflection));
+    if (o.texture < scene.textures.size()) {
+      out += texture_sdl(scene, o.texture, "  ");
+    } else {
+      out += "  pigment { " + pigment_body(scene, o.pigment) + " }\n";
+      if (o.normal < scene.normals.size()) out += "  normal { " + normal_body(scene, scene.normals[o.normal]) + " }\n";
+      out += "  " + finish_sdl(f) + "\n";
+    }
     if (f.ior != 1) out += fmt::format("  interior {{ ior {} }}\n", num(f.ior));
   }
   if (o.inverse) out += "  inverse\n";

@@ -242,11 +242,16 @@ TEST_CASE("fog: constant and ground fog attenuate as POV-Ray's do_fog") {
   CHECK(c.x == doctest::Approx(std::exp(-0.5)));
 }
 
-TEST_CASE("pattern: a patterned transparent texture over another is a layered texture, not supported yet") {
+TEST_CASE("pattern: a patterned transparent texture over another makes two layers; an opaque one hides it") {
   auto r = run(
       "sphere { 0, 1 texture { pigment { rgb 1 } } texture { pigment { gradient x color_map { [0 rgb 1] [1 "
       "rgbt <1, 1, 1, 1>] } } } }\n");
-  CHECK(r->listing().find("layered textures") != std::string::npos);
+  CHECK(r->errors() == 0);
+  REQUIRE(r->scene);
+  REQUIRE(r->scene->objects[0].texture < r->scene->textures.size());
+  CHECK(r->scene->textures[r->scene->objects[0].texture].layers.size() == 2);
   r = run("sphere { 0, 1 texture { pigment { rgb 1 } } texture { pigment { checker rgb 1, rgb 0 } } }\n");
   CHECK(r->errors() == 0);
+  REQUIRE(r->scene);
+  CHECK(r->scene->objects[0].texture == ir::kNoTexture);
 }
