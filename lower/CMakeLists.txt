@@ -8,6 +8,7 @@ add_library(povc_lower
   features.cpp
   fileio.cpp
   normal.cpp
+  texture.cpp
   files.cpp
   functions.cpp
   interp.cpp

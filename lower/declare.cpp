@@ -124,8 +124,7 @@ Symbol Interpreter::read_rvalue() {
           const Tok open = open_block("texture");
           TextureValue layer = default_texture_;
           read_texture_body(open, layer, unsupported);
-          tex = ++layers == 1 ? std::move(layer) : layer_over(std::move(layer), tex);
-          check_layers(tex, k.range, unsupported);
+          tex = ++layers == 1 ? std::move(layer) : lay(std::move(layer), tex, k.range, unsupported);
         }
         Symbol s;
         s.kind = Kind::Texture;

@@ -323,12 +323,13 @@ class Interpreter {
   // A texture pattern from its keyword `word` (just read) to the end of the texture's block:
   // the pattern, its list of textures or texture_map, its modifiers and transforms.
   void read_texture_pattern(const Tok& word, TexturePatternValue& pat, std::optional<Unsupported>& unsupported);
-  // Layers with a texture pattern among them (over or under another layer) are not built yet:
-  // recorded in `unsupported`, at `where`.
-  void check_layers(const TextureValue& texture, const SourceRange& where, std::optional<Unsupported>& unsupported);
-  // The layer an object's pigment, finish or normal goes to: the top one, a new one over a
-  // texture pattern (as POV-Ray lays a default texture over it), the default texture at first.
-  void surface_layer(ObjectValue& o);
+  // `top` laid over `below` (layer_over); a texture pattern among them (over or under) is an
+  // error at `where`, as in POV-Ray 3.7, unless a missing feature was met first.
+  TextureValue lay(TextureValue top, const TextureValue& below, const SourceRange& where,
+                   const std::optional<Unsupported>& unsupported);
+  // The layer an object's pigment, finish or normal goes to: its top one (the default texture at
+  // first); over a texture pattern it would be a new one, an error in POV-Ray 3.7.
+  void surface_layer(ObjectValue& o, const SourceRange& where);
   // normal { ... }'s items (normal.cpp); `target` is shared, so a change makes a new value. Only
   // #default's normal may lack a pattern (`pattern_optional`).
   void read_normal_body(const Tok& open, std::shared_ptr<const NormalValue>& target,

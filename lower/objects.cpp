@@ -441,21 +441,21 @@ bool Interpreter::object_modifier(ObjectValue& o, const Tok& keyword, const Tok&
         case kw("pigment"): {
           skip();
           const Tok open = open_block("pigment");
-          surface_layer(o);
+          surface_layer(o, t.range);
           read_pigment_body(open, o.texture.pigment, unsupported);
           return false;
         }
         case kw("finish"): {
           skip();
           const Tok open = open_block("finish");
-          surface_layer(o);
+          surface_layer(o, t.range);
           read_finish_body(open, o.texture.finish, unsupported);
           return false;
         }
         case kw("normal"): {
           skip();
           const Tok open = open_block("normal");
-          surface_layer(o);
+          surface_layer(o, t.range);
           read_normal_body(open, o.texture.normal, unsupported);
           return false;
         }
@@ -466,9 +466,8 @@ bool Interpreter::object_modifier(ObjectValue& o, const Tok& keyword, const Tok&
           // it over the earlier one, which it hides unless it is transparent.
           TextureValue tex = default_texture_;
           read_texture_body(open, tex, unsupported);
-          o.texture = o.has_texture ? layer_over(std::move(tex), o.texture) : std::move(tex);
+          o.texture = o.has_texture ? lay(std::move(tex), o.texture, t.range, unsupported) : std::move(tex);
           o.has_texture = true;
-          check_layers(o.texture, t.range, unsupported);
           return false;
         }
         case kw("interior"): {

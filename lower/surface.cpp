@@ -819,20 +819,25 @@ void Interpreter::read_finish_body(const Tok& open, FinishValue& target,
   });
 }
 
-void Interpreter::check_layers(const TextureValue& texture, const SourceRange& where,
-                               std::optional<Unsupported>& unsupported) {
-  if (unsupported || !texture.layered()) return;
-  bool patterned = static_cast<bool>(texture.pattern);
-  for (const TextureValue& layer : *texture.under) patterned |= static_cast<bool>(layer.pattern);
-  if (patterned) unsupported = Unsupported{"layered textures with a texture pattern among the layers", where, {}};
+namespace {
+
+constexpr std::string_view kNoPatternLayers =
+    "POV-Ray 3.7 stops here ('Cannot parse input'); give the pattern's textures the layers instead";
+
+}  // namespace
+
+TextureValue Interpreter::lay(TextureValue top, const TextureValue& below, const SourceRange& where,
+                              const std::optional<Unsupported>& unsupported) {
+  if (!unsupported && (top.pattern || below.pattern))
+    fail(where, "a texture pattern cannot be layered with other textures", std::string(kNoPatternLayers));
+  return layer_over(std::move(top), below);
 }
 
-void Interpreter::surface_layer(ObjectValue& o) {
-  if (!o.has_texture) {
-    o.texture = default_texture_;
-  } else if (o.texture.pattern) {
-    o.texture = layer_over(default_texture_, o.texture);
-  }
+void Interpreter::surface_layer(ObjectValue& o, const SourceRange& where) {
+  if (!o.has_texture) o.texture = default_texture_;
+  if (o.texture.pattern)
+    fail(where, "this would lay a texture over the object's texture pattern, which cannot be layered",
+         std::string(kNoPatternLayers));
   o.has_texture = true;
 }
 
@@ -935,8 +940,8 @@ void Interpreter::read_texture_pattern(const Tok& t, TexturePatternValue& pat,
         TextureValue layer = default_texture_;
         const Tok at = peek();
         texture_block(layer);
-        pat.map[tile].texture = any ? layer_over(std::move(layer), pat.map[tile].texture) : std::move(layer);
-        check_layers(pat.map[tile].texture, at.range, unsupported);
+        pat.map[tile].texture =
+            any ? lay(std::move(layer), pat.map[tile].texture, at.range, unsupported) : std::move(layer);
         any = true;
       }
       if (!any) fail(peek().range, tile == 1 ? "expected the first tile's 'texture { ... }'"
@@ -1179,16 +1184,15 @@ void Interpreter::read_fog(std::optional<Unsupported>& unsupported) {
 void Interpreter::read_material_body(const Tok& open, TextureValue& texture, bool& has_texture,
                                      InteriorValue& interior, std::optional<Unsupported>& unsupported) {
   bool first = true;
-  auto lay = [&](TextureValue top, const SourceRange& where) {
-    texture = has_texture ? layer_over(std::move(top), texture) : std::move(top);
+  auto put_on = [&](TextureValue top, const SourceRange& where) {
+    texture = has_texture ? lay(std::move(top), texture, where, unsupported) : std::move(top);
     has_texture = true;
-    check_layers(texture, where, unsupported);
   };
   read_block_items(open, "material", kMaterialItems, [&](const Tok& t) {
     if (auto base = leading_base(t, first, Kind::Material, kMaterialItems, unsupported)) {
       if (*base) {
         const MaterialValue& m = std::get<Boxed<MaterialValue>>((*base)->value);
-        if (m.has_texture) lay(m.texture, t.range);
+        if (m.has_texture) put_on(m.texture, t.range);
         interior = m.interior;
       }
       return true;
@@ -1198,7 +1202,7 @@ void Interpreter::read_material_body(const Tok& open, TextureValue& texture, boo
       const Tok inner = open_block("texture");
       TextureValue top = default_texture_;
       read_texture_body(inner, top, unsupported);
-      lay(std::move(top), t.range);
+      put_on(std::move(top), t.range);
       return true;
     }
     if (t.is_kw(kw("interior"))) {

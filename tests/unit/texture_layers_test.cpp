@@ -100,8 +100,15 @@ TEST_CASE("lower textures: material, texture patterns and what is not built yet"
   auto mixed = lower::test::run(
       "sphere { 0, 1 texture { checker texture { pigment { rgb 1 } } texture { pigment { rgb 0 } } }\n"
       "  texture { pigment { rgbt <1, 1, 1, 0.5> } } }\n");
+  // POV-Ray 3.7 cannot layer a texture pattern ("Cannot parse input"), over or under a layer.
   CHECK(mixed->errors() == 1);
-  CHECK(mixed->listing().find("layered textures with a texture pattern among the layers") != std::string::npos);
+  CHECK(mixed->listing().find("a texture pattern cannot be layered with other textures") != std::string::npos);
+  auto under = lower::test::run(
+      "#declare P = texture { checker texture { pigment { rgb 1 } } texture { pigment { rgb 0 } } }\n"
+      "#declare S = sphere { 0, 1 texture { P } }\n"
+      "object { S pigment { rgb <1, 0, 0> } }\n"
+      "sphere { 0, 1 pigment { rgb 1 } texture { P } }\n");
+  CHECK(under->errors() == 2);
 }
 
 TEST_CASE("trace textures: two layers, the lower one seen through the upper one's filter colour") {
