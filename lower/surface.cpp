@@ -821,6 +821,7 @@ void Interpreter::read_finish_body(const Tok& open, FinishValue& target,
 
 namespace {
 
+constexpr size_t kMaxLayers = 1000;
 constexpr std::string_view kNoPatternLayers =
     "POV-Ray 3.7 stops here ('Cannot parse input'); give the pattern's textures the layers instead";
 
@@ -830,7 +831,12 @@ TextureValue Interpreter::lay(TextureValue top, const TextureValue& below, const
                               const std::optional<Unsupported>& unsupported) {
   if (!unsupported && (top.pattern || below.pattern))
     fail(where, "a texture pattern cannot be layered with other textures", std::string(kNoPatternLayers));
-  return layer_over(std::move(top), below);
+  TextureValue out = layer_over(std::move(top), below);
+  // Each layer copies the list under it: a bound keeps a scene's loop of layers from going
+  // quadratic (a thousand layers under a transparent top are far below any weight threshold).
+  if (out.under && out.under->size() >= kMaxLayers)
+    fail(where, fmt::format("a texture has at most {} layers", kMaxLayers));
+  return out;
 }
 
 void Interpreter::surface_layer(ObjectValue& o, const SourceRange& where) {

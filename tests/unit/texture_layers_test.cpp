@@ -109,6 +109,11 @@ TEST_CASE("lower textures: material, texture patterns and what is not built yet"
       "object { S pigment { rgb <1, 0, 0> } }\n"
       "sphere { 0, 1 pigment { rgb 1 } texture { P } }\n");
   CHECK(under->errors() == 2);
+  // A loop of layers stops at a thousand.
+  auto many = lower::test::run(
+      "sphere { 0, 1 #for (I, 1, 1200) texture { pigment { rgbt <1, 1, 1, 0.99> } } #end }\n");
+  CHECK(many->errors() >= 1);  // each texture past the bound is reported
+  CHECK(many->listing().find("at most 1000 layers") != std::string::npos);
 }
 
 TEST_CASE("trace textures: two layers, the lower one seen through the upper one's filter colour") {
