@@ -316,13 +316,16 @@ class Interpreter {
                          std::optional<Unsupported>& unsupported);
   int pigment_nesting_ = 0;
   void read_finish_body(const Tok& open, FinishValue& target, std::optional<Unsupported>& unsupported);
-  void read_texture_body(const Tok& open, TextureValue& target, std::optional<Unsupported>& unsupported,
+  // False if an item left the rest unreadable (recorded in `unsupported`): the block was passed
+  // over through the '}' enclosing it, not its own close.
+  bool read_texture_body(const Tok& open, TextureValue& target, std::optional<Unsupported>& unsupported,
                          uint16_t close = '}');
   enum class PatternItem { None, Read, Stop };
   PatternItem read_pattern_modifier(const Tok& t, ir::Pattern& p, std::optional<Unsupported>& unsupported);
   // A texture pattern from its keyword `word` (just read) to the end of the texture's block:
   // the pattern, its list of textures or texture_map, its modifiers and transforms.
-  void read_texture_pattern(const Tok& word, TexturePatternValue& pat, std::optional<Unsupported>& unsupported);
+  // False: the texture's rest was passed over (a missing feature, recorded in `unsupported`).
+  bool read_texture_pattern(const Tok& word, TexturePatternValue& pat, std::optional<Unsupported>& unsupported);
   // `top` laid over `below` (layer_over); a texture pattern among them (over or under) is an
   // error at `where`, as in POV-Ray 3.7, unless a missing feature was met first.
   TextureValue lay(TextureValue top, const TextureValue& below, const SourceRange& where,

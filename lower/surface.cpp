@@ -36,8 +36,8 @@ constexpr std::string_view kPigmentItems[] = {"color", "colour", "rgb",   "rgbf"
 constexpr std::string_view kFinishItems[] = {"ambient",    "diffuse",    "brilliance", "phong",
                                              "phong_size", "specular",   "roughness",  "metallic",
                                              "reflection", "refraction", "ior"};
-constexpr std::string_view kTextureItems[] = {"pigment", "finish", "normal", "translate",
-                                              "rotate",  "scale",  "matrix"};
+constexpr std::string_view kTextureItems[] = {"pigment", "finish", "normal",      "texture_map", "tiles",
+                                              "translate", "rotate", "scale", "matrix"};
 constexpr std::string_view kInteriorItems[] = {"ior"};
 constexpr std::string_view kMaterialItems[] = {"texture", "interior", "translate", "rotate",
                                                "scale",   "matrix",   "transform"};
@@ -847,7 +847,7 @@ void Interpreter::surface_layer(ObjectValue& o, const SourceRange& where) {
   o.has_texture = true;
 }
 
-void Interpreter::read_texture_body(const Tok& open, TextureValue& target,
+bool Interpreter::read_texture_body(const Tok& open, TextureValue& target,
                                     std::optional<Unsupported>& unsupported, uint16_t close) {
   struct Depth {
     int& d;
@@ -857,26 +857,24 @@ void Interpreter::read_texture_body(const Tok& open, TextureValue& target,
   if (pigment_nesting_ > kMaxPigmentNesting)
     fail(open.range, fmt::format("textures and pigments are nested more than {} deep here", kMaxPigmentNesting));
   bool first = true;
+  const bool had_unsupported = unsupported.has_value();
   // A pattern may open the body only (POV-Ray: not after a declared texture, a pigment, finish or
   // normal), and then takes the rest of it.
   bool plain = false;
   std::optional<TexturePatternValue> pat;
   std::optional<SourceRange> pattern_at;
-  read_block_items(open, "texture", kTextureItems, close, [&](const Tok& t) {
+  bool gave_up = false;  // an item left the rest unreadable, passed over through the enclosing '}'
+  auto item = [&](const Tok& t) {
     if (auto base = leading_base(t, first, Kind::Texture, kTextureItems, unsupported)) {
       if (*base) target = std::get<Boxed<TextureValue>>((*base)->value);
       plain = true;
       return true;
     }
-    if (pat) {
-      read_texture_pattern(t, *pat, unsupported);
-      return !unsupported;
-    }
+    if (pat) return read_texture_pattern(t, *pat, unsupported);
     if (!plain && (pattern_word(t) || t.is_kw(kw("tiles")))) {
       pat.emplace();
       pattern_at = t.range;
-      read_texture_pattern(t, *pat, unsupported);
-      return !unsupported;
+      return read_texture_pattern(t, *pat, unsupported);
     }
     if (target.pattern && (t.is_kw(kw("pigment")) || t.is_kw(kw("finish")) || t.is_kw(kw("normal"))))
       fail(t.range, fmt::format("a declared texture pattern takes no '{}': only transforms", t.text),
@@ -908,8 +906,13 @@ void Interpreter::read_texture_body(const Tok& open, TextureValue& target,
       return true;
     }
     return !other_item(Context::Texture, "texture", kTextureItems, unsupported, &open);
+  };
+  read_block_items(open, "texture", kTextureItems, close, [&](const Tok& t) {
+    const bool go_on = item(t);
+    gave_up = !go_on;
+    return go_on;
   });
-  if (!pat || unsupported) return;
+  if (!pat || (!had_unsupported && unsupported)) return !gave_up;
   if (pat->map.empty())
     fail(*pattern_at, "a texture pattern needs a texture_map (or, for checker, hexagon and brick, its textures)",
          "write 'texture_map { [VALUE texture body] ... }' after the pattern");
@@ -920,11 +923,12 @@ void Interpreter::read_texture_body(const Tok& open, TextureValue& target,
   }
   target = TextureValue{};
   target.pattern = std::make_shared<const TexturePatternValue>(std::move(*pat));
+  return !gave_up;
 }
 
 // One item of a texture pattern, its keyword first (the pattern's own, tiles, a list's textures,
 // texture_map, a modifier, a transform).
-void Interpreter::read_texture_pattern(const Tok& t, TexturePatternValue& pat,
+bool Interpreter::read_texture_pattern(const Tok& t, TexturePatternValue& pat,
                                        std::optional<Unsupported>& unsupported) {
   ir::Pattern& p = pat.params;
   auto texture_block = [&](TextureValue& into) {
@@ -958,7 +962,7 @@ void Interpreter::read_texture_pattern(const Tok& t, TexturePatternValue& pat,
       }
     }
     expect_closing('}', open, "expected '}' to close the tiles");
-    return;
+    return true;
   }
   if (const PatternWord* w = pattern_word(t)) {
     skip();
@@ -986,7 +990,7 @@ void Interpreter::read_texture_pattern(const Tok& t, TexturePatternValue& pat,
         accept_punct(',');
       }
     }
-    return;
+    return true;
   }
   if (t.is_kw(kw("texture_map"))) {
     skip();
@@ -1002,32 +1006,37 @@ void Interpreter::read_texture_pattern(const Tok& t, TexturePatternValue& pat,
       const Tok bracket =
           expect_punct('[', "expected '[' to start an entry of the texture_map, or '}' to close it");
       TexturePatternValue::Entry entry;
-      entry.value = read_float("the entry's value (a float)");
+      // An average texture's entry may leave its weight out (1), as an average pigment's.
+      const Tok first = peek();
+      const bool average = p.kind == PatternKind::Average;
+      const bool valued =
+          !average ||
+          starts_weight(first, first.is(ast::TokenKind::Identifier) ? symbols_.find(first.text) : nullptr);
+      entry.value = valued ? read_float(average ? "the entry's weight (a float)" : "the entry's value (a float)") : 1.0;
       accept_punct(',');
       entry.texture = default_texture_;
-      read_texture_body(bracket, entry.texture, unsupported, ']');
-      if (unsupported) {
-        skip_block_rest();
-        return;
-      }
+      // An entry that gave up was passed over through the map's '}': the texture's items go on.
+      if (!read_texture_body(bracket, entry.texture, unsupported, ']')) return true;
       out.push_back(std::move(entry));
       if (out.size() > kMaxMapEntries)
         fail(e.range, fmt::format("a texture_map holds at most {} entries", kMaxMapEntries));
     }
     if (out.empty()) fail(open.range, "a texture_map needs at least one entry");
     pat.map = std::move(out);
-    return;
+    return true;
   }
-  if (read_pattern_modifier(t, p, unsupported) != PatternItem::None) return;
+  // A warp povc lacks passes over the texture's rest.
+  if (const PatternItem m = read_pattern_modifier(t, p, unsupported); m != PatternItem::None)
+    return m == PatternItem::Read;
   if (auto x = read_transform_item()) {
     p.to_pattern = p.to_pattern * x->to_local;
     p.identity = false;
-    return;
+    return true;
   }
   if (t.is_kw(kw("pigment")) || t.is_kw(kw("finish")) || t.is_kw(kw("normal")))
     fail(t.range, fmt::format("a texture pattern takes no '{}': its textures have their own", t.text),
          "put it in the textures of the pattern's list or texture_map");
-  other_item(Context::Texture, "texture", kTextureItems, unsupported, nullptr);
+  return !other_item(Context::Texture, "texture", kTextureItems, unsupported, nullptr);
 }
 
 // `sky_sphere { [NAME] pigment { ... } ... transforms }`: its pigments, the first at the bottom;
