@@ -10,6 +10,7 @@ add_library(povc_lower
   fileio.cpp
   normal.cpp
   pattern_options.cpp
+  texture.cpp
   files.cpp
   functions.cpp
   image_file.cpp

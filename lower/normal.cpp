@@ -60,15 +60,6 @@ bool is_list_pattern(ir::PatternKind k) {
 
 }  // namespace
 
-void transform_texture(TextureValue& texture, const Mat4& to_local) {
-  transform_pigment(texture.pigment, to_local);
-  if (!texture.normal) return;
-  auto moved = std::make_shared<NormalValue>(*texture.normal);
-  moved->params.pattern.to_pattern = moved->params.pattern.to_pattern * to_local;
-  moved->params.pattern.identity = false;
-  texture.normal = std::move(moved);
-}
-
 // The pattern keyword at `t`, with what it takes (gradient's vector) and the amount after it;
 // false if `t` names no pattern a normal reads.
 bool Interpreter::read_normal_pattern(const Tok& t, NormalValue& target,

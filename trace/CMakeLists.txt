@@ -37,6 +37,8 @@ add_library(povc_trace
   shape/torus.cpp
   tiling.cpp
   tiling_penrose.cpp
+  texture.cpp
+  texture_shade.cpp
   tracer.cpp
   world.cpp)
 target_include_directories(povc_trace PUBLIC ${PROJECT_SOURCE_DIR})
