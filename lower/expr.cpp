@@ -42,6 +42,8 @@ Value promote(Value v, int size, NumKind kind) {
   return v;
 }
 
+}  // namespace
+
 // A member name's component index: x y z t / u v / red green blue filter transmit; -1: gray.
 std::optional<int> member_index(std::string_view m) {
   if (m == "x" || m == "u" || m == "red") return 0;
@@ -52,6 +54,8 @@ std::optional<int> member_index(std::string_view m) {
   if (m == "gray" || m == "grey") return -1;
   return std::nullopt;
 }
+
+namespace {
 
 SourceRange span(SourceRange a, SourceRange b) {
   if (a.file != b.file) return a;

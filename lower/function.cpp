@@ -47,13 +47,9 @@ std::string_view param_alias(std::string_view name) {
 
 // A channel's index for `.NAME` after a pigment function's call (5: gray).
 std::optional<uint8_t> channel_of(std::string_view m) {
-  if (m == "x" || m == "u" || m == "red") return 0;
-  if (m == "y" || m == "v" || m == "green") return 1;
-  if (m == "z" || m == "blue") return 2;
-  if (m == "t" || m == "filter") return 3;
-  if (m == "transmit") return 4;
-  if (m == "gray" || m == "grey") return 5;
-  return std::nullopt;
+  const std::optional<int> k = member_index(m);
+  if (!k) return std::nullopt;
+  return static_cast<uint8_t>(*k < 0 ? 5 : *k);
 }
 
 }  // namespace

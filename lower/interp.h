@@ -80,6 +80,9 @@ struct BlockLeftOpen {};
 // Thrown at a #error, or after too many errors: reading stops.
 struct ReadingStopped {};
 
+// A member name's component index (`.x`, `.red`, ...: 0 to 4), -1 for `.gray` (expr.cpp).
+std::optional<int> member_index(std::string_view m);
+
 // Whether a keyword is one of the built-in functions (functions.cpp).
 bool is_function_keyword(uint16_t id);
 // union, merge, intersection, difference (csg.cpp).

@@ -114,13 +114,6 @@ bool Interpreter::read_normal_pattern(const Tok& t, NormalValue& target,
         return false;
       }
     }
-    if (*pigment == ir::PatternKind::Gradient) {
-      const Tok at = peek();
-      const Vec3 g = read_vector("the gradient's direction (a vector)");
-      const double len = glm::length(g);
-      if (!(len > 0) || !std::isfinite(len)) fail(at.range, "the gradient's direction must not be zero");
-      p.gradient = g / len;
-    }
     read_pattern_arguments(t, p);
   } else {
     return false;

@@ -42,6 +42,15 @@ void Interpreter::read_julia_constant(ir::Fractal& f) {
 
 void Interpreter::read_pattern_arguments(const Tok& word, ir::Pattern& p) {
   switch (word.id) {
+    case kw("gradient"): {
+      // POV-Ray uses the direction only: the vector is normalised.
+      const Tok at = peek();
+      const Vec3 g = read_vector("the gradient's direction (a vector)");
+      const double len = glm::length(g);
+      if (!(len > 0) || !std::isfinite(len)) fail(at.range, "the gradient's direction must not be zero");
+      p.gradient = g / len;
+      return;
+    }
     case kw("crackle"): p.crackle = ir::Crackle{}; return;
     case kw("tiling"): {
       // POV-Ray keeps the number in a byte; a number it has no tiling for is tiling 1.

@@ -675,14 +675,6 @@ void Interpreter::read_pigment_body(const Tok& open, PigmentValue& target,
           return false;
         }
       }
-      if (w->kind == PatternKind::Gradient) {
-        // POV-Ray uses the direction only: the vector is normalised.
-        const Tok at = peek();
-        const Vec3 g = read_vector("the gradient's direction (a vector)");
-        const double len = glm::length(g);
-        if (!(len > 0) || !std::isfinite(len)) fail(at.range, "the gradient's direction must not be zero");
-        pat.params.gradient = g / len;
-      }
       read_pattern_arguments(t, pat.params);
       if (const int n = list_size(w->kind)) {
         pat.list = true;
@@ -1040,13 +1032,6 @@ bool Interpreter::read_texture_pattern(const Tok& t, TexturePatternValue& pat,
     p.noise_generator = 0;  // the scene's, unless the pattern says
     if (w->kind == PatternKind::Marble || w->kind == PatternKind::Wood) p.wave = ir::Wave::Triangle;
     if (w->kind == PatternKind::Agate) p.has_turbulence = true;
-    if (w->kind == PatternKind::Gradient) {
-      const Tok at = peek();
-      const Vec3 g = read_vector("the gradient's direction (a vector)");
-      const double len = glm::length(g);
-      if (!(len > 0) || !std::isfinite(len)) fail(at.range, "the gradient's direction must not be zero");
-      p.gradient = g / len;
-    }
     read_pattern_arguments(t, p);
     if (const int n = list_size(w->kind)) {
       pat.map.clear();
