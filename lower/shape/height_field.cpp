@@ -1,7 +1,8 @@
 // height_field { [png|pgm|ppm|tga|...] "file" [smooth] [water_level W] modifiers }, as POV-Ray 3.7
 // reads it: the image's type from its keyword or else from the file's extension, the file found
 // as #include finds files, `smooth` and `water_level` only right after the image.
-// `height_field { function W, H { ... } }` waits for functions and is reported as missing.
+// `height_field { function W, H { ... } }`: a W x H image of the function's values (a pigment
+// function's grey), as POV-Ray 3.7 makes one.
 #include "trace/shape/height_field.h"
 
 #include <fmt/format.h>
@@ -13,12 +14,36 @@
 #include "grammar/keywords.h"
 #include "lower/shape/shape_syntax.h"
 #include "lower/image_file.h"
+#include "trace/function.h"
 #include "trace/height_image.h"
 
 namespace povc::lower {
 namespace {
 
 using grammar::kw;
+
+// POV-Ray's function image: pixel (i, j), row 0 at the top, is f(i / (W - 1), j / (H - 1), 0)
+// (a pigment function's grey in single precision), its height that times 65535 truncated to 16
+// bits as C converts it (1.5 wraps to 32766, -0.5 to 32769; measured against POV-Ray 3.7.0.10).
+trace::HeightGrid function_heights(const ir::Function& f, int w, int h) {
+  trace::HeightGrid grid{w, h, std::vector<uint16_t>(static_cast<size_t>(w) * static_cast<size_t>(h))};
+  for (int j = 0; j < h; ++j)
+    for (int i = 0; i < w; ++i) {
+      const double args[3] = {static_cast<double>(i) / (w - 1), static_cast<double>(j) / (h - 1), 0.0};
+      float v;
+      if (f.kind == ir::FunctionKind::Pigment) {
+        const std::array<double, 5> c = ir::evaluate_colour(f, args);
+        v = static_cast<float>(c[0]) * 0.297f + static_cast<float>(c[1]) * 0.589f + static_cast<float>(c[2]) * 0.114f;
+      } else {
+        v = static_cast<float>(ir::evaluate(f, args));
+      }
+      const float scaled = v * 65535.0f;
+      const int64_t whole = std::isfinite(scaled) && std::abs(scaled) < 9e18f ? static_cast<int64_t>(scaled) : 0;
+      grid.heights[static_cast<size_t>(j) * static_cast<size_t>(w) + static_cast<size_t>(i)] =
+          static_cast<uint16_t>(whole);
+    }
+  return grid;
+}
 
 struct Options {
   bool smooth = false;
@@ -46,15 +71,20 @@ ir::ModelRef read_height_field(ShapeReader& r) {
   Interpreter& in = r.in();
   const Tok first = in.peek();
   if (first.is_kw(kw("function"))) {
-    // Its size and body are passed over; the options after it are read as usual.
-    r.unsupported("'height_field { function ... }' (functions)", first.range);
     in.skip();
-    for (int guard = 0; guard < 10000 && !in.at_punct('{') && !in.at_punct('}') && !in.peek().is_end();
-         ++guard)
-      in.skip();
-    if (in.at_punct('{')) in.skip_balanced();
-    read_options(r);
-    return trace::make_height_field({2, 2, {0, 0, 0, 0}}, false, 0, "function");
+    const int w = r.count("the function image's width (a whole number, 2 or more)", 2, 1 << 15);
+    const int h = r.count("the function image's height (a whole number, 2 or more)", 2, 1 << 15);
+    std::optional<Unsupported> lacking;
+    const std::shared_ptr<const ir::Function> f = in.read_function(first, lacking);
+    if (lacking) r.unsupported(lacking->feature, lacking->where);
+    const Options o = read_options(r);
+    if (!f || r.standin()) return trace::make_height_field({2, 2, {0, 0, 0, 0}}, false, 0, "function");
+    if (f->params.size() > 3)
+      r.reject(first.range, fmt::format("a height field's function is given x, y and z: this one takes {} parameters",
+                                        f->params.size()));
+    if (r.rejected()) return nullptr;
+    return trace::make_height_field(function_heights(*f, w, h), o.smooth, o.water, fmt::format("function {}, {}", w, h),
+                                    f);
   }
   const ImageType* type = nullptr;
   if (first.is(ast::TokenKind::Keyword)) {

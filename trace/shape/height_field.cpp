@@ -13,6 +13,8 @@
 #include <cmath>
 #include <limits>
 
+#include "trace/function.h"
+
 namespace povc::trace {
 namespace {
 
@@ -62,8 +64,14 @@ std::string describe_water(double w) { return w > 0 ? fmt::format(" water_level 
 
 class HeightField final : public ir::ShapeModel {
  public:
-  HeightField(HeightGrid grid, bool smooth, double water, std::string source)
-      : w_(grid.width), h_(grid.depth), smooth_(smooth), water_level_(water), source_(std::move(source)) {
+  HeightField(HeightGrid grid, bool smooth, double water, std::string source,
+              std::shared_ptr<const ir::Function> function)
+      : w_(grid.width),
+        h_(grid.depth),
+        smooth_(smooth),
+        water_level_(water),
+        source_(std::move(source)),
+        function_(std::move(function)) {
     // Row z of the map is the image's row depth - 1 - z: the image's top row lies at z = 1.
     map_.resize(static_cast<size_t>(w_) * h_);
     uint16_t lo = 65535, hi = 0;
@@ -160,8 +168,19 @@ class HeightField final : public ir::ShapeModel {
                        describe_water(water_level_));
   }
   std::string sdl() const override {
-    return fmt::format("height_field {{ {}{}{}", source_, smooth_ ? " smooth" : "",
-                       describe_water(water_level_));
+    std::string source = source_;
+    if (function_) {
+      // A pigment function's grey, as POV-Ray's function image takes it.
+      const std::string body = function_->kind == ir::FunctionKind::Pigment
+                                   ? ir::sdl_function_name(*function_) + "(x, y, z).gray"
+                                   : ir::function_expression(*function_, {"x", "y", "z"}, ir::sdl_function_name);
+      source = fmt::format("function {}, {} {{ {} }}", w_, h_, body);
+    }
+    return fmt::format("height_field {{ {}{}{}", source, smooth_ ? " smooth" : "", describe_water(water_level_));
+  }
+  std::vector<std::shared_ptr<const ir::Function>> functions() const override {
+    if (!function_) return {};
+    return {function_};
   }
   std::vector<double> values() const override {
     return {water_level_, water_ / kFullHeight, top_ / kFullHeight};
@@ -316,6 +335,7 @@ class HeightField final : public ir::ShapeModel {
   bool smooth_;
   double water_level_;
   std::string source_;
+  std::shared_ptr<const ir::Function> function_;
   std::vector<uint16_t> map_;
   double water_ = 0, top_ = 0;  // the box's bottom and top in grid units
   std::vector<Block> blocks_;
@@ -325,8 +345,9 @@ class HeightField final : public ir::ShapeModel {
 
 }  // namespace
 
-ir::ModelRef make_height_field(HeightGrid grid, bool smooth, double water_level, std::string source) {
-  return std::make_shared<HeightField>(std::move(grid), smooth, water_level, std::move(source));
+ir::ModelRef make_height_field(HeightGrid grid, bool smooth, double water_level, std::string source,
+                               std::shared_ptr<const ir::Function> function) {
+  return std::make_shared<HeightField>(std::move(grid), smooth, water_level, std::move(source), std::move(function));
 }
 
 }  // namespace povc::trace

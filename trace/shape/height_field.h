@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,9 @@ struct HeightGrid {
 };
 
 // `source` names the image for listings; water_level is a fraction of the full height (0..1).
-ir::ModelRef make_height_field(HeightGrid grid, bool smooth, double water_level, std::string source);
+// `function`, if given, made the grid (`height_field { function W, H { ... } }`): the listings
+// write it in the source's place.
+ir::ModelRef make_height_field(HeightGrid grid, bool smooth, double water_level, std::string source,
+                               std::shared_ptr<const ir::Function> function = nullptr);
 
 }  // namespace povc::trace
