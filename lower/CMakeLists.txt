@@ -27,6 +27,7 @@ add_library(povc_lower
   shape/font.cpp
   shape/height_field.cpp
   shape/isosurface.cpp
+  shape/julia_fractal.cpp
   shape/lathe.cpp
   shape/mesh.cpp
   shape/poly.cpp

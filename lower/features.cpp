@@ -23,7 +23,7 @@ struct Entry {
 
 // Words povc's later issues read: shapes and CSG, patterns and maps, lights, cameras, media.
 constexpr std::string_view kShapes[] = {
-    "julia_fractal", "light_group", "ovus", "parametric",
+    "light_group", "ovus", "parametric",
     "sphere_sweep"};
 constexpr std::string_view kPatterns[] = {
     "agate",        "aoi",       "average",       "boxed",    "bozo",     "brick",

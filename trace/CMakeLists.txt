@@ -23,6 +23,7 @@ add_library(povc_trace
   shape/disc.cpp
   shape/height_field.cpp
   shape/isosurface.cpp
+  shape/julia_fractal.cpp
   shape/lathe.cpp
   shape/mesh.cpp
   shape/poly.cpp

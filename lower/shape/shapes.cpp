@@ -11,6 +11,7 @@ extern const ShapeSyntax kCubicSyntax;
 extern const ShapeSyntax kDiscSyntax;
 extern const ShapeSyntax kHeightFieldSyntax;
 extern const ShapeSyntax kIsosurfaceSyntax;
+extern const ShapeSyntax kJuliaFractalSyntax;
 extern const ShapeSyntax kLatheSyntax;
 extern const ShapeSyntax kMeshSyntax;
 extern const ShapeSyntax kMesh2Syntax;
@@ -24,7 +25,7 @@ extern const ShapeSyntax kTextSyntax;
 extern const ShapeSyntax kTorusSyntax;
 
 namespace {
-constexpr const ShapeSyntax* kShapes[] = {&kBicubicPatchSyntax, &kBlobSyntax,  &kCubicSyntax, &kDiscSyntax,    &kHeightFieldSyntax, &kIsosurfaceSyntax,
+constexpr const ShapeSyntax* kShapes[] = {&kBicubicPatchSyntax, &kBlobSyntax,  &kCubicSyntax, &kDiscSyntax,    &kHeightFieldSyntax, &kIsosurfaceSyntax, &kJuliaFractalSyntax,
                                           &kLatheSyntax, &kMeshSyntax, &kMesh2Syntax, &kPolySyntax, &kPolygonSyntax,  &kPrismSyntax,   &kQuarticSyntax,
                                           &kSorSyntax,   &kSuperellipsoidSyntax, &kTextSyntax, &kTorusSyntax};
 }  // namespace
