@@ -1,8 +1,8 @@
 // julia_fractal { <4-D parameter> [quaternion|hypercomplex] [sqr|cube] [max_iteration N]
 // [precision P] [slice <4-D normal>, DISTANCE] modifiers }, as POV-Ray 3.7 reads it: the items
 // in any order, the last of each kind counting (defaults: quaternion sqr, 20 iterations,
-// precision 20, the slice <0, 0, 0, 1>, 0). The other maps (reciprocal, exp, sin, pwr, ...)
-// are a missing feature.
+// precision 20, the slice <0, 0, 0, 1>, 0). The other maps (reciprocal, exp, sin, pwr, ...) and
+// hypercomplex cube are a missing feature; with quaternion they are POV-Ray's error too.
 #include "trace/shape/julia_fractal.h"
 
 #include <fmt/format.h>
@@ -54,7 +54,8 @@ ir::ModelRef read_julia_fractal(ShapeReader& r) {
   Interpreter& in = r.in();
   trace::JuliaFractalParams p;
   p.c = read_vector4(r, "the julia parameter of the julia_fractal (a 4-D vector)");
-  std::optional<SourceRange> cube_hypercomplex;
+  Tok other_map{}, cube_word{};  // the last map word that is none of sqr and cube; the last cube
+  bool other = false;
   for (;;) {
     const Tok t = in.peek();
     if (t.is_kw(kw("quaternion"))) {
@@ -66,10 +67,12 @@ ir::ModelRef read_julia_fractal(ShapeReader& r) {
     } else if (t.is_kw(kw("sqr"))) {
       in.skip();
       p.function = trace::JuliaFunction::Sqr;
+      other = false;
     } else if (t.is_kw(kw("cube"))) {
       in.skip();
       p.function = trace::JuliaFunction::Cube;
-      cube_hypercomplex = t.range;
+      other = false;
+      cube_word = t;
     } else if (t.is_kw(kw("max_iteration"))) {
       in.skip();
       // POV-Ray takes the floor and makes anything below 1 one iteration.
@@ -92,10 +95,12 @@ ir::ModelRef read_julia_fractal(ShapeReader& r) {
         for (double& c : s) c /= std::sqrt(n2);
       p.slice = s;
     } else if (is_other_map(t)) {
-      r.unsupported(fmt::format("the julia_fractal map '{}' (povc traces sqr and cube)", t.text), t.range);
+      other_map = t;
+      other = true;
       in.skip();
     } else if (t.is_kw(kw("pwr"))) {
-      r.unsupported("the julia_fractal map 'pwr' (povc traces sqr and cube)", t.range);
+      other_map = t;
+      other = true;
       in.skip();
       const Tok open = in.peek();
       if (in.accept_punct('(')) {
@@ -107,8 +112,15 @@ ir::ModelRef read_julia_fractal(ShapeReader& r) {
       break;
     }
   }
-  if (p.algebra == trace::JuliaAlgebra::Hypercomplex && p.function == trace::JuliaFunction::Cube && cube_hypercomplex)
-    r.unsupported("the hypercomplex julia_fractal map 'cube' (povc traces hypercomplex sqr)", *cube_hypercomplex);
+  const bool quaternion = p.algebra == trace::JuliaAlgebra::Quaternion;
+  if (other && quaternion)
+    r.reject(other_map.range, fmt::format("a quaternion julia_fractal takes only sqr and cube, not {} "
+                                           "(hypercomplex takes the other maps)", other_map.text));
+  else if (other)
+    r.unsupported(fmt::format("the hypercomplex julia_fractal map '{}' (povc traces sqr)", other_map.text),
+                  other_map.range);
+  else if (!quaternion && p.function == trace::JuliaFunction::Cube)
+    r.unsupported("the hypercomplex julia_fractal map 'cube' (povc traces sqr)", cube_word.range);
   if (r.rejected() || r.standin()) return nullptr;
   return trace::make_julia_fractal(p);
 }

@@ -28,7 +28,7 @@ cp "$ex/objects/sphere.pov" "$ex/noref.pov"
 printf '%s\nbackground { color rgb 1 }
 sphere { <0, 0, 0>, 1.1 pigment { color rgb <0.9, 0.45, 0.1> } }
 sphere { <1.2, 0.6, -1.8>, 0.25 pigment { color rgb 0.5 } finish { reflection 0.05 } }\n' "$sphere" > "$ex/close.pov"
-printf '%s\njulia_fractal { <-0.08, 0.7, 0, 0> pigment { color rgb 1 } }\n' "$sphere" > "$ex/objects/iso.pov"
+printf '%s\novus { 1, 0.65 pigment { color rgb 1 } }\n' "$sphere" > "$ex/objects/iso.pov"
 printf 'sphere { <0, 0, 0>, 1 pigment { color Undeclared } }\n' > "$ex/bad/undeclared.pov"
 cp "$ex/objects/sphere.pov" "$ex/bad/crash.pov"
 cp "$ex/objects/sphere.pov" "$ex/bad/hang.pov"
@@ -88,7 +88,7 @@ for want in "objects/sphere.pov match" "close.pov close" "differs.pov differs" "
   "bad/undeclared.pov error" "objects/iso.pov missing feature" "bad/hang.pov hang" "bad/crash.pov crash"; do
   expect "$tsv" "${want%% *}" outcome "${want#* }"
 done
-expect "$tsv" objects/iso.pov detail julia_fractal
+expect "$tsv" objects/iso.pov detail ovus
 expect "$tsv" objects/iso.pov where iso.pov:5
 expect "$tsv" bad/undeclared.pov detail "undeclared identifier 'Undeclared'"
 expect "$tsv" bad/crash.pov detail "check: killed by SIGSEGV"
@@ -97,7 +97,7 @@ expect "$tsv" objects/sphere.pov bad_percent 0.00
 [ -n "$(field "$tsv" objects/sphere.pov povray_s)" ] || fail "no POV-Ray time for objects/sphere.pov"
 grep -q '^outcomes: match 1, close 1, differs 1, no reference 1, error 1, missing feature 1, hang 1, crash 1$' \
   "$work/first.out" || fail "summary: $(cat "$work/first.out")"
-grep -qF '| `julia_fractal` | 1 | objects/iso.pov |' "$work/out/first.md" || fail "no missing-feature table"
+grep -qF '| `ovus` | 1 | objects/iso.pov |' "$work/out/first.md" || fail "no missing-feature table"
 grep -qF '| `undeclared identifier '"'Undeclared'"'` | 1 | bad/undeclared.pov |' "$work/out/first.md" ||
   fail "no table of errors"
 [ -s "$work/images/objects/sphere.diff.png" ] || fail "--images kept no difference image"

@@ -95,8 +95,12 @@ class JuliaFractal final : public ir::ShapeModel {
   Vec3 normal(const Vec3& p, const ShapeHit&) const override {
     std::vector<Quad> orbit(p_.max_iteration + 1);
     iterate(p, orbit, false);
-    return p_.algebra == JuliaAlgebra::Quaternion ? quaternion_normal(orbit, p_.max_iteration)
-                                                  : hypercomplex_normal(orbit, p_.max_iteration);
+    const Vec3 n = p_.algebra == JuliaAlgebra::Quaternion ? quaternion_normal(orbit, p_.max_iteration)
+                                                          : hypercomplex_normal(orbit, p_.max_iteration);
+    // Many steps of z^3 overflow the derivative (POV-Ray's normal is then not a number too):
+    // the bounding sphere's normal stands in.
+    if (!(std::isfinite(n.x) && std::isfinite(n.y) && std::isfinite(n.z))) return p;
+    return n;
   }
 
   bool inside(const Vec3& p) const override {
