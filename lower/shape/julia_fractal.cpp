@@ -1,8 +1,8 @@
 // julia_fractal { <4-D parameter> [quaternion|hypercomplex] [sqr|cube] [max_iteration N]
 // [precision P] [slice <4-D normal>, DISTANCE] modifiers }, as POV-Ray 3.7 reads it: the items
 // in any order, the last of each kind counting (defaults: quaternion sqr, 20 iterations,
-// precision 20, the slice <0, 0, 0, 1>, 0). The other maps (reciprocal, exp, sin, pwr, ...) and
-// hypercomplex cube are a missing feature; with quaternion they are POV-Ray's error too.
+// precision 20, the slice <0, 0, 0, 1>, 0). The other maps (reciprocal, exp, sin, pwr, ...) are
+// a missing feature with hypercomplex and POV-Ray's error with quaternion.
 #include "trace/shape/julia_fractal.h"
 
 #include <fmt/format.h>
@@ -54,7 +54,7 @@ ir::ModelRef read_julia_fractal(ShapeReader& r) {
   Interpreter& in = r.in();
   trace::JuliaFractalParams p;
   p.c = read_vector4(r, "the julia parameter of the julia_fractal (a 4-D vector)");
-  Tok other_map{}, cube_word{};  // the last map word that is none of sqr and cube; the last cube
+  Tok other_map{};  // the last map word that is none of sqr and cube
   bool other = false;
   for (;;) {
     const Tok t = in.peek();
@@ -72,7 +72,6 @@ ir::ModelRef read_julia_fractal(ShapeReader& r) {
       in.skip();
       p.function = trace::JuliaFunction::Cube;
       other = false;
-      cube_word = t;
     } else if (t.is_kw(kw("max_iteration"))) {
       in.skip();
       // POV-Ray takes the floor and makes anything below 1 one iteration.
@@ -117,10 +116,8 @@ ir::ModelRef read_julia_fractal(ShapeReader& r) {
     r.reject(other_map.range, fmt::format("a quaternion julia_fractal takes only sqr and cube, not {} "
                                            "(hypercomplex takes the other maps)", other_map.text));
   else if (other)
-    r.unsupported(fmt::format("the hypercomplex julia_fractal map '{}' (povc traces sqr)", other_map.text),
+    r.unsupported(fmt::format("the hypercomplex julia_fractal map '{}' (povc traces sqr and cube)", other_map.text),
                   other_map.range);
-  else if (!quaternion && p.function == trace::JuliaFunction::Cube)
-    r.unsupported("the hypercomplex julia_fractal map 'cube' (povc traces sqr)", cube_word.range);
   if (r.rejected() || r.standin()) return nullptr;
   return trace::make_julia_fractal(p);
 }

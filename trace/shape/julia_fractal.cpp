@@ -96,7 +96,7 @@ class JuliaFractal final : public ir::ShapeModel {
     std::vector<Quad> orbit(p_.max_iteration + 1);
     iterate(p, orbit, false);
     const Vec3 n = p_.algebra == JuliaAlgebra::Quaternion ? quaternion_normal(orbit, p_.max_iteration)
-                                                          : hypercomplex_normal(orbit, p_.max_iteration);
+                                                          : hypercomplex_normal(orbit, p_.max_iteration, scaled());
     // Many steps of z^3 overflow the derivative (POV-Ray's normal is then not a number too):
     // the bounding sphere's normal stands in.
     if (!(std::isfinite(n.x) && std::isfinite(n.y) && std::isfinite(n.z))) return p;
@@ -200,7 +200,7 @@ class JuliaFractal final : public ir::ShapeModel {
       dist = scale * std::sqrt(n / product) * std::log(n);
       return false;
     }
-    double slope = glm::dot(hypercomplex_normal(orbit, at - 1), d);
+    double slope = glm::dot(hypercomplex_normal(orbit, at - 1, scaled()), d);
     dist = step_;
     if (slope < -kSlopeTolerance) {
       slope *= -2.0;
@@ -243,9 +243,13 @@ class JuliaFractal final : public ir::ShapeModel {
     return quaternion_normal_rows(orbit, steps, p_.function == JuliaFunction::Cube);
   }
 
+  // POV-Ray's hypercomplex `cube` iterates z^2 + c as sqr does, but leaves the powers of 2 out of
+  // the gradient, which changes the march's step estimate.
+  bool scaled() const { return p_.function == JuliaFunction::Sqr; }
+
   // The hypercomplex gradient: the product of the orbit's values (the derivative of z^2 up to
-  // powers of 2) against the last value.
-  static Vec3 hypercomplex_normal(const std::vector<Quad>& orbit, int steps) {
+  // powers of 2, kept when `scaled`) against the last value.
+  static Vec3 hypercomplex_normal(const std::vector<Quad>& orbit, int steps, bool scaled) {
     double x = orbit[0][0], y = orbit[0][1], z = orbit[0][2], w = orbit[0][3];
     double scale = 2.0;
     for (int i = 1; i < steps; ++i) {
@@ -257,6 +261,7 @@ class JuliaFractal final : public ir::ShapeModel {
       x = xx, y = yy, z = zz, w = ww;
       scale *= 2.0;
     }
+    if (!scaled) scale = 1.0;
     const Quad& q = orbit[steps];
     const double n1 = q[0] * scale, n2 = q[1] * scale, n3 = q[2] * scale, n4 = q[3] * scale;
     return {x * n1 + y * n2 + z * n3 + w * n4, -y * n1 + x * n2 - w * n3 + z * n4,
