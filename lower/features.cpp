@@ -161,8 +161,7 @@ std::vector<Entry> make_entries() {
       add(Context::Normal, m, "");
   add(Context::Normal, "warp", "");
   // Finishes.
-  for (std::string_view f : {"crand", "conserve_energy", "emission", "irid", "reflection_exponent",
-                             "subsurface", "fresnel", "albedo"}) {
+  for (std::string_view f : {"crand", "emission", "irid", "subsurface", "fresnel", "albedo"}) {
     add(Context::Finish, f, "");
   }
   add(Context::Material, "interior_texture", "");

@@ -73,7 +73,7 @@ class SceneBuilder::FinishTable {
 
  private:
   static constexpr uint32_t kEmpty = UINT32_MAX;
-  using Key = std::array<double, 14>;
+  using Key = std::array<double, 22>;
   struct Slot {
     uint32_t index = kEmpty;
     uint32_t tag = 0;
@@ -81,7 +81,10 @@ class SceneBuilder::FinishTable {
 
   static void key_of(const ir::Finish& f, Key& k) {
     k = {f.ambient.x, f.ambient.y, f.ambient.z, f.diffuse,      f.brilliance,   f.phong,        f.phong_size,
-         f.specular,  f.roughness, f.metallic,  f.reflection.x, f.reflection.y, f.reflection.z, f.ior};
+         f.specular,  f.roughness, f.metallic,  f.reflection.x, f.reflection.y, f.reflection.z, f.ior,
+         f.reflection_min.x, f.reflection_min.y, f.reflection_min.z, f.reflection_falloff,
+         f.reflection_fresnel ? 1.0 : 0.0, f.reflection_exponent, f.reflection_metallic,
+         f.conserve_energy ? 1.0 : 0.0};
   }
 
   static uint32_t hash(const Key& k) {

@@ -36,7 +36,8 @@ constexpr std::string_view kPigmentItems[] = {"color", "colour", "rgb",   "rgbf"
                                               "srgb",  "red",    "green", "blue", "filter", "transmit"};
 constexpr std::string_view kFinishItems[] = {"ambient",    "diffuse",    "brilliance", "phong",
                                              "phong_size", "specular",   "roughness",  "metallic",
-                                             "reflection", "refraction", "ior"};
+                                             "reflection", "refraction", "ior",        "reflection_exponent",
+                                             "conserve_energy"};
 constexpr std::string_view kTextureItems[] = {"pigment", "finish", "normal",      "texture_map", "tiles",
                                               "translate", "rotate", "scale", "matrix"};
 constexpr std::string_view kInteriorItems[] = {"ior"};
@@ -822,27 +823,76 @@ void Interpreter::read_finish_body(const Tok& open, FinishValue& target,
       }
       case kw("reflection"): {
         skip();
-        if (at_punct('{')) {
-          // 3.7's block form: only `reflection { C }` (one colour, no modifier) means the plain one.
-          const Tok open = next();
-          const Vec3 c = grey_or_colour("the reflection colour");
-          accept_punct(',');
-          if (!at_punct('}')) {
-            if (!unsupported)
-              unsupported =
-                  Unsupported{"'reflection { ... }' with a range, fresnel, falloff, exponent or metallic",
-                              open.range,
-                              {}};
-            skip_block_rest();
-            return true;
-          }
-          skip();
-          target.reflection = c;
+        if (!at_punct('{')) {
+          // The old form: one colour, straight on and at grazing angles alike.
+          target.reflection = grey_or_colour("a colour or a float after 'reflection'");
+          target.reflection_min = target.reflection;
+          target.reflection_falloff = 1;
+          target.reflection_fresnel = false;
           return true;
         }
-        target.reflection = grey_or_colour("a colour or a float after 'reflection'");
+        // reflection { [MIN,] MAX [fresnel B] [falloff F] [exponent E] [metallic M] }, as 3.7 reads it:
+        // one colour is both; fresnel without a second colour starts from black.
+        skip();
+        const Vec3 first = grey_or_colour("the reflection colour");
+        accept_punct(',');
+        const Tok after = peek();
+        const bool modifier = after.is(ast::TokenKind::Keyword) &&
+                              (after.id == kw("fresnel") || after.id == kw("falloff") ||
+                               after.id == kw("exponent") || after.id == kw("metallic"));
+        const bool second = !at_punct('}') && !modifier;
+        target.reflection_min = first;
+        target.reflection = second ? grey_or_colour("the reflection colour at grazing angles") : first;
+        for (;;) {
+          const Tok m = peek();
+          if (at_punct('}')) {
+            skip();
+            return true;
+          }
+          if (!m.is(ast::TokenKind::Keyword))
+            fail(m.range, fmt::format("unexpected {} in reflection {{ ... }}: expected fresnel, falloff, "
+                                      "exponent, metallic or '}}'", describe(m)));
+          skip();
+          switch (m.id) {
+            case kw("fresnel"): {
+              const Tok v = peek();
+              const double on = optional_float_follows() ? read_float("'on' or 'off' after 'fresnel'") : 1;
+              if (static_cast<int>(on) < 0 || static_cast<int>(on) > 1)
+                fail(v.range, "fresnel must be true or false");
+              target.reflection_fresnel = static_cast<int>(on) == 1;
+              if (!second && target.reflection_fresnel) target.reflection_min = Vec3(0.0);
+              break;
+            }
+            case kw("falloff"): target.reflection_falloff = read_float("the falloff (a float)"); break;
+            case kw("exponent"): {
+              const Tok v = peek();
+              const double e = read_float("the reflection exponent (a float)");
+              if (e == 0) fail(v.range, "the reflection exponent must not be 0");
+              target.reflection_exponent = 1.0 / e;
+              break;
+            }
+            case kw("metallic"):
+              target.reflection_metallic =
+                  optional_float_follows() ? read_float("the metallic amount (a float)") : 1;
+              break;
+            default:
+              fail(m.range, fmt::format("'{}' does not belong in reflection {{ ... }}: expected fresnel, "
+                                        "falloff, exponent, metallic or '}}'", m.text));
+          }
+        }
+      }
+      case kw("reflection_exponent"): {
+        skip();
+        const Tok v = peek();
+        const double e = read_float(name);
+        if (e == 0) fail(v.range, "the reflection exponent must not be 0");
+        target.reflection_exponent = 1.0 / e;
         return true;
       }
+      case kw("conserve_energy"):
+        skip();
+        target.conserve_energy = true;
+        return true;
       case kw("refraction"): {
         skip();
         const double v = read_float(name);

@@ -37,6 +37,14 @@ class InteriorStack {
     return false;
   }
 
+  // The ior of `object`'s interior over that of the medium the ray is in, as POV-Ray's fresnel
+  // reflection takes it (ComputeRelativeIOR): inverted when the ray is inside the object.
+  double relative_ior(uint32_t object, std::span<const double> ior) const {
+    if (empty()) return ior[object];
+    if (contains(object)) return size_ == 1 ? 1.0 / ior[object] : ior[top()] / ior[object];
+    return ior[object] / ior[top()];
+  }
+
   // A ray crosses the surface of `object`: updates the stack and returns the ratio eta of the
   // indices of refraction (from / to). ior[k] is object k's index of refraction.
   //   empty             -> enter, eta = 1 / ior_O

@@ -377,7 +377,14 @@ struct FinishItems {
   double specular = 0;
   double roughness = 0.05;
   double metallic = 0;  // 0 = not metallic; bare `metallic` = 1
-  Vec3 reflection{0.0};
+  Vec3 reflection{0.0};  // the reflection at grazing angles (POV-Ray's Reflection_Max)
+  // reflection { MIN, MAX ... }: the reflection straight on; `reflection C` sets both to C.
+  Vec3 reflection_min{0.0};
+  double reflection_falloff = 1;
+  bool reflection_fresnel = false;  // reflection varies by the Fresnel formula and the ior
+  double reflection_exponent = 1;   // 1 / the scene's `exponent`: the reflected colour is raised to it
+  double reflection_metallic = 0;   // how much the pigment tints the reflection
+  bool conserve_energy = false;     // the transmitted light is scaled by 1 - the reflection
 };
 
 // The rest of an object's surface: its finish, and the ior of its interior. Held once per

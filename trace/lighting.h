@@ -75,4 +75,58 @@ inline Vec3 specular_term(const ir::Pigment& p, const ir::Finish& f, ir::Compat 
          light;
 }
 
+// How much a surface reflects at one hit, as POV-Ray 3.7's ComputeReflectivity and its metallic
+// tint: `colour` scales the mirror ray's colour, `weight` the ray's weight.
+struct Reflectivity {
+  Vec3 colour{0.0};
+  double weight = 0;
+};
+
+// cos_angle = -D . N; relative_ior is the interior's ior over the one the ray is in (fresnel only).
+inline Reflectivity reflectivity(const ir::Finish& f, double cos_angle, double relative_ior, const Vec3& pigment) {
+  constexpr double kEps = 1e-10;  // POV-Ray's EPSILON
+  Reflectivity r;
+  if (!f.reflection_fresnel) {
+    r.weight = std::max(max3(f.reflection), max3(f.reflection_min));
+    const double frac =
+        std::abs(f.reflection_falloff - 1.0) > kEps ? std::pow(1.0 - cos_angle, f.reflection_falloff) : 1.0 - cos_angle;
+    if (std::abs(frac) < kEps) r.colour = f.reflection_min;
+    else if (std::abs(frac - 1.0) < kEps) r.colour = f.reflection;
+    else r.colour = frac * f.reflection + (1.0 - frac) * f.reflection_min;
+  } else {
+    // Fresnel's formula for unpolarised light; beyond the critical angle everything is reflected.
+    const double c = cos_angle;
+    const double sqx = relative_ior * relative_ior + c * c - 1.0;
+    if (sqx > 0) {
+      const double g = std::sqrt(sqx);
+      double fr = 0.5 * ((g - c) * (g - c)) / ((g + c) * (g + c));
+      fr *= 1.0 + ((c * (g + c) - 1.0) * (c * (g + c) - 1.0)) / ((c * (g - c) + 1.0) * (c * (g - c) + 1.0));
+      fr = std::clamp(fr, 0.0, 1.0);
+      r.colour = fr * f.reflection + (1.0 - fr) * f.reflection_min;
+    } else {
+      r.colour = f.reflection;
+    }
+    r.weight = max3(r.colour);
+  }
+  if (f.reflection_metallic != 0) {
+    // The same empirical Fresnel curve as metallic highlights, by the angle to the viewer.
+    const double x = std::abs(std::acos(std::clamp(cos_angle, -1.0, 1.0))) / (std::numbers::pi / 2);
+    const double fc = std::clamp(0.014567225 / ((x - 1.12) * (x - 1.12)) - 0.011612903, 0.0, 1.0);
+    r.colour *= Vec3(1.0) + f.reflection_metallic * (1.0 - fc) * (pigment - Vec3(1.0));
+  }
+  return r;
+}
+
+// The mirror ray's colour as it is added: raised to the finish's reflection exponent.
+inline Vec3 reflected(const Reflectivity& r, const ir::Finish& f, const Vec3& c) {
+  if (f.reflection_exponent == 1.0) return r.colour * c;
+  const double e = f.reflection_exponent;
+  return r.colour * Vec3(std::pow(c.x, e), std::pow(c.y, e), std::pow(c.z, e));
+}
+
+// conserve_energy: what the reflection leaves for the transmitted light, per channel.
+inline Vec3 energy_left(const Reflectivity& r) {
+  return Vec3(std::min(1.0, 1.0 - r.colour.x), std::min(1.0, 1.0 - r.colour.y), std::min(1.0, 1.0 - r.colour.z));
+}
+
 }  // namespace povc::trace

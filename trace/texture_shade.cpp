@@ -36,8 +36,8 @@ const ir::Finish& finish_at(const ir::Scene& scene, uint32_t index) {
 // A layer's mirror ray, kept until every layer is lit (POV-Ray traces them last).
 struct Mirror {
   Vec3 normal;
-  Vec3 reflection;
-  double weight;
+  Reflectivity reflection;  // its weight already the ray's
+  const ir::Finish* finish;
   bool tilted;
 };
 
@@ -145,7 +145,12 @@ Vec3 Tracer::layers_colour(TextureShading& ts, const ir::Texture& tex, const Vec
                                      ? layer.pigment
                                      : (evaluated = evaluate_pigment(scene_, layer.pigment, q));
     const ir::Finish& finish = finish_at(scene_, layer.finish);
-    mirrors[used++] = {n, finish.reflection, ts.weight * trans, tilted};
+    Reflectivity refl;
+    if (finish.reflection != Vec3(0.0) || finish.reflection_min != Vec3(0.0))
+      refl = reflectivity(finish, -glm::dot(d, n), ts.media.relative_ior(ts.hit.medium, world_.iors()),
+                          pigment.color);
+    refl.weight *= ts.weight * trans;
+    mirrors[used++] = {n, refl, &finish, tilted};
 
     Vec3 lit = ambient_term(pigment, finish, s.ambient_light);
     if (finish.diffuse != 0 || finish.phong != 0 || finish.specular != 0) {
@@ -172,6 +177,7 @@ Vec3 Tracer::layers_colour(TextureShading& ts, const ir::Texture& tex, const Vec
     }
     colour += lit * fil;
     fil *= filter_colour(pigment);
+    if (finish.conserve_energy) fil *= energy_left(refl);
     trans = std::min(1.0, std::abs(grey(fil)));
   }
 
@@ -204,11 +210,12 @@ Vec3 Tracer::layers_colour(TextureShading& ts, const ir::Texture& tex, const Vec
   // the top one's (that mirror ray is already traced).
   for (size_t i = 0; i < used; ++i) {
     const Mirror& m = mirrors[i];
-    if (m.reflection == Vec3(0.0)) continue;
+    if (m.reflection.colour == Vec3(0.0)) continue;
     if (total_internal_reflection && glm::all(glm::lessThanEqual(glm::abs(m.normal - top), Vec3(kEpsilon))))
       continue;
-    colour += m.reflection * trace({p, mirror_ray(m.normal, m.tilted)}, ts.media, ts.level, false,
-                                   m.weight * max3(m.reflection), RayKind::Reflected, ts.nesting + 1);
+    colour += reflected(m.reflection, *m.finish,
+                        trace({p, mirror_ray(m.normal, m.tilted)}, ts.media, ts.level, false, m.reflection.weight,
+                              RayKind::Reflected, ts.nesting + 1));
   }
   return colour;
 }

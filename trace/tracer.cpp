@@ -129,8 +129,15 @@ Vec3 Tracer::shade(const Ray& ray, const Hit& hit, const InteriorStack& media, i
     }
   }
 
+  // The reflection, by the angle (and the ior, with fresnel).
+  Reflectivity refl;
+  if (finish.reflection != Vec3(0.0) || finish.reflection_min != Vec3(0.0))
+    refl = reflectivity(finish, -glm::dot(d, n), media.relative_ior(hit.medium, world_.iors()), pigment.color);
+  refl.weight *= weight;
+
   // Transmission: straight on, refracted, or totally reflected.
-  const Vec3 fil = filter_colour(pigment);
+  Vec3 fil = filter_colour(pigment);
+  if (finish.conserve_energy) fil *= energy_left(refl);
   bool total_internal_reflection = false;
   if (std::min(1.0, std::abs(grey(fil))) > s.min_weight) {
     const double w = weight * max3(glm::abs(fil));
@@ -153,9 +160,9 @@ Vec3 Tracer::shade(const Ray& ray, const Hit& hit, const InteriorStack& media, i
   }
 
   // Reflection, unless total internal reflection already traced the mirror ray.
-  if (!total_internal_reflection && finish.reflection != Vec3(0.0)) {
-    colour += finish.reflection * trace({p, mirror_ray(n)}, media, level, false,
-                                        weight * max3(finish.reflection), RayKind::Reflected, nesting + 1);
+  if (!total_internal_reflection && refl.colour != Vec3(0.0)) {
+    colour += reflected(refl, finish,
+                        trace({p, mirror_ray(n)}, media, level, false, refl.weight, RayKind::Reflected, nesting + 1));
   }
   return colour;
 }
