@@ -22,7 +22,7 @@ constexpr std::string_view kCsgItems[] = {
     "sphere",          "box",       "cylinder", "cone",       "plane",        "quadric",    "triangle",
     "smooth_triangle", "object",    "union",    "merge",      "intersection", "difference", "pigment",
     "finish",          "texture",   "interior", "translate",  "rotate",       "scale",      "matrix",
-    "transform",       "no_shadow", "inverse",  "clipped_by", "light_source", "normal"};
+    "transform",       "no_shadow", "inverse",  "clipped_by", "light_source", "normal", "no_image", "no_reflection", "double_illuminate"};
 
 // A light among a CSG's children, moved with them: its points and axes.
 void move_light(LightValue& light, const Xform& xf) {
@@ -188,6 +188,7 @@ std::optional<Interpreter::Placed> Interpreter::place(SceneBuilder& to, const Ob
   const TextureValue& texture = world_texture(v, parent, from, moved);
   const InteriorValue& interior = v.interior.ior ? v.interior : *from.interior;
   const bool no_shadow = v.no_shadow || from.no_shadow;
+  const uint8_t flags = v.flags | from.flags;
   const bool inverse = v.inverse != flip;
   const bool clipped = v.clips && !v.clips->empty();
   const bool bounded = v.bounds && !v.bounds->empty() && keeps_bounds(v, from, part);
@@ -197,6 +198,7 @@ std::optional<Interpreter::Placed> Interpreter::place(SceneBuilder& to, const Ob
     leaf.texture = texture;
     leaf.interior = interior;
     leaf.no_shadow = no_shadow;
+    leaf.flags = flags;
     leaf.inverse = inverse;
     if (!object_in_range(leaf)) return std::nullopt;
     clamp_surface(leaf.texture, leaf.interior, leaf.origin);
@@ -205,7 +207,7 @@ std::optional<Interpreter::Placed> Interpreter::place(SceneBuilder& to, const Ob
     if (!part) share_medium(to, index, v, from);
     return Placed{index, m.ior};
   }
-  Inherited mine{&texture, &interior, no_shadow, v.interior.ior ? nullptr : from.medium,
+  Inherited mine{&texture, &interior, no_shadow, flags, v.interior.ior ? nullptr : from.medium,
                  from.in_csg || v.csg};
   if (v.csg && with_lights) {
     for (LightValue light : v.csg->lights) {
@@ -245,7 +247,8 @@ std::optional<Interpreter::Placed> Interpreter::place(SceneBuilder& to, const Ob
         const Xform cx = then(c.transform, at);
         TextureValue c_moved;
         const Inherited ci{&world_texture(c, at, inh, c_moved), c.interior.ior ? &c.interior : inh.interior,
-                           c.no_shadow || inh.no_shadow, nullptr, true};
+                           c.no_shadow || inh.no_shadow, static_cast<uint8_t>(c.flags | inh.flags), nullptr,
+                           true};
         if (with_lights)
           for (LightValue light : c.csg->lights) {
             move_light(light, cx);
@@ -272,6 +275,7 @@ std::optional<Interpreter::Placed> Interpreter::place(SceneBuilder& to, const Ob
     bare.has_texture = false;  // `mine` holds its texture, in world space already
     bare.interior = interior;
     bare.no_shadow = no_shadow;
+    bare.flags = flags;
     if (auto p = place(to, bare, xf, mine, true, false, depth + 1, with_lights)) {
       node.children.push_back(p->index);
       child_ior = p->ior;
@@ -289,6 +293,7 @@ std::optional<Interpreter::Placed> Interpreter::place(SceneBuilder& to, const Ob
   InteriorValue unused = interior;
   clamp_surface(surface, unused, v.origin);
   const uint32_t index = to.add_csg(std::move(node), surface, ior, no_shadow, inverse, part, v.origin);
+  to.set_flags(index, flags);
   if (!part) share_medium(to, index, v, from);
   return Placed{index, ior};
 }

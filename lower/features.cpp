@@ -142,7 +142,7 @@ std::vector<Entry> make_entries() {
   add(Context::Object, "cutaway_textures", "", true);
   add(Context::Object, "photons", "", true, A::Block);
   add(Context::Object, "radiosity", "", true, A::Block);
-  for (std::string_view m : {"no_image", "no_reflection", "double_illuminate", "interior_texture",
+  for (std::string_view m : {"interior_texture",
                              "uv_mapping", "texture_list"}) {
     add(Context::Object, m, "");
   }

@@ -452,7 +452,7 @@ std::shared_ptr<Interpreter::ObjectWorld> Interpreter::object_world(const std::s
   SceneBuilder builder(options_);
   const InteriorValue none;
   // A declared object keeps its bounded_by (POV-Ray drops one only from an object of the scene).
-  place(builder, *obj, Xform{}, Inherited{&default_texture_, &none, false, nullptr, true}, false, false, 0, false);
+  place(builder, *obj, Xform{}, Inherited{&default_texture_, &none, false, 0, nullptr, true}, false, false, 0, false);
   w->scene = builder.finish();
   w->world = std::make_unique<trace::World>(w->scene, 1);
   object_world_ = w;

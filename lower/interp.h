@@ -521,6 +521,7 @@ class Interpreter {
     const TextureValue* texture = nullptr;
     const InteriorValue* interior = nullptr;
     bool no_shadow = false;
+    uint8_t flags = 0;
     // A top-level union's interior: the first child placed with it, whose medium the others
     // share (as POV-Ray's children share their union's interior); null where none is shared.
     std::optional<uint32_t>* medium = nullptr;

@@ -57,11 +57,11 @@ constexpr const char* kSmoothHelp =
     "<c>, <nc> }";
 
 constexpr std::string_view kModifiers[] = {"pigment", "finish",     "texture", "interior",  "translate",
-                                           "rotate",  "scale",      "matrix",  "transform", "no_shadow",
+                                           "rotate",  "scale",      "matrix",  "transform", "no_shadow", "no_image", "no_reflection", "double_illuminate",
                                            "inverse", "clipped_by", "normal"};
 constexpr std::string_view kCylinderModifiers[] = {
     "pigment", "finish",    "texture",   "interior", "translate",  "rotate", "scale",
-    "matrix",  "transform", "no_shadow", "inverse",  "clipped_by", "open",   "normal"};
+    "matrix",  "transform", "no_shadow", "inverse",  "clipped_by", "open",   "normal", "no_image", "no_reflection", "double_illuminate"};
 
 bool finite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
@@ -485,6 +485,18 @@ bool Interpreter::object_modifier(ObjectValue& o, const Tok& keyword, const Tok&
         case kw("no_shadow"):
           skip();
           o.no_shadow = true;
+          return false;
+        case kw("no_image"):
+          skip();
+          o.flags |= ir::kNoImage;
+          return false;
+        case kw("no_reflection"):
+          skip();
+          o.flags |= ir::kNoReflection;
+          return false;
+        case kw("double_illuminate"):
+          skip();
+          o.flags |= ir::kDoubleIlluminate;
           return false;
         case kw("inverse"):
           skip();

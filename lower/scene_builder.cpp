@@ -143,6 +143,7 @@ uint32_t SceneBuilder::add_object(const ObjectValue& v, bool part) {
   pending_.push_back(m);  // out.finish is set by intern_pending()
   if (pending_.size() == kPendingBatch) intern_pending();
   out.no_shadow = v.no_shadow;
+  out.flags = v.flags;
   out.inverse = v.inverse;
   out.part = part;
   out.finite = is_finite(out.shape) && !v.inverse;

@@ -31,6 +31,8 @@ class SceneBuilder {
   // Returns the object's index; a `part` is a CSG node's child, traced only through the node.
   uint32_t add_object(const ObjectValue& object, bool part = false);
   // A CSG node over objects added before; `ior` is its medium's.
+  // no_image, no_reflection, double_illuminate on an object already added.
+  void set_flags(uint32_t index, uint8_t flags) { scene_.objects[index].flags = flags; }
   uint32_t add_csg(ir::Csg node, const TextureValue& texture, double ior, bool no_shadow, bool inverse, bool part,
                    const SourceRange& origin);
   // `object` is in the medium of `medium` (an object added before it).

@@ -211,6 +211,7 @@ struct ObjectValue {
   bool has_texture = false;  // a texture (or a pigment, finish) was applied
   InteriorValue interior;
   bool no_shadow = false;
+  uint8_t flags = 0;  // no_image, no_reflection, double_illuminate (ir::kNoImage ...)
   bool inverse = false;
   SourceRange origin;  // where the object was written (for `object { NAME }`, that use)
 };

@@ -424,6 +424,12 @@ struct Texture {
   glm::dmat3 normal_to_world{1.0};
 };
 
+// Object flags: not seen by camera rays (nor rays refracted from them), not seen in reflections,
+// lit from behind as from the front.
+inline constexpr uint8_t kNoImage = 1;
+inline constexpr uint8_t kNoReflection = 2;
+inline constexpr uint8_t kDoubleIlluminate = 4;
+
 struct Object {
   Shape shape;
   ObjectTransform transform;
@@ -434,6 +440,7 @@ struct Object {
   // `pigment` and `normal`; `finish` still holds the object's ior.
   uint32_t texture = kNoTexture;
   bool no_shadow = false;
+  uint8_t flags = 0;     // kNoImage, kNoReflection, kDoubleIlluminate
   bool finite = true;    // false for plane and quadric: no bounding box, tested on every ray
   bool inverse = false;  // `inverse`: inside and outside swapped (a difference's later children)
   bool part = false;     // a child or clip of a CSG node: traced only through it

@@ -120,6 +120,7 @@ Primitive make_primitive(const ir::Object& object, uint32_t index, SmoothNormals
   Primitive p;
   p.object = index;
   p.casts_shadow = !object.no_shadow;
+  p.hidden = object.flags & (ir::kNoImage | ir::kNoReflection);
   p.opaque = filter_colour(object.pigment) == Vec3(0.0);
   p.inverted = object.inverse;
   std::visit(Builder{p, object.transform.get(), smooth}, object.shape);

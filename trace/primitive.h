@@ -45,6 +45,7 @@ struct Primitive {
   ShapeKind kind = ShapeKind::Sphere;
   bool transformed = false;  // world -> shape space is not the identity
   bool casts_shadow = true;  // false for no_shadow
+  uint8_t hidden = 0;        // the ray kinds that pass through it (ir::kNoImage, ir::kNoReflection)
   bool opaque = true;        // its filter colour is black: it blocks light outright
   bool finite = true;        // has a bounding box (all but plane and quadric)
   bool degenerate = false;   // can never be hit (zero size)

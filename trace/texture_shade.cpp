@@ -120,6 +120,7 @@ Vec3 Tracer::layers_colour(TextureShading& ts, const ir::Texture& tex, const Vec
   const ir::Settings& s = scene_.settings;
   const Vec3& d = ts.ray.direction;
   const Vec3& p = ts.hit.point;
+  const bool double_lit = scene_.objects[ts.hit.object].flags & ir::kDoubleIlluminate;
   constexpr size_t kInline = 8;
   Mirror inline_mirrors[kInline];
   std::vector<Mirror> more;
@@ -164,7 +165,7 @@ Vec3 Tracer::layers_colour(TextureShading& ts, const ir::Texture& tex, const Vec
           if (is_black(lc)) continue;
         }
         const double n_dot_l = glm::dot(n, r.dir);
-        if (!(n_dot_l >= kEpsilon)) continue;
+        if (!(n_dot_l >= kEpsilon) && !(double_lit && !std::isnan(n_dot_l))) continue;
         if (!light.shadowless) {
           lc = light_at(ts, k, r, lc);
           if (is_black(lc)) continue;

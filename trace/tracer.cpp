@@ -65,15 +65,26 @@ Vec3 Tracer::trace(const Ray& ray, const InteriorStack& media, int parent_level,
     case RayKind::Reflected: ++stats_.reflected_rays; break;
     case RayKind::Refracted: ++stats_.refracted_rays; break;
   }
+  // This ray's path, from its parent's (restored when it is done).
+  const RayPath parent = path_;
+  RayPath here;
+  here.primary = kind == RayKind::Camera;
+  here.reflected = kind == RayKind::Reflected || (kind == RayKind::Refracted && parent.reflected);
+  here.refracted = kind == RayKind::Refracted || (kind == RayKind::Reflected && parent.refracted);
+  if (kind == RayKind::Camera) here.reflected = here.refracted = false;
+  const bool image = here.primary || (here.refracted && !here.reflected);
+  const uint8_t ray_is = (image ? ir::kNoImage : 0) | (here.reflected ? ir::kNoReflection : 0);
   SurfaceHit found;
-  if (!world_.nearest(ray, kMinHitDistance, kMaxDistance, found, stats_)) {
+  if (!world_.nearest(ray, kMinHitDistance, kMaxDistance, found, stats_, ray_is)) {
     const Vec3 sky = scene_.sky.pigments.empty() ? s.background : sky_colour(scene_, ray.direction);
     if (scene_.fogs.empty()) return sky;
     return apply_fogs(scene_.fogs, ray.origin, ray.direction, kMaxDistance, sky);
   }
   const int level = continued ? parent_level : parent_level + 1;
   const Hit hit = world_.record(ray, found);
+  path_ = here;
   const Vec3 colour = shade(ray, hit, media, level, weight, nesting);
+  path_ = parent;
   if (scene_.fogs.empty()) return colour;
   return apply_fogs(scene_.fogs, ray.origin, ray.direction, hit.distance, colour);
 }
@@ -100,6 +111,7 @@ Vec3 Tracer::shade(const Ray& ray, const Hit& hit, const InteriorStack& media, i
   };
 
   Vec3 colour = ambient_term(pigment, finish, s.ambient_light);
+  const bool double_lit = object.flags & ir::kDoubleIlluminate;
 
   // Lights. POV-Ray skips them (and their shadow rays) when no term could use them.
   if (finish.diffuse != 0 || finish.phong != 0 || finish.specular != 0) {
@@ -114,9 +126,9 @@ Vec3 Tracer::shade(const Ray& ray, const Hit& hit, const InteriorStack& media, i
         if (is_black(lc)) continue;
       }
       const double n_dot_l = glm::dot(n, r.dir);
-      // Behind the surface: nothing at all, highlights included. (Written so that a NaN, a light
-      // or a point out of range, counts as behind.)
-      if (!(n_dot_l >= kEpsilon)) continue;
+      // Behind the surface: nothing at all, highlights included, unless double_illuminate.
+      // (Written so that a NaN, a light or a point out of range, counts as behind.)
+      if (!(n_dot_l >= kEpsilon) && !(double_lit && !std::isnan(n_dot_l))) continue;
       if (!light.shadowless) {
         lc = light.area ? area_light_arriving(k, p, r, lc) : light_arriving(k, p, r.dir, r.depth, lc);
         if (is_black(lc)) continue;

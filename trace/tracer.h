@@ -19,6 +19,14 @@ namespace povc::trace {
 
 enum class RayKind { Camera, Reflected, Refracted };
 
+// What a ray has been, as POV-Ray's ray flags: a refracted ray stays a reflected one after a
+// reflection and the other way round (which objects it sees depends on both).
+struct RayPath {
+  bool primary = true;
+  bool reflected = false;
+  bool refracted = false;
+};
+
 // The deepest a ray tree goes, whatever ir::Settings::max_depth says: POV-Ray's own limit on
 // max_trace_level.
 inline constexpr int kMaxTraceDepth = 256;
@@ -112,6 +120,7 @@ class Tracer {
   InteriorStack camera_media_;
   std::vector<uint32_t> last_blocker_;  // per light: the object that last shadowed it (a hint only)
   RenderStats stats_;
+  RayPath path_;  // the ray being shaded: its children's paths start from it
   std::vector<Vec3> area_grid_;  // an area light's samples at the point being shaded
   std::vector<char> area_done_;
 };

@@ -42,9 +42,11 @@ class World {
   // Whether any object lets light through (then shadow rays must collect filter colours).
   bool has_transparent_shadow_casters() const { return transparent_casters_; }
 
-  // The nearest crossing with tmin < t < tmax, over all objects.
-  bool nearest(const Ray& ray, double tmin, double tmax, SurfaceHit& hit, RenderStats& stats) const {
-    return nearest_if<false>(ray, tmin, tmax, hit, stats);
+  // The nearest crossing with tmin < t < tmax, over all objects but those hidden from the ray
+  // (`ray_is`: ir::kNoImage for an image ray, ir::kNoReflection for a reflected one).
+  bool nearest(const Ray& ray, double tmin, double tmax, SurfaceHit& hit, RenderStats& stats,
+               uint8_t ray_is = 0) const {
+    return nearest_if<false>(ray, tmin, tmax, hit, stats, ray_is);
   }
   // The same over the objects that cast shadows.
   bool nearest_shadow_caster(const Ray& ray, double tmin, double tmax, SurfaceHit& hit,
@@ -103,7 +105,8 @@ class World {
     return prims_[k].kind == ShapeKind::Csg ? h.leaf : k;
   }
   template <bool kShadow>
-  bool nearest_if(const Ray& ray, double tmin, double tmax, SurfaceHit& hit, RenderStats& stats) const;
+  bool nearest_if(const Ray& ray, double tmin, double tmax, SurfaceHit& hit, RenderStats& stats,
+                  uint8_t ray_is = 0) const;
   // The any-hit search both blocked() forms share: the hint first, then the infinite objects,
   // then the hierarchy; test(k, limit) says whether primitive k blocks the ray.
   template <class Test>
@@ -125,12 +128,14 @@ class World {
 };
 
 template <bool kShadow>
-bool World::nearest_if(const Ray& ray, double tmin, double tmax, SurfaceHit& hit, RenderStats& stats) const {
+bool World::nearest_if(const Ray& ray, double tmin, double tmax, SurfaceHit& hit, RenderStats& stats,
+                       uint8_t ray_is) const {
   bool found = false;
   ShapeHit h;
   auto test = [&](uint32_t k, double& best) {
     const Primitive& p = prims_[k];
     if (kShadow && !p.casts_shadow) return false;
+    if (p.hidden & ray_is) return false;
     ++stats.object_tests;
     if (intersect(p, ray, tmin, best, h)) {
       best = h.t;
