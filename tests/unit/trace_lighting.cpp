@@ -112,3 +112,34 @@ TEST_CASE("mirror: R = D - 2 (D.N) N") {
   check_vec(mirror(glm::normalize(Vec3(1, -1, 0)), {0, 1, 0}), glm::normalize(Vec3(1, 1, 0)));
   check_vec(mirror(kD, kN), {0, 0, -1});
 }
+
+// Hand computations of POV-Ray 3.7's reflectivity (ComputeReflectivity).
+TEST_CASE("reflectivity: variable reflection by the angle, fresnel, metallic, exponent") {
+  ir::Finish f;
+  f.reflection = Vec3(1.0);
+  f.reflection_min = Vec3(0.2);
+  // Falloff 1: min + (1 - cos) (max - min); straight on it is min, at cos 0.5 halfway.
+  CHECK(reflectivity(f, 1.0, 1.0, Vec3(1.0)).colour.x == doctest::Approx(0.2));
+  CHECK(reflectivity(f, 0.5, 1.0, Vec3(1.0)).colour.x == doctest::Approx(0.6));
+  CHECK(reflectivity(f, 0.5, 1.0, Vec3(1.0)).weight == doctest::Approx(1.0));
+  f.reflection_falloff = 2;  // (1 - 0.5)^2 = 0.25
+  CHECK(reflectivity(f, 0.5, 1.0, Vec3(1.0)).colour.x == doctest::Approx(0.2 + 0.25 * 0.8));
+  // Fresnel straight on: ((n - 1) / (n + 1))^2 = 0.04 for n = 1.5; beyond the critical angle, max.
+  ir::Finish g;
+  g.reflection = Vec3(1.0);
+  g.reflection_fresnel = true;
+  const Reflectivity r = reflectivity(g, 1.0, 1.5, Vec3(1.0));
+  CHECK(r.colour.y == doctest::Approx(0.04));
+  CHECK(r.weight == doctest::Approx(0.04));
+  CHECK(reflectivity(g, 0.1, 1.0 / 1.5, Vec3(1.0)).colour.z == doctest::Approx(1.0));
+  // Metallic straight on (x = 0, F = 0.014567225 / 1.2544 - 0.011612903, about 0): the pigment's colour.
+  ir::Finish m;
+  m.reflection = m.reflection_min = Vec3(1.0);
+  m.reflection_metallic = 1;
+  const double fc = 0.014567225 / (1.12 * 1.12) - 0.011612903;
+  CHECK(reflectivity(m, 1.0, 1.0, Vec3(0.5, 0.2, 1.0)).colour.x == doctest::Approx(1.0 - (1.0 - fc) * 0.5));
+  // Exponent 1/2 (the scene's `exponent 2`): the mirror colour's square root.
+  m.reflection_exponent = 0.5;
+  const Reflectivity plain{Vec3(1.0), 1};
+  CHECK(reflected(plain, m, Vec3(0.25)).x == doctest::Approx(0.5));
+}
