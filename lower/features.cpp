@@ -161,7 +161,7 @@ std::vector<Entry> make_entries() {
       add(Context::Normal, m, "");
   add(Context::Normal, "warp", "");
   // Finishes.
-  for (std::string_view f : {"crand", "emission", "irid", "subsurface", "fresnel", "albedo"}) {
+  for (std::string_view f : {"crand", "emission", "subsurface", "fresnel", "albedo"}) {
     add(Context::Finish, f, "");
   }
   add(Context::Material, "interior_texture", "");
@@ -189,7 +189,6 @@ std::vector<Entry> make_entries() {
   for (std::string_view g : {"radiosity", "photons", "subsurface"}) add(Context::Global, g, "");
   add(Context::Global, "max_intersections", "", true, A::Float);
   add(Context::Global, "hf_gray_16", "", true, A::OptionalFloat);
-  add(Context::Global, "irid_wavelength", "", true, A::Vector);
   add(Context::Global, "mm_per_unit", "", true, A::Float);
   return e;
 }

@@ -55,7 +55,7 @@ constexpr std::string_view kLightItems[] = {"color",
                                             "media_interaction",
                                             "media_attenuation"};
 constexpr std::string_view kGlobalItems[] = {"ambient_light", "max_trace_level", "adc_bailout", "noise_generator",
-                                             "assumed_gamma", "charset", "number_of_waves"};
+                                             "assumed_gamma", "charset", "number_of_waves", "irid_wavelength"};
 constexpr std::string_view kBackgroundItems[] = {"color", "colour", "rgb",  "rgbf",   "rgbt",    "rgbft",
                                                  "red",   "green",  "blue", "filter", "transmit"};
 
@@ -630,6 +630,11 @@ void Interpreter::read_global_settings(std::optional<Unsupported>& unsupported) 
           if (!(n >= 1 && n <= 100000))
             fail(v.range, fmt::format("the number_of_waves is 1 to 100000, not {}", n));
           out_.set_number_of_waves(static_cast<int>(n));
+          return true;
+        }
+        case kw("irid_wavelength"): {
+          skip();
+          out_.set_irid_wavelength(read_vector("a vector after 'irid_wavelength'"));
           return true;
         }
         case kw("noise_generator"): {

@@ -73,7 +73,7 @@ class SceneBuilder::FinishTable {
 
  private:
   static constexpr uint32_t kEmpty = UINT32_MAX;
-  using Key = std::array<double, 22>;
+  using Key = std::array<double, 25>;
   struct Slot {
     uint32_t index = kEmpty;
     uint32_t tag = 0;
@@ -84,7 +84,7 @@ class SceneBuilder::FinishTable {
          f.specular,  f.roughness, f.metallic,  f.reflection.x, f.reflection.y, f.reflection.z, f.ior,
          f.reflection_min.x, f.reflection_min.y, f.reflection_min.z, f.reflection_falloff,
          f.reflection_fresnel ? 1.0 : 0.0, f.reflection_exponent, f.reflection_metallic,
-         f.conserve_energy ? 1.0 : 0.0};
+         f.conserve_energy ? 1.0 : 0.0, f.irid, f.irid_thickness, f.irid_turbulence};
   }
 
   static uint32_t hash(const Key& k) {
@@ -293,6 +293,7 @@ ir::Scene SceneBuilder::finish() {
     for (ir::Pattern& p : t.pattern)
       if (p.noise_generator == 0) p.noise_generator = noise_generator_;
   ir::Settings& s = scene_.settings;
+  s.noise_generator = noise_generator_;
   s.compat = options_.compat;
   if (ambient_light_) {
     s.ambient_light = *ambient_light_;

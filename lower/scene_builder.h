@@ -48,6 +48,7 @@ class SceneBuilder {
   int noise_generator() const { return noise_generator_; }
   // global_settings { number_of_waves N }: the ripples and waves normals' sources.
   void set_number_of_waves(int n) { scene_.settings.number_of_waves = n; }
+  void set_irid_wavelength(const Vec3& w) { scene_.settings.irid_wavelength = w; }
   void set_sky_sphere(const std::vector<PigmentValue>& pigments, const Mat4& to_local);
   void set_adc_bailout(double v) { adc_bailout_ = v; }
   void set_output_gamma(double v) { scene_.settings.output_gamma = v; }

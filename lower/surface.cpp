@@ -37,7 +37,7 @@ constexpr std::string_view kPigmentItems[] = {"color", "colour", "rgb",   "rgbf"
 constexpr std::string_view kFinishItems[] = {"ambient",    "diffuse",    "brilliance", "phong",
                                              "phong_size", "specular",   "roughness",  "metallic",
                                              "reflection", "refraction", "ior",        "reflection_exponent",
-                                             "conserve_energy"};
+                                             "conserve_energy", "irid"};
 constexpr std::string_view kTextureItems[] = {"pigment", "finish", "normal",      "texture_map", "tiles",
                                               "translate", "rotate", "scale", "matrix"};
 constexpr std::string_view kInteriorItems[] = {"ior"};
@@ -888,6 +888,29 @@ void Interpreter::read_finish_body(const Tok& open, FinishValue& target,
         if (e == 0) fail(v.range, "the reflection exponent must not be 0");
         target.reflection_exponent = 1.0 / e;
         return true;
+      }
+      case kw("irid"): {
+        // irid { AMOUNT [thickness T] [turbulence T] }: of a turbulence vector only x counts.
+        skip();
+        expect_punct('{', "'{' after 'irid'");
+        target.irid = read_float("the irid amount (a float)");
+        for (;;) {
+          const Tok m = peek();
+          if (at_punct('}')) {
+            skip();
+            return true;
+          }
+          if (m.is(ast::TokenKind::Keyword) && m.id == kw("thickness")) {
+            skip();
+            target.irid_thickness = read_float("the film thickness (a float)");
+          } else if (m.is(ast::TokenKind::Keyword) && m.id == kw("turbulence")) {
+            skip();
+            target.irid_turbulence = grey_or_colour("the irid turbulence").x;
+          } else {
+            fail(m.range, fmt::format("unexpected {} in irid {{ ... }}: expected thickness, turbulence or '}}'",
+                                      describe(m)));
+          }
+        }
       }
       case kw("conserve_energy"):
         skip();

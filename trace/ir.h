@@ -385,6 +385,11 @@ struct FinishItems {
   double reflection_exponent = 1;   // 1 / the scene's `exponent`: the reflected colour is raised to it
   double reflection_metallic = 0;   // how much the pigment tints the reflection
   bool conserve_energy = false;     // the transmitted light is scaled by 1 - the reflection
+  // irid { amount thickness T turbulence T }: a thin film's interference tints each light's
+  // contribution and the reflection.
+  double irid = 0;
+  double irid_thickness = 0;
+  double irid_turbulence = 0;
 };
 
 // The rest of an object's surface: its finish, and the ior of its interior. Held once per
@@ -516,6 +521,8 @@ struct Settings {
   // assumed_gamma over the file's gamma (1: linear output, the assignment's rule).
   double output_gamma = 1;
   int number_of_waves = 10;  // global_settings { number_of_waves }: the ripples and waves normals'
+  Vec3 irid_wavelength{0.25, 0.18, 0.14};  // global_settings { irid_wavelength }: POV-Ray's defaults
+  int noise_generator = 2;                 // the scene's (irid's turbulence uses it)
 };
 
 // fog { ... }: constant fog (type 1) or ground fog (type 2, denser below `offset` along `up`,

@@ -335,7 +335,20 @@ std::string finish_sdl(const Finish& f) {
       vec(f.ambient), num(f.diffuse), num(f.brilliance), num(f.phong), num(f.phong_size), num(f.specular),
       num(f.roughness));
   if (f.metallic != 0) out += fmt::format(" metallic {}", num(f.metallic));
-  return out + fmt::format(" reflection rgb {} }}", vec(f.reflection));
+  if (f.reflection_min == f.reflection && !f.reflection_fresnel && f.reflection_falloff == 1 &&
+      f.reflection_metallic == 0) {
+    out += fmt::format(" reflection rgb {}", vec(f.reflection));
+  } else {
+    out += fmt::format(" reflection {{ rgb {}, rgb {}{} falloff {} metallic {} }}", vec(f.reflection_min),
+                       vec(f.reflection), f.reflection_fresnel ? " fresnel on" : "", num(f.reflection_falloff),
+                       num(f.reflection_metallic));
+  }
+  if (f.reflection_exponent != 1) out += fmt::format(" reflection_exponent {}", num(1.0 / f.reflection_exponent));
+  if (f.conserve_energy) out += " conserve_energy";
+  if (f.irid != 0)
+    out += fmt::format(" irid {{ {} thickness {} turbulence {} }}", num(f.irid), num(f.irid_thickness),
+                       num(f.irid_turbulence));
+  return out + " }";
 }
 
 // One layer's body: its pigment, normal and finish.

@@ -124,6 +124,19 @@ inline Vec3 reflected(const Reflectivity& r, const ir::Finish& f, const Vec3& c)
   return r.colour * Vec3(std::pow(c.x, e), std::pow(c.y, e), std::pow(c.z, e));
 }
 
+// POV-Ray's iridescence (ComputeIridColour): a film of the finish's thickness (varied by
+// `noise`, its turbulence at the point, in 0..1) tints by the phase difference of each
+// wavelength between the paths to the light (or the mirror ray) and to the eye.
+inline Vec3 irid_factor(const ir::Finish& f, const Vec3& wavelength, const Vec3& n, const Vec3& to_light,
+                        const Vec3& eye, double noise) {
+  double thickness = f.irid_thickness;
+  if (f.irid_turbulence != 0) thickness *= 1.0 + (2.0 * noise - 1.0) * f.irid_turbulence;
+  const double phase =
+      2.0 * std::numbers::pi * thickness * (std::abs(glm::dot(n, to_light)) + std::abs(glm::dot(n, eye)));
+  return Vec3(1.0 + f.irid * std::cos(phase / wavelength.x), 1.0 + f.irid * std::cos(phase / wavelength.y),
+              1.0 + f.irid * std::cos(phase / wavelength.z));
+}
+
 // conserve_energy: what the reflection leaves for the transmitted light, per channel.
 inline Vec3 energy_left(const Reflectivity& r) {
   return Vec3(std::min(1.0, 1.0 - r.colour.x), std::min(1.0, 1.0 - r.colour.y), std::min(1.0, 1.0 - r.colour.z));

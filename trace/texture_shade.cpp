@@ -170,10 +170,12 @@ Vec3 Tracer::layers_colour(TextureShading& ts, const ir::Texture& tex, const Vec
           lc = light_at(ts, k, r, lc);
           if (is_black(lc)) continue;
         }
-        lit += diffuse_term(pigment, finish, n_dot_l, lc);
+        Vec3 one = diffuse_term(pigment, finish, n_dot_l, lc);
         if (!light.shadowless)
-          lit += phong_term(pigment, finish, s.compat, d, n, r.dir, lc) +
+          one += phong_term(pigment, finish, s.compat, d, n, r.dir, lc) +
                  specular_term(pigment, finish, s.compat, d, n, r.dir, lc);
+        if (finish.irid > 0) one *= irid_factor(finish, s.irid_wavelength, n, r.dir, d, irid_noise(finish, p));
+        lit += one;
       }
     }
     colour += lit * fil;
@@ -214,9 +216,11 @@ Vec3 Tracer::layers_colour(TextureShading& ts, const ir::Texture& tex, const Vec
     if (m.reflection.colour == Vec3(0.0)) continue;
     if (total_internal_reflection && glm::all(glm::lessThanEqual(glm::abs(m.normal - top), Vec3(kEpsilon))))
       continue;
-    colour += reflected(m.reflection, *m.finish,
-                        trace({p, mirror_ray(m.normal, m.tilted)}, ts.media, ts.level, false, m.reflection.weight,
-                              RayKind::Reflected, ts.nesting + 1));
+    const Vec3 dir = mirror_ray(m.normal, m.tilted);
+    Vec3 c = trace({p, dir}, ts.media, ts.level, false, m.reflection.weight, RayKind::Reflected, ts.nesting + 1);
+    if (m.finish->irid > 0)
+      c *= irid_factor(*m.finish, s.irid_wavelength, m.normal, dir, d, irid_noise(*m.finish, p));
+    colour += reflected(m.reflection, *m.finish, c);
   }
   return colour;
 }

@@ -7,6 +7,7 @@
 #include "ast/stack_limit.h"
 #include "trace/light.h"
 #include "trace/lighting.h"
+#include "trace/noise.h"
 #include "trace/normal.h"
 #include "trace/pattern.h"
 #include "trace/refraction.h"
@@ -133,11 +134,13 @@ Vec3 Tracer::shade(const Ray& ray, const Hit& hit, const InteriorStack& media, i
         lc = light.area ? area_light_arriving(k, p, r, lc) : light_arriving(k, p, r.dir, r.depth, lc);
         if (is_black(lc)) continue;
       }
-      colour += diffuse_term(pigment, finish, n_dot_l, lc);
+      Vec3 lit = diffuse_term(pigment, finish, n_dot_l, lc);
       // A shadowless light is POV-Ray's fill light: it makes no highlights.
       if (!light.shadowless)
-        colour += phong_term(pigment, finish, s.compat, d, n, r.dir, lc) +
-                  specular_term(pigment, finish, s.compat, d, n, r.dir, lc);
+        lit += phong_term(pigment, finish, s.compat, d, n, r.dir, lc) +
+               specular_term(pigment, finish, s.compat, d, n, r.dir, lc);
+      if (finish.irid > 0) lit *= irid_factor(finish, s.irid_wavelength, n, r.dir, d, irid_noise(finish, p));
+      colour += lit;
     }
   }
 
@@ -166,17 +169,28 @@ Vec3 Tracer::shade(const Ray& ray, const Hit& hit, const InteriorStack& media, i
       } else {
         // The mirror ray stays in the medium it came from, and is added unfiltered.
         total_internal_reflection = true;
-        colour += trace({p, mirror_ray(n)}, media, level, false, w, RayKind::Reflected, nesting + 1);
+        const Vec3 m = mirror_ray(n);
+        Vec3 c = trace({p, m}, media, level, false, w, RayKind::Reflected, nesting + 1);
+        if (finish.irid > 0) c *= irid_factor(finish, s.irid_wavelength, n, m, d, irid_noise(finish, p));
+        colour += c;
       }
     }
   }
 
   // Reflection, unless total internal reflection already traced the mirror ray.
   if (!total_internal_reflection && refl.colour != Vec3(0.0)) {
-    colour += reflected(refl, finish,
-                        trace({p, mirror_ray(n)}, media, level, false, refl.weight, RayKind::Reflected, nesting + 1));
+    const Vec3 m = mirror_ray(n);
+    Vec3 c = trace({p, m}, media, level, false, refl.weight, RayKind::Reflected, nesting + 1);
+    if (finish.irid > 0) c *= irid_factor(finish, s.irid_wavelength, n, m, d, irid_noise(finish, p));
+    colour += reflected(refl, finish, c);
   }
   return colour;
+}
+
+double Tracer::irid_noise(const ir::Finish& finish, const Vec3& p) const {
+  if (finish.irid_turbulence == 0) return 0;
+  // POV-Ray's fixed octaves, lambda and omega for the film's turbulence.
+  return turbulence(p, TurbulenceParams{2.0f, 0.5f, 5}, scene_.settings.noise_generator);
 }
 
 Vec3 Tracer::filter_of(uint32_t prim, const Ray& ray, double t) const {

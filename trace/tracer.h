@@ -120,7 +120,9 @@ class Tracer {
   InteriorStack camera_media_;
   std::vector<uint32_t> last_blocker_;  // per light: the object that last shadowed it (a hint only)
   RenderStats stats_;
-  RayPath path_;  // the ray being shaded: its children's paths start from it
+  RayPath path_;
+  // The turbulence that varies an irid film's thickness at p (0 without one).
+  double irid_noise(const ir::Finish& finish, const Vec3& p) const;  // the ray being shaded: its children's paths start from it
   std::vector<Vec3> area_grid_;  // an area light's samples at the point being shaded
   std::vector<char> area_done_;
 };

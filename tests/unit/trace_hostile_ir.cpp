@@ -175,7 +175,7 @@ TEST_CASE("hostile IR: a max_depth of INT_MAX in a scene that reflects and trans
   s.settings.max_depth = INT_MAX;
   s.lights.push_back({{0, 0, 0}, Vec3(1.0), {}});
   ir::Finish glass;
-  glass.reflection = Vec3(0.6);
+  glass.reflection = glass.reflection_min = Vec3(0.6);
   glass.ior = 1.5;
   s.finishes.push_back(glass);
   ir::Object sphere = object(ir::Sphere{{0, 0, 2}, 1});

@@ -40,7 +40,7 @@ ir::Material mirror_material(double reflection) {
   ir::Material m;  // black, no ambient, no diffuse: only what it reflects
   m.ambient = Vec3(0.0);
   m.diffuse = 0;
-  m.reflection = Vec3(reflection);
+  m.reflection = m.reflection_min = Vec3(reflection);  // the same straight on and at grazing angles
   return m;
 }
 
@@ -253,7 +253,7 @@ static ir::Scene sphere_over_plane() {
   ir::Material red;
   red.color = {0.9, 0.2, 0.2};
   red.phong = 0.8;
-  red.reflection = Vec3(0.3);
+  red.reflection = red.reflection_min = Vec3(0.3);
   add_object(s, ir::Sphere{{0, 0.5, 4}, 1}, red);
   add_object(s, ir::Plane{{0, 1, 0}, -0.5}, ir::Material{});
   return s;
