@@ -142,7 +142,7 @@ std::vector<Entry> make_entries() {
   add(Context::Object, "cutaway_textures", "", true);
   add(Context::Object, "photons", "", true, A::Block);
   add(Context::Object, "radiosity", "", true, A::Block);
-  for (std::string_view m : {"no_image", "no_reflection", "double_illuminate", "interior_texture",
+  for (std::string_view m : {"interior_texture",
                              "uv_mapping", "texture_list"}) {
     add(Context::Object, m, "");
   }
@@ -161,8 +161,7 @@ std::vector<Entry> make_entries() {
       add(Context::Normal, m, "");
   add(Context::Normal, "warp", "");
   // Finishes.
-  for (std::string_view f : {"crand", "conserve_energy", "emission", "irid", "reflection_exponent",
-                             "subsurface", "fresnel", "albedo"}) {
+  for (std::string_view f : {"crand", "emission", "subsurface", "fresnel", "albedo"}) {
     add(Context::Finish, f, "");
   }
   add(Context::Material, "interior_texture", "");
@@ -190,7 +189,6 @@ std::vector<Entry> make_entries() {
   for (std::string_view g : {"radiosity", "photons", "subsurface"}) add(Context::Global, g, "");
   add(Context::Global, "max_intersections", "", true, A::Float);
   add(Context::Global, "hf_gray_16", "", true, A::OptionalFloat);
-  add(Context::Global, "irid_wavelength", "", true, A::Vector);
   add(Context::Global, "mm_per_unit", "", true, A::Float);
   return e;
 }

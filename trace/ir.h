@@ -377,7 +377,19 @@ struct FinishItems {
   double specular = 0;
   double roughness = 0.05;
   double metallic = 0;  // 0 = not metallic; bare `metallic` = 1
-  Vec3 reflection{0.0};
+  Vec3 reflection{0.0};  // the reflection at grazing angles (POV-Ray's Reflection_Max)
+  // reflection { MIN, MAX ... }: the reflection straight on; `reflection C` sets both to C.
+  Vec3 reflection_min{0.0};
+  double reflection_falloff = 1;
+  bool reflection_fresnel = false;  // reflection varies by the Fresnel formula and the ior
+  double reflection_exponent = 1;   // 1 / the scene's `exponent`: the reflected colour is raised to it
+  double reflection_metallic = 0;   // how much the pigment tints the reflection
+  bool conserve_energy = false;     // the transmitted light is scaled by 1 - the reflection
+  // irid { amount thickness T turbulence T }: a thin film's interference tints each light's
+  // contribution and the reflection.
+  double irid = 0;
+  double irid_thickness = 0;
+  double irid_turbulence = 0;
 };
 
 // The rest of an object's surface: its finish, and the ior of its interior. Held once per
@@ -417,6 +429,12 @@ struct Texture {
   glm::dmat3 normal_to_world{1.0};
 };
 
+// Object flags: not seen by camera rays (nor rays refracted from them), not seen in reflections,
+// lit from behind as from the front.
+inline constexpr uint8_t kNoImage = 1;
+inline constexpr uint8_t kNoReflection = 2;
+inline constexpr uint8_t kDoubleIlluminate = 4;
+
 struct Object {
   Shape shape;
   ObjectTransform transform;
@@ -427,6 +445,7 @@ struct Object {
   // `pigment` and `normal`; `finish` still holds the object's ior.
   uint32_t texture = kNoTexture;
   bool no_shadow = false;
+  uint8_t flags = 0;     // kNoImage, kNoReflection, kDoubleIlluminate
   bool finite = true;    // false for plane and quadric: no bounding box, tested on every ray
   bool inverse = false;  // `inverse`: inside and outside swapped (a difference's later children)
   bool part = false;     // a child or clip of a CSG node: traced only through it
@@ -502,6 +521,8 @@ struct Settings {
   // assumed_gamma over the file's gamma (1: linear output, the assignment's rule).
   double output_gamma = 1;
   int number_of_waves = 10;  // global_settings { number_of_waves }: the ripples and waves normals'
+  Vec3 irid_wavelength{0.25, 0.18, 0.14};  // global_settings { irid_wavelength }: POV-Ray's defaults
+  int noise_generator = 2;                 // the scene's (irid's turbulence uses it)
 };
 
 // fog { ... }: constant fog (type 1) or ground fog (type 2, denser below `offset` along `up`,

@@ -36,8 +36,8 @@ const ir::Finish& finish_at(const ir::Scene& scene, uint32_t index) {
 // A layer's mirror ray, kept until every layer is lit (POV-Ray traces them last).
 struct Mirror {
   Vec3 normal;
-  Vec3 reflection;
-  double weight;
+  Reflectivity reflection;  // its weight already the ray's
+  const ir::Finish* finish;
   bool tilted;
 };
 
@@ -120,6 +120,7 @@ Vec3 Tracer::layers_colour(TextureShading& ts, const ir::Texture& tex, const Vec
   const ir::Settings& s = scene_.settings;
   const Vec3& d = ts.ray.direction;
   const Vec3& p = ts.hit.point;
+  const bool double_lit = scene_.objects[ts.hit.object].flags & ir::kDoubleIlluminate;
   constexpr size_t kInline = 8;
   Mirror inline_mirrors[kInline];
   std::vector<Mirror> more;
@@ -145,7 +146,12 @@ Vec3 Tracer::layers_colour(TextureShading& ts, const ir::Texture& tex, const Vec
                                      ? layer.pigment
                                      : (evaluated = evaluate_pigment(scene_, layer.pigment, q));
     const ir::Finish& finish = finish_at(scene_, layer.finish);
-    mirrors[used++] = {n, finish.reflection, ts.weight * trans, tilted};
+    Reflectivity refl;
+    if (finish.reflection != Vec3(0.0) || finish.reflection_min != Vec3(0.0))
+      refl = reflectivity(finish, -glm::dot(d, n), ts.media.relative_ior(ts.hit.medium, world_.iors()),
+                          pigment.color);
+    refl.weight *= ts.weight * trans;
+    mirrors[used++] = {n, refl, &finish, tilted};
 
     Vec3 lit = ambient_term(pigment, finish, s.ambient_light);
     if (finish.diffuse != 0 || finish.phong != 0 || finish.specular != 0) {
@@ -159,19 +165,22 @@ Vec3 Tracer::layers_colour(TextureShading& ts, const ir::Texture& tex, const Vec
           if (is_black(lc)) continue;
         }
         const double n_dot_l = glm::dot(n, r.dir);
-        if (!(n_dot_l >= kEpsilon)) continue;
+        if (!(n_dot_l >= kEpsilon) && !(double_lit && !std::isnan(n_dot_l))) continue;
         if (!light.shadowless) {
           lc = light_at(ts, k, r, lc);
           if (is_black(lc)) continue;
         }
-        lit += diffuse_term(pigment, finish, n_dot_l, lc);
+        Vec3 one = diffuse_term(pigment, finish, n_dot_l, lc);
         if (!light.shadowless)
-          lit += phong_term(pigment, finish, s.compat, d, n, r.dir, lc) +
+          one += phong_term(pigment, finish, s.compat, d, n, r.dir, lc) +
                  specular_term(pigment, finish, s.compat, d, n, r.dir, lc);
+        if (finish.irid > 0) one *= irid_factor(finish, s.irid_wavelength, n, r.dir, d, irid_noise(finish, p));
+        lit += one;
       }
     }
     colour += lit * fil;
     fil *= filter_colour(pigment);
+    if (finish.conserve_energy) fil *= energy_left(refl);
     trans = std::min(1.0, std::abs(grey(fil)));
   }
 
@@ -204,11 +213,14 @@ Vec3 Tracer::layers_colour(TextureShading& ts, const ir::Texture& tex, const Vec
   // the top one's (that mirror ray is already traced).
   for (size_t i = 0; i < used; ++i) {
     const Mirror& m = mirrors[i];
-    if (m.reflection == Vec3(0.0)) continue;
+    if (m.reflection.colour == Vec3(0.0)) continue;
     if (total_internal_reflection && glm::all(glm::lessThanEqual(glm::abs(m.normal - top), Vec3(kEpsilon))))
       continue;
-    colour += m.reflection * trace({p, mirror_ray(m.normal, m.tilted)}, ts.media, ts.level, false,
-                                   m.weight * max3(m.reflection), RayKind::Reflected, ts.nesting + 1);
+    const Vec3 dir = mirror_ray(m.normal, m.tilted);
+    Vec3 c = trace({p, dir}, ts.media, ts.level, false, m.reflection.weight, RayKind::Reflected, ts.nesting + 1);
+    if (m.finish->irid > 0)
+      c *= irid_factor(*m.finish, s.irid_wavelength, m.normal, dir, d, irid_noise(*m.finish, p));
+    colour += reflected(m.reflection, *m.finish, c);
   }
   return colour;
 }

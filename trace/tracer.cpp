@@ -7,6 +7,7 @@
 #include "ast/stack_limit.h"
 #include "trace/light.h"
 #include "trace/lighting.h"
+#include "trace/noise.h"
 #include "trace/normal.h"
 #include "trace/pattern.h"
 #include "trace/refraction.h"
@@ -65,15 +66,26 @@ Vec3 Tracer::trace(const Ray& ray, const InteriorStack& media, int parent_level,
     case RayKind::Reflected: ++stats_.reflected_rays; break;
     case RayKind::Refracted: ++stats_.refracted_rays; break;
   }
+  // This ray's path, from its parent's (restored when it is done).
+  const RayPath parent = path_;
+  RayPath here;
+  here.primary = kind == RayKind::Camera;
+  here.reflected = kind == RayKind::Reflected || (kind == RayKind::Refracted && parent.reflected);
+  here.refracted = kind == RayKind::Refracted || (kind == RayKind::Reflected && parent.refracted);
+  if (kind == RayKind::Camera) here.reflected = here.refracted = false;
+  const bool image = here.primary || (here.refracted && !here.reflected);
+  const uint8_t ray_is = (image ? ir::kNoImage : 0) | (here.reflected ? ir::kNoReflection : 0);
   SurfaceHit found;
-  if (!world_.nearest(ray, kMinHitDistance, kMaxDistance, found, stats_)) {
+  if (!world_.nearest(ray, kMinHitDistance, kMaxDistance, found, stats_, ray_is)) {
     const Vec3 sky = scene_.sky.pigments.empty() ? s.background : sky_colour(scene_, ray.direction);
     if (scene_.fogs.empty()) return sky;
     return apply_fogs(scene_.fogs, ray.origin, ray.direction, kMaxDistance, sky);
   }
   const int level = continued ? parent_level : parent_level + 1;
   const Hit hit = world_.record(ray, found);
+  path_ = here;
   const Vec3 colour = shade(ray, hit, media, level, weight, nesting);
+  path_ = parent;
   if (scene_.fogs.empty()) return colour;
   return apply_fogs(scene_.fogs, ray.origin, ray.direction, hit.distance, colour);
 }
@@ -100,6 +112,7 @@ Vec3 Tracer::shade(const Ray& ray, const Hit& hit, const InteriorStack& media, i
   };
 
   Vec3 colour = ambient_term(pigment, finish, s.ambient_light);
+  const bool double_lit = object.flags & ir::kDoubleIlluminate;
 
   // Lights. POV-Ray skips them (and their shadow rays) when no term could use them.
   if (finish.diffuse != 0 || finish.phong != 0 || finish.specular != 0) {
@@ -114,23 +127,32 @@ Vec3 Tracer::shade(const Ray& ray, const Hit& hit, const InteriorStack& media, i
         if (is_black(lc)) continue;
       }
       const double n_dot_l = glm::dot(n, r.dir);
-      // Behind the surface: nothing at all, highlights included. (Written so that a NaN, a light
-      // or a point out of range, counts as behind.)
-      if (!(n_dot_l >= kEpsilon)) continue;
+      // Behind the surface: nothing at all, highlights included, unless double_illuminate.
+      // (Written so that a NaN, a light or a point out of range, counts as behind.)
+      if (!(n_dot_l >= kEpsilon) && !(double_lit && !std::isnan(n_dot_l))) continue;
       if (!light.shadowless) {
         lc = light.area ? area_light_arriving(k, p, r, lc) : light_arriving(k, p, r.dir, r.depth, lc);
         if (is_black(lc)) continue;
       }
-      colour += diffuse_term(pigment, finish, n_dot_l, lc);
+      Vec3 lit = diffuse_term(pigment, finish, n_dot_l, lc);
       // A shadowless light is POV-Ray's fill light: it makes no highlights.
       if (!light.shadowless)
-        colour += phong_term(pigment, finish, s.compat, d, n, r.dir, lc) +
-                  specular_term(pigment, finish, s.compat, d, n, r.dir, lc);
+        lit += phong_term(pigment, finish, s.compat, d, n, r.dir, lc) +
+               specular_term(pigment, finish, s.compat, d, n, r.dir, lc);
+      if (finish.irid > 0) lit *= irid_factor(finish, s.irid_wavelength, n, r.dir, d, irid_noise(finish, p));
+      colour += lit;
     }
   }
 
+  // The reflection, by the angle (and the ior, with fresnel).
+  Reflectivity refl;
+  if (finish.reflection != Vec3(0.0) || finish.reflection_min != Vec3(0.0))
+    refl = reflectivity(finish, -glm::dot(d, n), media.relative_ior(hit.medium, world_.iors()), pigment.color);
+  refl.weight *= weight;
+
   // Transmission: straight on, refracted, or totally reflected.
-  const Vec3 fil = filter_colour(pigment);
+  Vec3 fil = filter_colour(pigment);
+  if (finish.conserve_energy) fil *= energy_left(refl);
   bool total_internal_reflection = false;
   if (std::min(1.0, std::abs(grey(fil))) > s.min_weight) {
     const double w = weight * max3(glm::abs(fil));
@@ -147,17 +169,28 @@ Vec3 Tracer::shade(const Ray& ray, const Hit& hit, const InteriorStack& media, i
       } else {
         // The mirror ray stays in the medium it came from, and is added unfiltered.
         total_internal_reflection = true;
-        colour += trace({p, mirror_ray(n)}, media, level, false, w, RayKind::Reflected, nesting + 1);
+        const Vec3 m = mirror_ray(n);
+        Vec3 c = trace({p, m}, media, level, false, w, RayKind::Reflected, nesting + 1);
+        if (finish.irid > 0) c *= irid_factor(finish, s.irid_wavelength, n, m, d, irid_noise(finish, p));
+        colour += c;
       }
     }
   }
 
   // Reflection, unless total internal reflection already traced the mirror ray.
-  if (!total_internal_reflection && finish.reflection != Vec3(0.0)) {
-    colour += finish.reflection * trace({p, mirror_ray(n)}, media, level, false,
-                                        weight * max3(finish.reflection), RayKind::Reflected, nesting + 1);
+  if (!total_internal_reflection && refl.colour != Vec3(0.0)) {
+    const Vec3 m = mirror_ray(n);
+    Vec3 c = trace({p, m}, media, level, false, refl.weight, RayKind::Reflected, nesting + 1);
+    if (finish.irid > 0) c *= irid_factor(finish, s.irid_wavelength, n, m, d, irid_noise(finish, p));
+    colour += reflected(refl, finish, c);
   }
   return colour;
+}
+
+double Tracer::irid_noise(const ir::Finish& finish, const Vec3& p) const {
+  if (finish.irid_turbulence == 0) return 0;
+  // POV-Ray's fixed octaves, lambda and omega for the film's turbulence.
+  return turbulence(p, TurbulenceParams{2.0f, 0.5f, 5}, scene_.settings.noise_generator);
 }
 
 Vec3 Tracer::filter_of(uint32_t prim, const Ray& ray, double t) const {
